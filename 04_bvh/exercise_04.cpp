@@ -1,0 +1,212 @@
+// Exercise sheet 4: the functions you write, in the order of the sheet's tasks.
+//
+//   Task 1  Gaussian filter
+//     a) Image::create_gaussian_kernel_1d, Image::create_gaussian_kernel_2d
+//     b) Image::filter
+//     c) Image::filter_separable
+//
+// Hand in this file only. You may add helper functions here; do not change the
+// declarations in the framework's headers.
+#include <cglib/core/image.h>
+#include <cglib/core/kernel_arguments.h>
+#include <cglib/core/parallel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+#include <vector>
+
+// =========================================================================================
+// Task 1: Gaussian filter
+// =========================================================================================
+
+namespace {
+
+// The normalised 1D Gaussian weights in double precision. The factor 1 / (sqrt(2 pi) sigma)
+// cancels in the normalisation, so only exp(-x^2 / (2 sigma^2)) is needed. Double keeps
+// sigma^2 from underflowing for tiny sigma (1e-30^2 is 0 in float, and 0 / 0 would be NaN
+// at the centre) and from losing the tails' relative precision.
+std::vector<double> gaussian_weights(int kernel_size, float sigma)
+{
+    cglib::check_gaussian_kernel_arguments(kernel_size, sigma);
+    const int radius = kernel_size / 2;
+    const double s = sigma;
+    std::vector<double> weights(static_cast<size_t>(kernel_size));
+    double sum = 0.0;
+    for (int i = 0; i < kernel_size; ++i) {
+        const double x = i - radius;
+        // sigma = 0 is the limit of ever narrower Gaussians: the unit impulse.
+        weights[static_cast<size_t>(i)] = (s == 0.0) ? (x == 0.0 ? 1.0 : 0.0) : std::exp(-(x * x) / (2.0 * s * s));
+        sum += weights[static_cast<size_t>(i)];
+    }
+    for (double& w : weights)
+        w /= sum; // sum >= 1: the centre weight is exp(0) = 1
+    return weights;
+}
+
+} // namespace
+
+// Task 1a: a normalised 1D Gaussian of `kernel_size` taps; the weights sum to 1, are
+// symmetric about the centre, and for size 3 and sigma 1 read 0.274 0.452 0.274.
+std::vector<float> Image::create_gaussian_kernel_1d(int kernel_size, float sigma)
+{
+    const std::vector<double> weights = gaussian_weights(kernel_size, sigma);
+    return std::vector<float>(weights.begin(), weights.end());
+}
+
+// Task 1a: the normalised 2D Gaussian, row by row. Because exp(-(x^2+y^2)/(2 sigma^2)) is
+// the product of two 1D Gaussians, the kernel is the outer product of the 1D kernel.
+std::vector<float> Image::create_gaussian_kernel_2d(int kernel_size, float sigma)
+{
+    const std::vector<double> weights = gaussian_weights(kernel_size, sigma);
+    std::vector<float> kernel(weights.size() * weights.size());
+    for (size_t y = 0; y < weights.size(); ++y)
+        for (size_t x = 0; x < weights.size(); ++x)
+            kernel[y * weights.size() + x] = static_cast<float>(weights[y] * weights[x]);
+    return kernel;
+}
+
+namespace {
+
+// Pixels filtered together: their sums stay in registers while the kernel is walked, and
+// the compiler turns the loop over them into vector instructions.
+constexpr int block_pixels = 8;
+
+// acc[b] += sum_i weights[i] * source[i + b] for the `Block` pixels b of a block.
+template <int Block>
+void add_row_taps(glm::vec4 (&acc)[Block], const float* weights, int taps, const glm::vec4* source)
+{
+    for (int i = 0; i < taps; ++i) {
+        const float w = weights[i];
+        for (int b = 0; b < Block; ++b)
+            acc[b] += w * source[i + b];
+    }
+}
+
+// acc[b] += sum_j weights[j] * rows[j][x + b]; a null row stands for zeros (ZERO wrap mode).
+template <int Block>
+void add_column_taps(glm::vec4 (&acc)[Block], const float* weights, const std::vector<const glm::vec4*>& rows, int x)
+{
+    for (size_t j = 0; j < rows.size(); ++j) {
+        if (!rows[j])
+            continue;
+        const float w = weights[j];
+        const glm::vec4* source = rows[j] + x;
+        for (int b = 0; b < Block; ++b)
+            acc[b] += w * source[b];
+    }
+}
+
+// Calls filter_block(x, size) for the blocks of [0, width): `size` is a compile-time
+// constant, block_pixels for full blocks and 1 for the pixels left over at the end.
+template <typename BlockFunction>
+void for_each_block(int width, const BlockFunction& filter_block)
+{
+    int x = 0;
+    for (; x + block_pixels <= width; x += block_pixels)
+        filter_block(x, std::integral_constant<int, block_pixels>{});
+    for (; x < width; ++x)
+        filter_block(x, std::integral_constant<int, 1>{});
+}
+
+// Row `y` extended by `radius` pixels on both sides as the wrap mode says, so that every
+// output pixel of the row reads its whole horizontal footprint without a bounds check.
+void pad_row(const Image& image, int y, int radius, Image::WrapMode wrap_mode, std::vector<glm::vec4>& padded)
+{
+    padded.resize(static_cast<size_t>(image.width()) + 2 * static_cast<size_t>(radius));
+    for (int x = -radius; x < image.width() + radius; ++x)
+        padded[static_cast<size_t>(x + radius)] = image.getPixel(x, y, wrap_mode);
+}
+
+// The row an output row reads for kernel row offset `y`, or null where ZERO gives zeros.
+template <typename Row>
+Row* source_row(std::vector<Row*>& rows_by_y, int y, int height, Image::WrapMode wrap_mode)
+{
+    if (y < 0 || y >= height) {
+        if (wrap_mode == Image::ZERO)
+            return nullptr;
+        y = wrap_mode == Image::CLAMP ? std::clamp(y, 0, height - 1) : ((y % height) + height) % height;
+    }
+    return rows_by_y[static_cast<size_t>(y)];
+}
+
+} // namespace
+
+// Task 1b: out(x, y) = sum_{i,j} kernel[j * kernel_size + i] * in(x + i - r, y + j - r)
+// with r = kernel_size / 2 and `in` outside the image as `wrap_mode` says (getPixel).
+// A constant image stays constant under CLAMP and REPEAT; under ZERO a border pixel loses
+// exactly the kernel weight that falls outside the image.
+Image Image::filter(const std::vector<float>& kernel, int kernel_size, WrapMode wrap_mode) const
+{
+    cglib::check_kernel_2d(kernel, kernel_size);
+    const int radius = kernel_size / 2;
+    Image result(width(), height());
+    if (empty())
+        return result;
+
+    // Every row padded once in x; rows above and below are resolved per kernel row.
+    std::vector<std::vector<glm::vec4>> padded(static_cast<size_t>(height()));
+    cglib::parallel_for(0, height(), [&](int y) { pad_row(*this, y, radius, wrap_mode, padded[static_cast<size_t>(y)]); });
+    std::vector<const glm::vec4*> padded_rows(padded.size());
+    for (size_t y = 0; y < padded.size(); ++y)
+        padded_rows[y] = padded[y].data();
+
+    cglib::parallel_for(0, height(), [&](int y) {
+        std::vector<const glm::vec4*> rows(static_cast<size_t>(kernel_size));
+        for (int j = 0; j < kernel_size; ++j)
+            rows[static_cast<size_t>(j)] = source_row(padded_rows, y + j - radius, height(), wrap_mode);
+        glm::vec4* out = &result.pixel(0, y);
+        for_each_block(width(), [&](int x, auto block) {
+            constexpr int Block = decltype(block)::value;
+            glm::vec4 acc[Block] = {};
+            for (int j = 0; j < kernel_size; ++j)
+                if (rows[static_cast<size_t>(j)]) // padded column x + i is image column x + i - r
+                    add_row_taps(acc, &kernel[static_cast<size_t>(j) * kernel_size], kernel_size, rows[static_cast<size_t>(j)] + x);
+            std::copy(acc, acc + Block, out + x);
+        });
+    });
+    return result;
+}
+
+// Task 1c: the 1D kernel applied horizontally, then vertically to that result; for the
+// Gaussian this equals `filter` with the 2D kernel (up to float rounding), at 2k instead of
+// k^2 multiplications per pixel.
+Image Image::filter_separable(const std::vector<float>& kernel, WrapMode wrap_mode) const
+{
+    cglib::check_kernel_1d(kernel);
+    const int kernel_size = static_cast<int>(kernel.size());
+    const int radius = kernel_size / 2;
+    Image horizontal(width(), height());
+    Image result(width(), height());
+    if (empty())
+        return result;
+
+    cglib::parallel_for(0, height(), [&](int y) {
+        std::vector<glm::vec4> padded;
+        pad_row(*this, y, radius, wrap_mode, padded);
+        glm::vec4* out = &horizontal.pixel(0, y);
+        for_each_block(width(), [&](int x, auto block) {
+            constexpr int Block = decltype(block)::value;
+            glm::vec4 acc[Block] = {};
+            add_row_taps(acc, kernel.data(), kernel_size, padded.data() + x);
+            std::copy(acc, acc + Block, out + x);
+        });
+    });
+
+    std::vector<const glm::vec4*> horizontal_rows(static_cast<size_t>(height()));
+    for (int y = 0; y < height(); ++y)
+        horizontal_rows[static_cast<size_t>(y)] = &horizontal.pixel(0, y);
+    cglib::parallel_for(0, height(), [&](int y) {
+        std::vector<const glm::vec4*> rows(static_cast<size_t>(kernel_size));
+        for (int j = 0; j < kernel_size; ++j)
+            rows[static_cast<size_t>(j)] = source_row(horizontal_rows, y + j - radius, height(), wrap_mode);
+        glm::vec4* out = &result.pixel(0, y);
+        for_each_block(width(), [&](int x, auto block) {
+            constexpr int Block = decltype(block)::value;
+            glm::vec4 acc[Block] = {};
+            add_column_taps(acc, kernel.data(), rows, x);
+            std::copy(acc, acc + Block, out + x);
+        });
+    });
+    return result;
+}

@@ -1,0 +1,281 @@
+// cg: the exercise's program. Without arguments it opens the viewer; with --gauss (and
+// later --fourier, --bvh) it runs batch jobs that write into assignment_images/.
+//
+// Sections: command line · task 1 batch job (gauss) · main
+//
+// Exit status: 0 success, 1 bad input (one line naming the file and the problem), 2 usage.
+#include <cglib/core/asset_paths.h>
+#include <cglib/core/image.h>
+#include <cglib/core/kernel_arguments.h>
+#include <cglib/core/parallel.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace {
+
+// =========================================================================================
+// Command line
+// =========================================================================================
+
+/// A user error in the command line: reported with the usage text, exit status 2.
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct Options {
+    bool gauss = false;
+    bool help = false;
+    std::string output_dir; // empty: the project's assignment_images/
+    std::string image;      // empty: the shipped image
+    std::optional<float> sigma;
+    std::optional<int> kernel_size;
+    Image::WrapMode wrap = Image::CLAMP;
+    int threads = 0; // 0: all hardware threads
+};
+
+const char* const usage_text =
+    "usage: cg [JOB...] [OPTION...]\n"
+    "Without a job, cg opens the interactive viewer.\n"
+    "\n"
+    "Jobs (several may be combined; results go to assignment_images/):\n"
+    "  --gauss               task 1: Gaussian filter, 2D and separable, for the sheet's\n"
+    "                        settings (sigma 5 with 9x9, sigma 10 with 49x49)\n"
+    "\n"
+    "Options:\n"
+    "  --output-dir DIR      write results into DIR instead of assignment_images/\n"
+    "  --threads N           worker threads (default: all hardware threads)\n"
+    "  --image FILE          --gauss: the image to filter (default: assets/astronaut.png)\n"
+    "  --sigma S             --gauss: one custom setting with standard deviation S (pixels)\n"
+    "  --kernel-size K       --gauss: kernel size, odd (default with --sigma: 2*ceil(3S)+1)\n"
+    "  --wrap MODE           --gauss: zero, clamp or repeat (default: clamp)\n"
+    "  --help                show this text\n";
+
+int parse_int(const std::string& flag, const std::string& text)
+{
+    size_t used = 0;
+    int value = 0;
+    try {
+        value = std::stoi(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size())
+        throw UsageError(flag + " expects an integer, got '" + text + "'");
+    return value;
+}
+
+float parse_float(const std::string& flag, const std::string& text)
+{
+    size_t used = 0;
+    float value = 0.0f;
+    try {
+        value = std::stof(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size())
+        throw UsageError(flag + " expects a number, got '" + text + "'");
+    return value;
+}
+
+Image::WrapMode parse_wrap(const std::string& text)
+{
+    if (text == "zero")
+        return Image::ZERO;
+    if (text == "clamp")
+        return Image::CLAMP;
+    if (text == "repeat")
+        return Image::REPEAT;
+    throw UsageError("--wrap expects zero, clamp or repeat, got '" + text + "'");
+}
+
+Options parse_command_line(int argc, char** argv)
+{
+    Options options;
+    const std::map<std::string, bool*> switches = {
+        {"--gauss", &options.gauss},
+        {"--help", &options.help},
+    };
+    const std::map<std::string, std::function<void(const std::string&)>> valued = {
+        {"--output-dir", [&](const std::string& v) { options.output_dir = v; }},
+        {"--image", [&](const std::string& v) { options.image = v; }},
+        {"--sigma", [&](const std::string& v) { options.sigma = parse_float("--sigma", v); }},
+        {"--kernel-size", [&](const std::string& v) { options.kernel_size = parse_int("--kernel-size", v); }},
+        {"--wrap", [&](const std::string& v) { options.wrap = parse_wrap(v); }},
+        {"--threads", [&](const std::string& v) {
+             options.threads = parse_int("--threads", v);
+             if (options.threads < 1)
+                 throw UsageError("--threads expects a count >= 1, got '" + v + "'");
+         }},
+    };
+
+    for (int i = 1; i < argc; ++i) {
+        std::string flag = argv[i];
+        std::optional<std::string> value;
+        if (const size_t equals = flag.find('='); flag.rfind("--", 0) == 0 && equals != std::string::npos) {
+            value = flag.substr(equals + 1);
+            flag = flag.substr(0, equals);
+        }
+        if (const auto s = switches.find(flag); s != switches.end()) {
+            if (value)
+                throw UsageError(flag + " takes no value");
+            *s->second = true;
+        } else if (const auto v = valued.find(flag); v != valued.end()) {
+            if (!value) {
+                if (i + 1 >= argc)
+                    throw UsageError(flag + " needs a value");
+                value = argv[++i];
+            }
+            v->second(*value);
+        } else {
+            throw UsageError("unknown option '" + flag + "'");
+        }
+    }
+
+    if (options.kernel_size && !options.sigma)
+        throw UsageError("--kernel-size needs --sigma");
+    if (options.sigma) {
+        try {
+            options.kernel_size = options.kernel_size.value_or(cglib::gaussian_kernel_size(*options.sigma));
+            cglib::check_gaussian_kernel_arguments(*options.kernel_size, *options.sigma);
+        } catch (const std::invalid_argument& error) {
+            throw UsageError(std::string("--sigma/--kernel-size: ") + error.what());
+        }
+    }
+    return options;
+}
+
+/// Images a job made, written only after every job has succeeded.
+using Outputs = std::vector<std::pair<std::string, Image>>;
+
+double seconds_since(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// =========================================================================================
+// Task 1 batch job: --gauss
+// =========================================================================================
+
+struct GaussSetting {
+    float sigma;
+    int kernel_size;
+};
+
+std::string setting_name(const GaussSetting& setting)
+{
+    std::ostringstream name;
+    name << "sigma" << setting.sigma << "_" << setting.kernel_size << "x" << setting.kernel_size;
+    return name.str();
+}
+
+float max_difference(const Image& a, const Image& b)
+{
+    float difference = 0.0f;
+    for (size_t i = 0; i < a.pixels().size(); ++i)
+        for (int c = 0; c < 4; ++c)
+            difference = std::max(difference, std::abs(a.pixels()[i][c] - b.pixels()[i][c]));
+    return difference;
+}
+
+Outputs gauss(const Options& options)
+{
+    const std::string path = options.image.empty() ? cglib::asset_path("astronaut.png") : options.image;
+    const Image original = Image::load(path);
+
+    // The sheet's figure 1: sigma 5 with a 9x9 kernel, sigma 10 with 49x49.
+    std::vector<GaussSetting> settings = {{5.0f, 9}, {10.0f, 49}};
+    if (options.sigma)
+        settings = {{*options.sigma, *options.kernel_size}};
+
+    Outputs outputs;
+    outputs.emplace_back("gauss_original.png", original);
+    std::printf("Gauss: %s (%dx%d), %d thread(s)\n", path.c_str(), original.width(), original.height(),
+                cglib::thread_count());
+    std::printf("%-18s %-10s %10s %16s\n", "setting", "method", "time [ms]", "max |2D - sep|");
+    for (const GaussSetting& setting : settings) {
+        auto start = std::chrono::steady_clock::now();
+        const Image filtered_2d = original.filter(Image::create_gaussian_kernel_2d(setting.kernel_size, setting.sigma),
+                                                  setting.kernel_size, options.wrap);
+        const double time_2d = seconds_since(start);
+        start = std::chrono::steady_clock::now();
+        const Image separable =
+            original.filter_separable(Image::create_gaussian_kernel_1d(setting.kernel_size, setting.sigma), options.wrap);
+        const double time_separable = seconds_since(start);
+        const float difference = max_difference(filtered_2d, separable);
+
+        const std::string name = setting_name(setting);
+        std::printf("%-18s %-10s %10.2f %16s\n", name.c_str(), "2D", time_2d * 1e3, "");
+        std::printf("%-18s %-10s %10.2f %16.3g\n", name.c_str(), "separable", time_separable * 1e3, difference);
+        outputs.emplace_back("gauss_" + name + "_2d.png", filtered_2d);
+        outputs.emplace_back("gauss_" + name + "_separable.png", separable);
+    }
+    return outputs;
+}
+
+// =========================================================================================
+// main
+// =========================================================================================
+
+int run(const Options& options)
+{
+    cglib::set_thread_count(options.threads);
+    Outputs outputs;
+    auto add = [&](Outputs more) {
+        for (auto& output : more)
+            outputs.push_back(std::move(output));
+    };
+    if (options.gauss)
+        add(gauss(options));
+
+    const std::filesystem::path folder = options.output_dir.empty() ? cglib::default_output_dir() : options.output_dir;
+    std::error_code error;
+    std::filesystem::create_directories(folder, error);
+    if (error)
+        throw std::runtime_error(folder.string() + ": cannot create output folder: " + error.message());
+    for (const auto& [name, image] : outputs)
+        image.save((folder / name).string());
+    std::printf("wrote %zu file(s) to %s\n", outputs.size(), folder.string().c_str());
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    Options options;
+    try {
+        options = parse_command_line(argc, argv);
+    } catch (const UsageError& error) {
+        std::fprintf(stderr, "cg: %s\n\n%s", error.what(), usage_text);
+        return 2;
+    }
+    if (options.help) {
+        std::fputs(usage_text, stdout);
+        return 0;
+    }
+    if (!options.gauss) {
+        std::fprintf(stderr, "cg: this build has no viewer; run a batch job: --gauss (see cg --help)\n");
+        return 1;
+    }
+    try {
+        return run(options);
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "cg: error: %s\n", error.what());
+        return 1;
+    }
+}

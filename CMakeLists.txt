@@ -1,0 +1,41 @@
+# cglib: framework for exercise sheet 4 (Gaussian filter, BVH, Fourier bonus).
+# Students never edit this file; instructors grade another exercise file with
+#   cmake -DCGLIB_EXERCISE_SOURCE=/path/to/exercise_04.cpp ..
+cmake_minimum_required(VERSION 3.20)
+project(cglib VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CGLIB_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(CGLIB_TOP_LEVEL ON)
+endif()
+
+option(CGLIB_BUILD_TESTS      "Build the GoogleTest suites"         ${CGLIB_TOP_LEVEL})
+option(CGLIB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${CGLIB_TOP_LEVEL})
+option(CGLIB_INSTALL          "Generate install and export rules"   ${CGLIB_TOP_LEVEL})
+option(CGLIB_BUILD_VIEWER     "Build the interactive viewer (GLFW, OpenGL, Dear ImGui)" OFF)
+set(CGLIB_EXERCISE_SOURCE "${PROJECT_SOURCE_DIR}/04_bvh/exercise_04.cpp" CACHE FILEPATH
+    "The exercise file to build cg and the tests with (a student's submission when grading)")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(CglibDependencies)
+include(CglibWarnings)
+
+add_subdirectory(cglib)
+add_subdirectory(04_bvh)
+
+if(CGLIB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CGLIB_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,38 @@
+# The cglib static library: everything of the framework except the students' exercise file.
+add_library(cglib STATIC
+  src/asset_paths.cpp
+  src/atomic_file.cpp
+  src/image.cpp
+  src/image_io.cpp
+  src/kernel_arguments.cpp
+  src/parallel.cpp
+  src/pfm.cpp
+)
+add_library(cglib::cglib ALIAS cglib)
+target_include_directories(cglib PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(cglib
+  PUBLIC glm::glm Threads::Threads
+  PRIVATE PkgConfig::OIIO $<BUILD_INTERFACE:cglib_warnings>)
+target_compile_features(cglib PUBLIC cxx_std_17)
+# The source tree is the last place asset_paths.cpp looks for assets/.
+set_source_files_properties(src/asset_paths.cpp PROPERTIES
+  COMPILE_DEFINITIONS CGLIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(cglib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(CGLIB_INSTALL)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  install(TARGETS cglib EXPORT cglibTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY include/cglib DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT cglibTargets NAMESPACE cglib:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cglib)
+  configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/cglibConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/cglibConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cglib)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cglibConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cglibConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/cglibConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cglib)
+endif()

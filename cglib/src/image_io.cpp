@@ -1,0 +1,160 @@
+// Image::load and Image::save: OpenImageIO for most formats, cglib's own PFM code for .pfm.
+#include <cglib/core/image.h>
+
+#include <cglib/core/atomic_file.h>
+#include <cglib/core/pfm.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+// Images larger than this are refused before any pixel memory is allocated.
+constexpr long long max_pixels = 1LL << 28;
+
+[[noreturn]] void fail(const std::string& path, const std::string& problem)
+{
+    throw std::runtime_error(path + ": " + problem);
+}
+
+std::string lower_extension(const std::string& path)
+{
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+// The sRGB transfer functions (IEC 61966-2-1), computed in double.
+float srgb_to_linear(float v)
+{
+    const double c = v;
+    return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+}
+
+float linear_to_srgb(float v)
+{
+    const double c = std::clamp(static_cast<double>(v), 0.0, 1.0);
+    return static_cast<float>(c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
+}
+
+bool is_integer_format(OIIO::TypeDesc type)
+{
+    return type.basetype != OIIO::TypeDesc::FLOAT && type.basetype != OIIO::TypeDesc::HALF &&
+           type.basetype != OIIO::TypeDesc::DOUBLE;
+}
+
+// OpenImageIO keeps an error per thread; fetch it so the loader's own words reach the user.
+std::string oiio_error(const std::string& fallback)
+{
+    std::string text = OIIO::geterror();
+    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+        text.pop_back();
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    return text.empty() ? fallback : text;
+}
+
+} // namespace
+
+Image Image::load(const std::string& path)
+{
+    std::error_code error;
+    if (!std::filesystem::exists(path, error))
+        fail(path, "no such file");
+    if (std::filesystem::is_directory(path, error))
+        fail(path, "is a folder, not an image file");
+    if (lower_extension(path) == ".pfm")
+        return cglib::read_pfm(path);
+
+    auto input = OIIO::ImageInput::open(path);
+    if (!input)
+        fail(path, "cannot read image: " + oiio_error("unknown format"));
+    const OIIO::ImageSpec spec = input->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        fail(path, "image has no pixels (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ")");
+    if (static_cast<long long>(spec.width) * spec.height > max_pixels)
+        fail(path, "image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                       " pixels exceeds the limit of 2^28 pixels");
+
+    const int channels = spec.nchannels;
+    std::vector<float> data(static_cast<size_t>(spec.width) * spec.height * channels);
+    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data())) {
+        std::string problem = input->geterror();
+        std::replace(problem.begin(), problem.end(), '\n', ' ');
+        fail(path, "cannot read pixels: " + (problem.empty() ? oiio_error("unknown error") : problem));
+    }
+    input->close();
+
+    const bool srgb = is_integer_format(spec.format);
+    const int alpha = spec.alpha_channel >= 0 ? spec.alpha_channel : (channels == 2 || channels >= 4 ? channels - 1 : -1);
+    Image image(spec.width, spec.height);
+    for (size_t i = 0; i < image.m_pixels.size(); ++i) {
+        const float* p = data.data() + i * channels;
+        auto colour = [&](int c) { return srgb ? srgb_to_linear(p[c]) : p[c]; };
+        glm::vec4 value;
+        if (channels < 3) {
+            const float grey = colour(0);
+            value = glm::vec4(grey, grey, grey, 1.0f);
+        } else {
+            value = glm::vec4(colour(0), colour(1), colour(2), 1.0f);
+        }
+        if (alpha >= 0)
+            value.a = p[alpha];
+        image.m_pixels[i] = value;
+    }
+    return image;
+}
+
+void Image::save(const std::string& path) const
+{
+    if (empty())
+        fail(path, "cannot write an empty image");
+    const std::string ext = lower_extension(path);
+    if (ext == ".pfm") {
+        cglib::write_pfm(*this, path);
+        return;
+    }
+
+    auto output = OIIO::ImageOutput::create(path);
+    if (!output)
+        fail(path, "cannot write this format: " + oiio_error("unknown extension"));
+    // 8-bit formats hold sRGB; JPEG and HDR have no alpha channel.
+    const bool eight_bit = ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tga" || ext == ".bmp";
+    const bool has_alpha = !(ext == ".jpg" || ext == ".jpeg" || ext == ".hdr" || ext == ".bmp");
+    const int channels = has_alpha ? 4 : 3;
+
+    OIIO::ImageSpec spec(m_width, m_height, channels, eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+    if (has_alpha)
+        spec.alpha_channel = 3;
+    std::vector<unsigned char> bytes;
+    std::vector<float> floats;
+    if (eight_bit) {
+        bytes.resize(m_pixels.size() * channels);
+        for (size_t i = 0; i < m_pixels.size(); ++i)
+            for (int c = 0; c < channels; ++c) {
+                const float v = c < 3 ? linear_to_srgb(m_pixels[i][c]) : std::clamp(m_pixels[i][c], 0.0f, 1.0f);
+                // NaN compares false everywhere and would become an undefined cast: map it to 0.
+                bytes[i * channels + c] = static_cast<unsigned char>(std::isnan(v) ? 0.0f : std::lround(v * 255.0f));
+            }
+    } else {
+        floats.resize(m_pixels.size() * channels);
+        for (size_t i = 0; i < m_pixels.size(); ++i)
+            for (int c = 0; c < channels; ++c)
+                floats[i * channels + c] = m_pixels[i][c];
+    }
+
+    cglib::write_atomically(path, [&](const std::string& temporary) {
+        if (!output->open(temporary, spec))
+            fail(path, "cannot create file: " + output->geterror());
+        const bool ok = eight_bit ? output->write_image(OIIO::TypeDesc::UINT8, bytes.data())
+                                  : output->write_image(OIIO::TypeDesc::FLOAT, floats.data());
+        if (!ok || !output->close())
+            fail(path, "cannot write pixels: " + output->geterror());
+    });
+}

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages cglib builds, tests and benchmarks with.
+# Idempotent: when everything is installed it returns at once without touching apt.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libglm-dev libopenimageio-dev libtinygltf-dev          # the library
+  libglfw3-dev libimgui-dev libgl-dev                    # the viewer
+  libgtest-dev libgmock-dev libbenchmark-dev             # tests and benchmarks
+  libembree-dev libopencv-dev libfftw3-dev               # peers in the benchmarks
+  xvfb xauth libgl1-mesa-dri                             # the viewer's tests in a real window
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+run_as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+run_as_root apt-get update -qq
+run_as_root apt-get install -y -qq --no-install-recommends "${missing[@]}"
