@@ -23,3 +23,6 @@ function(cglib_add_test name)
 endfunction()
 
 cglib_add_test(image_test image_test.cpp)
+cglib_add_test(gauss_kernel_test gauss_kernel_test.cpp)
+cglib_add_test(gauss_filter_test gauss_filter_test.cpp)
+cglib_add_test(cli_gauss_test cli_gauss_test.cpp)

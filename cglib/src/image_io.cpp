@@ -6,10 +6,15 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -60,6 +65,43 @@ std::string oiio_error(const std::string& fallback)
     return text.empty() ? fallback : text;
 }
 
+// libpng, inside OpenImageIO's PNG reader, prints its error text straight to stderr and
+// also hands it to OpenImageIO, whose message reaches the caller in the exception. While
+// this guard lives, stderr goes to /dev/null, so a broken file yields one message, not two.
+class SilencedStderr
+{
+public:
+    SilencedStderr() : m_lock(mutex())
+    {
+        std::fflush(stderr);
+        m_saved = ::dup(STDERR_FILENO);
+        const int null_device = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+        if (m_saved >= 0 && null_device >= 0)
+            ::dup2(null_device, STDERR_FILENO);
+        if (null_device >= 0)
+            ::close(null_device);
+    }
+    ~SilencedStderr()
+    {
+        std::fflush(stderr);
+        if (m_saved >= 0) {
+            ::dup2(m_saved, STDERR_FILENO);
+            ::close(m_saved);
+        }
+    }
+    SilencedStderr(const SilencedStderr&) = delete;
+    SilencedStderr& operator=(const SilencedStderr&) = delete;
+
+private:
+    static std::mutex& mutex()
+    {
+        static std::mutex m;
+        return m;
+    }
+    std::lock_guard<std::mutex> m_lock;
+    int m_saved = -1;
+};
+
 } // namespace
 
 Image Image::load(const std::string& path)
@@ -72,6 +114,7 @@ Image Image::load(const std::string& path)
     if (lower_extension(path) == ".pfm")
         return cglib::read_pfm(path);
 
+    const SilencedStderr silenced;
     auto input = OIIO::ImageInput::open(path);
     if (!input)
         fail(path, "cannot read image: " + oiio_error("unknown format"));
