@@ -68,33 +68,57 @@ std::vector<float> Image::create_gaussian_kernel_2d(int kernel_size, float sigma
 
 namespace {
 
-// Pixels filtered together: their sums stay in registers while the kernel is walked, and
-// the compiler turns the loop over them into vector instructions.
+// How the filters are organised, for speed: the image is cut into vertical strips of
+// `strip_width` columns, and each thread filters whole strips. Within a strip, blocks of
+// `block_pixels` output pixels are summed together: their sums stay in registers while the
+// kernel is walked, and the compiler turns the loop over them into vector instructions.
+// Every output pixel adds its terms in the same order (kernel row by row, left to right),
+// so the result does not depend on the thread count.
+constexpr int strip_width = 16;
 constexpr int block_pixels = 8;
 
-// acc[b] += sum_i weights[i] * source[i + b] for the `Block` pixels b of a block.
+// Pixels are handled as runs of floats (4 per pixel, RGBA): the loops below then read like
+// the vector instructions they compile to, one multiply-add for each float of a block.
+constexpr int channels = 4;
+
+const float* floats(const glm::vec4* pixels)
+{
+    return &pixels->x;
+}
+
+// acc[c] += sum_i weights[i] * source[i][c] over the floats c of a block of `Block` pixels,
+// where source[i] is `source` moved right by i pixels.
 template <int Block>
-void add_row_taps(glm::vec4 (&acc)[Block], const float* weights, int taps, const glm::vec4* source)
+void add_row_taps(float (&acc)[channels * Block], const float* weights, int taps, const glm::vec4* source)
 {
     for (int i = 0; i < taps; ++i) {
         const float w = weights[i];
-        for (int b = 0; b < Block; ++b)
-            acc[b] += w * source[i + b];
+        const float* s = floats(source + i);
+        for (int c = 0; c < channels * Block; ++c)
+            acc[c] += w * s[c];
     }
 }
 
-// acc[b] += sum_j weights[j] * rows[j][x + b]; a null row stands for zeros (ZERO wrap mode).
+// acc[c] += sum_j weights[j] * rows[j][x][c]; a null row stands for zeros (ZERO wrap mode).
 template <int Block>
-void add_column_taps(glm::vec4 (&acc)[Block], const float* weights, const std::vector<const glm::vec4*>& rows, int x)
+void add_column_taps(float (&acc)[channels * Block], const float* weights, const std::vector<const glm::vec4*>& rows,
+                     int x)
 {
     for (size_t j = 0; j < rows.size(); ++j) {
         if (!rows[j])
             continue;
         const float w = weights[j];
-        const glm::vec4* source = rows[j] + x;
-        for (int b = 0; b < Block; ++b)
-            acc[b] += w * source[b];
+        const float* s = floats(rows[j] + x);
+        for (int c = 0; c < channels * Block; ++c)
+            acc[c] += w * s[c];
     }
+}
+
+template <int Block>
+void store(const float (&acc)[channels * Block], glm::vec4* out)
+{
+    for (int b = 0; b < Block; ++b)
+        out[b] = glm::vec4(acc[channels * b], acc[channels * b + 1], acc[channels * b + 2], acc[channels * b + 3]);
 }
 
 // Calls filter_block(x, size) for the blocks of [0, width): `size` is a compile-time
@@ -109,25 +133,57 @@ void for_each_block(int width, const BlockFunction& filter_block)
         filter_block(x, std::integral_constant<int, 1>{});
 }
 
-// Row `y` extended by `radius` pixels on both sides as the wrap mode says, so that every
-// output pixel of the row reads its whole horizontal footprint without a bounds check.
-void pad_row(const Image& image, int y, int radius, Image::WrapMode wrap_mode, std::vector<glm::vec4>& padded)
-{
-    padded.resize(static_cast<size_t>(image.width()) + 2 * static_cast<size_t>(radius));
-    for (int x = -radius; x < image.width() + radius; ++x)
-        padded[static_cast<size_t>(x + radius)] = image.getPixel(x, y, wrap_mode);
-}
+// The columns [x0 - radius, x0 + width + radius) of every row, so that each output pixel of
+// the strip reads its whole horizontal footprint without a bounds check: `rows[y]` points at
+// column x0 - radius of row y. Strips away from the image's left and right edges point into
+// the image itself; the others are copied through getPixel, which applies the wrap mode.
+struct PaddedStrip {
+    std::vector<glm::vec4> storage;
+    std::vector<const glm::vec4*> rows;
 
-// The row an output row reads for kernel row offset `y`, or null where ZERO gives zeros.
-template <typename Row>
-Row* source_row(std::vector<Row*>& rows_by_y, int y, int height, Image::WrapMode wrap_mode)
+    PaddedStrip(const Image& image, int x0, int width, int radius, Image::WrapMode wrap_mode)
+        : rows(static_cast<size_t>(image.height()))
+    {
+        const int padded_width = width + 2 * radius;
+        if (x0 - radius >= 0 && x0 + width + radius <= image.width()) {
+            for (int y = 0; y < image.height(); ++y)
+                rows[static_cast<size_t>(y)] = &image.pixel(x0 - radius, y);
+            return;
+        }
+        storage.resize(static_cast<size_t>(padded_width) * static_cast<size_t>(image.height()));
+        for (int y = 0; y < image.height(); ++y) {
+            glm::vec4* row = storage.data() + static_cast<size_t>(y) * static_cast<size_t>(padded_width);
+            for (int i = 0; i < padded_width; ++i)
+                row[i] = image.getPixel(x0 - radius + i, y, wrap_mode);
+            rows[static_cast<size_t>(y)] = row;
+        }
+    }
+};
+
+// The row that kernel row offset `y` reads, or null where the ZERO wrap mode gives zeros.
+const glm::vec4* source_row(const std::vector<const glm::vec4*>& rows, int y, Image::WrapMode wrap_mode)
 {
+    const int height = static_cast<int>(rows.size());
     if (y < 0 || y >= height) {
         if (wrap_mode == Image::ZERO)
             return nullptr;
         y = wrap_mode == Image::CLAMP ? std::clamp(y, 0, height - 1) : ((y % height) + height) % height;
     }
-    return rows_by_y[static_cast<size_t>(y)];
+    return rows[static_cast<size_t>(y)];
+}
+
+// For output row y: the source rows of the kernel rows 0..kernel_size-1.
+void kernel_rows(const std::vector<const glm::vec4*>& rows, int y, int kernel_size, Image::WrapMode wrap_mode,
+                 std::vector<const glm::vec4*>& out)
+{
+    out.resize(static_cast<size_t>(kernel_size));
+    for (int j = 0; j < kernel_size; ++j)
+        out[static_cast<size_t>(j)] = source_row(rows, y + j - kernel_size / 2, wrap_mode);
+}
+
+int strip_count(int width)
+{
+    return (width + strip_width - 1) / strip_width;
 }
 
 } // namespace
@@ -144,26 +200,24 @@ Image Image::filter(const std::vector<float>& kernel, int kernel_size, WrapMode 
     if (empty())
         return result;
 
-    // Every row padded once in x; rows above and below are resolved per kernel row.
-    std::vector<std::vector<glm::vec4>> padded(static_cast<size_t>(height()));
-    cglib::parallel_for(0, height(), [&](int y) { pad_row(*this, y, radius, wrap_mode, padded[static_cast<size_t>(y)]); });
-    std::vector<const glm::vec4*> padded_rows(padded.size());
-    for (size_t y = 0; y < padded.size(); ++y)
-        padded_rows[y] = padded[y].data();
-
-    cglib::parallel_for(0, height(), [&](int y) {
-        std::vector<const glm::vec4*> rows(static_cast<size_t>(kernel_size));
-        for (int j = 0; j < kernel_size; ++j)
-            rows[static_cast<size_t>(j)] = source_row(padded_rows, y + j - radius, height(), wrap_mode);
-        glm::vec4* out = &result.pixel(0, y);
-        for_each_block(width(), [&](int x, auto block) {
-            constexpr int Block = decltype(block)::value;
-            glm::vec4 acc[Block] = {};
-            for (int j = 0; j < kernel_size; ++j)
-                if (rows[static_cast<size_t>(j)]) // padded column x + i is image column x + i - r
-                    add_row_taps(acc, &kernel[static_cast<size_t>(j) * kernel_size], kernel_size, rows[static_cast<size_t>(j)] + x);
-            std::copy(acc, acc + Block, out + x);
-        });
+    cglib::parallel_for(0, strip_count(width()), [&](int strip_index) {
+        const int x0 = strip_index * strip_width;
+        const int columns = std::min(strip_width, width() - x0);
+        const PaddedStrip strip(*this, x0, columns, radius, wrap_mode);
+        std::vector<const glm::vec4*> rows;
+        for (int y = 0; y < height(); ++y) {
+            kernel_rows(strip.rows, y, kernel_size, wrap_mode, rows);
+            glm::vec4* out = &result.pixel(x0, y);
+            for_each_block(columns, [&](int x, auto block) {
+                constexpr int Block = decltype(block)::value;
+                float acc[channels * Block] = {};
+                for (int j = 0; j < kernel_size; ++j)
+                    if (rows[static_cast<size_t>(j)])
+                        add_row_taps<Block>(acc, &kernel[static_cast<size_t>(j) * kernel_size], kernel_size,
+                                            rows[static_cast<size_t>(j)] + x);
+                store<Block>(acc, out + x);
+            });
+        }
     });
     return result;
 }
@@ -176,37 +230,41 @@ Image Image::filter_separable(const std::vector<float>& kernel, WrapMode wrap_mo
     cglib::check_kernel_1d(kernel);
     const int kernel_size = static_cast<int>(kernel.size());
     const int radius = kernel_size / 2;
-    Image horizontal(width(), height());
     Image result(width(), height());
     if (empty())
         return result;
 
-    cglib::parallel_for(0, height(), [&](int y) {
-        std::vector<glm::vec4> padded;
-        pad_row(*this, y, radius, wrap_mode, padded);
-        glm::vec4* out = &horizontal.pixel(0, y);
-        for_each_block(width(), [&](int x, auto block) {
-            constexpr int Block = decltype(block)::value;
-            glm::vec4 acc[Block] = {};
-            add_row_taps(acc, kernel.data(), kernel_size, padded.data() + x);
-            std::copy(acc, acc + Block, out + x);
-        });
-    });
+    // The horizontal pass of a strip goes into a buffer of the strip's size (it stays in
+    // the cache), and the vertical pass reads it from there: no intermediate image.
+    cglib::parallel_for(0, strip_count(width()), [&](int strip_index) {
+        const int x0 = strip_index * strip_width;
+        const int columns = std::min(strip_width, width() - x0);
+        const PaddedStrip strip(*this, x0, columns, radius, wrap_mode);
 
-    std::vector<const glm::vec4*> horizontal_rows(static_cast<size_t>(height()));
-    for (int y = 0; y < height(); ++y)
-        horizontal_rows[static_cast<size_t>(y)] = &horizontal.pixel(0, y);
-    cglib::parallel_for(0, height(), [&](int y) {
-        std::vector<const glm::vec4*> rows(static_cast<size_t>(kernel_size));
-        for (int j = 0; j < kernel_size; ++j)
-            rows[static_cast<size_t>(j)] = source_row(horizontal_rows, y + j - radius, height(), wrap_mode);
-        glm::vec4* out = &result.pixel(0, y);
-        for_each_block(width(), [&](int x, auto block) {
-            constexpr int Block = decltype(block)::value;
-            glm::vec4 acc[Block] = {};
-            add_column_taps(acc, kernel.data(), rows, x);
-            std::copy(acc, acc + Block, out + x);
-        });
+        std::vector<glm::vec4> horizontal(static_cast<size_t>(columns) * static_cast<size_t>(height()));
+        std::vector<const glm::vec4*> horizontal_rows(static_cast<size_t>(height()));
+        for (int y = 0; y < height(); ++y) {
+            glm::vec4* out = horizontal.data() + static_cast<size_t>(y) * static_cast<size_t>(columns);
+            for_each_block(columns, [&](int x, auto block) {
+                constexpr int Block = decltype(block)::value;
+                float acc[channels * Block] = {};
+                add_row_taps<Block>(acc, kernel.data(), kernel_size, strip.rows[static_cast<size_t>(y)] + x);
+                store<Block>(acc, out + x);
+            });
+            horizontal_rows[static_cast<size_t>(y)] = out;
+        }
+
+        std::vector<const glm::vec4*> rows;
+        for (int y = 0; y < height(); ++y) {
+            kernel_rows(horizontal_rows, y, kernel_size, wrap_mode, rows);
+            glm::vec4* out = &result.pixel(x0, y);
+            for_each_block(columns, [&](int x, auto block) {
+                constexpr int Block = decltype(block)::value;
+                float acc[channels * Block] = {};
+                add_column_taps<Block>(acc, kernel.data(), rows, x);
+                store<Block>(acc, out + x);
+            });
+        }
     });
     return result;
 }
