@@ -2,6 +2,7 @@
 # grader can swap it with CGLIB_EXERCISE_SOURCE), and the program cg.
 add_library(cglib_exercise STATIC ${CGLIB_EXERCISE_SOURCE})
 add_library(cglib::exercise ALIAS cglib_exercise)
+set_target_properties(cglib_exercise PROPERTIES EXPORT_NAME exercise)
 target_link_libraries(cglib_exercise PUBLIC cglib::cglib PRIVATE $<BUILD_INTERFACE:cglib_warnings>)
 
 add_executable(cg main.cpp)

@@ -26,3 +26,17 @@ cglib_add_test(image_test image_test.cpp)
 cglib_add_test(gauss_kernel_test gauss_kernel_test.cpp)
 cglib_add_test(gauss_filter_test gauss_filter_test.cpp)
 cglib_add_test(cli_gauss_test cli_gauss_test.cpp)
+
+# The installed package works for another CMake project: install into the build tree,
+# configure, build and run tests/consumer against it.
+if(CGLIB_INSTALL)
+  set(consumer_prefix "${CMAKE_CURRENT_BINARY_DIR}/consumer/prefix")
+  set(consumer_build "${CMAKE_CURRENT_BINARY_DIR}/consumer/build")
+  add_test(NAME Install.AnotherProjectFindsAndLinksCglib
+    COMMAND ${CMAKE_COMMAND}
+      -DCGLIB_BUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${consumer_prefix} -DCONSUMER_BUILD=${consumer_build}
+      -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DBUILD_TYPE=$<CONFIG>
+      "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+  set_tests_properties(Install.AnotherProjectFindsAndLinksCglib PROPERTIES TIMEOUT 300)
+endif()
