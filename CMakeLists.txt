@@ -30,6 +30,7 @@ include(CglibDependencies)
 include(CglibWarnings)
 
 add_subdirectory(cglib)
+add_subdirectory(tools)
 add_subdirectory(04_bvh)
 
 if(CGLIB_BUILD_TESTS)

@@ -10,6 +10,17 @@ target_link_libraries(cg PRIVATE cglib_exercise cglib_warnings)
 # The course's instructions run ./cg inside build/.
 set_target_properties(cg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# The students' file, made from the exercise file by tools/make_skeleton, and built as a
+# library of its own: the tests link it to show that they fail on an unsolved exercise.
+set(CGLIB_SKELETON_SOURCE "${CMAKE_BINARY_DIR}/skeleton/exercise_04.cpp" CACHE INTERNAL "")
+add_custom_command(OUTPUT ${CGLIB_SKELETON_SOURCE}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/skeleton
+  COMMAND make_skeleton ${CGLIB_EXERCISE_SOURCE} ${CGLIB_SKELETON_SOURCE}
+  DEPENDS make_skeleton ${CGLIB_EXERCISE_SOURCE}
+  COMMENT "Making the students' skeleton of ${CGLIB_EXERCISE_SOURCE}")
+add_library(cglib_exercise_skeleton STATIC EXCLUDE_FROM_ALL ${CGLIB_SKELETON_SOURCE})
+target_link_libraries(cglib_exercise_skeleton PUBLIC cglib::cglib)
+
 if(CGLIB_INSTALL)
   install(TARGETS cglib_exercise EXPORT cglibTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(TARGETS cg RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,6 +7,10 @@
 //
 // Hand in this file only. You may add helper functions here; do not change the
 // declarations in the framework's headers.
+//
+// (Instructors: this is the reference solution. tools/make_skeleton makes the students'
+// file from it: it drops what stands between the BEGIN SOLUTION and END SOLUTION lines,
+// and keeps the text after "SKELETON:" in their place.)
 #include <cglib/core/image.h>
 #include <cglib/core/kernel_arguments.h>
 #include <cglib/core/parallel.h>
@@ -20,6 +24,7 @@
 // Task 1: Gaussian filter
 // =========================================================================================
 
+// BEGIN SOLUTION
 namespace {
 
 // The normalised 1D Gaussian weights in double precision. The factor 1 / (sqrt(2 pi) sigma)
@@ -28,7 +33,6 @@ namespace {
 // at the centre) and from losing the tails' relative precision.
 std::vector<double> gaussian_weights(int kernel_size, float sigma)
 {
-    cglib::check_gaussian_kernel_arguments(kernel_size, sigma);
     const int radius = kernel_size / 2;
     const double s = sigma;
     std::vector<double> weights(static_cast<size_t>(kernel_size));
@@ -45,27 +49,37 @@ std::vector<double> gaussian_weights(int kernel_size, float sigma)
 }
 
 } // namespace
+// END SOLUTION
 
 // Task 1a: a normalised 1D Gaussian of `kernel_size` taps; the weights sum to 1, are
 // symmetric about the centre, and for size 3 and sigma 1 read 0.274 0.452 0.274.
 std::vector<float> Image::create_gaussian_kernel_1d(int kernel_size, float sigma)
 {
+    cglib::check_gaussian_kernel_arguments(kernel_size, sigma); // odd size > 0, finite sigma >= 0
+    // BEGIN SOLUTION
+    // SKELETON: return {};
     const std::vector<double> weights = gaussian_weights(kernel_size, sigma);
     return std::vector<float>(weights.begin(), weights.end());
+    // END SOLUTION
 }
 
 // Task 1a: the normalised 2D Gaussian, row by row. Because exp(-(x^2+y^2)/(2 sigma^2)) is
 // the product of two 1D Gaussians, the kernel is the outer product of the 1D kernel.
 std::vector<float> Image::create_gaussian_kernel_2d(int kernel_size, float sigma)
 {
+    cglib::check_gaussian_kernel_arguments(kernel_size, sigma);
+    // BEGIN SOLUTION
+    // SKELETON: return {};
     const std::vector<double> weights = gaussian_weights(kernel_size, sigma);
     std::vector<float> kernel(weights.size() * weights.size());
     for (size_t y = 0; y < weights.size(); ++y)
         for (size_t x = 0; x < weights.size(); ++x)
             kernel[y * weights.size() + x] = static_cast<float>(weights[y] * weights[x]);
     return kernel;
+    // END SOLUTION
 }
 
+// BEGIN SOLUTION
 namespace {
 
 // How the filters are organised, for speed: the image is cut into vertical strips of
@@ -187,6 +201,7 @@ int strip_count(int width)
 }
 
 } // namespace
+// END SOLUTION
 
 // Task 1b: out(x, y) = sum_{i,j} kernel[j * kernel_size + i] * in(x + i - r, y + j - r)
 // with r = kernel_size / 2 and `in` outside the image as `wrap_mode` says (getPixel).
@@ -194,7 +209,9 @@ int strip_count(int width)
 // exactly the kernel weight that falls outside the image.
 Image Image::filter(const std::vector<float>& kernel, int kernel_size, WrapMode wrap_mode) const
 {
-    cglib::check_kernel_2d(kernel, kernel_size);
+    cglib::check_kernel_2d(kernel, kernel_size); // kernel_size^2 weights, odd size
+    // BEGIN SOLUTION
+    // SKELETON: return Image(width(), height());
     const int radius = kernel_size / 2;
     Image result(width(), height());
     if (empty())
@@ -220,6 +237,7 @@ Image Image::filter(const std::vector<float>& kernel, int kernel_size, WrapMode 
         }
     });
     return result;
+    // END SOLUTION
 }
 
 // Task 1c: the 1D kernel applied horizontally, then vertically to that result; for the
@@ -227,7 +245,9 @@ Image Image::filter(const std::vector<float>& kernel, int kernel_size, WrapMode 
 // k^2 multiplications per pixel.
 Image Image::filter_separable(const std::vector<float>& kernel, WrapMode wrap_mode) const
 {
-    cglib::check_kernel_1d(kernel);
+    cglib::check_kernel_1d(kernel); // an odd number of weights
+    // BEGIN SOLUTION
+    // SKELETON: return Image(width(), height());
     const int kernel_size = static_cast<int>(kernel.size());
     const int radius = kernel_size / 2;
     Image result(width(), height());
@@ -267,4 +287,5 @@ Image Image::filter_separable(const std::vector<float>& kernel, WrapMode wrap_mo
         }
     });
     return result;
+    // END SOLUTION
 }

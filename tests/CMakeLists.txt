@@ -5,26 +5,41 @@ include(GoogleTest)
 set(CGLIB_TEST_SCRATCH_DIR "${CMAKE_CURRENT_BINARY_DIR}/scratch")
 file(MAKE_DIRECTORY "${CGLIB_TEST_SCRATCH_DIR}")
 
-add_library(cglib_test_support INTERFACE)
-target_include_directories(cglib_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_sources(cglib_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp)
-target_compile_definitions(cglib_test_support INTERFACE
+add_library(cglib_test_support STATIC test_support.cpp)
+target_include_directories(cglib_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(cglib_test_support PUBLIC
   CGLIB_TEST_SCRATCH_DIR="${CGLIB_TEST_SCRATCH_DIR}"
   CGLIB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CGLIB_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
   CGLIB_CG_PATH="$<TARGET_FILE:cg>")
-target_link_libraries(cglib_test_support INTERFACE cglib::exercise GTest::gtest GTest::gtest_main cglib_warnings)
+target_link_libraries(cglib_test_support PUBLIC cglib::cglib GTest::gtest GTest::gtest_main cglib_warnings)
 
-# cglib_add_test(NAME source...) builds test program NAME and registers its tests.
+# cglib_add_test(NAME source...) builds test program NAME against the exercise file and
+# registers each of its tests with ctest.
 function(cglib_add_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE cglib_test_support)
+  add_library(${name}_objects OBJECT ${ARGN})
+  target_link_libraries(${name}_objects PUBLIC cglib_test_support cglib::exercise)
+  add_executable(${name} $<TARGET_OBJECTS:${name}_objects>)
+  target_link_libraries(${name} PRIVATE ${name}_objects)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+# cglib_add_skeleton_check(NAME) links test program NAME's objects with the students'
+# skeleton instead of the solution, and registers one test that passes when that program
+# runs to its end and reports failures: the tests can fail, and fail without crashing.
+function(cglib_add_skeleton_check name)
+  add_executable(${name}_on_skeleton $<TARGET_OBJECTS:${name}_objects>)
+  target_link_libraries(${name}_on_skeleton PRIVATE cglib_test_support cglib_exercise_skeleton)
+  add_test(NAME Skeleton.${name}FailsOnTheSkeleton
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${name}_on_skeleton>
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_test_failures.cmake)
 endfunction()
 
 cglib_add_test(image_test image_test.cpp)
 cglib_add_test(gauss_kernel_test gauss_kernel_test.cpp)
 cglib_add_test(gauss_filter_test gauss_filter_test.cpp)
+cglib_add_skeleton_check(gauss_kernel_test)
+cglib_add_skeleton_check(gauss_filter_test)
 cglib_add_test(cli_gauss_test cli_gauss_test.cpp)
 
 # The installed package works for another CMake project: install into the build tree,

@@ -89,6 +89,32 @@ std::vector<double> reference_gaussian_2d(int size, double sigma)
     return k;
 }
 
+// Kernels for the filters under test, made here from the formula, so that a mistake in the
+// kernel functions (task 1a) shows in their own tests and not again in every filter test.
+std::vector<float> kernel_1d(int size, double sigma)
+{
+    const int r = size / 2;
+    std::vector<double> k(size);
+    double sum = 0.0;
+    for (int i = 0; i < size; ++i)
+        sum += k[i] = sigma == 0.0 ? (i == r) : std::exp(-double(i - r) * (i - r) / (2.0 * sigma * sigma));
+    std::vector<float> result;
+    for (double w : k)
+        result.push_back(float(w / sum));
+    return result;
+}
+
+std::vector<float> kernel_2d(int size, double sigma)
+{
+    if (sigma == 0.0) {
+        std::vector<float> impulse(size * size, 0.0f);
+        impulse[size * size / 2] = 1.0f;
+        return impulse;
+    }
+    const std::vector<double> k = reference_gaussian_2d(size, sigma);
+    return std::vector<float>(k.begin(), k.end());
+}
+
 // Largest channel difference and where it is, for failure messages.
 struct Mismatch {
     double difference = 0.0;
@@ -98,6 +124,8 @@ struct Mismatch {
 Mismatch compare(const Image& actual, const std::vector<glm::dvec4>& expected)
 {
     Mismatch worst;
+    if (actual.pixels().size() != expected.size())
+        return {INFINITY, actual.width(), actual.height(), -1}; // the result has the wrong size
     for (int y = 0; y < actual.height(); ++y)
         for (int x = 0; x < actual.width(); ++x)
             for (int c = 0; c < 4; ++c) {
@@ -110,6 +138,8 @@ Mismatch compare(const Image& actual, const std::vector<glm::dvec4>& expected)
 
 std::ostream& operator<<(std::ostream& out, const Mismatch& m)
 {
+    if (m.channel < 0)
+        return out << "the result has the wrong size (" << m.x << "x" << m.y << ")";
     return out << "largest difference " << m.difference << " at pixel (" << m.x << ", " << m.y << ") channel "
                << m.channel;
 }
@@ -133,7 +163,7 @@ TEST(GaussFilter, TwoDimensionalMatchesDoubleReference)
         for (Image::WrapMode mode : all_wrap_modes) {
             const Image image = random_image(c.width, c.height, 7u + c.width * 31u + c.height);
             const Image result =
-                image.filter(Image::create_gaussian_kernel_2d(c.kernel_size, c.sigma), c.kernel_size, mode);
+                image.filter(kernel_2d(c.kernel_size, c.sigma), c.kernel_size, mode);
             ASSERT_EQ(result.width(), c.width);
             ASSERT_EQ(result.height(), c.height);
             const Mismatch m = compare(result, reference_filter(image, reference_gaussian_2d(c.kernel_size, c.sigma), c.kernel_size, mode));
@@ -147,7 +177,7 @@ TEST(GaussFilter, SeparableMatchesDoubleReference)
     for (const Case& c : cases)
         for (Image::WrapMode mode : all_wrap_modes) {
             const Image image = random_image(c.width, c.height, 11u + c.width * 17u + c.height);
-            const Image result = image.filter_separable(Image::create_gaussian_kernel_1d(c.kernel_size, c.sigma), mode);
+            const Image result = image.filter_separable(kernel_1d(c.kernel_size, c.sigma), mode);
             ASSERT_EQ(result.width(), c.width);
             ASSERT_EQ(result.height(), c.height);
             const Mismatch m = compare(result, reference_filter(image, reference_gaussian_2d(c.kernel_size, c.sigma), c.kernel_size, mode));
@@ -161,8 +191,8 @@ TEST(GaussFilter, SeparableEqualsTwoDimensional)
     for (const Case& c : cases)
         for (Image::WrapMode mode : all_wrap_modes) {
             const Image image = random_image(c.width, c.height, 3u + c.width + c.height * 101u);
-            const Image two_d = image.filter(Image::create_gaussian_kernel_2d(c.kernel_size, c.sigma), c.kernel_size, mode);
-            const Image separable = image.filter_separable(Image::create_gaussian_kernel_1d(c.kernel_size, c.sigma), mode);
+            const Image two_d = image.filter(kernel_2d(c.kernel_size, c.sigma), c.kernel_size, mode);
+            const Image separable = image.filter_separable(kernel_1d(c.kernel_size, c.sigma), mode);
             std::vector<glm::dvec4> expected(two_d.pixels().begin(), two_d.pixels().end());
             const Mismatch m = compare(separable, expected);
             ASSERT_LE(m.difference, 1e-5) << c.width << "x" << c.height << " image, kernel " << c.kernel_size << ", "
@@ -173,13 +203,15 @@ TEST(GaussFilter, SeparableEqualsTwoDimensional)
 TEST(GaussFilter, ImpulseResponseIsTheKernel)
 {
     const int size = 9, r = size / 2, n = 21, centre = n / 2;
-    const std::vector<float> k2 = Image::create_gaussian_kernel_2d(size, 2.0f);
-    const std::vector<float> k1 = Image::create_gaussian_kernel_1d(size, 2.0f);
+    const std::vector<float> k2 = kernel_2d(size, 2.0f);
+    const std::vector<float> k1 = kernel_1d(size, 2.0f);
     Image impulse(n, n);
     impulse.setPixel(centre, centre, glm::vec4(1.0f));
     for (Image::WrapMode mode : all_wrap_modes) {
         const Image two_d = impulse.filter(k2, size, mode);
         const Image separable = impulse.filter_separable(k1, mode);
+        ASSERT_EQ(two_d.pixels().size(), impulse.pixels().size()) << name_of(mode) << ": 2D result has the wrong size";
+        ASSERT_EQ(separable.pixels().size(), impulse.pixels().size()) << name_of(mode) << ": separable result has the wrong size";
         for (int y = 0; y < n; ++y)
             for (int x = 0; x < n; ++x) {
                 const int i = x - centre + r, j = y - centre + r;
@@ -198,8 +230,8 @@ TEST(GaussFilter, ConstantImageStaysConstantUnderClampAndRepeat)
     for (const Case& c : cases)
         for (Image::WrapMode mode : {Image::CLAMP, Image::REPEAT}) {
             const Image image = constant_image(c.width, c.height, value);
-            const Image two_d = image.filter(Image::create_gaussian_kernel_2d(c.kernel_size, c.sigma), c.kernel_size, mode);
-            const Image separable = image.filter_separable(Image::create_gaussian_kernel_1d(c.kernel_size, c.sigma), mode);
+            const Image two_d = image.filter(kernel_2d(c.kernel_size, c.sigma), c.kernel_size, mode);
+            const Image separable = image.filter_separable(kernel_1d(c.kernel_size, c.sigma), mode);
             const std::vector<glm::dvec4> expected(image.pixels().size(), glm::dvec4(value));
             const Mismatch m2 = compare(two_d, expected), ms = compare(separable, expected);
             // Float sums of up to 49^2 weights that add up to 1: a few ulps of 1.
@@ -211,12 +243,14 @@ TEST(GaussFilter, ConstantImageStaysConstantUnderClampAndRepeat)
 TEST(GaussFilter, ZeroLowersBorderPixelsByTheKernelMassOutside)
 {
     const int size = 9, r = size / 2;
-    const std::vector<float> k2 = Image::create_gaussian_kernel_2d(size, 3.0f);
-    const std::vector<float> k1 = Image::create_gaussian_kernel_1d(size, 3.0f);
+    const std::vector<float> k2 = kernel_2d(size, 3.0f);
+    const std::vector<float> k1 = kernel_1d(size, 3.0f);
     for (auto [w, h] : {std::pair{20, 15}, {5, 3}, {1, 1}}) {
         const Image image = constant_image(w, h, glm::vec4(1.0f));
         const Image two_d = image.filter(k2, size, Image::ZERO);
         const Image separable = image.filter_separable(k1, Image::ZERO);
+        ASSERT_EQ(two_d.pixels().size(), image.pixels().size()) << "2D result has the wrong size";
+        ASSERT_EQ(separable.pixels().size(), image.pixels().size()) << "separable result has the wrong size";
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
                 double inside = 0.0;
@@ -236,8 +270,10 @@ TEST(GaussFilter, UnitImpulseKernelReturnsTheImage)
     const Image image = random_image(17, 11, 5);
     for (Image::WrapMode mode : all_wrap_modes)
         for (int size : {1, 5}) {
-            const Image two_d = image.filter(Image::create_gaussian_kernel_2d(size, 0.0f), size, mode);
-            const Image separable = image.filter_separable(Image::create_gaussian_kernel_1d(size, 0.0f), mode);
+            const Image two_d = image.filter(kernel_2d(size, 0.0f), size, mode);
+            const Image separable = image.filter_separable(kernel_1d(size, 0.0f), mode);
+            ASSERT_EQ(two_d.pixels().size(), image.pixels().size()) << "2D result has the wrong size";
+            ASSERT_EQ(separable.pixels().size(), image.pixels().size()) << "separable result has the wrong size";
             for (size_t i = 0; i < image.pixels().size(); ++i) {
                 ASSERT_EQ(two_d.pixels()[i], image.pixels()[i]) << name_of(mode) << ", size " << size << ", pixel " << i;
                 ASSERT_EQ(separable.pixels()[i], image.pixels()[i]) << name_of(mode) << ", size " << size << ", pixel " << i;
@@ -248,15 +284,19 @@ TEST(GaussFilter, UnitImpulseKernelReturnsTheImage)
 TEST(GaussFilter, ResultDoesNotDependOnTheThreadCount)
 {
     const Image image = random_image(97, 61, 9);
-    const std::vector<float> k2 = Image::create_gaussian_kernel_2d(9, 5.0f);
-    const std::vector<float> k1 = Image::create_gaussian_kernel_1d(9, 5.0f);
+    const std::vector<float> k2 = kernel_2d(9, 5.0f);
+    const std::vector<float> k1 = kernel_1d(9, 5.0f);
     cglib::set_thread_count(1);
     const Image two_d_1 = image.filter(k2, 9, Image::REPEAT);
     const Image separable_1 = image.filter_separable(k1, Image::REPEAT);
+    ASSERT_EQ(two_d_1.pixels().size(), image.pixels().size()) << "2D result has the wrong size";
+    ASSERT_EQ(separable_1.pixels().size(), image.pixels().size()) << "separable result has the wrong size";
     for (int threads : {2, 3, 8}) {
         cglib::set_thread_count(threads);
         const Image two_d = image.filter(k2, 9, Image::REPEAT);
         const Image separable = image.filter_separable(k1, Image::REPEAT);
+        ASSERT_EQ(two_d.pixels().size(), image.pixels().size()) << threads << " threads: 2D result has the wrong size";
+        ASSERT_EQ(separable.pixels().size(), image.pixels().size()) << threads << " threads: separable result has the wrong size";
         for (size_t i = 0; i < image.pixels().size(); ++i) {
             ASSERT_EQ(two_d.pixels()[i], two_d_1.pixels()[i]) << threads << " threads, 2D, pixel " << i;
             ASSERT_EQ(separable.pixels()[i], separable_1.pixels()[i]) << threads << " threads, separable, pixel " << i;
@@ -267,8 +307,8 @@ TEST(GaussFilter, ResultDoesNotDependOnTheThreadCount)
 
 TEST(GaussFilter, EmptyImageGivesEmptyResult)
 {
-    EXPECT_TRUE(Image().filter(Image::create_gaussian_kernel_2d(3, 1.0f), 3, Image::CLAMP).empty());
-    EXPECT_TRUE(Image().filter_separable(Image::create_gaussian_kernel_1d(3, 1.0f), Image::CLAMP).empty());
+    EXPECT_TRUE(Image().filter(kernel_2d(3, 1.0f), 3, Image::CLAMP).empty());
+    EXPECT_TRUE(Image().filter_separable(kernel_1d(3, 1.0f), Image::CLAMP).empty());
 }
 
 TEST(GaussFilter, RejectsKernelsOfTheWrongSize)

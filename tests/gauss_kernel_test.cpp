@@ -79,9 +79,11 @@ TEST(GaussKernel, IsSymmetricAboutTheCentre)
     for (float sigma : {0.3f, 1.0f, 5.0f, 10.0f, 1e4f})
         for (int size : {1, 3, 9, 49, 201}) {
             const std::vector<float> k = Image::create_gaussian_kernel_1d(size, sigma);
+            ASSERT_EQ(k.size(), size_t(size)) << "sigma " << sigma;
             for (int i = 0; i < size; ++i)
                 ASSERT_EQ(k[i], k[size - 1 - i]) << "size " << size << ", sigma " << sigma << ", weight " << i;
             const std::vector<float> k2 = Image::create_gaussian_kernel_2d(size, sigma);
+            ASSERT_EQ(k2.size(), size_t(size) * size) << "sigma " << sigma;
             for (int y = 0; y < size; ++y)
                 for (int x = 0; x < size; ++x) {
                     const float w = k2[y * size + x];
@@ -98,6 +100,7 @@ TEST(GaussKernel, FollowsTheGaussianShape)
     for (float sigma : {0.5f, 1.0f, 5.0f, 10.0f})
         for (int size : {3, 9, 49}) {
             const std::vector<float> k = Image::create_gaussian_kernel_1d(size, sigma);
+            ASSERT_EQ(k.size(), size_t(size)) << "sigma " << sigma;
             const int r = size / 2;
             for (int i = 0; i < size; ++i) {
                 const double x = i - r;
@@ -115,6 +118,8 @@ TEST(GaussKernel, TwoDimensionalIsTheOuterProductOfOneDimensional)
         for (int size : {1, 3, 9, 49}) {
             const std::vector<float> k1 = Image::create_gaussian_kernel_1d(size, sigma);
             const std::vector<float> k2 = Image::create_gaussian_kernel_2d(size, sigma);
+            ASSERT_EQ(k1.size(), size_t(size)) << "sigma " << sigma;
+            ASSERT_EQ(k2.size(), size_t(size) * size) << "sigma " << sigma;
             for (int y = 0; y < size; ++y)
                 for (int x = 0; x < size; ++x) {
                     const double product = double(k1[y]) * double(k1[x]);
@@ -137,6 +142,7 @@ TEST(GaussKernel, TinySigmaIsAnExactImpulse)
         const std::vector<float> k = Image::create_gaussian_kernel_1d(9, sigma);
         EXPECT_EQ(k, (std::vector<float>{0, 0, 0, 0, 1, 0, 0, 0, 0})) << "sigma " << sigma;
         const std::vector<float> k2 = Image::create_gaussian_kernel_2d(9, sigma);
+        ASSERT_EQ(k2.size(), 81u) << "sigma " << sigma;
         for (int i = 0; i < 81; ++i)
             ASSERT_EQ(k2[i], i == 40 ? 1.0f : 0.0f) << "sigma " << sigma << ", weight " << i;
     }
@@ -147,6 +153,7 @@ TEST(GaussKernel, HugeSigmaIsABox)
     for (float sigma : {1e30f, FLT_MAX})
         for (int size : {3, 49, 201}) {
             const std::vector<float> k = Image::create_gaussian_kernel_1d(size, sigma);
+            ASSERT_EQ(k.size(), size_t(size)) << "sigma " << sigma;
             for (int i = 0; i < size; ++i)
                 ASSERT_EQ(k[i], k[0]) << "size " << size << ", sigma " << sigma << ", weight " << i;
             EXPECT_NEAR(sum_of(k), 1.0, 1e-6) << "size " << size << ", sigma " << sigma;
@@ -157,6 +164,7 @@ TEST(GaussKernel, WeightsDecreaseAwayFromTheCentre)
 {
     for (float sigma : {0.5f, 1.0f, 5.0f, 10.0f}) {
         const std::vector<float> k = Image::create_gaussian_kernel_1d(49, sigma);
+        ASSERT_EQ(k.size(), 49u) << "sigma " << sigma;
         for (int i = 25; i < 49; ++i)
             ASSERT_LE(k[i], k[i - 1]) << "sigma " << sigma << ", weight " << i;
     }
