@@ -20,10 +20,18 @@ option(CGLIB_BUILD_VIEWER     "Build the interactive viewer (GLFW, OpenGL, Dear 
 set(CGLIB_EXERCISE_SOURCE "${PROJECT_SOURCE_DIR}/04_bvh/exercise_04.cpp" CACHE FILEPATH
     "The exercise file to build cg and the tests with (a student's submission when grading)")
 
+set(CGLIB_ARCH "" CACHE STRING
+    "Instruction set to compile for, e.g. x86-64-v3 or native (default: the compiler's portable baseline)")
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(CGLIB_ARCH)
+  # For every target alike: code built for different instruction sets must not mix.
+  add_compile_options(-march=${CGLIB_ARCH})
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(CglibDependencies)
