@@ -7,12 +7,15 @@
 //
 // Hand in this file only. You may add helper functions here; do not change the
 // declarations in the framework's headers.
+#include <cglib/core/discrete_fourier_2d.h>
 #include <cglib/core/image.h>
 #include <cglib/core/kernel_arguments.h>
 #include <cglib/core/parallel.h>
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -209,4 +212,135 @@ Image Image::filter_separable(const std::vector<float>& kernel, WrapMode wrap_mo
         });
     });
     return result;
+}
+
+// =========================================================================================
+// Task 3 (bonus): Fourier transform
+// =========================================================================================
+
+namespace {
+
+// A complex array of `rows x cols` numbers in split form (real parts and imaginary parts
+// in separate arrays, row by row): the inner loops below then work on plain floating-point
+// arrays, which the compiler vectorises, instead of std::complex, whose multiplication
+// carries NaN checks.
+template <typename Real>
+struct SplitComplex {
+    int rows = 0;
+    int cols = 0;
+    std::vector<Real> re, im;
+
+    SplitComplex(int rows_, int cols_)
+        : rows(rows_), cols(cols_), re(static_cast<size_t>(rows_) * cols_), im(static_cast<size_t>(rows_) * cols_)
+    {
+    }
+    size_t index(int row, int col) const { return static_cast<size_t>(row) * cols + col; }
+};
+
+// The array with rows and columns swapped, so that a pass along the rows becomes a pass
+// along the first index.
+template <typename Real>
+SplitComplex<Real> transposed(const SplitComplex<Real>& a)
+{
+    SplitComplex<Real> t(a.cols, a.rows);
+    for (int r = 0; r < a.rows; ++r)
+        for (int c = 0; c < a.cols; ++c) {
+            t.re[t.index(c, r)] = a.re[a.index(r, c)];
+            t.im[t.index(c, r)] = a.im[a.index(r, c)];
+        }
+    return t;
+}
+
+// The centred 1D transform along the first index, for every column at once (M = in.rows):
+//   forward (1):  out(k, c) = 1/sqrt(M) sum_m in(m, c) e^{-2 pi i m (k/M - 1/2)}
+//   inverse (2):  out(k, c) = 1/sqrt(M) sum_m in(m, c) e^{+2 pi i k (m/M - 1/2)}
+// The -1/2 sits on the input index in (1) and on the output index in (2). The exponents
+// are -pi i m (2k - M) / M and +pi i k (2m - M) / M, so the phase is fixed by an integer
+// modulo 2M: that product is reduced exactly in integers and only then looks up
+// e^{sign pi i j / M}, j in [0, 2M), from a table computed in double. No phase error grows
+// with m, k or M. Each output row adds M input rows scaled by one twiddle factor each, an
+// operation on whole contiguous rows.
+template <typename Real>
+SplitComplex<Real> centred_dft_along_rows_index(const SplitComplex<Real>& in, DiscreteFourier2D::Direction direction)
+{
+    const bool forward = direction == DiscreteFourier2D::FORWARD;
+    const int sign = forward ? -1 : +1;
+    const int M = in.rows;
+    const int cols = in.cols;
+    const long long period = 2LL * M;
+    const double pi = 3.14159265358979323846;
+    std::vector<Real> cos_table(static_cast<size_t>(period)), sin_table(static_cast<size_t>(period));
+    for (long long j = 0; j < period; ++j) {
+        const double angle = sign * pi * static_cast<double>(j) / M;
+        cos_table[static_cast<size_t>(j)] = static_cast<Real>(std::cos(angle));
+        sin_table[static_cast<size_t>(j)] = static_cast<Real>(std::sin(angle));
+    }
+    const Real scale = static_cast<Real>(1.0 / std::sqrt(static_cast<double>(M)));
+
+    SplitComplex<Real> out(M, cols);
+    cglib::parallel_for(0, M, [&](int k) {
+        std::vector<Real> sum_re(static_cast<size_t>(cols), Real(0)), sum_im(static_cast<size_t>(cols), Real(0));
+        auto mod_period = [&](long long v) { return ((v % period) + period) % period; };
+        // The phase index for m = 0 and its increase from m to m + 1, both modulo 2M:
+        // forward m (2k - M) starts at 0 and grows by 2k - M; inverse 2km - kM starts at
+        // -kM and grows by 2k.
+        long long phase = forward ? 0 : mod_period(-1LL * k * M);
+        const long long step = forward ? mod_period(2LL * k - M) : mod_period(2LL * k);
+        for (int m = 0; m < M; ++m) {
+            const Real wr = cos_table[static_cast<size_t>(phase)];
+            const Real wi = sin_table[static_cast<size_t>(phase)];
+            const Real* xr = &in.re[in.index(m, 0)];
+            const Real* xi = &in.im[in.index(m, 0)];
+            for (int c = 0; c < cols; ++c) {
+                sum_re[static_cast<size_t>(c)] += xr[c] * wr - xi[c] * wi;
+                sum_im[static_cast<size_t>(c)] += xr[c] * wi + xi[c] * wr;
+            }
+            phase += step;
+            if (phase >= period)
+                phase -= period;
+        }
+        for (int c = 0; c < cols; ++c) {
+            out.re[out.index(k, c)] = sum_re[static_cast<size_t>(c)] * scale;
+            out.im[out.index(k, c)] = sum_im[static_cast<size_t>(c)] * scale;
+        }
+    });
+    return out;
+}
+
+template <typename Real>
+ComplexImage separable_dft(const ComplexImage& input, DiscreteFourier2D::Direction direction)
+{
+    // Rows of the split array are image rows y, columns are image columns x.
+    SplitComplex<Real> image(input.height, input.width);
+    for (size_t i = 0; i < input.values.size(); ++i) {
+        image.re[i] = input.values[i].real();
+        image.im[i] = input.values[i].imag();
+    }
+    // All rows (along x, after a transpose puts x first), then all columns (along y).
+    const SplitComplex<Real> rows_done = transposed(centred_dft_along_rows_index(transposed(image), direction));
+    const SplitComplex<Real> result = centred_dft_along_rows_index(rows_done, direction);
+
+    ComplexImage output(input.width, input.height);
+    for (size_t i = 0; i < output.values.size(); ++i)
+        output.values[i] = {static_cast<float>(result.re[i]), static_cast<float>(result.im[i])};
+    return output;
+}
+
+} // namespace
+
+// Task 3: the centred, unitary DFT of the sheet, equation (1) forward and (2) inverse.
+// Separable: the 2D sum is a 1D transform along every row followed by a 1D transform along
+// every column, O(MN (M + N)) instead of O(M^2 N^2). It works for any M and N. Invariants:
+// transform(transform(x, FORWARD), INVERSE) == x, sum |X|^2 == sum |x|^2 (Parseval), and a
+// real image gives a spectrum with X(k, l) = conj(X(-k, -l)) about the centre.
+ComplexImage DiscreteFourier2D::transform(const ComplexImage& input, Direction direction, Accumulation accumulation)
+{
+    if (input.width < 0 || input.height < 0 ||
+        input.values.size() != static_cast<size_t>(input.width) * static_cast<size_t>(input.height))
+        throw std::invalid_argument("DiscreteFourier2D::transform: input of " + std::to_string(input.width) + "x" +
+                                    std::to_string(input.height) + " holds " + std::to_string(input.values.size()) +
+                                    " numbers");
+    if (input.empty())
+        return ComplexImage(input.width, input.height);
+    return accumulation == DOUBLE ? separable_dft<double>(input, direction) : separable_dft<float>(input, direction);
 }

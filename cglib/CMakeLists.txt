@@ -2,6 +2,8 @@
 add_library(cglib STATIC
   src/asset_paths.cpp
   src/atomic_file.cpp
+  src/complex_image.cpp
+  src/fft.cpp
   src/image.cpp
   src/image_io.cpp
   src/kernel_arguments.cpp

@@ -3,8 +3,11 @@
 /// exercise sheet 4. Task 1 (Gaussian filter) and the bonus task (Fourier) add member
 /// functions whose bodies the students write in `04_bvh/exercise_04.cpp`.
 ///
-/// Sections: construction and access · file I/O · task 1: Gaussian filter
+/// Sections: construction and access · file I/O · task 1: Gaussian filter ·
+/// bonus task: complex images
 #pragma once
+
+#include <cglib/core/complex_image.h>
 
 #include <glm/vec4.hpp>
 
@@ -83,6 +86,26 @@ public:
     /// separable kernel k2d = k ⊗ k this equals `filter(k2d, ..)` up to rounding. The
     /// kernel size is `kernel.size()`, which must be odd.
     Image filter_separable(const std::vector<float>& kernel, WrapMode wrap_mode) const;
+
+    // ---- bonus task: complex images (bodies in cglib/src/complex_image.cpp) --------------
+
+    /// How an `Image` holds complex numbers.
+    enum ComplexEncoding {
+        SPECTRUM, ///< red is the real part, green the imaginary part (blue 0, alpha 1),
+                  ///< the convention of `assets/mystery.pfm`
+        GREY,     ///< a grey image: the real part is the grey value, the imaginary part 0
+    };
+
+    /// The image as complex numbers, pixel (x, y) to `at(x, y)`. `SPECTRUM` takes red as the
+    /// real and green as the imaginary part. `GREY` takes the grey value as the real part:
+    /// red when red, green and blue are equal (exact for grey images), otherwise the
+    /// Rec. 709 luminance 0.2126 R + 0.7152 G + 0.0722 B of the linear colour.
+    static ComplexImage image_to_complex(const Image& image, ComplexEncoding encoding);
+    /// The complex numbers as an image of the same size. `SPECTRUM` writes the real part to
+    /// red and the imaginary part to green; `GREY` writes the real part to red, green and
+    /// blue and drops the imaginary part. Alpha is 1. Throws `std::invalid_argument` if
+    /// `data.values` does not hold `width * height` numbers.
+    static Image complex_to_image(const ComplexImage& data, ComplexEncoding encoding);
 
 private:
     int m_width = 0;
