@@ -24,3 +24,4 @@ endfunction()
 
 cglib_add_test(image_test image_test.cpp)
 cglib_add_test(fourier_test fourier_test.cpp)
+cglib_add_test(pfm_test pfm_test.cpp)

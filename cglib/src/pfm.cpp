@@ -2,11 +2,11 @@
 
 #include <cglib/core/atomic_file.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -16,6 +16,8 @@ namespace cglib {
 namespace {
 
 constexpr long long max_pfm_pixels = 1LL << 28;
+// Magic, two sizes and a scale with generous room; a longer header is malformed anyway.
+constexpr size_t max_header_bytes = 256;
 
 [[noreturn]] void fail(const std::string& path, const std::string& problem)
 {
@@ -38,10 +40,22 @@ std::string next_token(const std::vector<unsigned char>& bytes, size_t& pos)
     return token;
 }
 
+// A header token as it may appear in a message: control and non-ASCII bytes as '?'.
+std::string printable(std::string text)
+{
+    for (char& c : text)
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e)
+            c = '?';
+    return text;
+}
+
 long long parse_size(const std::string& path, const std::string& token, const char* what)
 {
-    if (token.empty() || token.size() > 18 || token.find_first_not_of("0123456789") != std::string::npos)
-        fail(path, std::string("PFM ") + what + " is not a positive integer: '" + token + "'");
+    if (token.empty() || token.find_first_not_of("0123456789") != std::string::npos)
+        fail(path, std::string("PFM ") + what + " is not a positive integer: '" + printable(token) + "'");
+    // More digits than 2^28 has cannot be a size within the limit (and would overflow stoll).
+    if (token.find_first_not_of('0') != std::string::npos && token.size() - token.find_first_not_of('0') > 9)
+        fail(path, std::string("PFM ") + what + " " + token + " exceeds the limit of 2^28 pixels");
     const long long value = std::stoll(token);
     if (value <= 0)
         fail(path, std::string("PFM ") + what + " must be positive, got " + token);
@@ -86,52 +100,64 @@ Image read_pfm(const std::string& path)
     std::ifstream file(path, std::ios::binary);
     if (!file)
         fail(path, "cannot open file");
-    const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    // The header is read first and checked against the file's size, so a lying header can
+    // neither make the reader allocate more than the file holds nor read past its end.
+    std::vector<unsigned char> header(max_header_bytes);
+    file.read(reinterpret_cast<char*>(header.data()), static_cast<std::streamsize>(header.size()));
     if (file.bad())
         fail(path, "read error");
+    header.resize(static_cast<size_t>(file.gcount()));
 
     size_t pos = 0;
-    const std::string magic = next_token(bytes, pos);
+    const std::string magic = next_token(header, pos);
     int channels = 0;
     if (magic == "PF")
         channels = 3;
     else if (magic == "Pf")
         channels = 1;
     else
-        fail(path, "not a PFM file (magic is '" + magic.substr(0, 8) + "', expected 'PF' or 'Pf')");
+        fail(path, "not a PFM file (magic is '" + printable(magic.substr(0, 8)) + "', expected 'PF' or 'Pf')");
 
-    const long long width = parse_size(path, next_token(bytes, pos), "width");
-    const long long height = parse_size(path, next_token(bytes, pos), "height");
+    const long long width = parse_size(path, next_token(header, pos), "width");
+    const long long height = parse_size(path, next_token(header, pos), "height");
     if (width > max_pfm_pixels || height > max_pfm_pixels || width * height > max_pfm_pixels)
         fail(path, "PFM size " + std::to_string(width) + "x" + std::to_string(height) +
                        " exceeds the limit of 2^28 pixels");
 
-    const std::string scale_token = next_token(bytes, pos);
+    const std::string scale_token = next_token(header, pos);
     double scale = 0.0;
     {
         std::istringstream parse(scale_token);
         parse.imbue(std::locale::classic());
         if (!(parse >> scale) || !parse.eof())
-            fail(path, "PFM scale is not a number: '" + scale_token + "'");
+            fail(path, "PFM scale is not a number: '" + printable(scale_token) + "'");
     }
     if (scale == 0.0 || !std::isfinite(scale))
         fail(path, "PFM scale must be finite and non-zero, got " + scale_token);
     // Exactly one white-space byte ends the header; the pixel data may begin with a byte
     // that looks like white space, so nothing more is skipped.
-    if (pos >= bytes.size() || !is_space(bytes[pos]))
+    if (pos >= header.size() || !is_space(header[pos]))
         fail(path, "PFM header does not end in white space");
     ++pos;
 
     const long long expected = width * height * channels * 4;
-    const long long available = static_cast<long long>(bytes.size() - pos);
-    if (available < expected)
+    file.clear();
+    file.seekg(0, std::ios::end);
+    const long long file_size = static_cast<long long>(file.tellg());
+    const long long available = file_size - static_cast<long long>(pos);
+    if (file_size < 0 || available < expected)
         fail(path, "truncated PFM data: expected " + std::to_string(expected) + " bytes of pixels, found " +
-                       std::to_string(available));
+                       std::to_string(std::max(available, 0LL)));
+    std::vector<unsigned char> bytes(static_cast<size_t>(expected));
+    file.seekg(static_cast<std::streamoff>(pos));
+    file.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(expected));
+    if (!file)
+        fail(path, "read error in PFM pixel data");
 
     const bool file_little_endian = scale < 0.0;
     const bool swap = file_little_endian != host_is_little_endian();
     Image image(static_cast<int>(width), static_cast<int>(height));
-    const unsigned char* data = bytes.data() + pos;
+    const unsigned char* data = bytes.data();
     for (long long row = 0; row < height; ++row) {
         const int y = static_cast<int>(height - 1 - row); // stored bottom to top
         for (long long x = 0; x < width; ++x) {
@@ -148,22 +174,25 @@ Image read_pfm(const std::string& path)
     return image;
 }
 
-void write_pfm(const Image& image, const std::string& path, PfmByteOrder byte_order)
+void write_pfm(const Image& image, const std::string& path, PfmByteOrder byte_order, PfmChannels channels)
 {
     if (image.empty())
         fail(path, "cannot write an empty image");
     const bool little = byte_order == PfmByteOrder::LittleEndian;
     const bool swap = little != host_is_little_endian();
+    const bool grey = channels == PfmChannels::Grey;
 
-    std::string out = "PF\n" + std::to_string(image.width()) + " " + std::to_string(image.height()) + "\n" +
-                      (little ? "-1.0" : "1.0") + "\n";
-    out.reserve(out.size() + image.pixels().size() * 12);
+    std::string out = std::string(grey ? "Pf" : "PF") + "\n" + std::to_string(image.width()) + " " +
+                      std::to_string(image.height()) + "\n" + (little ? "-1.0" : "1.0") + "\n";
+    out.reserve(out.size() + image.pixels().size() * (grey ? 4 : 12));
     for (int y = image.height() - 1; y >= 0; --y)
         for (int x = 0; x < image.width(); ++x) {
             const glm::vec4& p = image.pixel(x, y);
             append_float(out, p.r, swap);
-            append_float(out, p.g, swap);
-            append_float(out, p.b, swap);
+            if (!grey) {
+                append_float(out, p.g, swap);
+                append_float(out, p.b, swap);
+            }
         }
 
     write_atomically(path, [&](const std::string& temporary) {

@@ -17,15 +17,22 @@ namespace cglib {
 /// Byte order of the floats in a written PFM file.
 enum class PfmByteOrder { LittleEndian, BigEndian };
 
-/// Reads a PFM file. Grey files fill red, green and blue; alpha is 1.
-/// Throws `std::runtime_error` naming the file and the problem: wrong magic, malformed or
-/// non-positive sizes, a scale of 0 or not finite, a size above 2^28 pixels, truncated data.
+/// Channels of a written PFM file.
+enum class PfmChannels {
+    Colour, ///< "PF": red, green and blue
+    Grey,   ///< "Pf": one channel, the red channel of the image (all three for a grey image)
+};
+
+/// Reads a PFM file. Grey files fill red, green and blue; alpha is 1. Extra bytes after the
+/// pixel data are ignored. Throws `std::runtime_error` naming the file and the problem:
+/// wrong magic, malformed or non-positive sizes, a scale of 0 or not finite, a size above
+/// 2^28 pixels (also sizes whose product would overflow), truncated pixel data.
 Image read_pfm(const std::string& path);
 
-/// Writes red, green and blue of `image` as a colour PFM ("PF") in the given byte order,
-/// through a temporary file that is renamed, so no partial file is ever left.
+/// Writes `image` as a colour ("PF") or grey ("Pf") PFM in the given byte order, through
+/// a temporary file that is renamed, so no partial file is ever left. Alpha is dropped.
 /// Throws `std::runtime_error` naming the file on failure.
-void write_pfm(const Image& image, const std::string& path,
-               PfmByteOrder byte_order = PfmByteOrder::LittleEndian);
+void write_pfm(const Image& image, const std::string& path, PfmByteOrder byte_order = PfmByteOrder::LittleEndian,
+               PfmChannels channels = PfmChannels::Colour);
 
 } // namespace cglib
