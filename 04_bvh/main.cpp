@@ -1,10 +1,12 @@
 // cg: the exercise's program. Without arguments it opens the viewer; with --gauss (and
 // later --fourier, --bvh) it runs batch jobs that write into assignment_images/.
 //
-// Sections: command line · task 1 batch job (gauss) · main
+// Sections: command line · task 1 batch job (gauss) · task 3 batch job (fourier) · main
 //
 // Exit status: 0 success, 1 bad input (one line naming the file and the problem), 2 usage.
 #include <cglib/core/asset_paths.h>
+#include <cglib/core/discrete_fourier_2d.h>
+#include <cglib/core/fft.h>
 #include <cglib/core/image.h>
 #include <cglib/core/kernel_arguments.h>
 #include <cglib/core/parallel.h>
@@ -36,8 +38,12 @@ struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+/// Which implementation --fourier runs.
+enum class FourierMethod { DFT, FFT };
+
 struct Options {
     bool gauss = false;
+    bool fourier = false;
     bool help = false;
     std::string output_dir; // empty: the project's assignment_images/
     std::string image;      // empty: the shipped image
@@ -45,6 +51,8 @@ struct Options {
     std::optional<int> kernel_size;
     Image::WrapMode wrap = Image::CLAMP;
     int threads = 0; // 0: all hardware threads
+    std::string spectrum; // empty: the shipped assets/mystery.pfm
+    FourierMethod method = FourierMethod::DFT;
 };
 
 const char* const usage_text =
@@ -54,6 +62,8 @@ const char* const usage_text =
     "Jobs (several may be combined; results go to assignment_images/):\n"
     "  --gauss               task 1: Gaussian filter, 2D and separable, for the sheet's\n"
     "                        settings (sigma 5 with 9x9, sigma 10 with 49x49)\n"
+    "  --fourier             task 3: reconstruct the image of a Fourier spectrum, writes\n"
+    "                        reconstruction.png, amplitude.png and phase.png\n"
     "\n"
     "Options:\n"
     "  --output-dir DIR      write results into DIR instead of assignment_images/\n"
@@ -62,6 +72,10 @@ const char* const usage_text =
     "  --sigma S             --gauss: one custom setting with standard deviation S (pixels)\n"
     "  --kernel-size K       --gauss: kernel size, odd (default with --sigma: 2*ceil(3S)+1)\n"
     "  --wrap MODE           --gauss: zero, clamp or repeat (default: clamp)\n"
+    "  --spectrum FILE       --fourier: the spectrum, R real and G imaginary part\n"
+    "                        (default: assets/mystery.pfm)\n"
+    "  --method M            --fourier: dft (the exercise's DiscreteFourier2D::transform,\n"
+    "                        the default) or fft (the framework's fast transform)\n"
     "  --help                show this text\n";
 
 int parse_int(const std::string& flag, const std::string& text)
@@ -103,11 +117,21 @@ Image::WrapMode parse_wrap(const std::string& text)
     throw UsageError("--wrap expects zero, clamp or repeat, got '" + text + "'");
 }
 
+FourierMethod parse_method(const std::string& text)
+{
+    if (text == "dft")
+        return FourierMethod::DFT;
+    if (text == "fft")
+        return FourierMethod::FFT;
+    throw UsageError("--method expects dft or fft, got '" + text + "'");
+}
+
 Options parse_command_line(int argc, char** argv)
 {
     Options options;
     const std::map<std::string, bool*> switches = {
         {"--gauss", &options.gauss},
+        {"--fourier", &options.fourier},
         {"--help", &options.help},
     };
     const std::map<std::string, std::function<void(const std::string&)>> valued = {
@@ -116,6 +140,8 @@ Options parse_command_line(int argc, char** argv)
         {"--sigma", [&](const std::string& v) { options.sigma = parse_float("--sigma", v); }},
         {"--kernel-size", [&](const std::string& v) { options.kernel_size = parse_int("--kernel-size", v); }},
         {"--wrap", [&](const std::string& v) { options.wrap = parse_wrap(v); }},
+        {"--spectrum", [&](const std::string& v) { options.spectrum = v; }},
+        {"--method", [&](const std::string& v) { options.method = parse_method(v); }},
         {"--threads", [&](const std::string& v) {
              options.threads = parse_int("--threads", v);
              if (options.threads < 1)
@@ -228,6 +254,42 @@ Outputs gauss(const Options& options)
 }
 
 // =========================================================================================
+// Task 3 batch job: --fourier
+// =========================================================================================
+
+// Loads the Fourier spectrum and calls the inverse transform (the sheet's `fourier`).
+Outputs fourier(const Options& options)
+{
+    const std::string path = options.spectrum.empty() ? cglib::asset_path("mystery.pfm") : options.spectrum;
+    const ComplexImage spectrum = Image::image_to_complex(Image::load(path), Image::SPECTRUM);
+
+    const bool fast = options.method == FourierMethod::FFT;
+    const auto start = std::chrono::steady_clock::now();
+    const ComplexImage reconstruction =
+        fast ? cglib::fft_2d(spectrum, DiscreteFourier2D::INVERSE) : DiscreteFourier2D::transform(spectrum);
+    const double time = seconds_since(start);
+
+    // The spectrum of a real image inverts to a real image: the imaginary parts left over
+    // are rounding, and a large one points at a wrong transform or a wrong spectrum.
+    float largest_real = 0.0f, largest_imaginary = 0.0f;
+    for (const auto& z : reconstruction.values) {
+        largest_real = std::max(largest_real, std::abs(z.real()));
+        largest_imaginary = std::max(largest_imaginary, std::abs(z.imag()));
+    }
+    std::printf("Fourier: %s (%dx%d), %d thread(s)\n", path.c_str(), spectrum.width, spectrum.height,
+                cglib::thread_count());
+    std::printf("inverse transform (%s): %.2f ms, largest |imaginary part| / largest |real part| = %.3g\n",
+                fast ? "fft, cglib::fft_2d" : "dft, DiscreteFourier2D::transform", time * 1e3,
+                largest_real > 0.0f ? largest_imaginary / largest_real : 0.0f);
+
+    Outputs outputs;
+    outputs.emplace_back("reconstruction.png", Image::complex_to_image(reconstruction, Image::GREY));
+    outputs.emplace_back("amplitude.png", cglib::amplitude_image(spectrum));
+    outputs.emplace_back("phase.png", cglib::phase_image(spectrum));
+    return outputs;
+}
+
+// =========================================================================================
 // main
 // =========================================================================================
 
@@ -241,6 +303,8 @@ int run(const Options& options)
     };
     if (options.gauss)
         add(gauss(options));
+    if (options.fourier)
+        add(fourier(options));
 
     const std::filesystem::path folder = options.output_dir.empty() ? cglib::default_output_dir() : options.output_dir;
     std::error_code error;
@@ -268,8 +332,8 @@ int main(int argc, char** argv)
         std::fputs(usage_text, stdout);
         return 0;
     }
-    if (!options.gauss) {
-        std::fprintf(stderr, "cg: this build has no viewer; run a batch job: --gauss (see cg --help)\n");
+    if (!options.gauss && !options.fourier) {
+        std::fprintf(stderr, "cg: this build has no viewer; run a batch job: --gauss, --fourier (see cg --help)\n");
         return 1;
     }
     try {

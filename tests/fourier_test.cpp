@@ -339,3 +339,61 @@ TEST(FFT, ForwardThenInverseIsIdentity)
         EXPECT_LT(relative_l2(back, x), 1e-5) << "size " << name(size);
     }
 }
+
+// ---- the shipped spectrum ------------------------------------------------------------------
+
+namespace {
+
+ComplexImage load_mystery()
+{
+    return Image::image_to_complex(Image::load(std::string(CGLIB_ASSETS_DIR) + "/mystery.pfm"), Image::SPECTRUM);
+}
+
+bool is_power_of_two(int n)
+{
+    return n > 0 && (n & (n - 1)) == 0;
+}
+
+} // namespace
+
+TEST(Mystery, SizeIsNeitherSquareNorAPowerOfTwo)
+{
+    const ComplexImage spectrum = load_mystery();
+    EXPECT_NE(spectrum.width, spectrum.height);
+    EXPECT_FALSE(is_power_of_two(spectrum.width)) << spectrum.width;
+    EXPECT_FALSE(is_power_of_two(spectrum.height)) << spectrum.height;
+}
+
+TEST(Mystery, ReconstructionIsReal)
+{
+    const ComplexImage spectrum = load_mystery();
+    for (const Method& method : methods) {
+        const ComplexImage image = method.transform(spectrum, DiscreteFourier2D::INVERSE);
+        float largest_real = 0.0f, largest_imaginary = 0.0f;
+        for (const auto& z : image.values) {
+            largest_real = std::max(largest_real, std::abs(z.real()));
+            largest_imaginary = std::max(largest_imaginary, std::abs(z.imag()));
+        }
+        EXPECT_GT(largest_real, 0.0f) << method.name;
+        EXPECT_LT(largest_imaginary, 1e-4f * largest_real) << method.name;
+    }
+}
+
+TEST(Mystery, ReconstructionIsAGreyImageInTheUnitRange)
+{
+    // The secret is a grey image in linear light: every value within [0, 1] up to rounding.
+    const ComplexImage image = DiscreteFourier2D::transform(load_mystery());
+    for (size_t i = 0; i < image.values.size(); ++i)
+        ASSERT_TRUE(image.values[i].real() > -1e-4f && image.values[i].real() < 1.0f + 1e-4f)
+            << "pixel (" << i % image.width << ", " << i / image.width << ") = " << image.values[i].real();
+}
+
+TEST(Mystery, RealPartTransformsBackToTheSpectrum)
+{
+    // Only the real part is kept (what reconstruction.png shows), so this checks that the
+    // spectrum is that of a real image and that forward and inverse agree on it.
+    const ComplexImage spectrum = load_mystery();
+    const Image grey = Image::complex_to_image(DiscreteFourier2D::transform(spectrum), Image::GREY);
+    const ComplexImage again = DiscreteFourier2D::transform(Image::image_to_complex(grey, Image::GREY), DiscreteFourier2D::FORWARD);
+    EXPECT_LT(relative_l2(again, spectrum), 1e-5);
+}

@@ -98,17 +98,21 @@ namespace cglib {
 Image amplitude_image(const ComplexImage& spectrum)
 {
     check_consistent(spectrum);
-    std::vector<double> levels(spectrum.values.size());
+    std::vector<double> amplitudes(spectrum.values.size());
     double largest = 0.0;
-    for (size_t i = 0; i < levels.size(); ++i) {
-        // log1p keeps the small amplitudes' digits; a NaN or infinity in a file shows as 0.
+    for (size_t i = 0; i < amplitudes.size(); ++i) {
+        // A NaN or infinity in a file shows as black rather than spoiling the scale.
         const double a = std::abs(std::complex<double>(spectrum.values[i]));
-        levels[i] = std::isfinite(a) ? std::log1p(a) : 0.0;
-        largest = std::max(largest, levels[i]);
+        amplitudes[i] = std::isfinite(a) ? a : 0.0;
+        largest = std::max(largest, amplitudes[i]);
     }
+    // Grey level 1 + log10(|X| / largest) / decades: white at the largest amplitude, black
+    // `amplitude_decades` below it. Independent of the units of the spectrum.
+    std::vector<double> levels(amplitudes.size(), 0.0);
     if (largest > 0.0)
-        for (double& level : levels)
-            level /= largest;
+        for (size_t i = 0; i < levels.size(); ++i)
+            if (amplitudes[i] > 0.0)
+                levels[i] = 1.0 + std::log10(amplitudes[i] / largest) / amplitude_decades;
     return grey_image(spectrum.width, spectrum.height, levels);
 }
 

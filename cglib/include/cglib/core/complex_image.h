@@ -31,10 +31,15 @@ struct ComplexImage {
 
 namespace cglib {
 
-/// The amplitude |X| of a spectrum as a grey image on a log scale, log(1 + |X|) divided by
-/// its largest value, so the range [0, 1] is used and the faint high frequencies show.
-/// The PNG written from it holds that value as its grey level (it is stored so that the
-/// sRGB encoding of `Image::save` gives the value back). An all-zero spectrum is black.
+/// Decades of amplitude that `amplitude_image` shows between black and white.
+constexpr double amplitude_decades = 5.0;
+
+/// The amplitude |X| of a spectrum as a grey image on a log scale: the largest amplitude
+/// is white, amplitudes `amplitude_decades` decades below it or smaller are black, grey
+/// level 1 + log10(|X| / max |X|) / amplitude_decades in between, so the faint high
+/// frequencies show beside the strong centre. The PNG written from it holds that level as
+/// its grey value (the pixel is stored so that the sRGB encoding of `Image::save` gives the
+/// level back). An all-zero spectrum is black.
 Image amplitude_image(const ComplexImage& spectrum);
 
 /// The phase arg(X) of a spectrum as a grey image: -pi is black, +pi is white (grey level
