@@ -17,13 +17,28 @@
 #include <string>
 #include <vector>
 
+// The butterflies are compiled twice on x86-64 with GCC: for the baseline (SSE2) and for
+// x86-64-v3 (AVX2 and FMA, 8 floats per instruction); the loader picks the one the CPU
+// runs. The build itself stays free of -march flags.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define CGLIB_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define CGLIB_VECTOR_CLONES
+#endif
+#if defined(__GNUC__) || defined(__clang__) || defined(_MSC_VER)
+#define CGLIB_RESTRICT __restrict
+#else
+#define CGLIB_RESTRICT
+#endif
+
 namespace cglib {
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
-// Signals transformed together: 32 floats of each part are two cache lines, and a batch
-// of the longest signals (a Bluestein length of a few thousand) stays in the L2 cache.
-constexpr int batch_signals = 32;
+// Signals transformed together. Eight complex floats are one 64-byte cache line when a
+// block of columns is gathered from the image, and a batch of the longest signals (a
+// Bluestein length of a few thousand, ping-pong buffers included) stays within L2.
+constexpr int batch_signals = 8;
 // Primes up to this are radices of the mixed-radix transform; a larger prime factor makes
 // the O(p^2) butterfly slower than Bluestein's three transforms of a smooth length.
 constexpr int largest_direct_radix = 13;
@@ -83,12 +98,107 @@ struct Stage {
 };
 
 // Multiplies the `count` numbers at (re, im) by (wr, wi) and stores them at (out_re, out_im).
-inline void store_rotated(const float* re, const float* im, float wr, float wi, float* out_re, float* out_im, int count)
+CGLIB_VECTOR_CLONES void store_rotated(const float* re, const float* im, float wr, float wi, float* out_re, float* out_im, int count)
 {
     for (int t = 0; t < count; ++t) {
         const float a = re[t], b = im[t];
         out_re[t] = a * wr - b * wi;
         out_im[t] = a * wi + b * wr;
+    }
+}
+
+// The radix-2, -4 and -3 butterflies of one index p over `count` floats. Every pointer is
+// its own parameter marked restrict: a stage reads one buffer and writes the other
+// (Stockham ping-pong), and only restrict parameters let the compiler vectorise these
+// loops without run-time overlap checks, of which it allows only a few per loop.
+CGLIB_VECTOR_CLONES void butterflies_2(const float* CGLIB_RESTRICT a0r, const float* CGLIB_RESTRICT a0i,
+                                       const float* CGLIB_RESTRICT a1r, const float* CGLIB_RESTRICT a1i,
+                                       float* CGLIB_RESTRICT y0r, float* CGLIB_RESTRICT y0i,
+                                       float* CGLIB_RESTRICT y1r, float* CGLIB_RESTRICT y1i, float w1r, float w1i,
+                                       int count)
+{
+    for (int t = 0; t < count; ++t) {
+        const float sr = a0r[t] + a1r[t], si = a0i[t] + a1i[t];
+        const float dr = a0r[t] - a1r[t], di = a0i[t] - a1i[t];
+        y0r[t] = sr;
+        y0i[t] = si;
+        y1r[t] = dr * w1r - di * w1i;
+        y1i[t] = dr * w1i + di * w1r;
+    }
+}
+
+// Twiddle factors w^p, w^2p, w^3p of a radix-4 butterfly (real, imaginary).
+struct Twiddles3 {
+    float w1r, w1i, w2r, w2i, w3r, w3i;
+};
+
+CGLIB_VECTOR_CLONES void butterflies_4(const float* CGLIB_RESTRICT a0r, const float* CGLIB_RESTRICT a0i,
+                                       const float* CGLIB_RESTRICT a1r, const float* CGLIB_RESTRICT a1i,
+                                       const float* CGLIB_RESTRICT a2r, const float* CGLIB_RESTRICT a2i,
+                                       const float* CGLIB_RESTRICT a3r, const float* CGLIB_RESTRICT a3i,
+                                       float* CGLIB_RESTRICT y0r, float* CGLIB_RESTRICT y0i,
+                                       float* CGLIB_RESTRICT y1r, float* CGLIB_RESTRICT y1i,
+                                       float* CGLIB_RESTRICT y2r, float* CGLIB_RESTRICT y2i,
+                                       float* CGLIB_RESTRICT y3r, float* CGLIB_RESTRICT y3i, Twiddles3 w, float sign,
+                                       int count)
+{
+    for (int t = 0; t < count; ++t) {
+        const float s02r = a0r[t] + a2r[t], s02i = a0i[t] + a2i[t];
+        const float d02r = a0r[t] - a2r[t], d02i = a0i[t] - a2i[t];
+        const float s13r = a1r[t] + a3r[t], s13i = a1i[t] + a3i[t];
+        // e^{sign 2 pi i / 4} (a1 - a3) = sign i (a1 - a3)
+        const float e13r = -sign * (a1i[t] - a3i[t]), e13i = sign * (a1r[t] - a3r[t]);
+        const float b1r = d02r + e13r, b1i = d02i + e13i;
+        const float b2r = s02r - s13r, b2i = s02i - s13i;
+        const float b3r = d02r - e13r, b3i = d02i - e13i;
+        y0r[t] = s02r + s13r;
+        y0i[t] = s02i + s13i;
+        y1r[t] = b1r * w.w1r - b1i * w.w1i;
+        y1i[t] = b1r * w.w1i + b1i * w.w1r;
+        y2r[t] = b2r * w.w2r - b2i * w.w2i;
+        y2i[t] = b2r * w.w2i + b2i * w.w2r;
+        y3r[t] = b3r * w.w3r - b3i * w.w3i;
+        y3i[t] = b3r * w.w3i + b3i * w.w3r;
+    }
+}
+
+// Twiddle factors w^p, w^2p of a radix-3 butterfly (real, imaginary).
+struct Twiddles2 {
+    float w1r, w1i, w2r, w2i;
+};
+
+CGLIB_VECTOR_CLONES void butterflies_3(const float* CGLIB_RESTRICT a0r, const float* CGLIB_RESTRICT a0i,
+                                       const float* CGLIB_RESTRICT a1r, const float* CGLIB_RESTRICT a1i,
+                                       const float* CGLIB_RESTRICT a2r, const float* CGLIB_RESTRICT a2i,
+                                       float* CGLIB_RESTRICT y0r, float* CGLIB_RESTRICT y0i,
+                                       float* CGLIB_RESTRICT y1r, float* CGLIB_RESTRICT y1i,
+                                       float* CGLIB_RESTRICT y2r, float* CGLIB_RESTRICT y2i, Twiddles2 w, float sign,
+                                       int count)
+{
+    const float h = sign * static_cast<float>(std::sqrt(3.0) / 2.0); // Im e^{sign 2 pi i / 3}
+    for (int t = 0; t < count; ++t) {
+        const float s12r = a1r[t] + a2r[t], s12i = a1i[t] + a2i[t];
+        const float cr = a0r[t] - 0.5f * s12r, ci = a0i[t] - 0.5f * s12i;
+        // i h (a1 - a2)
+        const float er = -h * (a1i[t] - a2i[t]), ei = h * (a1r[t] - a2r[t]);
+        const float b1r = cr + er, b1i = ci + ei, b2r = cr - er, b2i = ci - ei;
+        y0r[t] = a0r[t] + s12r;
+        y0i[t] = a0i[t] + s12i;
+        y1r[t] = b1r * w.w1r - b1i * w.w1i;
+        y1i[t] = b1r * w.w1i + b1i * w.w1r;
+        y2r[t] = b2r * w.w2r - b2i * w.w2i;
+        y2i[t] = b2r * w.w2i + b2i * w.w2r;
+    }
+}
+
+// The accumulation of the generic odd radix: y += a * c over `count` floats.
+CGLIB_VECTOR_CLONES void add_rotated(const float* CGLIB_RESTRICT ar, const float* CGLIB_RESTRICT ai, float cr, float ci,
+                                     float* CGLIB_RESTRICT yr, float* CGLIB_RESTRICT yi, int count)
+{
+    for (int t = 0; t < count; ++t) {
+        const float a = ar[t], b = ai[t];
+        yr[t] += a * cr - b * ci;
+        yi[t] += a * ci + b * cr;
     }
 }
 
@@ -109,60 +219,16 @@ void run_stage(const Stage& s, int sign, Batch x, Batch y, int width)
         auto tw_im = [&](int k) { return s.twiddle_im[static_cast<size_t>(k - 1) * m + p]; };
 
         if (r == 2) {
-            const float *a0r = in_re(0), *a0i = in_im(0), *a1r = in_re(1), *a1i = in_im(1);
-            float *y0r = out_re(0), *y0i = out_im(0), *y1r = out_re(1), *y1i = out_im(1);
-            const float w1r = tw_re(1), w1i = tw_im(1);
-            for (int t = 0; t < count; ++t) {
-                const float sr = a0r[t] + a1r[t], si = a0i[t] + a1i[t];
-                const float dr = a0r[t] - a1r[t], di = a0i[t] - a1i[t];
-                y0r[t] = sr;
-                y0i[t] = si;
-                y1r[t] = dr * w1r - di * w1i;
-                y1i[t] = dr * w1i + di * w1r;
-            }
+            butterflies_2(in_re(0), in_im(0), in_re(1), in_im(1), out_re(0), out_im(0), out_re(1), out_im(1), tw_re(1),
+                          tw_im(1), count);
         } else if (r == 4) {
-            const float *a0r = in_re(0), *a0i = in_im(0), *a1r = in_re(1), *a1i = in_im(1);
-            const float *a2r = in_re(2), *a2i = in_im(2), *a3r = in_re(3), *a3i = in_im(3);
-            float *y0r = out_re(0), *y0i = out_im(0), *y1r = out_re(1), *y1i = out_im(1);
-            float *y2r = out_re(2), *y2i = out_im(2), *y3r = out_re(3), *y3i = out_im(3);
-            const float w1r = tw_re(1), w1i = tw_im(1), w2r = tw_re(2), w2i = tw_im(2), w3r = tw_re(3), w3i = tw_im(3);
-            const float sg = static_cast<float>(sign); // e^{sign 2 pi i / 4} = sign * i
-            for (int t = 0; t < count; ++t) {
-                const float s02r = a0r[t] + a2r[t], s02i = a0i[t] + a2i[t];
-                const float d02r = a0r[t] - a2r[t], d02i = a0i[t] - a2i[t];
-                const float s13r = a1r[t] + a3r[t], s13i = a1i[t] + a3i[t];
-                // (sign i) (a1 - a3)
-                const float e13r = -sg * (a1i[t] - a3i[t]), e13i = sg * (a1r[t] - a3r[t]);
-                const float b1r = d02r + e13r, b1i = d02i + e13i;
-                const float b2r = s02r - s13r, b2i = s02i - s13i;
-                const float b3r = d02r - e13r, b3i = d02i - e13i;
-                y0r[t] = s02r + s13r;
-                y0i[t] = s02i + s13i;
-                y1r[t] = b1r * w1r - b1i * w1i;
-                y1i[t] = b1r * w1i + b1i * w1r;
-                y2r[t] = b2r * w2r - b2i * w2i;
-                y2i[t] = b2r * w2i + b2i * w2r;
-                y3r[t] = b3r * w3r - b3i * w3i;
-                y3i[t] = b3r * w3i + b3i * w3r;
-            }
+            butterflies_4(in_re(0), in_im(0), in_re(1), in_im(1), in_re(2), in_im(2), in_re(3), in_im(3), out_re(0),
+                          out_im(0), out_re(1), out_im(1), out_re(2), out_im(2), out_re(3), out_im(3),
+                          {tw_re(1), tw_im(1), tw_re(2), tw_im(2), tw_re(3), tw_im(3)}, static_cast<float>(sign), count);
         } else if (r == 3) {
-            const float *a0r = in_re(0), *a0i = in_im(0), *a1r = in_re(1), *a1i = in_im(1), *a2r = in_re(2), *a2i = in_im(2);
-            float *y0r = out_re(0), *y0i = out_im(0), *y1r = out_re(1), *y1i = out_im(1), *y2r = out_re(2), *y2i = out_im(2);
-            const float w1r = tw_re(1), w1i = tw_im(1), w2r = tw_re(2), w2i = tw_im(2);
-            const float h = static_cast<float>(sign * std::sqrt(3.0) / 2.0); // Im e^{sign 2 pi i / 3}
-            for (int t = 0; t < count; ++t) {
-                const float s12r = a1r[t] + a2r[t], s12i = a1i[t] + a2i[t];
-                const float cr = a0r[t] - 0.5f * s12r, ci = a0i[t] - 0.5f * s12i;
-                // i h (a1 - a2)
-                const float er = -h * (a1i[t] - a2i[t]), ei = h * (a1r[t] - a2r[t]);
-                const float b1r = cr + er, b1i = ci + ei, b2r = cr - er, b2i = ci - ei;
-                y0r[t] = a0r[t] + s12r;
-                y0i[t] = a0i[t] + s12i;
-                y1r[t] = b1r * w1r - b1i * w1i;
-                y1i[t] = b1r * w1i + b1i * w1r;
-                y2r[t] = b2r * w2r - b2i * w2i;
-                y2i[t] = b2r * w2i + b2i * w2r;
-            }
+            butterflies_3(in_re(0), in_im(0), in_re(1), in_im(1), in_re(2), in_im(2), out_re(0), out_im(0), out_re(1),
+                          out_im(1), out_re(2), out_im(2), {tw_re(1), tw_im(1), tw_re(2), tw_im(2)},
+                          static_cast<float>(sign), count);
         } else {
             // Any odd prime radix: the O(r^2) DFT of the r inputs, one output at a time,
             // accumulated in the output row and then rotated by its twiddle factor.
@@ -174,13 +240,7 @@ void run_stage(const Stage& s, int sign, Batch x, Batch y, int width)
                 for (int j = 1; j < r; ++j) {
                     const int q = static_cast<int>((static_cast<long long>(j) * k) % r);
                     const float cr = s.root_re[static_cast<size_t>(q)], ci = s.root_im[static_cast<size_t>(q)];
-                    const float* ar = in_re(j);
-                    const float* ai = in_im(j);
-                    for (int t = 0; t < count; ++t) {
-                        const float a = ar[t], b = ai[t];
-                        yr[t] += a * cr - b * ci;
-                        yi[t] += a * ci + b * cr;
-                    }
+                    add_rotated(in_re(j), in_im(j), cr, ci, yr, yi, count);
                 }
                 if (k > 0)
                     store_rotated(yr, yi, tw_re(k), tw_im(k), yr, yi, count);
@@ -227,12 +287,12 @@ public:
 private:
     void plan_mixed_radix(std::vector<int> factors)
     {
-        // Pairs of 2 become radix 4, which needs fewer passes over the data.
+        // Factors 2 are grouped into radix 4, which needs fewer passes over the data.
         std::vector<int> radices;
-        const long long twos = std::count(factors.begin(), factors.end(), 2);
-        for (long long i = 0; i + 1 < twos; i += 2)
+        long long twos = std::count(factors.begin(), factors.end(), 2);
+        for (; twos >= 2; twos -= 2)
             radices.push_back(4);
-        if (twos % 2)
+        if (twos == 1)
             radices.push_back(2);
         for (int f : factors)
             if (f != 2)
@@ -393,7 +453,7 @@ ComplexImage fft_2d(const ComplexImage& input, DiscreteFourier2D::Direction dire
     const float scale = static_cast<float>(1.0 / std::sqrt(static_cast<double>(width) * height));
     const size_t row_length = static_cast<size_t>(width);
 
-    // Rows: a block of up to 32 rows, transposed so that x is the transform index.
+    // Rows: a block of rows, transposed so that x is the transform index.
     const int row_blocks = (height + batch_signals - 1) / batch_signals;
     parallel_for(0, row_blocks, [&](int block) {
         const int y0 = block * batch_signals;
@@ -417,7 +477,7 @@ ComplexImage fft_2d(const ComplexImage& input, DiscreteFourier2D::Direction dire
         }
     });
 
-    // Columns: a block of up to 32 neighbouring columns is already a batch (y is the index).
+    // Columns: a block of neighbouring columns is already a batch (y is the index).
     const int column_blocks = (width + batch_signals - 1) / batch_signals;
     parallel_for(0, column_blocks, [&](int block) {
         const int x0 = block * batch_signals;
