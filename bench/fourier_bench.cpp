@@ -37,7 +37,7 @@ ComplexImage random_input(int width, int height)
     std::uniform_real_distribution<float> value(-1.0f, 1.0f);
     ComplexImage data(width, height);
     for (auto& z : data.values)
-        z = {value(rng), value(rng)};
+        z = { value(rng), value(rng) };
     return data;
 }
 
@@ -53,7 +53,8 @@ std::vector<std::complex<double>> centred_dft_1d(const std::vector<std::complex<
     for (long long k = 0; k < n; ++k) {
         std::complex<double> sum = 0.0;
         for (long long m = 0; m < n; ++m) // e^{-2 pi i m (k/n - 1/2)} = e^{-pi i m (2k - n) / n}
-            sum += x[static_cast<size_t>(m)] * table[static_cast<size_t>((((m * (2 * k - n)) % (2 * n)) + 2 * n) % (2 * n))];
+            sum += x[static_cast<size_t>(m)]
+                * table[static_cast<size_t>((((m * (2 * k - n)) % (2 * n)) + 2 * n) % (2 * n))];
         out[static_cast<size_t>(k)] = sum / std::sqrt(static_cast<double>(n));
     }
     return out;
@@ -62,14 +63,14 @@ std::vector<std::complex<double>> centred_dft_1d(const std::vector<std::complex<
 const std::vector<std::complex<double>>& reference(int width, int height)
 {
     static std::map<std::pair<int, int>, std::vector<std::complex<double>>> cache;
-    auto& result = cache[{width, height}];
+    auto& result = cache[{ width, height }];
     if (!result.empty())
         return result;
     const ComplexImage input = random_input(width, height);
     result.assign(input.values.begin(), input.values.end());
     cglib::parallel_for(0, height, [&](int y) {
-        std::vector<std::complex<double>> row(result.begin() + static_cast<long>(y) * width,
-                                              result.begin() + static_cast<long>(y + 1) * width);
+        std::vector<std::complex<double>> row(
+            result.begin() + static_cast<long>(y) * width, result.begin() + static_cast<long>(y + 1) * width);
         row = centred_dft_1d(row);
         std::copy(row.begin(), row.end(), result.begin() + static_cast<long>(y) * width);
     });
@@ -119,8 +120,14 @@ void dft(benchmark::State& state, DiscreteFourier2D::Accumulation accumulation)
     report(state, result);
 }
 
-void BM_DftFloat(benchmark::State& state) { dft(state, DiscreteFourier2D::FLOAT); }
-void BM_DftDouble(benchmark::State& state) { dft(state, DiscreteFourier2D::DOUBLE); }
+void BM_DftFloat(benchmark::State& state)
+{
+    dft(state, DiscreteFourier2D::FLOAT);
+}
+void BM_DftDouble(benchmark::State& state)
+{
+    dft(state, DiscreteFourier2D::DOUBLE);
+}
 
 void BM_CglibFft(benchmark::State& state)
 {
@@ -156,7 +163,7 @@ void BM_Fftw(benchmark::State& state)
     ComplexImage result(width, height);
     const float scale = static_cast<float>(1.0 / std::sqrt(static_cast<double>(width) * height));
     for (size_t i = 0; i < count; ++i)
-        result.values[i] = {scale * out[i][0], scale * out[i][1]};
+        result.values[i] = { scale * out[i][0], scale * out[i][1] };
     const ThreadScope scope(1); // FFTW without its threads library runs on one thread
     report(state, result);
     fftwf_destroy_plan(plan);
@@ -169,18 +176,18 @@ void BM_Fftw(benchmark::State& state)
 void sizes(benchmark::internal::Benchmark* b, std::initializer_list<int> threads)
 {
     for (int t : threads)
-        for (auto [w, h] : {std::pair{384, 384}, std::pair{707, 900}, std::pair{1021, 1021}})
-            b->Args({w, h, t});
-    b->ArgNames({"width", "height", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
+        for (auto [w, h] : { std::pair { 384, 384 }, std::pair { 707, 900 }, std::pair { 1021, 1021 } })
+            b->Args({ w, h, t });
+    b->ArgNames({ "width", "height", "threads" })->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
 } // namespace
 
-BENCHMARK(BM_DftFloat)->Apply([](auto* b) { sizes(b, {0}); });
-BENCHMARK(BM_DftDouble)->Apply([](auto* b) { sizes(b, {0}); });
-BENCHMARK(BM_CglibFft)->Apply([](auto* b) { sizes(b, {1, 0}); });
+BENCHMARK(BM_DftFloat)->Apply([](auto* b) { sizes(b, { 0 }); });
+BENCHMARK(BM_DftDouble)->Apply([](auto* b) { sizes(b, { 0 }); });
+BENCHMARK(BM_CglibFft)->Apply([](auto* b) { sizes(b, { 1, 0 }); });
 #ifdef CGLIB_HAVE_FFTW3F
-BENCHMARK(BM_Fftw)->Apply([](auto* b) { sizes(b, {1}); });
+BENCHMARK(BM_Fftw)->Apply([](auto* b) { sizes(b, { 1 }); });
 #endif
 
 BENCHMARK_MAIN();

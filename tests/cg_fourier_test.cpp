@@ -41,7 +41,7 @@ void write_truncated_spectrum(const std::filesystem::path& path)
     file << "PF\n4 3\n-1\n" << std::string(20, '\0');
 }
 
-const std::vector<std::string> fourier_outputs = {"amplitude.png", "phase.png", "reconstruction.png"};
+const std::vector<std::string> fourier_outputs = { "amplitude.png", "phase.png", "reconstruction.png" };
 
 } // namespace
 
@@ -104,7 +104,8 @@ TEST(CgFourier, BadSpectrumExitsOneWithOneLineAndNoOutputs)
 TEST(CgFourier, MissingSpectrumExitsOne)
 {
     const auto dir = scratch_dir();
-    const auto result = run_cg("--fourier --spectrum " + quoted(dir / "none.pfm") + " --output-dir " + quoted(dir / "out"));
+    const auto result
+        = run_cg("--fourier --spectrum " + quoted(dir / "none.pfm") + " --output-dir " + quoted(dir / "out"));
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_EQ(count_lines(result.output), 1) << result.output;
     EXPECT_TRUE(files_in(dir / "out").empty());
@@ -115,8 +116,8 @@ TEST(CgFourier, FailingFourierJobLeavesNoOutputOfOtherJobs)
     const auto dir = scratch_dir();
     const auto bad = dir / "truncated.pfm";
     write_truncated_spectrum(bad);
-    const auto result =
-        run_cg("--gauss --sigma 1 --fourier --spectrum " + quoted(bad) + " --output-dir " + quoted(dir / "out"));
+    const auto result
+        = run_cg("--gauss --sigma 1 --fourier --spectrum " + quoted(bad) + " --output-dir " + quoted(dir / "out"));
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_TRUE(files_in(dir / "out").empty());
 }
@@ -132,6 +133,6 @@ TEST(CgFourier, HelpListsTheFourierFlags)
 {
     const auto result = run_cg("--help");
     EXPECT_EQ(result.exit_code, 0);
-    for (const char* flag : {"--fourier", "--spectrum", "--method"})
+    for (const char* flag : { "--fourier", "--spectrum", "--method" })
         EXPECT_NE(result.output.find(flag), std::string::npos) << flag;
 }

@@ -35,7 +35,7 @@ TEST(ComplexImage, NewGridIsZeroAndHasItsSize)
 TEST(ComplexImage, AtIndexesRowByRow)
 {
     ComplexImage data(4, 3);
-    data.at(3, 1) = {1.0f, 2.0f};
+    data.at(3, 1) = { 1.0f, 2.0f };
     EXPECT_EQ(data.values[1 * 4 + 3], std::complex<float>(1.0f, 2.0f));
 }
 
@@ -44,7 +44,7 @@ TEST(ComplexImage, SpectrumEncodingKeepsRealInRedAndImaginaryInGreen)
     ComplexImage data(3, 2);
     for (int y = 0; y < 2; ++y)
         for (int x = 0; x < 3; ++x)
-            data.at(x, y) = {float(x) - 1.5f, float(10 * y) + 0.25f};
+            data.at(x, y) = { float(x) - 1.5f, float(10 * y) + 0.25f };
     const Image image = Image::complex_to_image(data, Image::SPECTRUM);
     ASSERT_EQ(image.width(), 3);
     ASSERT_EQ(image.height(), 2);
@@ -59,8 +59,8 @@ TEST(ComplexImage, SpectrumEncodingKeepsRealInRedAndImaginaryInGreen)
 TEST(ComplexImage, GreyEncodingPutsTheRealPartInEveryColourChannel)
 {
     ComplexImage data(2, 1);
-    data.at(0, 0) = {0.25f, 3.0f};
-    data.at(1, 0) = {-1.0f, -2.0f};
+    data.at(0, 0) = { 0.25f, 3.0f };
+    data.at(1, 0) = { -1.0f, -2.0f };
     const Image image = Image::complex_to_image(data, Image::GREY);
     EXPECT_EQ(image.pixel(0, 0), glm::vec4(0.25f, 0.25f, 0.25f, 1.0f));
     EXPECT_EQ(image.pixel(1, 0), glm::vec4(-1.0f, -1.0f, -1.0f, 1.0f));
@@ -89,10 +89,10 @@ TEST(ComplexImage, InconsistentDataIsRejected)
 TEST(SpectrumPicture, AmplitudeIsALogScaleOfTheLargestAmplitude)
 {
     ComplexImage data(4, 1);
-    data.at(0, 0) = {0.0f, -200.0f}; // the largest: white
-    data.at(1, 0) = {2.0f, 0.0f};    // two decades below: 1 - 2 / decades
-    data.at(2, 0) = {0.0f, 0.0f};    // black
-    data.at(3, 0) = {1e-30f, 0.0f};  // far below the shown range: black
+    data.at(0, 0) = { 0.0f, -200.0f }; // the largest: white
+    data.at(1, 0) = { 2.0f, 0.0f }; // two decades below: 1 - 2 / decades
+    data.at(2, 0) = { 0.0f, 0.0f }; // black
+    data.at(3, 0) = { 1e-30f, 0.0f }; // far below the shown range: black
     const Image picture = cglib::amplitude_image(data);
     EXPECT_NEAR(encoded(picture.pixel(0, 0).r), 1.0, 1e-6);
     EXPECT_NEAR(encoded(picture.pixel(1, 0).r), 1.0 - 2.0 / cglib::amplitude_decades, 1e-6);
@@ -105,8 +105,8 @@ TEST(SpectrumPicture, AmplitudeOfNothingIsBlackAndNonFiniteValuesDoNotSpoilIt)
 {
     EXPECT_EQ(cglib::amplitude_image(ComplexImage(2, 2)).pixel(1, 1), glm::vec4(0, 0, 0, 1));
     ComplexImage data(2, 1);
-    data.at(0, 0) = {std::numeric_limits<float>::infinity(), 0.0f};
-    data.at(1, 0) = {3.0f, 4.0f};
+    data.at(0, 0) = { std::numeric_limits<float>::infinity(), 0.0f };
+    data.at(1, 0) = { 3.0f, 4.0f };
     const Image picture = cglib::amplitude_image(data);
     EXPECT_EQ(picture.pixel(0, 0).r, 0.0f);
     EXPECT_NEAR(encoded(picture.pixel(1, 0).r), 1.0, 1e-6);
@@ -115,9 +115,9 @@ TEST(SpectrumPicture, AmplitudeOfNothingIsBlackAndNonFiniteValuesDoNotSpoilIt)
 TEST(SpectrumPicture, PhaseMapsMinusPiToBlackAndPiToWhite)
 {
     ComplexImage data(3, 1);
-    data.at(0, 0) = {-1.0f, -0.0f}; // arg = -pi
-    data.at(1, 0) = {1.0f, 0.0f};   // arg = 0: mid grey
-    data.at(2, 0) = {0.0f, 1.0f};   // arg = pi/2: three quarters
+    data.at(0, 0) = { -1.0f, -0.0f }; // arg = -pi
+    data.at(1, 0) = { 1.0f, 0.0f }; // arg = 0: mid grey
+    data.at(2, 0) = { 0.0f, 1.0f }; // arg = pi/2: three quarters
     const Image picture = cglib::phase_image(data);
     EXPECT_NEAR(encoded(picture.pixel(0, 0).r), 0.0, 1e-6);
     EXPECT_NEAR(encoded(picture.pixel(1, 0).r), 0.5, 1e-6);

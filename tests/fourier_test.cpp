@@ -33,7 +33,8 @@ std::string name(const Size& s)
 }
 
 // The sizes of the round-trip requirement: degenerate, odd, prime, square, non-square.
-const Size round_trip_sizes[] = {{1, 1}, {1, 7}, {7, 1}, {2, 2}, {3, 5}, {16, 16}, {31, 17}, {127, 128}, {384, 384}};
+const Size round_trip_sizes[]
+    = { { 1, 1 }, { 1, 7 }, { 7, 1 }, { 2, 2 }, { 3, 5 }, { 16, 16 }, { 31, 17 }, { 127, 128 }, { 384, 384 } };
 
 ComplexImage random_complex(Size size, unsigned seed)
 {
@@ -41,7 +42,7 @@ ComplexImage random_complex(Size size, unsigned seed)
     std::uniform_real_distribution<float> value(-1.0f, 1.0f);
     ComplexImage data(size.width, size.height);
     for (auto& z : data.values)
-        z = {value(rng), value(rng)};
+        z = { value(rng), value(rng) };
     return data;
 }
 
@@ -80,9 +81,10 @@ std::vector<std::complex<double>> naive_transform(const ComplexImage& in, Direct
                     // (2): +2 pi i [k (m/M - 1/2) + l (n/N - 1/2)], the same phase with
                     // the roles of input and output index swapped.
                     const double phase = direction == DiscreteFourier2D::FORWARD
-                                             ? m * (double(k) / M - 0.5) + n * (double(l) / N - 0.5)
-                                             : k * (double(m) / M - 0.5) + l * (double(n) / N - 0.5);
-                    sum += std::complex<double>(in.values[size_t(m) * N + n]) * std::polar(1.0, sign * 2.0 * pi * phase);
+                        ? m * (double(k) / M - 0.5) + n * (double(l) / N - 0.5)
+                        : k * (double(m) / M - 0.5) + l * (double(n) / N - 0.5);
+                    sum += std::complex<double>(in.values[size_t(m) * N + n])
+                        * std::polar(1.0, sign * 2.0 * pi * phase);
                 }
             out[size_t(k) * N + l] = sum / std::sqrt(double(M) * N);
         }
@@ -106,8 +108,8 @@ struct Method {
 };
 
 const Method methods[] = {
-    {"dft", [](const ComplexImage& x, Direction d) { return DiscreteFourier2D::transform(x, d); }},
-    {"fft", [](const ComplexImage& x, Direction d) { return cglib::fft_2d(x, d); }},
+    { "dft", [](const ComplexImage& x, Direction d) { return DiscreteFourier2D::transform(x, d); } },
+    { "fft", [](const ComplexImage& x, Direction d) { return cglib::fft_2d(x, d); } },
 };
 
 } // namespace
@@ -118,8 +120,8 @@ TEST(DiscreteFourier2D, ForwardThenInverseIsIdentity)
 {
     for (const Size& size : round_trip_sizes) {
         const ComplexImage x = random_complex(size, 1);
-        const ComplexImage back = DiscreteFourier2D::transform(DiscreteFourier2D::transform(x, DiscreteFourier2D::FORWARD),
-                                                               DiscreteFourier2D::INVERSE);
+        const ComplexImage back = DiscreteFourier2D::transform(
+            DiscreteFourier2D::transform(x, DiscreteFourier2D::FORWARD), DiscreteFourier2D::INVERSE);
         ASSERT_EQ(back.width, size.width);
         ASSERT_EQ(back.height, size.height);
         EXPECT_LT(relative_l2(back, x), 1e-5) << "size " << name(size);
@@ -130,15 +132,15 @@ TEST(DiscreteFourier2D, InverseThenForwardIsIdentity)
 {
     for (const Size& size : round_trip_sizes) {
         const ComplexImage x = random_complex(size, 2);
-        const ComplexImage back = DiscreteFourier2D::transform(DiscreteFourier2D::transform(x, DiscreteFourier2D::INVERSE),
-                                                               DiscreteFourier2D::FORWARD);
+        const ComplexImage back = DiscreteFourier2D::transform(
+            DiscreteFourier2D::transform(x, DiscreteFourier2D::INVERSE), DiscreteFourier2D::FORWARD);
         EXPECT_LT(relative_l2(back, x), 1e-5) << "size " << name(size);
     }
 }
 
 TEST(DiscreteFourier2D, DefaultDirectionIsTheInverse)
 {
-    const ComplexImage x = random_complex({5, 4}, 3);
+    const ComplexImage x = random_complex({ 5, 4 }, 3);
     const ComplexImage by_default = DiscreteFourier2D::transform(x);
     const ComplexImage inverse = DiscreteFourier2D::transform(x, DiscreteFourier2D::INVERSE);
     EXPECT_EQ(relative_l2(by_default, inverse), 0.0);
@@ -146,21 +148,23 @@ TEST(DiscreteFourier2D, DefaultDirectionIsTheInverse)
 
 TEST(DiscreteFourier2D, MatchesNaiveDoubleSum)
 {
-    const Size sizes[] = {{1, 1}, {1, 7}, {7, 1}, {2, 2}, {3, 5}, {8, 6}, {13, 11}, {16, 9}};
+    const Size sizes[] = { { 1, 1 }, { 1, 7 }, { 7, 1 }, { 2, 2 }, { 3, 5 }, { 8, 6 }, { 13, 11 }, { 16, 9 } };
     for (const Size& size : sizes)
-        for (Direction direction : {DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE}) {
+        for (Direction direction : { DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE }) {
             const ComplexImage x = random_complex(size, 4);
             const double error = relative_l2(DiscreteFourier2D::transform(x, direction), naive_transform(x, direction));
-            EXPECT_LT(error, 1e-6) << "size " << name(size) << (direction == DiscreteFourier2D::FORWARD ? " forward" : " inverse");
+            EXPECT_LT(error, 1e-6) << "size " << name(size)
+                                   << (direction == DiscreteFourier2D::FORWARD ? " forward" : " inverse");
         }
 }
 
 TEST(DiscreteFourier2D, FloatAccumulationAlsoMatchesNaiveSum)
 {
     // Float sums of a few terms lose little; the bound is float rounding times the length.
-    const ComplexImage x = random_complex({13, 11}, 5);
-    const double error = relative_l2(DiscreteFourier2D::transform(x, DiscreteFourier2D::FORWARD, DiscreteFourier2D::FLOAT),
-                                     naive_transform(x, DiscreteFourier2D::FORWARD));
+    const ComplexImage x = random_complex({ 13, 11 }, 5);
+    const double error
+        = relative_l2(DiscreteFourier2D::transform(x, DiscreteFourier2D::FORWARD, DiscreteFourier2D::FLOAT),
+            naive_transform(x, DiscreteFourier2D::FORWARD));
     EXPECT_LT(error, 1e-5);
 }
 
@@ -181,7 +185,7 @@ TEST(DiscreteFourier2D, InconsistentInputIsRejected)
 
 TEST(DiscreteFourier2D, ResultDoesNotDependOnThreadCount)
 {
-    const ComplexImage x = random_complex({37, 29}, 6);
+    const ComplexImage x = random_complex({ 37, 29 }, 6);
     cglib::set_thread_count(1);
     const ComplexImage one = DiscreteFourier2D::transform(x);
     const ComplexImage fft_one = cglib::fft_2d(x, DiscreteFourier2D::INVERSE);
@@ -197,10 +201,10 @@ TEST(DiscreteFourier2D, ResultDoesNotDependOnThreadCount)
 
 TEST(Fourier, IsUnitaryParseval)
 {
-    const Size sizes[] = {{1, 7}, {3, 5}, {16, 16}, {31, 17}, {127, 128}, {101, 41}};
+    const Size sizes[] = { { 1, 7 }, { 3, 5 }, { 16, 16 }, { 31, 17 }, { 127, 128 }, { 101, 41 } };
     for (const Method& method : methods)
         for (const Size& size : sizes)
-            for (Direction direction : {DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE}) {
+            for (Direction direction : { DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE }) {
                 const ComplexImage x = random_complex(size, 7);
                 const double before = energy(x);
                 const double after = energy(method.transform(x, direction));
@@ -212,7 +216,7 @@ TEST(Fourier, IsLinear)
 {
     const std::complex<float> a(0.75f, -2.0f), b(-1.5f, 0.25f);
     for (const Method& method : methods)
-        for (const Size& size : {Size{31, 17}, Size{12, 20}}) {
+        for (const Size& size : { Size { 31, 17 }, Size { 12, 20 } }) {
             const ComplexImage x = random_complex(size, 8), y = random_complex(size, 9);
             ComplexImage combined(size.width, size.height);
             for (size_t i = 0; i < combined.values.size(); ++i)
@@ -231,7 +235,7 @@ TEST(Fourier, DeltaHasFlatAmplitudeAndLinearPhase)
 {
     // x = delta at (n0, m0): X(l, k) = e^{-2 pi i [m0 (k/M - 1/2) + n0 (l/N - 1/2)]} / sqrt(MN).
     for (const Method& method : methods)
-        for (const Size& size : {Size{6, 4}, Size{7, 5}, Size{31, 17}}) {
+        for (const Size& size : { Size { 6, 4 }, Size { 7, 5 }, Size { 31, 17 } }) {
             const int M = size.height, N = size.width, n0 = N / 3, m0 = M - 1;
             ComplexImage x(N, M);
             x.at(n0, m0) = 1.0f;
@@ -250,7 +254,7 @@ TEST(Fourier, ConstantLandsAtTheCentre)
 {
     // For even sizes the centred transform puts a constant c at (N/2, M/2) as c sqrt(MN).
     for (const Method& method : methods)
-        for (const Size& size : {Size{2, 2}, Size{8, 6}, Size{20, 14}}) {
+        for (const Size& size : { Size { 2, 2 }, Size { 8, 6 }, Size { 20, 14 } }) {
             const int M = size.height, N = size.width;
             ComplexImage x(N, M);
             for (auto& z : x.values)
@@ -306,36 +310,37 @@ TEST(FFT, AgreesWithTheSeparableDft)
 {
     // Powers of two, smooth sizes, primes up to the largest direct radix (13), and sizes
     // with large prime factors that take Bluestein's path (17, 41, 101, 211, 1021).
-    const Size sizes[] = {{1, 1}, {2, 1}, {1, 16}, {8, 4}, {12, 45}, {7, 11}, {13, 26}, {17, 3},
-                          {41, 11}, {101, 7}, {3, 211}, {1021, 2}, {64, 60}, {384, 384}};
+    const Size sizes[] = { { 1, 1 }, { 2, 1 }, { 1, 16 }, { 8, 4 }, { 12, 45 }, { 7, 11 }, { 13, 26 }, { 17, 3 },
+        { 41, 11 }, { 101, 7 }, { 3, 211 }, { 1021, 2 }, { 64, 60 }, { 384, 384 } };
     for (const Size& size : sizes)
-        for (Direction direction : {DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE}) {
+        for (Direction direction : { DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE }) {
             const ComplexImage x = random_complex(size, 10);
-            const double error =
-                relative_l2(cglib::fft_2d(x, direction), DiscreteFourier2D::transform(x, direction));
-            EXPECT_LT(error, 1e-5) << "size " << name(size) << (direction == DiscreteFourier2D::FORWARD ? " forward" : " inverse");
+            const double error = relative_l2(cglib::fft_2d(x, direction), DiscreteFourier2D::transform(x, direction));
+            EXPECT_LT(error, 1e-5) << "size " << name(size)
+                                   << (direction == DiscreteFourier2D::FORWARD ? " forward" : " inverse");
         }
 }
 
 TEST(FFT, MatchesNaiveDoubleSum)
 {
     // Float arithmetic through log2(n) stages: a few float roundings, well below 1e-5.
-    const Size sizes[] = {{1, 1}, {1, 7}, {7, 1}, {3, 5}, {16, 9}, {17, 19}, {23, 4}};
+    const Size sizes[] = { { 1, 1 }, { 1, 7 }, { 7, 1 }, { 3, 5 }, { 16, 9 }, { 17, 19 }, { 23, 4 } };
     for (const Size& size : sizes) {
         const ComplexImage x = random_complex(size, 11);
-        const double error =
-            relative_l2(cglib::fft_2d(x, DiscreteFourier2D::FORWARD), naive_transform(x, DiscreteFourier2D::FORWARD));
+        const double error
+            = relative_l2(cglib::fft_2d(x, DiscreteFourier2D::FORWARD), naive_transform(x, DiscreteFourier2D::FORWARD));
         EXPECT_LT(error, 2e-6) << "size " << name(size);
     }
 }
 
 TEST(FFT, ForwardThenInverseIsIdentity)
 {
-    const Size sizes[] = {{1, 1}, {1, 7}, {7, 1}, {2, 2}, {3, 5}, {16, 16}, {31, 17}, {127, 128}, {384, 384}, {707, 9}, {1021, 3}};
+    const Size sizes[] = { { 1, 1 }, { 1, 7 }, { 7, 1 }, { 2, 2 }, { 3, 5 }, { 16, 16 }, { 31, 17 }, { 127, 128 },
+        { 384, 384 }, { 707, 9 }, { 1021, 3 } };
     for (const Size& size : sizes) {
         const ComplexImage x = random_complex(size, 12);
-        const ComplexImage back =
-            cglib::fft_2d(cglib::fft_2d(x, DiscreteFourier2D::FORWARD), DiscreteFourier2D::INVERSE);
+        const ComplexImage back
+            = cglib::fft_2d(cglib::fft_2d(x, DiscreteFourier2D::FORWARD), DiscreteFourier2D::INVERSE);
         EXPECT_LT(relative_l2(back, x), 1e-5) << "size " << name(size);
     }
 }
@@ -394,6 +399,7 @@ TEST(Mystery, RealPartTransformsBackToTheSpectrum)
     // spectrum is that of a real image and that forward and inverse agree on it.
     const ComplexImage spectrum = load_mystery();
     const Image grey = Image::complex_to_image(DiscreteFourier2D::transform(spectrum), Image::GREY);
-    const ComplexImage again = DiscreteFourier2D::transform(Image::image_to_complex(grey, Image::GREY), DiscreteFourier2D::FORWARD);
+    const ComplexImage again
+        = DiscreteFourier2D::transform(Image::image_to_complex(grey, Image::GREY), DiscreteFourier2D::FORWARD);
     EXPECT_LT(relative_l2(again, spectrum), 1e-5);
 }

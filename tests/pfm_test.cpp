@@ -56,8 +56,8 @@ float float_from_bits(std::uint32_t bits)
 // big-endian byte is ' ' (0x20), which a careless reader skips as header white space.
 Image awkward_image()
 {
-    const float values[] = {1.0f, -2.5f, 1e-40f, 3.0e38f, float_from_bits(0x3f80000au), float_from_bits(0x20345678u),
-                            0.0f, -0.0f, 0.1f, 7.0f, -1e-3f, 65504.0f, 1.5f, 2.5f, 3.5f, 4.5f, 5.5f, 6.5f};
+    const float values[] = { 1.0f, -2.5f, 1e-40f, 3.0e38f, float_from_bits(0x3f80000au), float_from_bits(0x20345678u),
+        0.0f, -0.0f, 0.1f, 7.0f, -1e-3f, 65504.0f, 1.5f, 2.5f, 3.5f, 4.5f, 5.5f, 6.5f };
     Image image(3, 2);
     size_t i = 0;
     for (int y = 0; y < 2; ++y)
@@ -74,8 +74,8 @@ void expect_same_bits(const Image& a, const Image& b, int channels)
         for (int x = 0; x < a.width(); ++x)
             for (int c = 0; c < channels; ++c) {
                 const float u = a.pixel(x, y)[c], v = b.pixel(x, y)[c];
-                EXPECT_EQ(std::memcmp(&u, &v, 4), 0) << "pixel (" << x << ", " << y << ") channel " << c << ": " << u
-                                                     << " vs " << v;
+                EXPECT_EQ(std::memcmp(&u, &v, 4), 0)
+                    << "pixel (" << x << ", " << y << ") channel " << c << ": " << u << " vs " << v;
             }
 }
 
@@ -117,7 +117,7 @@ TEST(PFM, ColourRoundTripBigEndian)
 
 TEST(PFM, GreyRoundTripInBothByteOrders)
 {
-    for (auto order : {cglib::PfmByteOrder::LittleEndian, cglib::PfmByteOrder::BigEndian}) {
+    for (auto order : { cglib::PfmByteOrder::LittleEndian, cglib::PfmByteOrder::BigEndian }) {
         const auto path = scratch_dir() / "grey.pfm";
         Image grey = awkward_image();
         for (auto& p : grey.pixels())
@@ -148,7 +148,7 @@ TEST(PFM, WrittenRowsGoBottomToTopInTheRequestedByteOrder)
 
 TEST(PFM, ReadsHandMadeColourFileInBothByteOrders)
 {
-    for (bool little : {true, false}) {
+    for (bool little : { true, false }) {
         // 2x2, stored bottom row first: bottom (1,2,3) (4,5,6), top (7,8,9) (10,11,12).
         std::string bytes = std::string("PF\n2 2\n") + (little ? "-1.000000" : "1") + "\n";
         for (int v = 1; v <= 12; ++v)
@@ -168,7 +168,7 @@ TEST(PFM, ReadsHandMadeColourFileInBothByteOrders)
 TEST(PFM, ReadsHandMadeGreyFileIntoAllColourChannels)
 {
     std::string bytes = "Pf 3 1 -2.5 ";
-    for (float v : {0.25f, -4.0f, 1e30f})
+    for (float v : { 0.25f, -4.0f, 1e30f })
         bytes += float_bytes(v, true);
     const auto path = scratch_dir() / "grey.pfm";
     write_bytes(path, bytes);
@@ -214,20 +214,62 @@ TEST(PFM, RejectsMissingFile)
     EXPECT_THROW(cglib::read_pfm(path.string()), std::runtime_error);
 }
 
-TEST(PFM, RejectsEmptyFile) { expect_rejected("", "not a PFM file"); }
-TEST(PFM, RejectsWrongMagic) { expect_rejected("P6\n2 2\n255\n", "not a PFM file"); }
-TEST(PFM, RejectsMagicWithoutSeparator) { expect_rejected("PF2 2\n-1\n", "not a PFM file"); }
-TEST(PFM, RejectsZeroWidth) { expect_rejected("PF\n0 2\n-1\n", "width must be positive"); }
-TEST(PFM, RejectsZeroHeight) { expect_rejected("PF\n2 0\n-1\n", "height must be positive"); }
-TEST(PFM, RejectsNegativeWidth) { expect_rejected("PF\n-2 2\n-1\n", "width is not a positive integer"); }
-TEST(PFM, RejectsNegativeHeight) { expect_rejected("Pf\n2 -2\n-1\n", "height is not a positive integer"); }
-TEST(PFM, RejectsNonNumericSize) { expect_rejected("PF\n2x 2\n-1\n", "width is not a positive integer"); }
-TEST(PFM, RejectsMissingSize) { expect_rejected("PF\n2", "height is not a positive integer"); }
-TEST(PFM, RejectsZeroScale) { expect_rejected("PF\n1 1\n0\n" + std::string(12, 'a'), "scale must be finite and non-zero"); }
-TEST(PFM, RejectsNegativeZeroScale) { expect_rejected("PF\n1 1\n-0.0\n" + std::string(12, 'a'), "scale must be finite and non-zero"); }
-TEST(PFM, RejectsNonNumericScale) { expect_rejected("PF\n1 1\nabc\n" + std::string(12, 'a'), "scale is not a number"); }
-TEST(PFM, RejectsInfiniteScale) { expect_rejected("PF\n1 1\n1e999\n" + std::string(12, 'a'), "scale"); }
-TEST(PFM, RejectsHeaderWithoutFinalWhiteSpace) { expect_rejected("PF\n1 1\n-1", "does not end in white space"); }
+TEST(PFM, RejectsEmptyFile)
+{
+    expect_rejected("", "not a PFM file");
+}
+TEST(PFM, RejectsWrongMagic)
+{
+    expect_rejected("P6\n2 2\n255\n", "not a PFM file");
+}
+TEST(PFM, RejectsMagicWithoutSeparator)
+{
+    expect_rejected("PF2 2\n-1\n", "not a PFM file");
+}
+TEST(PFM, RejectsZeroWidth)
+{
+    expect_rejected("PF\n0 2\n-1\n", "width must be positive");
+}
+TEST(PFM, RejectsZeroHeight)
+{
+    expect_rejected("PF\n2 0\n-1\n", "height must be positive");
+}
+TEST(PFM, RejectsNegativeWidth)
+{
+    expect_rejected("PF\n-2 2\n-1\n", "width is not a positive integer");
+}
+TEST(PFM, RejectsNegativeHeight)
+{
+    expect_rejected("Pf\n2 -2\n-1\n", "height is not a positive integer");
+}
+TEST(PFM, RejectsNonNumericSize)
+{
+    expect_rejected("PF\n2x 2\n-1\n", "width is not a positive integer");
+}
+TEST(PFM, RejectsMissingSize)
+{
+    expect_rejected("PF\n2", "height is not a positive integer");
+}
+TEST(PFM, RejectsZeroScale)
+{
+    expect_rejected("PF\n1 1\n0\n" + std::string(12, 'a'), "scale must be finite and non-zero");
+}
+TEST(PFM, RejectsNegativeZeroScale)
+{
+    expect_rejected("PF\n1 1\n-0.0\n" + std::string(12, 'a'), "scale must be finite and non-zero");
+}
+TEST(PFM, RejectsNonNumericScale)
+{
+    expect_rejected("PF\n1 1\nabc\n" + std::string(12, 'a'), "scale is not a number");
+}
+TEST(PFM, RejectsInfiniteScale)
+{
+    expect_rejected("PF\n1 1\n1e999\n" + std::string(12, 'a'), "scale");
+}
+TEST(PFM, RejectsHeaderWithoutFinalWhiteSpace)
+{
+    expect_rejected("PF\n1 1\n-1", "does not end in white space");
+}
 
 TEST(PFM, RejectsSizesAboveTheLimit)
 {

@@ -38,11 +38,11 @@ int main(int argc, char** argv)
         const Image image = Image::load(image_path);
         if (image.width() == image.height() || is_power_of_two(image.width()) || is_power_of_two(image.height())) {
             std::fprintf(stderr, "make_mystery: %s: size %dx%d must be neither square nor a power of two\n",
-                         image_path.c_str(), image.width(), image.height());
+                image_path.c_str(), image.width(), image.height());
             return 1;
         }
-        const ComplexImage spectrum =
-            cglib::fft_2d(Image::image_to_complex(image, Image::GREY), DiscreteFourier2D::FORWARD);
+        const ComplexImage spectrum
+            = cglib::fft_2d(Image::image_to_complex(image, Image::GREY), DiscreteFourier2D::FORWARD);
         cglib::write_pfm(Image::complex_to_image(spectrum, Image::SPECTRUM), output_path);
         std::printf("wrote the %dx%d spectrum to %s\n", spectrum.width, spectrum.height, output_path.c_str());
         return 0;

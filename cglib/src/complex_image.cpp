@@ -13,11 +13,10 @@ namespace {
 
 void check_consistent(const ComplexImage& data)
 {
-    if (data.width < 0 || data.height < 0 ||
-        data.values.size() != static_cast<size_t>(data.width) * static_cast<size_t>(data.height))
-        throw std::invalid_argument("complex image of " + std::to_string(data.width) + "x" +
-                                    std::to_string(data.height) + " holds " + std::to_string(data.values.size()) +
-                                    " numbers instead of width * height");
+    if (data.width < 0 || data.height < 0
+        || data.values.size() != static_cast<size_t>(data.width) * static_cast<size_t>(data.height))
+        throw std::invalid_argument("complex image of " + std::to_string(data.width) + "x" + std::to_string(data.height)
+            + " holds " + std::to_string(data.values.size()) + " numbers instead of width * height");
 }
 
 // The linear value whose sRGB encoding is `v`: `Image::save` encodes linear light to sRGB,
@@ -42,12 +41,12 @@ Image grey_image(int width, int height, const std::vector<double>& levels)
 ComplexImage::ComplexImage(int width, int height)
 {
     if (width < 0 || height < 0)
-        throw std::invalid_argument("complex image size must not be negative, got " + std::to_string(width) + "x" +
-                                    std::to_string(height));
+        throw std::invalid_argument(
+            "complex image size must not be negative, got " + std::to_string(width) + "x" + std::to_string(height));
     const auto count = static_cast<unsigned long long>(width) * static_cast<unsigned long long>(height);
     if (count > std::numeric_limits<size_t>::max() / sizeof(std::complex<float>))
-        throw std::invalid_argument("complex image size " + std::to_string(width) + "x" + std::to_string(height) +
-                                    " is too large");
+        throw std::invalid_argument(
+            "complex image size " + std::to_string(width) + "x" + std::to_string(height) + " is too large");
     this->width = width;
     this->height = height;
     values.assign(static_cast<size_t>(count), std::complex<float>(0.0f, 0.0f));
@@ -71,11 +70,11 @@ ComplexImage Image::image_to_complex(const Image& image, ComplexEncoding encodin
     for (size_t i = 0; i < data.values.size(); ++i) {
         const glm::vec4& p = image.pixels()[i];
         if (encoding == SPECTRUM) {
-            data.values[i] = {p.r, p.g};
+            data.values[i] = { p.r, p.g };
         } else {
             const bool grey = p.r == p.g && p.g == p.b;
             const double luminance = 0.2126 * p.r + 0.7152 * p.g + 0.0722 * p.b;
-            data.values[i] = {grey ? p.r : static_cast<float>(luminance), 0.0f};
+            data.values[i] = { grey ? p.r : static_cast<float>(luminance), 0.0f };
         }
     }
     return data;

@@ -70,7 +70,7 @@ int smooth_length_at_least(int n)
 {
     for (int length = std::max(n, 1);; ++length) {
         int rest = length;
-        for (int p : {2, 3, 5})
+        for (int p : { 2, 3, 5 })
             while (rest % p == 0)
                 rest /= p;
         if (rest == 1)
@@ -94,11 +94,12 @@ struct Stage {
     int m = 0;
     int stride = 0;
     std::vector<float> twiddle_re, twiddle_im; // w^{p k} at [(k - 1) * m + p], k >= 1
-    std::vector<float> root_re, root_im;       // e^{sign 2 pi i q / r} at [q], q in [0, r)
+    std::vector<float> root_re, root_im; // e^{sign 2 pi i q / r} at [q], q in [0, r)
 };
 
 // Multiplies the `count` numbers at (re, im) by (wr, wi) and stores them at (out_re, out_im).
-CGLIB_VECTOR_CLONES void store_rotated(const float* re, const float* im, float wr, float wi, float* out_re, float* out_im, int count)
+CGLIB_VECTOR_CLONES void store_rotated(
+    const float* re, const float* im, float wr, float wi, float* out_re, float* out_im, int count)
 {
     for (int t = 0; t < count; ++t) {
         const float a = re[t], b = im[t];
@@ -112,10 +113,8 @@ CGLIB_VECTOR_CLONES void store_rotated(const float* re, const float* im, float w
 // (Stockham ping-pong), and only restrict parameters let the compiler vectorise these
 // loops without run-time overlap checks, of which it allows only a few per loop.
 CGLIB_VECTOR_CLONES void butterflies_2(const float* CGLIB_RESTRICT a0r, const float* CGLIB_RESTRICT a0i,
-                                       const float* CGLIB_RESTRICT a1r, const float* CGLIB_RESTRICT a1i,
-                                       float* CGLIB_RESTRICT y0r, float* CGLIB_RESTRICT y0i,
-                                       float* CGLIB_RESTRICT y1r, float* CGLIB_RESTRICT y1i, float w1r, float w1i,
-                                       int count)
+    const float* CGLIB_RESTRICT a1r, const float* CGLIB_RESTRICT a1i, float* CGLIB_RESTRICT y0r,
+    float* CGLIB_RESTRICT y0i, float* CGLIB_RESTRICT y1r, float* CGLIB_RESTRICT y1i, float w1r, float w1i, int count)
 {
     for (int t = 0; t < count; ++t) {
         const float sr = a0r[t] + a1r[t], si = a0i[t] + a1i[t];
@@ -133,14 +132,11 @@ struct Twiddles3 {
 };
 
 CGLIB_VECTOR_CLONES void butterflies_4(const float* CGLIB_RESTRICT a0r, const float* CGLIB_RESTRICT a0i,
-                                       const float* CGLIB_RESTRICT a1r, const float* CGLIB_RESTRICT a1i,
-                                       const float* CGLIB_RESTRICT a2r, const float* CGLIB_RESTRICT a2i,
-                                       const float* CGLIB_RESTRICT a3r, const float* CGLIB_RESTRICT a3i,
-                                       float* CGLIB_RESTRICT y0r, float* CGLIB_RESTRICT y0i,
-                                       float* CGLIB_RESTRICT y1r, float* CGLIB_RESTRICT y1i,
-                                       float* CGLIB_RESTRICT y2r, float* CGLIB_RESTRICT y2i,
-                                       float* CGLIB_RESTRICT y3r, float* CGLIB_RESTRICT y3i, Twiddles3 w, float sign,
-                                       int count)
+    const float* CGLIB_RESTRICT a1r, const float* CGLIB_RESTRICT a1i, const float* CGLIB_RESTRICT a2r,
+    const float* CGLIB_RESTRICT a2i, const float* CGLIB_RESTRICT a3r, const float* CGLIB_RESTRICT a3i,
+    float* CGLIB_RESTRICT y0r, float* CGLIB_RESTRICT y0i, float* CGLIB_RESTRICT y1r, float* CGLIB_RESTRICT y1i,
+    float* CGLIB_RESTRICT y2r, float* CGLIB_RESTRICT y2i, float* CGLIB_RESTRICT y3r, float* CGLIB_RESTRICT y3i,
+    Twiddles3 w, float sign, int count)
 {
     for (int t = 0; t < count; ++t) {
         const float s02r = a0r[t] + a2r[t], s02i = a0i[t] + a2i[t];
@@ -168,12 +164,9 @@ struct Twiddles2 {
 };
 
 CGLIB_VECTOR_CLONES void butterflies_3(const float* CGLIB_RESTRICT a0r, const float* CGLIB_RESTRICT a0i,
-                                       const float* CGLIB_RESTRICT a1r, const float* CGLIB_RESTRICT a1i,
-                                       const float* CGLIB_RESTRICT a2r, const float* CGLIB_RESTRICT a2i,
-                                       float* CGLIB_RESTRICT y0r, float* CGLIB_RESTRICT y0i,
-                                       float* CGLIB_RESTRICT y1r, float* CGLIB_RESTRICT y1i,
-                                       float* CGLIB_RESTRICT y2r, float* CGLIB_RESTRICT y2i, Twiddles2 w, float sign,
-                                       int count)
+    const float* CGLIB_RESTRICT a1r, const float* CGLIB_RESTRICT a1i, const float* CGLIB_RESTRICT a2r,
+    const float* CGLIB_RESTRICT a2i, float* CGLIB_RESTRICT y0r, float* CGLIB_RESTRICT y0i, float* CGLIB_RESTRICT y1r,
+    float* CGLIB_RESTRICT y1i, float* CGLIB_RESTRICT y2r, float* CGLIB_RESTRICT y2i, Twiddles2 w, float sign, int count)
 {
     const float h = sign * static_cast<float>(std::sqrt(3.0) / 2.0); // Im e^{sign 2 pi i / 3}
     for (int t = 0; t < count; ++t) {
@@ -193,7 +186,7 @@ CGLIB_VECTOR_CLONES void butterflies_3(const float* CGLIB_RESTRICT a0r, const fl
 
 // The accumulation of the generic odd radix: y += a * c over `count` floats.
 CGLIB_VECTOR_CLONES void add_rotated(const float* CGLIB_RESTRICT ar, const float* CGLIB_RESTRICT ai, float cr, float ci,
-                                     float* CGLIB_RESTRICT yr, float* CGLIB_RESTRICT yi, int count)
+    float* CGLIB_RESTRICT yr, float* CGLIB_RESTRICT yi, int count)
 {
     for (int t = 0; t < count; ++t) {
         const float a = ar[t], b = ai[t];
@@ -220,15 +213,15 @@ void run_stage(const Stage& s, int sign, Batch x, Batch y, int width)
 
         if (r == 2) {
             butterflies_2(in_re(0), in_im(0), in_re(1), in_im(1), out_re(0), out_im(0), out_re(1), out_im(1), tw_re(1),
-                          tw_im(1), count);
+                tw_im(1), count);
         } else if (r == 4) {
             butterflies_4(in_re(0), in_im(0), in_re(1), in_im(1), in_re(2), in_im(2), in_re(3), in_im(3), out_re(0),
-                          out_im(0), out_re(1), out_im(1), out_re(2), out_im(2), out_re(3), out_im(3),
-                          {tw_re(1), tw_im(1), tw_re(2), tw_im(2), tw_re(3), tw_im(3)}, static_cast<float>(sign), count);
+                out_im(0), out_re(1), out_im(1), out_re(2), out_im(2), out_re(3), out_im(3),
+                { tw_re(1), tw_im(1), tw_re(2), tw_im(2), tw_re(3), tw_im(3) }, static_cast<float>(sign), count);
         } else if (r == 3) {
             butterflies_3(in_re(0), in_im(0), in_re(1), in_im(1), in_re(2), in_im(2), out_re(0), out_im(0), out_re(1),
-                          out_im(1), out_re(2), out_im(2), {tw_re(1), tw_im(1), tw_re(2), tw_im(2)},
-                          static_cast<float>(sign), count);
+                out_im(1), out_re(2), out_im(2), { tw_re(1), tw_im(1), tw_re(2), tw_im(2) }, static_cast<float>(sign),
+                count);
         } else {
             // Any odd prime radix: the O(r^2) DFT of the r inputs, one output at a time,
             // accumulated in the output row and then rotated by its twiddle factor.
@@ -253,7 +246,9 @@ void run_stage(const Stage& s, int sign, Batch x, Batch y, int width)
 class BatchTransform
 {
 public:
-    BatchTransform(int n, int sign) : m_n(n), m_sign(sign)
+    BatchTransform(int n, int sign)
+        : m_n(n)
+        , m_sign(sign)
     {
         const std::vector<int> factors = prime_factors(n);
         if (!factors.empty() && factors.back() > largest_direct_radix)
@@ -362,7 +357,7 @@ private:
             }
         }
         std::vector<float> sr(m_convolution->scratch_floats(1)), si(sr.size());
-        m_convolution->run({kr.data(), ki.data()}, {sr.data(), si.data()}, 1);
+        m_convolution->run({ kr.data(), ki.data() }, { sr.data(), si.data() }, 1);
         const float inverse_l = 1.0f / static_cast<float>(l);
         for (float& v : kr)
             v *= inverse_l;
@@ -377,21 +372,21 @@ private:
         const int n = m_n;
         const int l = m_convolution->length();
         const size_t w = static_cast<size_t>(width);
-        Batch a{scratch.re, scratch.im};
-        Batch inner{scratch.re + static_cast<size_t>(l) * w, scratch.im + static_cast<size_t>(l) * w};
+        Batch a { scratch.re, scratch.im };
+        Batch inner { scratch.re + static_cast<size_t>(l) * w, scratch.im + static_cast<size_t>(l) * w };
         for (int j = 0; j < n; ++j)
             store_rotated(data.re + j * w, data.im + j * w, m_chirp_re[static_cast<size_t>(j)],
-                          m_chirp_im[static_cast<size_t>(j)], a.re + j * w, a.im + j * w, width);
+                m_chirp_im[static_cast<size_t>(j)], a.re + j * w, a.im + j * w, width);
         std::fill(a.re + n * w, a.re + l * w, 0.0f);
         std::fill(a.im + n * w, a.im + l * w, 0.0f);
         m_convolution->run(a, inner, width);
         for (int k = 0; k < l; ++k)
             store_rotated(a.re + k * w, a.im + k * w, m_kernel_re[static_cast<size_t>(k)],
-                          m_kernel_im[static_cast<size_t>(k)], a.re + k * w, a.im + k * w, width);
+                m_kernel_im[static_cast<size_t>(k)], a.re + k * w, a.im + k * w, width);
         m_inverse_convolution->run(a, inner, width);
         for (int k = 0; k < n; ++k)
             store_rotated(a.re + k * w, a.im + k * w, m_chirp_re[static_cast<size_t>(k)],
-                          m_chirp_im[static_cast<size_t>(k)], data.re + k * w, data.im + k * w, width);
+                m_chirp_im[static_cast<size_t>(k)], data.re + k * w, data.im + k * w, width);
     }
 
     int m_n;
@@ -408,10 +403,10 @@ struct WorkBuffers {
 
     void reserve(size_t data_floats, size_t scratch_floats)
     {
-        for (auto* v : {&data_re, &data_im})
+        for (auto* v : { &data_re, &data_im })
             if (v->size() < data_floats)
                 v->resize(data_floats);
-        for (auto* v : {&scratch_re, &scratch_im})
+        for (auto* v : { &scratch_re, &scratch_im })
             if (v->size() < scratch_floats)
                 v->resize(scratch_floats);
     }
@@ -433,11 +428,10 @@ inline float checkerboard(long long x, long long y)
 
 ComplexImage fft_2d(const ComplexImage& input, DiscreteFourier2D::Direction direction)
 {
-    if (input.width < 0 || input.height < 0 ||
-        input.values.size() != static_cast<size_t>(input.width) * static_cast<size_t>(input.height))
-        throw std::invalid_argument("fft_2d: input of " + std::to_string(input.width) + "x" +
-                                    std::to_string(input.height) + " holds " + std::to_string(input.values.size()) +
-                                    " numbers");
+    if (input.width < 0 || input.height < 0
+        || input.values.size() != static_cast<size_t>(input.width) * static_cast<size_t>(input.height))
+        throw std::invalid_argument("fft_2d: input of " + std::to_string(input.width) + "x"
+            + std::to_string(input.height) + " holds " + std::to_string(input.values.size()) + " numbers");
     const int width = input.width;
     const int height = input.height;
     ComplexImage output(width, height);
@@ -468,12 +462,13 @@ ComplexImage fft_2d(const ComplexImage& input, DiscreteFourier2D::Direction dire
                 work.data_im[static_cast<size_t>(x) * count + b] = f * row[x].imag();
             }
         }
-        along_x.run({work.data_re.data(), work.data_im.data()}, {work.scratch_re.data(), work.scratch_im.data()},
-                    count);
+        along_x.run(
+            { work.data_re.data(), work.data_im.data() }, { work.scratch_re.data(), work.scratch_im.data() }, count);
         for (int b = 0; b < count; ++b) {
             std::complex<float>* row = &output.values[(static_cast<size_t>(y0) + b) * row_length];
             for (int x = 0; x < width; ++x)
-                row[x] = {work.data_re[static_cast<size_t>(x) * count + b], work.data_im[static_cast<size_t>(x) * count + b]};
+                row[x] = { work.data_re[static_cast<size_t>(x) * count + b],
+                    work.data_im[static_cast<size_t>(x) * count + b] };
         }
     });
 
@@ -491,14 +486,14 @@ ComplexImage fft_2d(const ComplexImage& input, DiscreteFourier2D::Direction dire
                 work.data_im[static_cast<size_t>(y) * count + b] = row[b].imag();
             }
         }
-        along_y.run({work.data_re.data(), work.data_im.data()}, {work.scratch_re.data(), work.scratch_im.data()},
-                    count);
+        along_y.run(
+            { work.data_re.data(), work.data_im.data() }, { work.scratch_re.data(), work.scratch_im.data() }, count);
         for (int y = 0; y < height; ++y) {
             std::complex<float>* row = &output.values[static_cast<size_t>(y) * row_length + x0];
             for (int b = 0; b < count; ++b) {
                 const float f = scale * (forward ? 1.0f : checkerboard(x0 + b, y));
-                row[b] = {f * work.data_re[static_cast<size_t>(y) * count + b],
-                          f * work.data_im[static_cast<size_t>(y) * count + b]};
+                row[b] = { f * work.data_re[static_cast<size_t>(y) * count + b],
+                    f * work.data_im[static_cast<size_t>(y) * count + b] };
             }
         }
     });

@@ -39,6 +39,6 @@ public:
     /// computed separably: first along every row, then along every column, O(MN (M + N)).
     /// An empty input gives an empty result. Throws `std::invalid_argument` if
     /// `input.values` does not hold `width * height` numbers.
-    static ComplexImage transform(const ComplexImage& input, Direction direction = INVERSE,
-                                  Accumulation accumulation = DOUBLE);
+    static ComplexImage transform(
+        const ComplexImage& input, Direction direction = INVERSE, Accumulation accumulation = DOUBLE);
 };
