@@ -304,14 +304,44 @@ TEST(Fourier, CosineLandsOnTwoMirroredPeaks)
     }
 }
 
+TEST(Fourier, PhasesStayExactForLongSignals)
+{
+    // A delta at the last index of a prime length M = 8191 has the spectrum
+    // e^{-2 pi i m0 (k/M - 1/2)} / sqrt(M): phases m0 k reach 6.7e7, beyond what a float
+    // angle holds (24 bits), so only exactly reduced twiddle factors get every coefficient.
+    const int M = 8191;
+    const long long m0 = M - 1;
+    for (const Method& method : methods)
+        for (const Size& size : { Size { M, 1 }, Size { 1, M } }) {
+            ComplexImage x(size.width, size.height);
+            x.values[static_cast<size_t>(m0)] = 1.0f;
+            const ComplexImage X = method.transform(x, DiscreteFourier2D::FORWARD);
+            const double amplitude = 1.0 / std::sqrt(double(M));
+            double worst = 0.0;
+            long long worst_k = 0;
+            for (long long k = 0; k < M; ++k) {
+                // m0 (k/M - 1/2) = m0 (2k - M) / (2M), reduced modulo 1 turn in integers.
+                const long long turns = (((m0 * (2 * k - M)) % (2LL * M)) + 2LL * M) % (2LL * M);
+                const std::complex<double> expected = std::polar(amplitude, -pi * double(turns) / M);
+                const double error = std::abs(std::complex<double>(X.values[static_cast<size_t>(k)]) - expected);
+                if (error > worst) {
+                    worst = error;
+                    worst_k = k;
+                }
+            }
+            EXPECT_LT(worst / amplitude, 1e-5) << method.name << " size " << name(size) << " coefficient " << worst_k;
+        }
+}
+
 // ---- the fast transform ------------------------------------------------------------------
 
 TEST(FFT, AgreesWithTheSeparableDft)
 {
-    // Powers of two, smooth sizes, primes up to the largest direct radix (13), and sizes
-    // with large prime factors that take Bluestein's path (17, 41, 101, 211, 1021).
-    const Size sizes[] = { { 1, 1 }, { 2, 1 }, { 1, 16 }, { 8, 4 }, { 12, 45 }, { 7, 11 }, { 13, 26 }, { 17, 3 },
-        { 41, 11 }, { 101, 7 }, { 3, 211 }, { 1021, 2 }, { 64, 60 }, { 384, 384 } };
+    // Powers of two, smooth sizes, primes up to the largest direct radix (13) and their
+    // product 1001, and sizes with large prime factors that take Bluestein's path (17, 41,
+    // 101, 211, 1021).
+    const Size sizes[] = { { 1, 1 }, { 2, 1 }, { 1, 16 }, { 8, 4 }, { 12, 45 }, { 7, 11 }, { 13, 26 }, { 1001, 2 },
+        { 17, 3 }, { 41, 11 }, { 101, 7 }, { 3, 211 }, { 1021, 2 }, { 64, 60 }, { 384, 384 } };
     for (const Size& size : sizes)
         for (Direction direction : { DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE }) {
             const ComplexImage x = random_complex(size, 10);
