@@ -39,6 +39,8 @@ constexpr double pi = 3.14159265358979323846;
 // block of columns is gathered from the image, and a batch of the longest signals (a
 // Bluestein length of a few thousand, ping-pong buffers included) stays within L2.
 constexpr int batch_signals = 8;
+// The longest 1D transform, as many as the largest image has pixels.
+constexpr int max_length = 1 << 28;
 // Primes up to this are radices of the mixed-radix transform; a larger prime factor makes
 // the O(p^2) butterfly slower than Bluestein's three transforms of a smooth length.
 constexpr int largest_direct_radix = 13;
@@ -437,6 +439,10 @@ ComplexImage fft_2d(const ComplexImage& input, DiscreteFourier2D::Direction dire
     ComplexImage output(width, height);
     if (input.empty())
         return output;
+    // Bluestein's padded length 2n - 1 and the plan's index arithmetic stay in int below this.
+    if (width > max_length || height > max_length)
+        throw std::invalid_argument("fft_2d: size " + std::to_string(width) + "x" + std::to_string(height)
+            + " exceeds the limit of 2^28 per side");
 
     // Forward (1) = unitary DFT of the input times (-1)^(x+y); inverse (2) = (-1)^(x+y)
     // times the unitary inverse DFT. The factor 1/sqrt(MN) is applied once, at the end.

@@ -20,7 +20,7 @@ namespace cglib {
 /// The centred, unitary 2D transform (1) (`FORWARD`) or (2) (`INVERSE`) of `input`,
 /// computed with fast 1D transforms along rows and columns on `thread_count()` threads.
 /// An empty input gives an empty result. Throws `std::invalid_argument` if `input.values`
-/// does not hold `width * height` numbers.
+/// does not hold `width * height` numbers or a side is longer than 2^28.
 ComplexImage fft_2d(const ComplexImage& input, DiscreteFourier2D::Direction direction);
 
 } // namespace cglib
