@@ -3,3 +3,8 @@
 # make_skeleton: the students' exercise file from the reference solution.
 add_executable(make_skeleton make_skeleton.cpp)
 target_link_libraries(make_skeleton PRIVATE cglib_warnings)
+
+# make_mystery: the shipped spectrum assets/mystery.pfm from a secret image. Like every
+# tool that makes a shipped asset, it uses only the framework, never the exercise file.
+add_executable(make_mystery make_mystery.cpp)
+target_link_libraries(make_mystery PRIVATE cglib::cglib cglib_warnings)
