@@ -31,6 +31,7 @@ include(CglibWarnings)
 
 add_subdirectory(cglib)
 add_subdirectory(04_bvh)
+add_subdirectory(tools)
 
 if(CGLIB_BUILD_TESTS)
   enable_testing()

@@ -7,6 +7,7 @@ add_library(cglib STATIC
   src/kernel_arguments.cpp
   src/parallel.cpp
   src/pfm.cpp
+  src/scene_loader.cpp
 )
 add_library(cglib::cglib ALIAS cglib)
 target_include_directories(cglib PUBLIC
@@ -14,7 +15,7 @@ target_include_directories(cglib PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cglib
   PUBLIC glm::glm Threads::Threads
-  PRIVATE PkgConfig::OIIO $<BUILD_INTERFACE:cglib_warnings>)
+  PRIVATE PkgConfig::OIIO TinyGLTF::TinyGLTF $<BUILD_INTERFACE:cglib_warnings>)
 target_compile_features(cglib PUBLIC cxx_std_17)
 # The source tree is the last place asset_paths.cpp looks for assets/.
 set_source_files_properties(src/asset_paths.cpp PROPERTIES

@@ -1,0 +1,66 @@
+/// \file
+/// `Scene` and `load_scene`: a glTF 2.0 file (.gltf or .glb) as a triangle soup and a camera.
+#pragma once
+
+#include <cglib/rt/triangle_soup.h>
+
+#include <glm/vec3.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+/// A perspective camera in world space, as a glTF file defines it.
+struct SceneCamera {
+    glm::vec3 eye;              ///< the camera's position
+    glm::vec3 target;           ///< a point it looks at (one unit in front of `eye`)
+    glm::vec3 up;               ///< unit vector, perpendicular to the view direction
+    float vertical_fov_degrees; ///< full opening angle from the bottom to the top edge
+};
+
+/// What a scene file holds for rendering: every triangle in world space, the file's first
+/// perspective camera (if it has one), and warnings about what was skipped.
+struct Scene {
+    TriangleSoup soup;
+    std::optional<SceneCamera> camera;
+    /// One line each, starting with the file's path, e.g.
+    /// "hall.glb: skipped 3 triangles with NaN or infinite vertex positions".
+    std::vector<std::string> warnings;
+};
+
+namespace cglib {
+
+/// The largest number of triangles `load_scene` accepts, so that a small file that
+/// instances a mesh very often cannot exhaust the memory.
+constexpr std::size_t max_scene_triangles = 50'000'000;
+
+/// Loads a glTF 2.0 file (text `.gltf` or binary `.glb`, recognised by its content) with
+/// tinygltf and flattens the default scene (scene 0 if the file names none; all root nodes
+/// if it has no scenes) into world-space triangles:
+/// - every TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN primitive (strips and fans become
+///   triangles); POINTS and LINES primitives are skipped with a warning;
+/// - the node hierarchy with matrix or TRS transforms; a mesh used by several nodes is
+///   instanced once per node; a transform with negative determinant flips the winding;
+/// - positions and normals of any component type (normalised integers included),
+///   interleaved buffer views (byteStride), sparse accessors, indices of every unsigned
+///   type, or none;
+/// - normals from the file, transformed by the inverse transpose; flat normals where the
+///   file has none or a normal is not usable;
+/// - the base colour factor of each material (textures are never loaded); primitives
+///   without a material get a default grey one.
+///
+/// Triangles with NaN or infinite positions, with vertex indices beyond the positions, or
+/// with zero area are skipped and counted in `Scene::warnings`.
+///
+/// External files may only be named by relative URIs that stay inside the file's folder;
+/// absolute paths, `file:` and other schemes and `..` are refused before any file is
+/// opened. Every offset, stride and count is checked against its buffer before a byte is
+/// read.
+///
+/// Throws `std::runtime_error` with the message "PATH: problem" (tinygltf's own error text
+/// passed on) if the file cannot be read, is not valid glTF, refers to missing or too
+/// short buffers, accessors or nodes out of range, has a cyclic node graph, or would hold
+/// more than `max_scene_triangles` triangles.
+Scene load_scene(const std::string& path);
+
+} // namespace cglib

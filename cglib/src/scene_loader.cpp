@@ -1,0 +1,899 @@
+// load_scene: a glTF 2.0 file through tinygltf into a world-space triangle soup.
+//
+// Sections: errors and warnings · reading the file · external URIs · accessors ·
+//           node graph · primitives · camera · load_scene
+//
+// tinygltf parses the JSON and loads the buffers; it checks little of what the accessors
+// say about them. Everything here therefore checks each offset, stride and count against
+// its buffer before reading a byte, in 64-bit arithmetic that cannot overflow.
+#include <cglib/rt/scene.h>
+
+#include <tiny_gltf.h>
+
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace cglib {
+namespace {
+
+// =========================================================================================
+// Errors and warnings
+// =========================================================================================
+
+/// A problem with the file; `load_scene` prefixes the path.
+struct BadFile : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+[[noreturn]] void fail(const std::string& problem) { throw BadFile(problem); }
+
+/// tinygltf separates its messages by newlines; one line reads better in an error.
+std::string one_line(const std::string& text)
+{
+    std::string line;
+    std::istringstream lines(text);
+    std::string part;
+    while (std::getline(lines, part)) {
+        if (part.empty())
+            continue;
+        if (!line.empty())
+            line += "; ";
+        line += part;
+    }
+    return line;
+}
+
+/// Counts of what was skipped, turned into warnings at the end.
+struct SkipCounts {
+    std::size_t non_finite = 0;
+    std::size_t index_out_of_range = 0;
+    std::size_t degenerate = 0;
+    std::size_t trailing_indices = 0;
+    std::size_t non_triangle_primitives = 0;
+    std::size_t primitives_without_positions = 0;
+    std::size_t missing_materials = 0;
+    std::size_t unusable_normal_accessors = 0;
+};
+
+// =========================================================================================
+// Reading the file
+// =========================================================================================
+
+std::vector<unsigned char> read_file(const std::string& path)
+{
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error))
+        fail(std::filesystem::exists(path, error) ? "not a regular file" : "no such file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        fail("cannot open the file");
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    if (size < 0)
+        fail("cannot read the file");
+    // tinygltf takes sizes as unsigned int, and a GLB header cannot describe more.
+    if (static_cast<unsigned long long>(size) > UINT_MAX)
+        fail("the file is larger than 4 GiB, the limit of glTF");
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
+    in.seekg(0, std::ios::beg);
+    if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size))
+        fail("cannot read the file");
+    return bytes;
+}
+
+// =========================================================================================
+// External URIs
+// =========================================================================================
+//
+// tinygltf resolves a buffer or image URI by joining it to the base folder (and then to
+// "."), and asks its file-system callbacks whether the result exists. cglib's callbacks see
+// the joined path, recover the URI from it, and refuse it before any file is opened if it
+// could name a file outside the glTF file's folder. The search in "." (the working
+// folder) is never allowed.
+
+struct UriPolicy {
+    std::string base_dir;     ///< the glTF file's folder, absolute, ending in '/'
+    std::string refused_uri;  ///< the first URI refused, if any
+    std::string refusal;      ///< why it was refused
+};
+
+/// Why a URI (already percent-decoded) must not be opened, or "" if it may.
+std::string why_refused(const std::string& uri)
+{
+    if (uri.empty())
+        return "it is empty";
+    if (uri.find('\0') != std::string::npos)
+        return "it contains a NUL byte";
+    if (uri.find('\\') != std::string::npos)
+        return "it contains a backslash";
+    if (uri.front() == '/')
+        return "it is an absolute path";
+    // A scheme is letters, digits, '+', '-', '.' before the first ':' (data: URIs never
+    // get here, tinygltf decodes them itself). This also refuses Windows drive letters.
+    const std::size_t colon = uri.find(':');
+    if (colon != std::string::npos && std::isalpha(static_cast<unsigned char>(uri[0]))) {
+        const std::string scheme = uri.substr(0, colon);
+        const bool is_scheme = std::all_of(scheme.begin(), scheme.end(), [](char c) {
+            return std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.';
+        });
+        if (is_scheme) {
+            std::string lower = scheme;
+            std::transform(lower.begin(), lower.end(), lower.begin(),
+                           [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
+            return lower == "file" ? "file: URIs are not allowed"
+                                   : "it has the scheme '" + scheme + ":' (only relative file names are allowed)";
+        }
+    }
+    // Walk the path's components: ".." may not climb above the file's folder.
+    int depth = 0;
+    std::size_t start = 0;
+    while (start <= uri.size()) {
+        const std::size_t end = std::min(uri.find('/', start), uri.size());
+        const std::string component = uri.substr(start, end - start);
+        if (component == "..") {
+            if (--depth < 0)
+                return "it leaves the file's folder";
+        } else if (!component.empty() && component != ".") {
+            ++depth;
+        }
+        start = end + 1;
+    }
+    return "";
+}
+
+std::string expand_file_path(const std::string& joined, void* user_data)
+{
+    auto* policy = static_cast<UriPolicy*>(user_data);
+    if (joined.compare(0, policy->base_dir.size(), policy->base_dir) != 0)
+        return ""; // the search in the working folder
+    const std::string uri = joined.substr(policy->base_dir.size());
+    const std::string reason = why_refused(uri);
+    if (reason.empty())
+        return joined;
+    if (policy->refused_uri.empty()) {
+        policy->refused_uri = uri;
+        policy->refusal = reason;
+    }
+    return "";
+}
+
+bool file_exists(const std::string& path, void*)
+{
+    std::error_code error;
+    return !path.empty() && std::filesystem::is_regular_file(path, error);
+}
+
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user_data)
+{
+    auto* policy = static_cast<UriPolicy*>(user_data);
+    if (path.empty() || path.compare(0, policy->base_dir.size(), policy->base_dir) != 0 ||
+        !why_refused(path.substr(policy->base_dir.size())).empty()) {
+        if (err)
+            *err += "refused to open '" + path + "'";
+        return false;
+    }
+    try {
+        *out = read_file(path);
+    } catch (const BadFile& e) {
+        if (err)
+            *err += e.what();
+        return false;
+    }
+    return true;
+}
+
+bool refuse_writing(std::string* err, const std::string&, const std::vector<unsigned char>&, void*)
+{
+    if (err)
+        *err += "cglib never writes while loading";
+    return false;
+}
+
+// Textures are never needed: images are neither decoded nor required.
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*)
+{
+    return true;
+}
+
+// =========================================================================================
+// Accessors
+// =========================================================================================
+
+std::size_t component_size(int component_type)
+{
+    switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return 2;
+    case TINYGLTF_COMPONENT_TYPE_INT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+        return 4;
+    case TINYGLTF_COMPONENT_TYPE_DOUBLE:
+        return 8;
+    default:
+        return 0;
+    }
+}
+
+bool is_unsigned_index_type(int component_type)
+{
+    return component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+           component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
+           component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+}
+
+/// One component at `p`, converted to double; normalised integers map to [0, 1] or [-1, 1]
+/// as glTF defines.
+double read_component(const unsigned char* p, int component_type, bool normalized)
+{
+    switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        std::int8_t v;
+        std::memcpy(&v, p, 1);
+        return normalized ? std::max(v / 127.0, -1.0) : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
+        std::uint8_t v;
+        std::memcpy(&v, p, 1);
+        return normalized ? v / 255.0 : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        std::int16_t v;
+        std::memcpy(&v, p, 2);
+        return normalized ? std::max(v / 32767.0, -1.0) : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        std::uint16_t v;
+        std::memcpy(&v, p, 2);
+        return normalized ? v / 65535.0 : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_INT: {
+        std::int32_t v;
+        std::memcpy(&v, p, 4);
+        return normalized ? std::max(v / 2147483647.0, -1.0) : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        std::uint32_t v;
+        std::memcpy(&v, p, 4);
+        return normalized ? v / 4294967295.0 : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float v;
+        std::memcpy(&v, p, 4);
+        return v;
+    }
+    default: {
+        double v;
+        std::memcpy(&v, p, 8);
+        return v;
+    }
+    }
+}
+
+/// Where `count` elements of `element_size` bytes, `stride` bytes apart, lie in a buffer
+/// view, after checking that all of them lie inside the view and the view inside its buffer.
+struct ElementSpan {
+    const unsigned char* first = nullptr;
+    std::size_t stride = 0;
+};
+
+ElementSpan checked_span(const tinygltf::Model& model, long long view_index, long long byte_offset, std::size_t count,
+                         std::size_t element_size, bool use_view_stride, const std::string& what)
+{
+    if (view_index < 0 || static_cast<unsigned long long>(view_index) >= model.bufferViews.size())
+        fail(what + ": buffer view " + std::to_string(view_index) + " does not exist");
+    const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(view_index)];
+    const std::string view_name = "buffer view " + std::to_string(view_index);
+    if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size())
+        fail(view_name + ": buffer " + std::to_string(view.buffer) + " does not exist");
+    const std::vector<unsigned char>& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
+    if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
+        fail(view_name + " (bytes " + std::to_string(view.byteOffset) + " to " +
+             std::to_string(static_cast<unsigned long long>(view.byteOffset) + view.byteLength) +
+             ") does not fit in buffer " + std::to_string(view.buffer) + " of " + std::to_string(data.size()) +
+             " bytes");
+    std::size_t stride = element_size;
+    if (use_view_stride && view.byteStride != 0) {
+        if (view.byteStride < element_size)
+            fail(what + ": byteStride " + std::to_string(view.byteStride) + " of " + view_name +
+                 " is smaller than an element (" + std::to_string(element_size) + " bytes)");
+        stride = view.byteStride;
+    }
+    if (byte_offset < 0)
+        fail(what + ": negative byteOffset");
+    const auto offset = static_cast<unsigned long long>(byte_offset);
+    if (count > 0) {
+        // The last element ends at offset + (count-1) * stride + element_size, which must
+        // not pass the view's end; the divisions keep the arithmetic from overflowing.
+        const unsigned long long length = view.byteLength;
+        const bool fits = offset <= length && element_size <= length - offset &&
+                          (count - 1) <= (length - offset - element_size) / stride;
+        if (!fits)
+            fail(what + ": " + std::to_string(count) + " elements of " + std::to_string(element_size) +
+                 " bytes (stride " + std::to_string(stride) + ") from byte " + std::to_string(offset) +
+                 " do not fit in " + view_name + " of " + std::to_string(length) + " bytes");
+    }
+    return {data.data() + view.byteOffset + offset, stride};
+}
+
+/// All `count` x `components` values of an accessor as doubles, sparse substitution
+/// applied. `what` names the accessor in error messages.
+std::vector<double> read_accessor(const tinygltf::Model& model, int accessor_index, const std::string& what,
+                                  bool apply_normalized = true)
+{
+    if (accessor_index < 0 || static_cast<std::size_t>(accessor_index) >= model.accessors.size())
+        fail(what + ": accessor " + std::to_string(accessor_index) + " does not exist");
+    const tinygltf::Accessor& accessor = model.accessors[static_cast<std::size_t>(accessor_index)];
+    const std::string name = what + " (accessor " + std::to_string(accessor_index) + ")";
+    const int components_signed = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type));
+    const std::size_t size = component_size(accessor.componentType);
+    if (components_signed <= 0 || size == 0)
+        fail(name + ": unknown type or component type");
+    const auto components = static_cast<std::size_t>(components_signed);
+    // Matrix columns are padded to 4 bytes in glTF; no mesh attribute used here is a matrix.
+    if (accessor.type == TINYGLTF_TYPE_MAT2 || accessor.type == TINYGLTF_TYPE_MAT3 ||
+        accessor.type == TINYGLTF_TYPE_MAT4)
+        fail(name + ": matrix accessors are not vertex data");
+    const std::size_t element_size = components * size;
+    const std::size_t count = accessor.count;
+    const bool normalized = apply_normalized && accessor.normalized; // indices are never normalised
+
+    // Without a buffer view the values are zeros (to be replaced by sparse values); the
+    // count is then not backed by data, so bound it before allocating.
+    if (accessor.bufferView < 0 && count > 3 * max_scene_triangles)
+        fail(name + ": " + std::to_string(count) + " elements without a buffer view is more than cglib accepts");
+    std::vector<double> values;
+    if (accessor.bufferView < 0) {
+        values.assign(count * components, 0.0);
+    } else {
+        const ElementSpan span = checked_span(model, accessor.bufferView, static_cast<long long>(accessor.byteOffset),
+                                              count, element_size, true, name);
+        values.resize(count * components);
+        for (std::size_t i = 0; i < count; ++i) {
+            const unsigned char* element = span.first + i * span.stride;
+            for (std::size_t c = 0; c < components; ++c)
+                values[i * components + c] = read_component(element + c * size, accessor.componentType, normalized);
+        }
+    }
+
+    if (accessor.sparse.isSparse) {
+        const auto& sparse = accessor.sparse;
+        if (sparse.count < 0)
+            fail(name + ": negative sparse count");
+        const auto sparse_count = static_cast<std::size_t>(sparse.count);
+        if (!is_unsigned_index_type(sparse.indices.componentType))
+            fail(name + ": sparse indices must be unsigned byte, short or int");
+        const std::size_t index_size = component_size(sparse.indices.componentType);
+        const ElementSpan indices = checked_span(model, sparse.indices.bufferView, sparse.indices.byteOffset,
+                                                 sparse_count, index_size, false, name + " sparse indices");
+        const ElementSpan substitutes = checked_span(model, sparse.values.bufferView, sparse.values.byteOffset,
+                                                     sparse_count, element_size, false, name + " sparse values");
+        for (std::size_t s = 0; s < sparse_count; ++s) {
+            const double target = read_component(indices.first + s * indices.stride, sparse.indices.componentType,
+                                                 false);
+            if (target >= static_cast<double>(count))
+                fail(name + ": sparse index " + std::to_string(static_cast<unsigned long long>(target)) +
+                     " is beyond its " + std::to_string(count) + " elements");
+            const auto i = static_cast<std::size_t>(target);
+            for (std::size_t c = 0; c < components; ++c)
+                values[i * components + c] = read_component(substitutes.first + s * substitutes.stride + c * size,
+                                                            accessor.componentType, normalized);
+        }
+    }
+    return values;
+}
+
+const tinygltf::Accessor& accessor_at(const tinygltf::Model& model, int index, const std::string& what)
+{
+    if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size())
+        fail(what + ": accessor " + std::to_string(index) + " does not exist");
+    return model.accessors[static_cast<std::size_t>(index)];
+}
+
+// =========================================================================================
+// Node graph
+// =========================================================================================
+
+/// The node's transform relative to its parent: `matrix` (column-major) if given, else
+/// translation * rotation * scale.
+glm::dmat4 local_transform(const tinygltf::Node& node, int index)
+{
+    const std::string name = "node " + std::to_string(index);
+    if (!node.matrix.empty()) {
+        if (node.matrix.size() != 16)
+            fail(name + ": matrix has " + std::to_string(node.matrix.size()) + " numbers instead of 16");
+        return glm::make_mat4(node.matrix.data());
+    }
+    glm::dmat4 transform(1.0);
+    if (!node.translation.empty()) {
+        if (node.translation.size() != 3)
+            fail(name + ": translation has " + std::to_string(node.translation.size()) + " numbers instead of 3");
+        transform = glm::translate(transform, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+    }
+    if (!node.rotation.empty()) {
+        if (node.rotation.size() != 4)
+            fail(name + ": rotation has " + std::to_string(node.rotation.size()) + " numbers instead of 4");
+        // glTF stores (x, y, z, w); glm's constructor takes w first.
+        const glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+        const double length = glm::length(q);
+        if (!(length > 0.0) || !std::isfinite(length))
+            fail(name + ": rotation is not a unit quaternion");
+        transform = transform * glm::mat4_cast(q / length);
+    }
+    if (!node.scale.empty()) {
+        if (node.scale.size() != 3)
+            fail(name + ": scale has " + std::to_string(node.scale.size()) + " numbers instead of 3");
+        transform = glm::scale(transform, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
+    }
+    return transform;
+}
+
+/// A node reached by the traversal, with its world transform.
+struct NodeInstance {
+    int node;
+    glm::dmat4 world;
+};
+
+/// The nodes of the scene to show in depth-first order (parents before children, children
+/// in file order), each with its world transform. Throws on indices out of range, on a
+/// cycle and on a node reached twice (glTF nodes form disjoint trees; allowing a node twice
+/// would let a small file instance a subtree exponentially often).
+std::vector<NodeInstance> scene_nodes(const tinygltf::Model& model)
+{
+    const std::size_t node_count = model.nodes.size();
+    std::vector<int> roots;
+    if (!model.scenes.empty()) {
+        int scene = model.defaultScene;
+        if (scene < 0)
+            scene = 0; // a file without a default scene shows scene 0
+        if (static_cast<std::size_t>(scene) >= model.scenes.size())
+            fail("the default scene " + std::to_string(scene) + " does not exist (the file has " +
+                 std::to_string(model.scenes.size()) + ")");
+        roots = model.scenes[static_cast<std::size_t>(scene)].nodes;
+        for (int root : roots)
+            if (root < 0 || static_cast<std::size_t>(root) >= node_count)
+                fail("scene " + std::to_string(scene) + " names node " + std::to_string(root) +
+                     ", which does not exist");
+    } else {
+        // No scenes at all: show every node that is no other node's child.
+        std::vector<char> is_child(node_count, 0);
+        for (const tinygltf::Node& node : model.nodes)
+            for (int child : node.children)
+                if (child >= 0 && static_cast<std::size_t>(child) < node_count)
+                    is_child[static_cast<std::size_t>(child)] = 1;
+        for (std::size_t n = 0; n < node_count; ++n)
+            if (!is_child[n])
+                roots.push_back(static_cast<int>(n));
+    }
+
+    std::vector<int> parent_of(node_count, -1);
+    std::vector<char> reached(node_count, 0);
+    std::vector<std::size_t> instance_of(node_count, 0);
+    std::vector<NodeInstance> instances;
+    struct Pending {
+        int node;
+        int parent;
+    };
+    std::vector<Pending> stack;
+    for (auto root = roots.rbegin(); root != roots.rend(); ++root)
+        stack.push_back({*root, -1});
+    while (!stack.empty()) {
+        const Pending pending = stack.back();
+        stack.pop_back();
+        const auto n = static_cast<std::size_t>(pending.node);
+        if (reached[n]) {
+            for (int ancestor = pending.parent; ancestor != -1; ancestor = parent_of[static_cast<std::size_t>(ancestor)])
+                if (ancestor == pending.node)
+                    fail("the node graph has a cycle through node " + std::to_string(pending.node));
+            fail("node " + std::to_string(pending.node) + " is reached twice (glTF nodes must form trees)");
+        }
+        reached[n] = 1;
+        parent_of[n] = pending.parent;
+        const tinygltf::Node& node = model.nodes[n];
+        const glm::dmat4 local = local_transform(node, pending.node);
+        const glm::dmat4 world =
+            pending.parent < 0 ? local : instances[instance_of[static_cast<std::size_t>(pending.parent)]].world * local;
+        instance_of[n] = instances.size();
+        instances.push_back({pending.node, world});
+        for (auto child = node.children.rbegin(); child != node.children.rend(); ++child) {
+            if (*child < 0 || static_cast<std::size_t>(*child) >= node_count)
+                fail("node " + std::to_string(pending.node) + " has child " + std::to_string(*child) +
+                     ", which does not exist");
+            stack.push_back({*child, pending.node});
+        }
+    }
+    return instances;
+}
+
+// =========================================================================================
+// Primitives
+// =========================================================================================
+
+/// A primitive decoded once from its accessors and then instanced by every node that uses
+/// its mesh.
+struct DecodedPrimitive {
+    std::vector<glm::dvec3> positions;
+    std::vector<glm::dvec3> normals; ///< empty: flat normals are computed
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    int material = -1; ///< index into the file's materials, -1 for none
+    std::size_t index_out_of_range = 0;
+    std::size_t trailing_indices = 0;
+};
+
+std::vector<glm::dvec3> read_vec3s(const tinygltf::Model& model, int accessor_index, const std::string& what)
+{
+    if (accessor_at(model, accessor_index, what).type != TINYGLTF_TYPE_VEC3)
+        fail(what + " (accessor " + std::to_string(accessor_index) + ") is not of type VEC3");
+    const std::vector<double> values = read_accessor(model, accessor_index, what);
+    std::vector<glm::dvec3> vectors(values.size() / 3);
+    for (std::size_t i = 0; i < vectors.size(); ++i)
+        vectors[i] = glm::dvec3(values[3 * i], values[3 * i + 1], values[3 * i + 2]);
+    return vectors;
+}
+
+std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int accessor_index, const std::string& what)
+{
+    const tinygltf::Accessor& accessor = accessor_at(model, accessor_index, what);
+    if (accessor.type != TINYGLTF_TYPE_SCALAR)
+        fail(what + " (accessor " + std::to_string(accessor_index) + ") is not of type SCALAR");
+    if (!is_unsigned_index_type(accessor.componentType))
+        fail(what + " (accessor " + std::to_string(accessor_index) +
+             ") must be unsigned byte, unsigned short or unsigned int");
+    const std::vector<double> values = read_accessor(model, accessor_index, what, false);
+    std::vector<std::uint32_t> indices(values.size());
+    std::transform(values.begin(), values.end(), indices.begin(),
+                   [](double v) { return static_cast<std::uint32_t>(v); });
+    return indices;
+}
+
+DecodedPrimitive decode_primitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
+                                  const std::string& name, SkipCounts& skipped)
+{
+    DecodedPrimitive decoded;
+    decoded.material = primitive.material;
+    switch (primitive.mode) {
+    case TINYGLTF_MODE_TRIANGLES:
+    case TINYGLTF_MODE_TRIANGLE_STRIP:
+    case TINYGLTF_MODE_TRIANGLE_FAN:
+        break;
+    case TINYGLTF_MODE_POINTS:
+    case TINYGLTF_MODE_LINE:
+    case TINYGLTF_MODE_LINE_LOOP:
+    case TINYGLTF_MODE_LINE_STRIP:
+        ++skipped.non_triangle_primitives;
+        return decoded;
+    default:
+        fail(name + ": unsupported primitive mode " + std::to_string(primitive.mode));
+    }
+
+    const auto position = primitive.attributes.find("POSITION");
+    if (position == primitive.attributes.end()) {
+        ++skipped.primitives_without_positions;
+        return decoded;
+    }
+    decoded.positions = read_vec3s(model, position->second, name + " POSITION");
+
+    const auto normal = primitive.attributes.find("NORMAL");
+    if (normal != primitive.attributes.end()) {
+        const tinygltf::Accessor& accessor = accessor_at(model, normal->second, name + " NORMAL");
+        if (accessor.type == TINYGLTF_TYPE_VEC3 && accessor.count == decoded.positions.size())
+            decoded.normals = read_vec3s(model, normal->second, name + " NORMAL");
+        else
+            ++skipped.unusable_normal_accessors;
+    }
+
+    std::vector<std::uint32_t> indices;
+    if (primitive.indices >= 0) {
+        indices = read_indices(model, primitive.indices, name + " indices");
+    } else {
+        indices.resize(decoded.positions.size());
+        for (std::size_t i = 0; i < indices.size(); ++i)
+            indices[i] = static_cast<std::uint32_t>(i);
+    }
+
+    const std::size_t n = indices.size();
+    auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        const std::size_t vertex_count = decoded.positions.size();
+        if (a >= vertex_count || b >= vertex_count || c >= vertex_count)
+            ++decoded.index_out_of_range;
+        else
+            decoded.triangles.push_back({a, b, c});
+    };
+    if (primitive.mode == TINYGLTF_MODE_TRIANGLES) {
+        decoded.triangles.reserve(n / 3);
+        for (std::size_t i = 0; i + 2 < n; i += 3)
+            add(indices[i], indices[i + 1], indices[i + 2]);
+        decoded.trailing_indices = n % 3;
+    } else if (n < 3) {
+        decoded.trailing_indices = n;
+    } else if (primitive.mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+        // Every second triangle of a strip is reversed so that all keep the same winding.
+        for (std::size_t i = 0; i + 2 < n; ++i)
+            if (i % 2 == 0)
+                add(indices[i], indices[i + 1], indices[i + 2]);
+            else
+                add(indices[i + 1], indices[i], indices[i + 2]);
+    } else {
+        for (std::size_t i = 1; i + 1 < n; ++i)
+            add(indices[i], indices[i + 1], indices[0]);
+    }
+    return decoded;
+}
+
+bool is_finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+/// Appends the triangles of one primitive, transformed by `world`, to the soup.
+void instance_primitive(const DecodedPrimitive& primitive, const glm::dmat4& world, int material_id,
+                        TriangleSoup& soup, SkipCounts& skipped)
+{
+    const glm::dmat3 linear(world);
+    const double determinant = glm::determinant(linear);
+    const bool flip = determinant < 0.0; // a mirror: keep counter-clockwise seen from the front
+    const bool invertible = determinant != 0.0 && std::isfinite(determinant);
+    const glm::dmat3 normal_matrix = invertible ? glm::transpose(glm::inverse(linear)) : glm::dmat3(0.0);
+
+    skipped.index_out_of_range += primitive.index_out_of_range;
+    skipped.trailing_indices += primitive.trailing_indices;
+    for (const auto& corners : primitive.triangles) {
+        std::array<std::uint32_t, 3> c = corners;
+        if (flip)
+            std::swap(c[1], c[2]);
+        std::array<glm::vec3, 3> p;
+        bool finite = true;
+        for (int k = 0; k < 3; ++k) {
+            p[k] = glm::vec3(world * glm::dvec4(primitive.positions[c[k]], 1.0));
+            finite = finite && is_finite(p[k]);
+        }
+        if (!finite) {
+            ++skipped.non_finite;
+            continue;
+        }
+        // The face normal of the float vertices that are stored, computed in double.
+        const glm::dvec3 p0(p[0]);
+        const glm::dvec3 face = glm::cross(glm::dvec3(p[1]) - p0, glm::dvec3(p[2]) - p0);
+        const double face_length = glm::length(face);
+        if (!(face_length > 0.0) || !std::isfinite(face_length)) {
+            ++skipped.degenerate;
+            continue;
+        }
+        const glm::vec3 flat(face / face_length);
+        for (int k = 0; k < 3; ++k) {
+            soup.vertices.push_back(p[k]);
+            glm::vec3 n = flat;
+            if (!primitive.normals.empty() && invertible) {
+                const glm::dvec3 transformed = normal_matrix * primitive.normals[c[k]];
+                const double length = glm::length(transformed);
+                if (length > 0.0 && std::isfinite(length))
+                    n = glm::vec3(transformed / length);
+            }
+            soup.normals.push_back(n);
+        }
+        soup.material_ids.push_back(material_id);
+    }
+}
+
+// =========================================================================================
+// Camera
+// =========================================================================================
+
+/// The camera of a node, or nothing (with a warning) if it cannot be used.
+std::optional<SceneCamera> node_camera(const tinygltf::Model& model, const NodeInstance& instance,
+                                       std::vector<std::string>& warnings)
+{
+    const int index = model.nodes[static_cast<std::size_t>(instance.node)].camera;
+    const std::string name = "camera " + std::to_string(index) + " of node " + std::to_string(instance.node);
+    if (static_cast<std::size_t>(index) >= model.cameras.size()) {
+        warnings.push_back(name + " does not exist; ignored");
+        return std::nullopt;
+    }
+    const tinygltf::Camera& camera = model.cameras[static_cast<std::size_t>(index)];
+    if (camera.type != "perspective") {
+        warnings.push_back(name + " is " + (camera.type.empty() ? "of no type" : camera.type) +
+                           ", only perspective cameras are used; ignored");
+        return std::nullopt;
+    }
+    const double yfov = camera.perspective.yfov;
+    if (!(yfov > 0.0 && yfov < glm::pi<double>())) {
+        warnings.push_back(name + " has a vertical field of view of " + std::to_string(yfov) +
+                           " radians, outside (0, pi); ignored");
+        return std::nullopt;
+    }
+    // glTF cameras look down their local -Z with +Y up.
+    const glm::dvec3 eye(instance.world * glm::dvec4(0.0, 0.0, 0.0, 1.0));
+    const glm::dmat3 linear(instance.world);
+    const glm::dvec3 forward = linear * glm::dvec3(0.0, 0.0, -1.0);
+    const glm::dvec3 up_hint = linear * glm::dvec3(0.0, 1.0, 0.0);
+    const double forward_length = glm::length(forward);
+    const glm::dvec3 direction = forward / forward_length;
+    const glm::dvec3 up_orthogonal = up_hint - glm::dot(up_hint, direction) * direction;
+    const double up_length = glm::length(up_orthogonal);
+    const glm::vec3 eye_f(eye);
+    const glm::vec3 target_f(eye + direction);
+    const glm::vec3 up_f(up_orthogonal / up_length);
+    if (!(forward_length > 0.0) || !(up_length > 1e-9 * forward_length) || !is_finite(eye_f) ||
+        !is_finite(target_f) || !is_finite(up_f)) {
+        warnings.push_back(name + " has a degenerate or non-finite transform; ignored");
+        return std::nullopt;
+    }
+    return SceneCamera{eye_f, target_f, up_f, static_cast<float>(glm::degrees(yfov))};
+}
+
+} // namespace
+// =========================================================================================
+// load_scene
+// =========================================================================================
+
+namespace {
+
+std::vector<Material> convert_materials(const tinygltf::Model& model)
+{
+    std::vector<Material> materials;
+    for (const tinygltf::Material& source : model.materials) {
+        Material material;
+        material.name = source.name;
+        const std::vector<double>& factor = source.pbrMetallicRoughness.baseColorFactor;
+        material.base_color = glm::vec3(1.0f); // glTF's default factor
+        if (factor.size() >= 3) {
+            const glm::vec3 color(glm::dvec3(factor[0], factor[1], factor[2]));
+            if (is_finite(color))
+                material.base_color = glm::clamp(color, 0.0f, 1.0f);
+        }
+        materials.push_back(material);
+    }
+    return materials;
+}
+
+void add_count_warning(std::vector<std::string>& warnings, std::size_t count, const std::string& text)
+{
+    if (count > 0)
+        warnings.push_back(std::to_string(count) + " " + text);
+}
+
+Scene load(const std::string& path)
+{
+    const std::vector<unsigned char> bytes = read_file(path);
+
+    UriPolicy policy;
+    std::error_code error;
+    std::filesystem::path folder = std::filesystem::absolute(std::filesystem::path(path), error).parent_path();
+    policy.base_dir = folder.lexically_normal().string();
+    if (policy.base_dir.empty() || policy.base_dir.back() != '/')
+        policy.base_dir += '/';
+
+    tinygltf::TinyGLTF gltf;
+    gltf.SetImageLoader(&skip_image, nullptr);
+    gltf.SetFsCallbacks({&file_exists, &expand_file_path, &read_whole_file, &refuse_writing, &policy});
+
+    tinygltf::Model model;
+    std::string err;
+    std::string warn;
+    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    bool loaded = false;
+    if (binary) {
+        loaded = gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+                                           policy.base_dir);
+    } else {
+        // tinygltf's JSON parser needs at least one byte to look at.
+        if (bytes.empty())
+            fail("the file is empty");
+        loaded = gltf.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                          static_cast<unsigned int>(bytes.size()), policy.base_dir);
+    }
+    if (!policy.refused_uri.empty() && !loaded)
+        fail("refused the external URI '" + policy.refused_uri + "': " + policy.refusal);
+    if (!loaded)
+        fail(err.empty() ? std::string("tinygltf could not load the file") : one_line(err));
+
+    Scene scene;
+    std::vector<std::string>& warnings = scene.warnings;
+    if (!policy.refused_uri.empty())
+        warnings.push_back("refused the external URI '" + policy.refused_uri + "': " + policy.refusal);
+    if (!err.empty())
+        warnings.push_back("tinygltf: " + one_line(err));
+    if (!warn.empty())
+        warnings.push_back("tinygltf: " + one_line(warn));
+
+    TriangleSoup& soup = scene.soup;
+    soup.materials = convert_materials(model);
+    int default_material = -1; // appended when a primitive needs it
+
+    SkipCounts skipped;
+    // Decoded on first use; a mesh instanced by many nodes is decoded once.
+    std::vector<std::vector<DecodedPrimitive>> decoded_meshes(model.meshes.size());
+    std::vector<char> is_decoded(model.meshes.size(), 0);
+
+    for (const NodeInstance& instance : scene_nodes(model)) {
+        const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(instance.node)];
+        if (node.camera >= 0 && !scene.camera)
+            scene.camera = node_camera(model, instance, warnings);
+        if (node.mesh < 0)
+            continue;
+        const auto mesh_index = static_cast<std::size_t>(node.mesh);
+        if (mesh_index >= model.meshes.size())
+            fail("node " + std::to_string(instance.node) + " uses mesh " + std::to_string(node.mesh) +
+                 ", which does not exist");
+        if (!is_decoded[mesh_index]) {
+            const tinygltf::Mesh& mesh = model.meshes[mesh_index];
+            for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
+                decoded_meshes[mesh_index].push_back(decode_primitive(
+                    model, mesh.primitives[p], "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p),
+                    skipped));
+            is_decoded[mesh_index] = 1;
+        }
+        for (const DecodedPrimitive& primitive : decoded_meshes[mesh_index]) {
+            if (primitive.triangles.size() > max_scene_triangles - soup.num_triangles())
+                fail("the scene has more than " + std::to_string(max_scene_triangles) +
+                     " triangles, more than cglib accepts");
+            int material_id = primitive.material;
+            if (material_id < 0 || static_cast<std::size_t>(material_id) >= model.materials.size()) {
+                if (material_id >= 0)
+                    ++skipped.missing_materials;
+                if (default_material < 0) {
+                    default_material = static_cast<int>(soup.materials.size());
+                    soup.materials.push_back(Material{"default", glm::vec3(0.8f)});
+                }
+                material_id = default_material;
+            }
+            instance_primitive(primitive, instance.world, material_id, soup, skipped);
+        }
+    }
+
+    add_count_warning(warnings, skipped.non_finite, "triangles with NaN or infinite vertex positions skipped");
+    add_count_warning(warnings, skipped.index_out_of_range, "triangles with vertex indices beyond the positions skipped");
+    add_count_warning(warnings, skipped.degenerate, "triangles with zero area skipped");
+    add_count_warning(warnings, skipped.trailing_indices, "indices after the last whole triangle ignored");
+    add_count_warning(warnings, skipped.non_triangle_primitives, "point or line primitives skipped (only triangles are kept)");
+    add_count_warning(warnings, skipped.primitives_without_positions, "primitives without POSITION skipped");
+    add_count_warning(warnings, skipped.missing_materials,
+                      "primitive instances name a material that does not exist; they use the default material");
+    add_count_warning(warnings, skipped.unusable_normal_accessors,
+                      "primitives have NORMAL data that does not match their positions; flat normals used");
+    for (std::string& warning : warnings)
+        warning = path + ": " + warning;
+    return scene;
+}
+
+} // namespace
+
+Scene load_scene(const std::string& path)
+{
+    try {
+        return load(path);
+    } catch (const BadFile& e) {
+        throw std::runtime_error(path + ": " + e.what());
+    } catch (const std::bad_alloc&) {
+        throw std::runtime_error(path + ": not enough memory to load the file");
+    } catch (const std::runtime_error&) {
+        throw;
+    } catch (const std::exception& e) {
+        // tinygltf's JSON parser may throw its own exceptions.
+        throw std::runtime_error(path + ": " + e.what());
+    }
+}
+
+} // namespace cglib
