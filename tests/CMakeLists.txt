@@ -23,3 +23,6 @@ function(cglib_add_test name)
 endfunction()
 
 cglib_add_test(image_test image_test.cpp)
+cglib_add_test(scene_loader_test scene_loader_test.cpp)
+add_dependencies(scene_loader_test make_scenes)
+target_compile_definitions(scene_loader_test PRIVATE CGLIB_MAKE_SCENES_PATH="$<TARGET_FILE:make_scenes>")

@@ -48,15 +48,19 @@ struct BadFile : std::runtime_error {
 
 [[noreturn]] void fail(const std::string& problem) { throw BadFile(problem); }
 
-/// tinygltf separates its messages by newlines; one line reads better in an error.
+/// tinygltf separates its messages by newlines; one line reads better in an error. Each
+/// message is cut short, since tinygltf quotes whole data URIs, which may be megabytes.
 std::string one_line(const std::string& text)
 {
+    constexpr std::size_t max_part = 240;
     std::string line;
     std::istringstream lines(text);
     std::string part;
     while (std::getline(lines, part)) {
         if (part.empty())
             continue;
+        if (part.size() > max_part)
+            part = part.substr(0, max_part) + "...";
         if (!line.empty())
             line += "; ";
         line += part;
@@ -341,10 +345,24 @@ ElementSpan checked_span(const tinygltf::Model& model, long long view_index, lon
     return {data.data() + view.byteOffset + offset, stride};
 }
 
+/// The most elements an accessor without a buffer view (all zeros, perhaps with sparse
+/// values) may have: such a count costs no bytes in the file, so it is bounded here.
+constexpr std::size_t max_elements_without_data = std::size_t(1) << 22;
+
+/// The most accessor elements one file may make cglib decode in all. Many accessors (or
+/// meshes) may name the same bytes, so a small file could otherwise demand any amount of
+/// memory; the shipped hall decodes about 0.6 million.
+constexpr std::size_t max_decoded_elements = std::size_t(1) << 27;
+
+/// How many accessor elements may still be decoded.
+struct DecodeBudget {
+    std::size_t elements_left = max_decoded_elements;
+};
+
 /// All `count` x `components` values of an accessor as doubles, sparse substitution
 /// applied. `what` names the accessor in error messages.
 std::vector<double> read_accessor(const tinygltf::Model& model, int accessor_index, const std::string& what,
-                                  bool apply_normalized = true)
+                                  DecodeBudget& budget, bool apply_normalized = true)
 {
     if (accessor_index < 0 || static_cast<std::size_t>(accessor_index) >= model.accessors.size())
         fail(what + ": accessor " + std::to_string(accessor_index) + " does not exist");
@@ -365,8 +383,12 @@ std::vector<double> read_accessor(const tinygltf::Model& model, int accessor_ind
 
     // Without a buffer view the values are zeros (to be replaced by sparse values); the
     // count is then not backed by data, so bound it before allocating.
-    if (accessor.bufferView < 0 && count > 3 * max_scene_triangles)
+    if (accessor.bufferView < 0 && count > max_elements_without_data)
         fail(name + ": " + std::to_string(count) + " elements without a buffer view is more than cglib accepts");
+    if (count > budget.elements_left)
+        fail(name + ": the file's accessors hold more than " + std::to_string(max_decoded_elements) +
+             " elements in all, more than cglib accepts");
+    budget.elements_left -= count;
     std::vector<double> values;
     if (accessor.bufferView < 0) {
         values.assign(count * components, 0.0);
@@ -537,26 +559,28 @@ std::vector<NodeInstance> scene_nodes(const tinygltf::Model& model)
 /// A primitive decoded once from its accessors and then instanced by every node that uses
 /// its mesh.
 struct DecodedPrimitive {
-    std::vector<glm::dvec3> positions;
-    std::vector<glm::dvec3> normals; ///< empty: flat normals are computed
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals; ///< empty: flat normals are computed
     std::vector<std::array<std::uint32_t, 3>> triangles;
     int material = -1; ///< index into the file's materials, -1 for none
     std::size_t index_out_of_range = 0;
     std::size_t trailing_indices = 0;
 };
 
-std::vector<glm::dvec3> read_vec3s(const tinygltf::Model& model, int accessor_index, const std::string& what)
+std::vector<glm::vec3> read_vec3s(const tinygltf::Model& model, int accessor_index, const std::string& what,
+                                  DecodeBudget& budget)
 {
     if (accessor_at(model, accessor_index, what).type != TINYGLTF_TYPE_VEC3)
         fail(what + " (accessor " + std::to_string(accessor_index) + ") is not of type VEC3");
-    const std::vector<double> values = read_accessor(model, accessor_index, what);
-    std::vector<glm::dvec3> vectors(values.size() / 3);
+    const std::vector<double> values = read_accessor(model, accessor_index, what, budget);
+    std::vector<glm::vec3> vectors(values.size() / 3);
     for (std::size_t i = 0; i < vectors.size(); ++i)
-        vectors[i] = glm::dvec3(values[3 * i], values[3 * i + 1], values[3 * i + 2]);
+        vectors[i] = glm::vec3(glm::dvec3(values[3 * i], values[3 * i + 1], values[3 * i + 2]));
     return vectors;
 }
 
-std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int accessor_index, const std::string& what)
+std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int accessor_index, const std::string& what,
+                                        DecodeBudget& budget)
 {
     const tinygltf::Accessor& accessor = accessor_at(model, accessor_index, what);
     if (accessor.type != TINYGLTF_TYPE_SCALAR)
@@ -564,7 +588,7 @@ std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int access
     if (!is_unsigned_index_type(accessor.componentType))
         fail(what + " (accessor " + std::to_string(accessor_index) +
              ") must be unsigned byte, unsigned short or unsigned int");
-    const std::vector<double> values = read_accessor(model, accessor_index, what, false);
+    const std::vector<double> values = read_accessor(model, accessor_index, what, budget, false);
     std::vector<std::uint32_t> indices(values.size());
     std::transform(values.begin(), values.end(), indices.begin(),
                    [](double v) { return static_cast<std::uint32_t>(v); });
@@ -572,7 +596,7 @@ std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int access
 }
 
 DecodedPrimitive decode_primitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
-                                  const std::string& name, SkipCounts& skipped)
+                                  const std::string& name, SkipCounts& skipped, DecodeBudget& budget)
 {
     DecodedPrimitive decoded;
     decoded.material = primitive.material;
@@ -596,20 +620,20 @@ DecodedPrimitive decode_primitive(const tinygltf::Model& model, const tinygltf::
         ++skipped.primitives_without_positions;
         return decoded;
     }
-    decoded.positions = read_vec3s(model, position->second, name + " POSITION");
+    decoded.positions = read_vec3s(model, position->second, name + " POSITION", budget);
 
     const auto normal = primitive.attributes.find("NORMAL");
     if (normal != primitive.attributes.end()) {
         const tinygltf::Accessor& accessor = accessor_at(model, normal->second, name + " NORMAL");
         if (accessor.type == TINYGLTF_TYPE_VEC3 && accessor.count == decoded.positions.size())
-            decoded.normals = read_vec3s(model, normal->second, name + " NORMAL");
+            decoded.normals = read_vec3s(model, normal->second, name + " NORMAL", budget);
         else
             ++skipped.unusable_normal_accessors;
     }
 
     std::vector<std::uint32_t> indices;
     if (primitive.indices >= 0) {
-        indices = read_indices(model, primitive.indices, name + " indices");
+        indices = read_indices(model, primitive.indices, name + " indices", budget);
     } else {
         indices.resize(decoded.positions.size());
         for (std::size_t i = 0; i < indices.size(); ++i)
@@ -666,7 +690,7 @@ void instance_primitive(const DecodedPrimitive& primitive, const glm::dmat4& wor
         std::array<glm::vec3, 3> p;
         bool finite = true;
         for (int k = 0; k < 3; ++k) {
-            p[k] = glm::vec3(world * glm::dvec4(primitive.positions[c[k]], 1.0));
+            p[k] = glm::vec3(world * glm::dvec4(glm::dvec3(primitive.positions[c[k]]), 1.0));
             finite = finite && is_finite(p[k]);
         }
         if (!finite) {
@@ -686,7 +710,7 @@ void instance_primitive(const DecodedPrimitive& primitive, const glm::dmat4& wor
             soup.vertices.push_back(p[k]);
             glm::vec3 n = flat;
             if (!primitive.normals.empty() && invertible) {
-                const glm::dvec3 transformed = normal_matrix * primitive.normals[c[k]];
+                const glm::dvec3 transformed = normal_matrix * glm::dvec3(primitive.normals[c[k]]);
                 const double length = glm::length(transformed);
                 if (length > 0.0 && std::isfinite(length))
                     n = glm::vec3(transformed / length);
@@ -823,11 +847,15 @@ Scene load(const std::string& path)
     int default_material = -1; // appended when a primitive needs it
 
     SkipCounts skipped;
-    // Decoded on first use; a mesh instanced by many nodes is decoded once.
+
+    // First pass: decode every mesh the scene uses (once, however often it is instanced),
+    // find the camera, and count the triangles before any is built.
+    const std::vector<NodeInstance> instances = scene_nodes(model);
     std::vector<std::vector<DecodedPrimitive>> decoded_meshes(model.meshes.size());
     std::vector<char> is_decoded(model.meshes.size(), 0);
-
-    for (const NodeInstance& instance : scene_nodes(model)) {
+    std::size_t candidate_triangles = 0;
+    DecodeBudget budget;
+    for (const NodeInstance& instance : instances) {
         const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(instance.node)];
         if (node.camera >= 0 && !scene.camera)
             scene.camera = node_camera(model, instance, warnings);
@@ -842,13 +870,26 @@ Scene load(const std::string& path)
             for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
                 decoded_meshes[mesh_index].push_back(decode_primitive(
                     model, mesh.primitives[p], "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p),
-                    skipped));
+                    skipped, budget));
             is_decoded[mesh_index] = 1;
         }
         for (const DecodedPrimitive& primitive : decoded_meshes[mesh_index]) {
-            if (primitive.triangles.size() > max_scene_triangles - soup.num_triangles())
+            if (primitive.triangles.size() > max_scene_triangles - candidate_triangles)
                 fail("the scene has more than " + std::to_string(max_scene_triangles) +
                      " triangles, more than cglib accepts");
+            candidate_triangles += primitive.triangles.size();
+        }
+    }
+
+    // Second pass: the triangles in world space.
+    soup.vertices.reserve(3 * candidate_triangles);
+    soup.normals.reserve(3 * candidate_triangles);
+    soup.material_ids.reserve(candidate_triangles);
+    for (const NodeInstance& instance : instances) {
+        const int mesh = model.nodes[static_cast<std::size_t>(instance.node)].mesh;
+        if (mesh < 0)
+            continue;
+        for (const DecodedPrimitive& primitive : decoded_meshes[static_cast<std::size_t>(mesh)]) {
             int material_id = primitive.material;
             if (material_id < 0 || static_cast<std::size_t>(material_id) >= model.materials.size()) {
                 if (material_id >= 0)
