@@ -446,6 +446,14 @@ TEST(SceneLoader, ReadsNormalizedIntegerPositions)
     EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{0, 0, 0}, {2, 0, 0}, {0, 2, 0}}));
 }
 
+TEST(SceneLoader, RequiredExtensionsThatOnlyChangeAppearanceAreAccepted)
+{
+    const Scene scene = load_json(triangle_file(
+        one_node + R"(, "extensionsUsed": ["KHR_mesh_quantization", "KHR_materials_unlit", "KHR_texture_transform"],
+                      "extensionsRequired": ["KHR_mesh_quantization", "KHR_materials_unlit", "KHR_texture_transform"])"));
+    EXPECT_EQ(scene.soup.num_triangles(), 1u);
+}
+
 TEST(SceneLoader, SparseAccessorReplacesValues)
 {
     // Base positions: a degenerate triangle; the sparse part moves vertex 2 to (0, 1, 0).
@@ -931,6 +939,24 @@ TEST(SceneLoaderBadFile, UriLeavingTheFilesFolderIsRefused)
     for (const char* uri : {"../outside.bin", "sub/../../outside.bin", "%2e%2e/outside.bin", "./../outside.bin"}) {
         SCOPED_TRACE(uri);
         expect_load_error(file_with_buffer_uri(cglib_test::scratch_dir(), uri), "it leaves the file's folder");
+    }
+}
+
+TEST(SceneLoaderBadFile, SymbolicLinkOutOfTheFolderIsRefused)
+{
+    const auto dir = cglib_test::scratch_dir();
+    const std::string path = file_with_buffer_uri(dir, "link.bin");
+    std::filesystem::create_symlink(dir / "outside.bin", dir / "inner" / "link.bin");
+    expect_load_error(path, "a symbolic link leads out of the file's folder");
+}
+
+TEST(SceneLoaderBadFile, RequiredExtensionThatChangesGeometry)
+{
+    for (const char* extension : {"KHR_draco_mesh_compression", "EXT_meshopt_compression", "EXT_mesh_gpu_instancing"}) {
+        SCOPED_TRACE(extension);
+        expect_json_error(triangle_file(one_node + R"(, "extensionsUsed": [")" + extension +
+                                        R"("], "extensionsRequired": [")" + extension + R"("])"),
+                          std::string("requires the extension ") + extension);
     }
 }
 

@@ -117,9 +117,10 @@ std::vector<unsigned char> read_file(const std::string& path)
 // folder) is never allowed.
 
 struct UriPolicy {
-    std::string base_dir;     ///< the glTF file's folder, absolute, ending in '/'
-    std::string refused_uri;  ///< the first URI refused, if any
-    std::string refusal;      ///< why it was refused
+    std::string base_dir;           ///< the glTF file's folder, absolute, ending in '/'
+    std::string canonical_base_dir; ///< the same with symbolic links resolved, ending in '/'
+    std::string refused_uri;        ///< the first URI refused, if any
+    std::string refusal;            ///< why it was refused
 };
 
 /// Why a URI (already percent-decoded) must not be opened, or "" if it may.
@@ -172,9 +173,18 @@ std::string expand_file_path(const std::string& joined, void* user_data)
     if (joined.compare(0, policy->base_dir.size(), policy->base_dir) != 0)
         return ""; // the search in the working folder
     const std::string uri = joined.substr(policy->base_dir.size());
-    const std::string reason = why_refused(uri);
-    if (reason.empty())
-        return joined;
+    std::string reason = why_refused(uri);
+    if (reason.empty()) {
+        // A symbolic link inside the folder may still lead out of it; resolving links reads
+        // only directory entries, never the file.
+        std::error_code error;
+        const std::filesystem::path target = std::filesystem::canonical(joined, error);
+        if (error)
+            return joined; // does not exist: tinygltf reports it as not found
+        if (target.string().compare(0, policy->canonical_base_dir.size(), policy->canonical_base_dir) == 0)
+            return joined;
+        reason = "a symbolic link leads out of the file's folder";
+    }
     if (policy->refused_uri.empty()) {
         policy->refused_uri = uri;
         policy->refusal = reason;
@@ -792,6 +802,20 @@ std::vector<Material> convert_materials(const tinygltf::Model& model)
     return materials;
 }
 
+/// Throws if the file requires an extension that changes geometry in a way cglib does not
+/// read (compressed or GPU-instanced meshes, for example). Material, texture and light
+/// extensions only change appearance beyond the base colour and are safe to ignore.
+void check_required_extensions(const tinygltf::Model& model)
+{
+    for (const std::string& extension : model.extensionsRequired) {
+        const bool supported = extension == "KHR_mesh_quantization" || extension == "KHR_lights_punctual" ||
+                               extension.rfind("KHR_materials_", 0) == 0 || extension.rfind("KHR_texture_", 0) == 0 ||
+                               extension.rfind("EXT_texture_", 0) == 0;
+        if (!supported)
+            fail("the file requires the extension " + extension + ", which cglib does not support");
+    }
+}
+
 void add_count_warning(std::vector<std::string>& warnings, std::size_t count, const std::string& text)
 {
     if (count > 0)
@@ -808,6 +832,9 @@ Scene load(const std::string& path)
     policy.base_dir = folder.lexically_normal().string();
     if (policy.base_dir.empty() || policy.base_dir.back() != '/')
         policy.base_dir += '/';
+    policy.canonical_base_dir = std::filesystem::canonical(folder, error).string();
+    if (policy.canonical_base_dir.empty() || policy.canonical_base_dir.back() != '/')
+        policy.canonical_base_dir += '/';
 
     tinygltf::TinyGLTF gltf;
     gltf.SetImageLoader(&skip_image, nullptr);
@@ -832,6 +859,8 @@ Scene load(const std::string& path)
         fail("refused the external URI '" + policy.refused_uri + "': " + policy.refusal);
     if (!loaded)
         fail(err.empty() ? std::string("tinygltf could not load the file") : one_line(err));
+
+    check_required_extensions(model);
 
     Scene scene;
     std::vector<std::string>& warnings = scene.warnings;
