@@ -582,6 +582,25 @@ std::vector<glm::vec3> read_vec3s(const tinygltf::Model& model, int accessor_ind
 {
     if (accessor_at(model, accessor_index, what).type != TINYGLTF_TYPE_VEC3)
         fail(what + " (accessor " + std::to_string(accessor_index) + ") is not of type VEC3");
+    const tinygltf::Accessor& accessor = model.accessors[static_cast<std::size_t>(accessor_index)];
+    if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && !accessor.sparse.isSparse &&
+        accessor.bufferView >= 0) {
+        // The common case, read directly: plain floats, checked like any other accessor.
+        const std::string name = what + " (accessor " + std::to_string(accessor_index) + ")";
+        if (accessor.count > budget.elements_left)
+            fail(name + ": the file's accessors hold more than " + std::to_string(max_decoded_elements) +
+                 " elements in all, more than cglib accepts");
+        budget.elements_left -= accessor.count;
+        const ElementSpan span = checked_span(model, accessor.bufferView, static_cast<long long>(accessor.byteOffset),
+                                              accessor.count, sizeof(float) * 3, true, name);
+        std::vector<glm::vec3> vectors(accessor.count);
+        for (std::size_t i = 0; i < accessor.count; ++i) {
+            float xyz[3];
+            std::memcpy(xyz, span.first + i * span.stride, sizeof xyz);
+            vectors[i] = glm::vec3(xyz[0], xyz[1], xyz[2]);
+        }
+        return vectors;
+    }
     const std::vector<double> values = read_accessor(model, accessor_index, what, budget);
     std::vector<glm::vec3> vectors(values.size() / 3);
     for (std::size_t i = 0; i < vectors.size(); ++i)
@@ -691,41 +710,49 @@ void instance_primitive(const DecodedPrimitive& primitive, const glm::dmat4& wor
     const bool invertible = determinant != 0.0 && std::isfinite(determinant);
     const glm::dmat3 normal_matrix = invertible ? glm::transpose(glm::inverse(linear)) : glm::dmat3(0.0);
 
+    // Each vertex is transformed once (in double), however many triangles share it.
+    const std::size_t vertex_count = primitive.positions.size();
+    std::vector<glm::vec3> positions(vertex_count);
+    std::vector<char> finite(vertex_count);
+    for (std::size_t v = 0; v < vertex_count; ++v) {
+        positions[v] = glm::vec3(world * glm::dvec4(glm::dvec3(primitive.positions[v]), 1.0));
+        finite[v] = is_finite(positions[v]);
+    }
+    // A normal that the transform makes zero or not finite is marked by (0, 0, 0) and
+    // replaced by the flat normal below.
+    std::vector<glm::vec3> normals;
+    if (!primitive.normals.empty() && invertible) {
+        normals.resize(vertex_count);
+        for (std::size_t v = 0; v < vertex_count; ++v) {
+            const glm::dvec3 transformed = normal_matrix * glm::dvec3(primitive.normals[v]);
+            const double length = glm::length(transformed);
+            normals[v] = length > 0.0 && std::isfinite(length) ? glm::vec3(transformed / length) : glm::vec3(0.0f);
+        }
+    }
+
     skipped.index_out_of_range += primitive.index_out_of_range;
     skipped.trailing_indices += primitive.trailing_indices;
     for (const auto& corners : primitive.triangles) {
         std::array<std::uint32_t, 3> c = corners;
         if (flip)
             std::swap(c[1], c[2]);
-        std::array<glm::vec3, 3> p;
-        bool finite = true;
-        for (int k = 0; k < 3; ++k) {
-            p[k] = glm::vec3(world * glm::dvec4(glm::dvec3(primitive.positions[c[k]]), 1.0));
-            finite = finite && is_finite(p[k]);
-        }
-        if (!finite) {
+        if (!finite[c[0]] || !finite[c[1]] || !finite[c[2]]) {
             ++skipped.non_finite;
             continue;
         }
         // The face normal of the float vertices that are stored, computed in double.
-        const glm::dvec3 p0(p[0]);
-        const glm::dvec3 face = glm::cross(glm::dvec3(p[1]) - p0, glm::dvec3(p[2]) - p0);
+        const glm::dvec3 p0(positions[c[0]]);
+        const glm::dvec3 face = glm::cross(glm::dvec3(positions[c[1]]) - p0, glm::dvec3(positions[c[2]]) - p0);
         const double face_length = glm::length(face);
         if (!(face_length > 0.0) || !std::isfinite(face_length)) {
             ++skipped.degenerate;
             continue;
         }
         const glm::vec3 flat(face / face_length);
-        for (int k = 0; k < 3; ++k) {
-            soup.vertices.push_back(p[k]);
-            glm::vec3 n = flat;
-            if (!primitive.normals.empty() && invertible) {
-                const glm::dvec3 transformed = normal_matrix * glm::dvec3(primitive.normals[c[k]]);
-                const double length = glm::length(transformed);
-                if (length > 0.0 && std::isfinite(length))
-                    n = glm::vec3(transformed / length);
-            }
-            soup.normals.push_back(n);
+        for (std::uint32_t corner : c) {
+            soup.vertices.push_back(positions[corner]);
+            const bool usable = !normals.empty() && normals[corner] != glm::vec3(0.0f);
+            soup.normals.push_back(usable ? normals[corner] : flat);
         }
         soup.material_ids.push_back(material_id);
     }
