@@ -552,6 +552,19 @@ TEST(SceneLoader, FileWithoutScenesShowsEveryRootNode)
     EXPECT_EQ(scene.soup.vertices[3].z, 2.0f);
 }
 
+TEST(SceneLoader, LongNodeChainIsTraversedWithoutRecursion)
+{
+    // 100,000 nodes, each the only child of the one before, each moving by (0, 0, 1).
+    constexpr int depth = 100000;
+    std::string nodes = R"("nodes": [)";
+    for (int i = 0; i < depth; ++i)
+        nodes += std::string(i ? "," : "") + R"({"translation": [0, 0, 1], "children": [)" + std::to_string(i + 1) + "]}";
+    nodes += R"(, {"mesh": 0}], "scenes": [{"nodes": [0]}])";
+    const Scene scene = load_json(triangle_file(nodes));
+    ASSERT_EQ(scene.soup.num_triangles(), 1u);
+    EXPECT_EQ(scene.soup.vertices[0], glm::vec3(0, 0, float(depth)));
+}
+
 TEST(SceneLoader, ReadsThePerspectiveCameraOfANode)
 {
     // A camera at (1, 2, 3) turned 90 degrees about y: it looks down -x with +y up.
@@ -975,6 +988,21 @@ TEST(SceneLoaderBadFile, UriIsNotSearchedInTheWorkingFolder)
         EXPECT_NE(std::string(e.what()).find("outside.bin"), std::string::npos) << e.what();
     }
     std::filesystem::current_path(previous);
+}
+
+TEST(SceneLoaderBadFile, DeeplyNestedJsonIsRefusedInsteadOfOverflowingTheStack)
+{
+    const std::string deep = std::string(1000000, '[') + std::string(1000000, ']');
+    const std::string json = R"({"asset": {"version": "2.0"}, "extras": )" + deep + "}";
+    expect_json_error(json, "levels deep");
+    expect_load_error(write_file(cglib_test::scratch_dir() / "scene.glb", glb(json, Bytes())), "levels deep");
+}
+
+TEST(SceneLoaderBadFile, BracketsInsideStringsDoNotCountAsNesting)
+{
+    const Scene scene = load_json(triangle_file(one_node + R"(, "extras": {"text": ")" + std::string(1000, '[') +
+                                                R"(\"{"})"));
+    EXPECT_EQ(scene.soup.num_triangles(), 1u);
 }
 
 TEST(SceneLoaderBadFile, TooManyTrianglesIsAnError)

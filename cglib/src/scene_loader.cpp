@@ -106,6 +106,49 @@ std::vector<unsigned char> read_file(const std::string& path)
     return bytes;
 }
 
+/// The deepest nesting of JSON arrays and objects in [begin, end), strings skipped. The
+/// JSON parser and tinygltf recurse once per level, so a file of a few megabytes of
+/// brackets would overflow the stack; `load_scene` refuses such files first.
+std::size_t json_nesting_depth(const unsigned char* begin, const unsigned char* end)
+{
+    std::size_t depth = 0, deepest = 0;
+    bool in_string = false;
+    for (const unsigned char* p = begin; p < end; ++p) {
+        if (in_string) {
+            if (*p == '\\')
+                ++p; // skip the escaped character
+            else if (*p == '"')
+                in_string = false;
+        } else if (*p == '"') {
+            in_string = true;
+        } else if (*p == '[' || *p == '{') {
+            deepest = std::max(deepest, ++depth);
+        } else if ((*p == ']' || *p == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
+/// The JSON part of a file: all of a .gltf, the first chunk of a .glb (if its header is
+/// sane; otherwise tinygltf reports the broken header).
+std::pair<const unsigned char*, const unsigned char*> json_part(const std::vector<unsigned char>& bytes, bool binary)
+{
+    const unsigned char* begin = bytes.data();
+    const unsigned char* end = bytes.data() + bytes.size();
+    if (!binary)
+        return {begin, end};
+    if (bytes.size() < 20)
+        return {end, end};
+    std::uint32_t length;
+    std::memcpy(&length, begin + 12, 4);
+    if (length > bytes.size() - 20)
+        return {end, end};
+    return {begin + 20, begin + 20 + length};
+}
+
+constexpr std::size_t max_json_nesting = 256;
+
 // =========================================================================================
 // External URIs
 // =========================================================================================
@@ -316,8 +359,8 @@ struct ElementSpan {
     std::size_t stride = 0;
 };
 
-ElementSpan checked_span(const tinygltf::Model& model, long long view_index, long long byte_offset, std::size_t count,
-                         std::size_t element_size, bool use_view_stride, const std::string& what)
+ElementSpan checked_span(const tinygltf::Model& model, long long view_index, unsigned long long byte_offset,
+                         std::size_t count, std::size_t element_size, bool use_view_stride, const std::string& what)
 {
     if (view_index < 0 || static_cast<unsigned long long>(view_index) >= model.bufferViews.size())
         fail(what + ": buffer view " + std::to_string(view_index) + " does not exist");
@@ -338,9 +381,7 @@ ElementSpan checked_span(const tinygltf::Model& model, long long view_index, lon
                  " is smaller than an element (" + std::to_string(element_size) + " bytes)");
         stride = view.byteStride;
     }
-    if (byte_offset < 0)
-        fail(what + ": negative byteOffset");
-    const auto offset = static_cast<unsigned long long>(byte_offset);
+    const unsigned long long offset = byte_offset;
     if (count > 0) {
         // The last element ends at offset + (count-1) * stride + element_size, which must
         // not pass the view's end; the divisions keep the arithmetic from overflowing.
@@ -403,7 +444,7 @@ std::vector<double> read_accessor(const tinygltf::Model& model, int accessor_ind
     if (accessor.bufferView < 0) {
         values.assign(count * components, 0.0);
     } else {
-        const ElementSpan span = checked_span(model, accessor.bufferView, static_cast<long long>(accessor.byteOffset),
+        const ElementSpan span = checked_span(model, accessor.bufferView, accessor.byteOffset,
                                               count, element_size, true, name);
         values.resize(count * components);
         for (std::size_t i = 0; i < count; ++i) {
@@ -415,15 +456,17 @@ std::vector<double> read_accessor(const tinygltf::Model& model, int accessor_ind
 
     if (accessor.sparse.isSparse) {
         const auto& sparse = accessor.sparse;
-        if (sparse.count < 0)
-            fail(name + ": negative sparse count");
+        if (sparse.count < 0 || sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0)
+            fail(name + ": negative sparse count or byteOffset");
         const auto sparse_count = static_cast<std::size_t>(sparse.count);
         if (!is_unsigned_index_type(sparse.indices.componentType))
             fail(name + ": sparse indices must be unsigned byte, short or int");
         const std::size_t index_size = component_size(sparse.indices.componentType);
-        const ElementSpan indices = checked_span(model, sparse.indices.bufferView, sparse.indices.byteOffset,
+        const ElementSpan indices = checked_span(model, sparse.indices.bufferView,
+                                                 static_cast<unsigned long long>(sparse.indices.byteOffset),
                                                  sparse_count, index_size, false, name + " sparse indices");
-        const ElementSpan substitutes = checked_span(model, sparse.values.bufferView, sparse.values.byteOffset,
+        const ElementSpan substitutes = checked_span(model, sparse.values.bufferView,
+                                                     static_cast<unsigned long long>(sparse.values.byteOffset),
                                                      sparse_count, element_size, false, name + " sparse values");
         for (std::size_t s = 0; s < sparse_count; ++s) {
             const double target = read_component(indices.first + s * indices.stride, sparse.indices.componentType,
@@ -591,7 +634,7 @@ std::vector<glm::vec3> read_vec3s(const tinygltf::Model& model, int accessor_ind
             fail(name + ": the file's accessors hold more than " + std::to_string(max_decoded_elements) +
                  " elements in all, more than cglib accepts");
         budget.elements_left -= accessor.count;
-        const ElementSpan span = checked_span(model, accessor.bufferView, static_cast<long long>(accessor.byteOffset),
+        const ElementSpan span = checked_span(model, accessor.bufferView, accessor.byteOffset,
                                               accessor.count, sizeof(float) * 3, true, name);
         std::vector<glm::vec3> vectors(accessor.count);
         for (std::size_t i = 0; i < accessor.count; ++i) {
@@ -871,6 +914,9 @@ Scene load(const std::string& path)
     std::string err;
     std::string warn;
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    const auto [json_begin, json_end] = json_part(bytes, binary);
+    if (json_nesting_depth(json_begin, json_end) > max_json_nesting)
+        fail("the JSON nests arrays and objects more than " + std::to_string(max_json_nesting) + " levels deep");
     bool loaded = false;
     if (binary) {
         loaded = gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
