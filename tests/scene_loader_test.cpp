@@ -1383,3 +1383,83 @@ TEST(SceneFiles, RegeneratingGivesTheCommittedBytes)
             << name << " differs from the committed file: run build/tools/make_scenes assets/scenes";
     }
 }
+
+// =========================================================================================
+// Corrupted files
+// =========================================================================================
+
+namespace {
+
+/// small_room.glb with one number of its JSON replaced by an extreme value, or a few bytes
+/// anywhere overwritten, chosen by `random`.
+std::string corrupted(const std::string& original, std::mt19937& random)
+{
+    std::string bytes = original;
+    std::uint32_t json_length;
+    std::memcpy(&json_length, bytes.data() + 12, 4);
+    const std::size_t json_begin = 20, json_end = 20 + json_length;
+    if (random() % 2 == 0) {
+        static const char* extremes[] = {"-1", "0", "3", "65535", "65536", "2147483647", "2147483648", "4294967295",
+                                         "4294967296", "18446744073709551615", "1e308", "-1e308", "0.5"};
+        // Find the digits of a random number in the JSON and put an extreme in its place,
+        // keeping the JSON's length by padding with spaces where the new number is shorter.
+        std::vector<std::pair<std::size_t, std::size_t>> numbers;
+        for (std::size_t i = json_begin; i < json_end; ++i)
+            if (std::isdigit(static_cast<unsigned char>(bytes[i])) && !std::isalnum(static_cast<unsigned char>(bytes[i - 1])) &&
+                bytes[i - 1] != '.' && bytes[i - 1] != '-') {
+                std::size_t j = i;
+                while (j < json_end && (std::isdigit(static_cast<unsigned char>(bytes[j])) || bytes[j] == '.' || bytes[j] == 'e' ||
+                                        bytes[j] == '-' || bytes[j] == '+'))
+                    ++j;
+                numbers.push_back({i, j});
+            }
+        const auto [from, to] = numbers[random() % numbers.size()];
+        std::string value = extremes[random() % (sizeof extremes / sizeof *extremes)];
+        std::string json = bytes.substr(json_begin, json_length);
+        json.replace(from - json_begin, to - from, value);
+        while (json.size() % 4 != 0)
+            json += ' ';
+        const std::string bin = bytes.substr(json_end);
+        std::uint32_t new_length = static_cast<std::uint32_t>(json.size());
+        std::uint32_t total = static_cast<std::uint32_t>(20 + json.size() + bin.size());
+        std::string header = bytes.substr(0, 20);
+        std::memcpy(&header[8], &total, 4);
+        std::memcpy(&header[12], &new_length, 4);
+        return header + json + bin;
+    }
+    const int changes = 1 + static_cast<int>(random() % 4);
+    for (int c = 0; c < changes; ++c)
+        bytes[random() % bytes.size()] = static_cast<char>(random() % 256);
+    return bytes;
+}
+
+} // namespace
+
+TEST(SceneLoaderBadFile, CorruptedFilesNeverCrash)
+{
+    // Each corrupted file either loads or throws std::runtime_error; under AddressSanitizer
+    // this also proves that no byte outside a buffer is read.
+    std::ifstream in(shipped("small_room.glb"), std::ios::binary);
+    const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(original.size(), 20u);
+    const auto dir = cglib_test::scratch_dir();
+    std::mt19937 random(7);
+    int loaded = 0, refused = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        const std::string path = write_file(dir / "corrupted.glb", corrupted(original, random));
+        try {
+            const Scene scene = cglib::load_scene(path);
+            ++loaded;
+            for (std::size_t t = 0; t < scene.soup.num_triangles(); ++t)
+                ASSERT_LT(static_cast<std::size_t>(scene.soup.material_ids[t]), scene.soup.materials.size())
+                    << "trial " << trial << ", triangle " << t;
+            ASSERT_EQ(scene.soup.normals.size(), scene.soup.vertices.size()) << "trial " << trial;
+        } catch (const std::runtime_error& e) {
+            ++refused;
+            ASSERT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << "trial " << trial << ": " << e.what();
+        }
+    }
+    // Both outcomes occur, or the corruption would not be testing anything.
+    EXPECT_GT(loaded, 0);
+    EXPECT_GT(refused, 0);
+}

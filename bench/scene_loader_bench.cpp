@@ -1,0 +1,60 @@
+// load_scene on the shipped scenes, against tinygltf's parse alone (the peer: what any
+// glTF loader built on tinygltf must pay before it has a single triangle).
+//
+//   build/bench/scene_loader_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+#include <cglib/rt/scene.h>
+
+#include <benchmark/benchmark.h>
+
+#include <tiny_gltf.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace {
+
+std::string scene_path(const std::string& name) { return std::string(CGLIB_ASSETS_DIR) + "/scenes/" + name; }
+
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*)
+{
+    return true;
+}
+
+void BM_LoadScene(benchmark::State& state, const std::string& name)
+{
+    const std::string path = scene_path(name);
+    std::size_t triangles = 0;
+    for (auto _ : state) {
+        const Scene scene = cglib::load_scene(path);
+        triangles = scene.soup.num_triangles();
+        benchmark::DoNotOptimize(scene.soup.vertices.data());
+    }
+    state.counters["triangles"] = static_cast<double>(triangles);
+    state.counters["Mtriangles/s"] = benchmark::Counter(static_cast<double>(triangles) * 1e-6,
+                                                        benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_TinygltfParseOnly(benchmark::State& state, const std::string& name)
+{
+    const std::string path = scene_path(name);
+    for (auto _ : state) {
+        tinygltf::TinyGLTF gltf;
+        gltf.SetImageLoader(&skip_image, nullptr);
+        tinygltf::Model model;
+        std::string err, warn;
+        if (!gltf.LoadBinaryFromFile(&model, &err, &warn, path)) {
+            state.SkipWithError(err.c_str());
+            break;
+        }
+        benchmark::DoNotOptimize(model.buffers.data());
+    }
+}
+
+BENCHMARK_CAPTURE(BM_LoadScene, hall, std::string("hall.glb"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TinygltfParseOnly, hall, std::string("hall.glb"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LoadScene, small_room, std::string("small_room.glb"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_TinygltfParseOnly, small_room, std::string("small_room.glb"))->Unit(benchmark::kMicrosecond);
+
+} // namespace
+
+BENCHMARK_MAIN();
