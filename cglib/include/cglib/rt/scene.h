@@ -18,8 +18,9 @@ struct SceneCamera {
     float vertical_fov_degrees; ///< full opening angle from the bottom to the top edge
 };
 
-/// What a scene file holds for rendering: every triangle in world space, the file's first
-/// perspective camera (if it has one), and warnings about what was skipped.
+/// What a scene file holds for rendering: every triangle in world space, the first
+/// perspective camera met in the shown scene (depth first, children in file order), if
+/// any, and warnings about what was skipped.
 struct Scene {
     TriangleSoup soup;
     std::optional<SceneCamera> camera;
@@ -53,14 +54,18 @@ constexpr std::size_t max_scene_triangles = 50'000'000;
 /// with zero area are skipped and counted in `Scene::warnings`.
 ///
 /// External files may only be named by relative URIs that stay inside the file's folder;
-/// absolute paths, `file:` and other schemes and `..` are refused before any file is
-/// opened. Every offset, stride and count is checked against its buffer before a byte is
+/// absolute paths, `file:` and other schemes, `..` above the folder and symbolic links
+/// out of it are refused before any file is opened, and the working folder is never
+/// searched. Every offset, stride and count is checked against its buffer before a byte is
 /// read.
 ///
 /// Throws `std::runtime_error` with the message "PATH: problem" (tinygltf's own error text
-/// passed on) if the file cannot be read, is not valid glTF, refers to missing or too
-/// short buffers, accessors or nodes out of range, has a cyclic node graph, or would hold
-/// more than `max_scene_triangles` triangles.
+/// passed on) if the file cannot be read, is not valid glTF, nests its JSON more than 256
+/// levels deep, requires an extension that changes geometry (Draco, meshopt, GPU
+/// instancing), refers to missing or too short buffers, has accessors, buffer views,
+/// meshes, nodes or scenes out of range, an unknown primitive mode, indices that are not
+/// unsigned, a node graph with a cycle or a node with two parents, or would hold more than
+/// `max_scene_triangles` triangles.
 Scene load_scene(const std::string& path);
 
 } // namespace cglib
