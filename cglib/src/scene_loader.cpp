@@ -81,6 +81,24 @@ struct SkipCounts {
     std::size_t unusable_normal_accessors = 0;
 };
 
+/// `v` in single precision. A double beyond the float range becomes an infinity of its
+/// sign (a plain conversion would be undefined behaviour), so such values are caught as
+/// non-finite like any infinity in the file.
+glm::vec3 to_float(const glm::dvec3& v)
+{
+    auto narrow = [](double x) {
+        constexpr double largest = std::numeric_limits<float>::max();
+        if (x > largest)
+            return std::numeric_limits<float>::infinity();
+        if (x < -largest)
+            return -std::numeric_limits<float>::infinity();
+        return static_cast<float>(x); // NaN stays NaN
+    };
+    return glm::vec3(narrow(v.x), narrow(v.y), narrow(v.z));
+}
+
+bool is_finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
 // =========================================================================================
 // Reading the file
 // =========================================================================================
@@ -648,7 +666,7 @@ std::vector<glm::vec3> read_vec3s(const tinygltf::Model& model, int accessor_ind
     const std::vector<double> values = read_accessor(model, accessor_index, what, budget);
     std::vector<glm::vec3> vectors(values.size() / 3);
     for (std::size_t i = 0; i < vectors.size(); ++i)
-        vectors[i] = glm::vec3(glm::dvec3(values[3 * i], values[3 * i + 1], values[3 * i + 2]));
+        vectors[i] = to_float(glm::dvec3(values[3 * i], values[3 * i + 1], values[3 * i + 2]));
     return vectors;
 }
 
@@ -742,8 +760,6 @@ DecodedPrimitive decode_primitive(const tinygltf::Model& model, const tinygltf::
     return decoded;
 }
 
-bool is_finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
 /// Appends the triangles of one primitive, transformed by `world`, to the soup.
 void instance_primitive(const DecodedPrimitive& primitive, const glm::dmat4& world, int material_id,
                         TriangleSoup& soup, SkipCounts& skipped)
@@ -759,7 +775,7 @@ void instance_primitive(const DecodedPrimitive& primitive, const glm::dmat4& wor
     std::vector<glm::vec3> positions(vertex_count);
     std::vector<char> finite(vertex_count);
     for (std::size_t v = 0; v < vertex_count; ++v) {
-        positions[v] = glm::vec3(world * glm::dvec4(glm::dvec3(primitive.positions[v]), 1.0));
+        positions[v] = to_float(glm::dvec3(world * glm::dvec4(glm::dvec3(primitive.positions[v]), 1.0)));
         finite[v] = is_finite(positions[v]);
     }
     // A normal that the transform makes zero or not finite is marked by (0, 0, 0) and
@@ -770,7 +786,7 @@ void instance_primitive(const DecodedPrimitive& primitive, const glm::dmat4& wor
         for (std::size_t v = 0; v < vertex_count; ++v) {
             const glm::dvec3 transformed = normal_matrix * glm::dvec3(primitive.normals[v]);
             const double length = glm::length(transformed);
-            normals[v] = length > 0.0 && std::isfinite(length) ? glm::vec3(transformed / length) : glm::vec3(0.0f);
+            normals[v] = length > 0.0 && std::isfinite(length) ? to_float(transformed / length) : glm::vec3(0.0f);
         }
     }
 
@@ -792,7 +808,7 @@ void instance_primitive(const DecodedPrimitive& primitive, const glm::dmat4& wor
             ++skipped.degenerate;
             continue;
         }
-        const glm::vec3 flat(face / face_length);
+        const glm::vec3 flat = to_float(face / face_length);
         for (std::uint32_t corner : c) {
             soup.vertices.push_back(positions[corner]);
             const bool usable = !normals.empty() && normals[corner] != glm::vec3(0.0f);
@@ -837,9 +853,9 @@ std::optional<SceneCamera> node_camera(const tinygltf::Model& model, const NodeI
     const glm::dvec3 direction = forward / forward_length;
     const glm::dvec3 up_orthogonal = up_hint - glm::dot(up_hint, direction) * direction;
     const double up_length = glm::length(up_orthogonal);
-    const glm::vec3 eye_f(eye);
-    const glm::vec3 target_f(eye + direction);
-    const glm::vec3 up_f(up_orthogonal / up_length);
+    const glm::vec3 eye_f = to_float(eye);
+    const glm::vec3 target_f = to_float(eye + direction);
+    const glm::vec3 up_f = to_float(up_orthogonal / up_length);
     if (!(forward_length > 0.0) || !(up_length > 1e-9 * forward_length) || !is_finite(eye_f) ||
         !is_finite(target_f) || !is_finite(up_f)) {
         warnings.push_back(name + " has a degenerate or non-finite transform; ignored");
@@ -864,7 +880,7 @@ std::vector<Material> convert_materials(const tinygltf::Model& model)
         const std::vector<double>& factor = source.pbrMetallicRoughness.baseColorFactor;
         material.base_color = glm::vec3(1.0f); // glTF's default factor
         if (factor.size() >= 3) {
-            const glm::vec3 color(glm::dvec3(factor[0], factor[1], factor[2]));
+            const glm::vec3 color = to_float(glm::dvec3(factor[0], factor[1], factor[2]));
             if (is_finite(color))
                 material.base_color = glm::clamp(color, 0.0f, 1.0f);
         }
