@@ -1236,7 +1236,7 @@ double hit_distance(const TriangleSoup& soup, std::size_t t, const glm::dvec3& o
 TEST(SceneFiles, HallHasItsTrianglesAndACameraLookingDownTheHall)
 {
     const Scene hall = cglib::load_scene(shipped("hall.glb"));
-    EXPECT_EQ(hall.soup.num_triangles(), 261636u);
+    EXPECT_EQ(hall.soup.num_triangles(), 262020u);
     EXPECT_TRUE(hall.warnings.empty()) << hall.warnings.front();
     ASSERT_TRUE(hall.camera);
     const Bounds b = bounds_of(hall.soup);

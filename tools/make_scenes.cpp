@@ -455,7 +455,7 @@ private:
 // to the sky; y is up, the hall's long axis is x), with triangles of very different sizes:
 // metre-sized floor tiles and wall panels, beams of a few huge triangles, two rows of
 // finely tessellated columns joined by arches, crates and pots as small clutter, and a
-// trefoil knot of 115,200 small triangles in the middle.
+// trefoil knot of 87,936 small triangles in the middle.
 
 constexpr float hall_half_length = 18.0f;
 constexpr float hall_half_width = 8.0f;
@@ -491,19 +491,29 @@ std::string make_hall()
     gltf.add_node("floor", gltf.add_mesh("floor", {{&floor, floor_material}}), glm::vec3(0.0f));
     gltf.add_node("walls", gltf.add_mesh("walls", {{&walls, wall_material}}), glm::vec3(0.0f));
 
-    // One column (plinth, base moulding, fluted shaft, capital, abacus), instanced 24 times.
+    // One column (plinth, base moulding, tapering shaft, capital, abacus), instanced 24
+    // times. The turned parts share 48 segments, and each ring where two of them meet is
+    // computed by the same float operations from both sides, so they meet without cracks.
     Mesh column;
-    add_box(column, {-0.6f, 0.0f, -0.6f}, {0.6f, 0.35f, 0.6f}, 1);
-    add_revolution(column, {0, 0.35f, 0}, 24, 12, [](float t) {
-        return glm::vec2(0.45f + 0.12f * std::sin(pi * t), 0.3f * t); // base moulding
+    constexpr int segments = 48;
+    constexpr float moulding_y = 0.35f, moulding_height = 0.3f, capital_height = 0.3f;
+    constexpr float shaft_bottom_radius = 0.45f, shaft_top_radius = 0.39f;
+    const float shaft_y = moulding_y + moulding_height;
+    const float shaft_height = column_height - 2.0f * shaft_y;
+    const float capital_y = shaft_y + shaft_height;
+    add_box(column, {-0.6f, 0.0f, -0.6f}, {0.6f, moulding_y, 0.6f}, 1);
+    add_revolution(column, {0, moulding_y, 0}, segments, 12, [=](float t) {
+        const float bulge = (t == 0.0f || t == 1.0f) ? 0.0f : 0.12f * std::sin(pi * t);
+        return glm::vec2(shaft_bottom_radius + bulge, moulding_height * t);
     });
-    add_revolution(column, {0, 0.65f, 0}, 48, 32, [](float t) {
-        return glm::vec2(0.45f - 0.06f * t, (column_height - 1.3f) * t); // tapering shaft
+    add_revolution(column, {0, shaft_y, 0}, segments, 32, [=](float t) {
+        const float r = t == 1.0f ? shaft_top_radius : shaft_bottom_radius + (shaft_top_radius - shaft_bottom_radius) * t;
+        return glm::vec2(r, shaft_height * t);
     });
-    add_revolution(column, {0, column_height - 0.65f, 0}, 24, 12, [](float t) {
-        return glm::vec2(0.39f + 0.2f * t * t, 0.3f * t); // capital
+    add_revolution(column, {0, capital_y, 0}, segments, 12, [=](float t) {
+        return glm::vec2(shaft_top_radius + 0.2f * t * t, capital_height * t);
     });
-    add_box(column, {-0.65f, column_height - 0.35f, -0.65f}, {0.65f, column_height, 0.65f}, 1);
+    add_box(column, {-0.65f, capital_y + capital_height, -0.65f}, {0.65f, column_height, 0.65f}, 1);
 
     // Arches spring from the abacus of one column to the next.
     const Mesh one_arch = arch(column_spacing / 2.0f - 0.45f, column_spacing / 2.0f, 0.9f, 48);
@@ -550,7 +560,7 @@ std::string make_hall()
     // The sculpture: a trefoil (2, 3) torus knot on a pedestal in the middle of the hall.
     Mesh pedestal;
     add_box(pedestal, {-1.2f, 0.0f, -1.2f}, {1.2f, 1.0f, 1.2f}, 1);
-    const Mesh knot = torus_knot(2, 3, 1.2, 0.6, 0.25f, 900, 64);
+    const Mesh knot = torus_knot(2, 3, 1.2, 0.6, 0.25f, 916, 48);
     gltf.add_node("pedestal", gltf.add_mesh("pedestal", {{&pedestal, pedestal_material}}), glm::vec3(0.0f));
     // Stood upright (its ring turned into the yz plane) to face the camera.
     gltf.add_node("sculpture", gltf.add_mesh("sculpture", {{&knot, sculpture_material}}), {0.0f, 3.1f, 0.0f},
