@@ -1,5 +1,7 @@
-// load_scene on the shipped scenes, against tinygltf's parse alone (the peer: what any
-// glTF loader built on tinygltf must pay before it has a single triangle).
+// load_scene on the shipped scenes, against two references measured in the same run:
+// tinygltf's parse alone (what any loader built on tinygltf pays before it has a single
+// triangle) and filling a TriangleSoup of the hall's size with constants (what writing
+// the result costs at least: 24 MB of fresh memory).
 //
 //   build/bench/scene_loader_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <cglib/rt/scene.h>
@@ -50,8 +52,26 @@ void BM_TinygltfParseOnly(benchmark::State& state, const std::string& name)
     }
 }
 
+void BM_FillSoupOnly(benchmark::State& state)
+{
+    const std::size_t triangles = static_cast<std::size_t>(state.range(0));
+    for (auto _ : state) {
+        TriangleSoup soup;
+        soup.vertices.reserve(3 * triangles);
+        soup.normals.reserve(3 * triangles);
+        soup.material_ids.reserve(triangles);
+        for (std::size_t i = 0; i < 3 * triangles; ++i) {
+            soup.vertices.push_back(glm::vec3(static_cast<float>(i)));
+            soup.normals.push_back(glm::vec3(0.0f, 0.0f, 1.0f));
+        }
+        soup.material_ids.assign(triangles, 0);
+        benchmark::DoNotOptimize(soup.vertices.data());
+    }
+}
+
 BENCHMARK_CAPTURE(BM_LoadScene, hall, std::string("hall.glb"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TinygltfParseOnly, hall, std::string("hall.glb"))->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FillSoupOnly)->Arg(262020)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_LoadScene, small_room, std::string("small_room.glb"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_TinygltfParseOnly, small_room, std::string("small_room.glb"))->Unit(benchmark::kMicrosecond);
 
