@@ -69,3 +69,7 @@ constexpr std::size_t max_scene_triangles = 50'000'000;
 Scene load_scene(const std::string& path);
 
 } // namespace cglib
+
+/// `load_scene` is also reachable unqualified, beside the global `Scene` it returns, as the
+/// BVH issue spells its interface.
+using cglib::load_scene;
