@@ -1,7 +1,8 @@
 // load_scene: every glTF feature the loader supports and every kind of bad file, each on a
 // small file written by the test, plus the shipped scenes.
 //
-// Sections: file writing helpers · features · bad files · skipped triangles · shipped scenes
+// Sections: file writing helpers · features · bad files · skipped triangles · shipped scenes ·
+//           corrupted files
 #include "test_support.h"
 
 #include <cglib/rt/scene.h>
