@@ -28,3 +28,6 @@ if(FFTW3F_FOUND)
   target_link_libraries(fourier_bench PRIVATE PkgConfig::FFTW3F)
   target_compile_definitions(fourier_bench PRIVATE CGLIB_HAVE_FFTW3F=1)
 endif()
+
+cglib_add_benchmark(scene_loader_bench scene_loader_bench.cpp)
+target_link_libraries(scene_loader_bench PRIVATE TinyGLTF::TinyGLTF)
