@@ -19,6 +19,12 @@ target_link_libraries(cglib
   PUBLIC glm::glm Threads::Threads
   PRIVATE PkgConfig::OIIO TinyGLTF::TinyGLTF $<BUILD_INTERFACE:cglib_warnings>)
 target_compile_features(cglib PUBLIC cxx_std_17)
+# OpenImageIO brings some 250 shared libraries, and loading them costs a quarter of a
+# second at every start. Programs that never read or write an image file (most test
+# programs) then do not load it at all.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
+  target_link_options(cglib INTERFACE "LINKER:--as-needed")
+endif()
 # The source tree is the last place asset_paths.cpp looks for assets/.
 set_source_files_properties(src/asset_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS CGLIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
