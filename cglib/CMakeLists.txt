@@ -2,11 +2,17 @@
 add_library(cglib STATIC
   src/asset_paths.cpp
   src/atomic_file.cpp
+  src/bitmap_font.cpp
+  src/camera.cpp
+  src/colormap.cpp
+  src/heatmap.cpp
   src/image.cpp
   src/image_io.cpp
   src/kernel_arguments.cpp
   src/parallel.cpp
   src/pfm.cpp
+  src/progress.cpp
+  src/shading.cpp
 )
 add_library(cglib::cglib ALIAS cglib)
 target_include_directories(cglib PUBLIC

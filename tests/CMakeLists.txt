@@ -23,3 +23,8 @@ function(cglib_add_test name)
 endfunction()
 
 cglib_add_test(image_test image_test.cpp)
+cglib_add_test(bitmap_font_test bitmap_font_test.cpp)
+cglib_add_test(camera_test camera_test.cpp)
+cglib_add_test(colormap_test colormap_test.cpp)
+cglib_add_test(heatmap_test heatmap_test.cpp)
+cglib_add_test(progress_test progress_test.cpp)

@@ -1,0 +1,49 @@
+/// \file
+/// `Camera`: a pinhole camera that turns pixel positions into primary rays.
+#pragma once
+
+#include <cglib/rt/ray.h>
+
+#include <glm/vec3.hpp>
+
+namespace cglib {
+
+/// A pinhole camera at `eye` looking at `target`, with `up` pointing up in the picture, a
+/// vertical field of view in degrees, and a resolution of `width x height` pixels (square
+/// pixels: the horizontal field of view follows from the aspect ratio).
+class Camera
+{
+public:
+    /// Throws `std::invalid_argument` unless every number is finite, eye and target differ,
+    /// up is not parallel to the viewing direction, the field of view lies in (0, 180)
+    /// degrees and the resolution is at least 1 x 1.
+    Camera(const glm::vec3& eye, const glm::vec3& target, const glm::vec3& up, float vertical_fov_degrees,
+           int width, int height);
+
+    /// A camera with a 45 degree field of view, +y up, that sees all of the box
+    /// [bounds_min, bounds_max] from above and in front (the +z side, as glTF's front).
+    /// An empty box (min > max) or a point frames the unit cube around it.
+    /// Throws `std::invalid_argument` for non-finite bounds or a bad resolution.
+    static Camera framing(const glm::vec3& bounds_min, const glm::vec3& bounds_max, int width, int height);
+
+    /// The primary ray through the image point (x, y) in pixel units: (0, 0) is the top-left
+    /// corner of the image, (width, height) the bottom-right one, (i + 0.5, j + 0.5) the
+    /// centre of pixel (i, j). Its origin is the eye, its direction has unit length.
+    Ray ray(float x, float y) const;
+
+    const glm::vec3& eye() const { return m_eye; }
+    const glm::vec3& target() const { return m_target; }
+    const glm::vec3& up() const { return m_up; }
+    float vertical_fov_degrees() const { return m_vertical_fov_degrees; }
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+
+private:
+    glm::vec3 m_eye, m_target, m_up;
+    float m_vertical_fov_degrees;
+    int m_width, m_height;
+    // Image-plane basis at distance 1: forward, and right/down scaled to the half extents.
+    glm::vec3 m_forward, m_right, m_down;
+};
+
+} // namespace cglib

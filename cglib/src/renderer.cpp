@@ -1,0 +1,265 @@
+#include <cglib/rt/renderer.h>
+
+#include <cglib/core/heatmap.h>
+#include <cglib/core/parallel.h>
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+namespace cglib {
+
+// =========================================================================================
+// Modes
+// =========================================================================================
+
+const char* render_mode_name(RenderMode mode)
+{
+    switch (mode) {
+    case RenderMode::Shaded: return "Shaded";
+    case RenderMode::Normals: return "Normals";
+    case RenderMode::BvhIntersectionTime: return "BVH Intersection Time";
+    case RenderMode::AabbIntersectionCount: return "AABB Intersection Count";
+    }
+    return "unknown";
+}
+
+const char* render_mode_file_name(RenderMode mode)
+{
+    switch (mode) {
+    case RenderMode::Shaded: return "shaded";
+    case RenderMode::Normals: return "normals";
+    case RenderMode::BvhIntersectionTime: return "intersection_time";
+    case RenderMode::AabbIntersectionCount: return "aabb_intersection_count";
+    }
+    return "unknown";
+}
+
+std::optional<RenderMode> parse_render_mode(const std::string& name)
+{
+    auto lower = [](std::string text) {
+        std::transform(text.begin(), text.end(), text.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        return text;
+    };
+    for (RenderMode mode : all_render_modes)
+        if (name == render_mode_file_name(mode) || lower(name) == lower(render_mode_name(mode)))
+            return mode;
+    return std::nullopt;
+}
+
+bool is_heatmap(RenderMode mode)
+{
+    return mode == RenderMode::BvhIntersectionTime || mode == RenderMode::AabbIntersectionCount;
+}
+
+// =========================================================================================
+// Settings and tiles
+// =========================================================================================
+
+void check_render_settings(const RenderSettings& settings)
+{
+    auto fail = [](const std::string& problem) { throw std::invalid_argument("render settings: " + problem); };
+    if (settings.threads < 0)
+        fail("threads must be >= 0, got " + std::to_string(settings.threads));
+    if (settings.tile_size < 1)
+        fail("tile size must be >= 1, got " + std::to_string(settings.tile_size));
+    if (settings.pixel_block < 1)
+        fail("pixel block must be >= 1, got " + std::to_string(settings.pixel_block));
+    const glm::vec3& l = settings.light_direction;
+    const float length = glm::length(l);
+    if (!(std::isfinite(length) && length > 0.0f))
+        fail("light direction must be finite and not zero");
+    if (!(settings.ambient >= 0.0f && settings.ambient <= 1.0f))
+        fail("ambient must be in [0, 1], got " + std::to_string(settings.ambient));
+    if (!(std::isfinite(settings.exposure) && settings.exposure > 0.0f))
+        fail("exposure must be finite and > 0, got " + std::to_string(settings.exposure));
+}
+
+std::vector<Tile> make_tiles(int width, int height, int tile_size)
+{
+    if (width < 0 || height < 0 || tile_size < 1)
+        throw std::invalid_argument("make_tiles: bad size " + std::to_string(width) + "x" + std::to_string(height) +
+                                    " or tile size " + std::to_string(tile_size));
+    std::vector<Tile> tiles;
+    for (int y = 0; y < height; y += tile_size)
+        for (int x = 0; x < width; x += tile_size)
+            tiles.push_back({x, y, std::min(width, x + tile_size), std::min(height, y + tile_size)});
+    return tiles;
+}
+
+// =========================================================================================
+// Rendering
+// =========================================================================================
+
+Renderer::Renderer(const BVH& bvh, const RenderSettings& settings) : m_bvh(bvh), m_settings(settings)
+{
+    check_render_settings(settings);
+    m_light = glm::normalize(settings.light_direction);
+}
+
+glm::vec3 Renderer::trace(const Ray& ray, std::int64_t* rays) const
+{
+    ++*rays;
+    Intersection isect;
+    if (!m_bvh.intersect(ray, &isect))
+        return m_settings.background;
+    const SurfacePoint surface = surface_point(m_bvh.soup(), ray, isect);
+    if (m_settings.mode == RenderMode::Normals)
+        return normal_color(surface);
+    Ray shadow;
+    bool lit = false;
+    if (shadow_ray(surface, m_light, &shadow)) {
+        ++*rays;
+        lit = !m_bvh.occluded(shadow);
+    }
+    return shade_diffuse(surface, m_light, m_settings.ambient, lit);
+}
+
+void Renderer::render_tile(const Camera& camera, const Tile& tile, Frame& frame, std::int64_t* rays) const
+{
+    const int block = m_settings.pixel_block;
+    // Blocks are aligned to the image, not the tile, so a coarse render looks the same
+    // whatever the tile size; a block that straddles tiles is filled by each tile in part.
+    const int bx0 = tile.x0 / block * block, by0 = tile.y0 / block * block;
+    for (int by = by0; by < tile.y1; by += block)
+        for (int bx = bx0; bx < tile.x1; bx += block) {
+            const Ray ray = camera.ray(static_cast<float>(bx) + 0.5f, static_cast<float>(by) + 0.5f);
+            glm::vec4 color(0.0f);
+            float heat = 0.0f;
+            switch (m_settings.mode) {
+            case RenderMode::Shaded:
+            case RenderMode::Normals: color = glm::vec4(trace(ray, rays), 1.0f); break;
+            case RenderMode::BvhIntersectionTime: {
+                Intersection isect;
+                const auto start = std::chrono::steady_clock::now();
+                m_bvh.intersect(ray, &isect);
+                const auto stop = std::chrono::steady_clock::now();
+                heat = static_cast<float>(std::chrono::duration<double, std::micro>(stop - start).count());
+                ++*rays;
+                break;
+            }
+            case RenderMode::AabbIntersectionCount:
+                heat = static_cast<float>(m_bvh.count_aabb_intersections(ray));
+                ++*rays;
+                break;
+            }
+            for (int y = std::max(by, tile.y0); y < std::min(by + block, tile.y1); ++y)
+                for (int x = std::max(bx, tile.x0); x < std::min(bx + block, tile.x1); ++x) {
+                    if (is_heatmap(m_settings.mode))
+                        frame.heat[static_cast<size_t>(y) * static_cast<size_t>(frame.width) + static_cast<size_t>(x)] = heat;
+                    else
+                        frame.color.pixel(x, y) = color;
+                }
+        }
+}
+
+RenderStatistics Renderer::render(const Camera& camera, Frame& frame, RenderControl* control) const
+{
+    const auto start = std::chrono::steady_clock::now();
+    const int width = camera.width(), height = camera.height();
+    const bool heatmap = is_heatmap(m_settings.mode);
+    const bool fits = frame.width == width && frame.height == height &&
+                      (heatmap ? frame.heat.size() == static_cast<size_t>(width) * static_cast<size_t>(height)
+                               : frame.color.width() == width && frame.color.height() == height);
+    if (!fits) {
+        frame.width = width;
+        frame.height = height;
+        frame.color = heatmap ? Image() : Image(width, height);
+        frame.heat.assign(heatmap ? static_cast<size_t>(width) * static_cast<size_t>(height) : 0, 0.0f);
+    }
+
+    const std::vector<Tile> tiles = make_tiles(width, height, m_settings.tile_size);
+    if (control)
+        control->progress.reset(static_cast<std::int64_t>(tiles.size()));
+    const int wanted = m_settings.threads > 0 ? m_settings.threads : thread_count();
+    const int threads = std::max(1, std::min<int>(wanted, static_cast<int>(tiles.size())));
+
+    // The thread pool of one render: each worker takes the next tile until none is left,
+    // a stop is requested, or a worker failed.
+    std::atomic<size_t> next_tile{0};
+    std::atomic<std::int64_t> rays{0};
+    std::atomic<bool> failed{false};
+    std::atomic<bool> stopped{false};
+    std::exception_ptr first_error;
+    std::mutex error_mutex;
+    auto worker = [&] {
+        std::int64_t my_rays = 0;
+        try {
+            for (;;) {
+                if (failed.load(std::memory_order_relaxed))
+                    break;
+                if (control && control->stop.load(std::memory_order_relaxed)) {
+                    stopped.store(true, std::memory_order_relaxed);
+                    break;
+                }
+                const size_t index = next_tile.fetch_add(1, std::memory_order_relaxed);
+                if (index >= tiles.size())
+                    break;
+                render_tile(camera, tiles[index], frame, &my_rays);
+                if (control) {
+                    control->progress.add(1);
+                    if (control->on_tile_done)
+                        control->on_tile_done(tiles[index]);
+                }
+            }
+        } catch (...) {
+            std::lock_guard<std::mutex> lock(error_mutex);
+            if (!first_error)
+                first_error = std::current_exception();
+            failed.store(true);
+        }
+        rays.fetch_add(my_rays, std::memory_order_relaxed);
+    };
+
+    std::vector<std::thread> pool;
+    pool.reserve(static_cast<size_t>(threads - 1));
+    try {
+        for (int t = 1; t < threads; ++t)
+            pool.emplace_back(worker);
+    } catch (...) {
+        // Could not start a thread: the workers already running and this one finish the job.
+    }
+    worker();
+    for (std::thread& thread : pool)
+        thread.join();
+    if (first_error)
+        std::rethrow_exception(first_error);
+
+    RenderStatistics statistics;
+    statistics.completed = !stopped.load() && next_tile.load() >= tiles.size();
+    statistics.rays = rays.load();
+    statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    statistics.threads = static_cast<int>(pool.size()) + 1;
+    return statistics;
+}
+
+Image Renderer::display_image(const Frame& frame) const
+{
+    if (!is_heatmap(m_settings.mode))
+        return frame.color;
+    HeatmapLegend legend;
+    double top = 0.0;
+    if (m_settings.mode == RenderMode::BvhIntersectionTime) {
+        legend.title = "BVH INTERSECTION TIME PER RAY [us]";
+        top = value_quantile(frame.heat, 0.99);
+    } else {
+        legend.title = "AABB INTERSECTIONS PER RAY";
+        legend.integer_ticks = true;
+        for (float count : frame.heat)
+            top = std::max(top, static_cast<double>(count));
+    }
+    legend.max_value = top / m_settings.exposure;
+    if (!(legend.max_value > 0.0) || !std::isfinite(legend.max_value))
+        legend.max_value = 1.0; // an empty view: every pixel 0
+    return heatmap_image(frame.heat, frame.width, frame.height, legend);
+}
+
+} // namespace cglib
