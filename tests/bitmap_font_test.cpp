@@ -37,8 +37,9 @@ TEST(BitmapFont, HasEveryPromisedGlyphInsideTheFiveColumns)
         for (int row = 0; row < cglib::glyph_height; ++row) {
             ASSERT_EQ(cglib::glyph_rows(c)[row] & ~0b11111, 0) << "'" << c << "' row " << row << " is wider than 5";
         }
-        if (c != ' ')
+        if (c != ' ') {
             ASSERT_GT(glyph_pixels(c), 0) << "'" << c << "' is blank";
+        }
     }
 }
 
