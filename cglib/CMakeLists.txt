@@ -12,6 +12,7 @@ add_library(cglib STATIC
   src/parallel.cpp
   src/pfm.cpp
   src/progress.cpp
+  src/scene_loader.cpp
   src/shading.cpp
 )
 add_library(cglib::cglib ALIAS cglib)
@@ -20,7 +21,7 @@ target_include_directories(cglib PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cglib
   PUBLIC glm::glm Threads::Threads
-  PRIVATE PkgConfig::OIIO $<BUILD_INTERFACE:cglib_warnings>)
+  PRIVATE PkgConfig::OIIO TinyGLTF::TinyGLTF $<BUILD_INTERFACE:cglib_warnings>)
 target_compile_features(cglib PUBLIC cxx_std_17)
 # The source tree is the last place asset_paths.cpp looks for assets/.
 set_source_files_properties(src/asset_paths.cpp PROPERTIES
