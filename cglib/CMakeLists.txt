@@ -2,6 +2,9 @@
 add_library(cglib STATIC
   src/asset_paths.cpp
   src/atomic_file.cpp
+  src/bvh.cpp
+  src/bvh_sah.cpp
+  src/bvh_traversal.cpp
   src/image.cpp
   src/image_io.cpp
   src/kernel_arguments.cpp

@@ -23,3 +23,4 @@ function(cglib_add_test name)
 endfunction()
 
 cglib_add_test(image_test image_test.cpp)
+cglib_add_test(bvh_traversal_test bvh_traversal_test.cpp)

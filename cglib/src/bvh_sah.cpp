@@ -1,0 +1,135 @@
+// The binned surface area heuristic builder (Wald, "On fast Construction of SAH-based
+// Bounding Volume Hierarchies", 2007): triangle centres are sorted into 16 bins per axis,
+// and of the 3 x 15 planes between bins the one with the least expected cost wins.
+#include <cglib/rt/bvh.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace {
+
+constexpr int bin_count = 16;
+// Below this depth every split is a median split, which bounds the depth by 64 + 31.
+constexpr int sah_depth_limit = 64;
+// Cost of one traversal step relative to one triangle test.
+constexpr float traversal_cost = 1.0f;
+
+struct Bin {
+    AABB box;
+    int count = 0;
+};
+
+// The bin of centre coordinate c, for bins of width 1 / scale starting at lo. Written so
+// that NaN, infinities and rounding past the last bin all land in a valid bin without
+// undefined behaviour; the builder only needs the mapping to be monotone and repeatable.
+int bin_of(float c, float lo, float scale)
+{
+    const float f = (c - lo) * scale;
+    if (!(f >= 0.0f))
+        return 0;
+    return f < float(bin_count) ? static_cast<int>(f) : bin_count - 1;
+}
+
+} // namespace
+
+void BVH::build_sah(int node_idx, int depth)
+{
+    const int first = nodes[static_cast<size_t>(node_idx)].triangle_idx;
+    const int count = nodes[static_cast<size_t>(node_idx)].num_triangles;
+    const auto begin = triangle_indices.begin() + first;
+    const auto end = begin + count;
+
+    AABB box;
+    glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+    for (auto it = begin; it != end; ++it) {
+        box.extend(triangle_aabb(*it));
+        const glm::vec3& c = triangle_center(*it);
+        if (std::isfinite(c.x)) { // centres are finite on all axes or +inf on all
+            lo = glm::min(lo, c);
+            hi = glm::max(hi, c);
+        }
+    }
+    nodes[static_cast<size_t>(node_idx)].aabb = box;
+    if (count == 1)
+        return;
+
+    // The best plane: axis and the last bin of the left part.
+    float best_cost = std::numeric_limits<float>::infinity();
+    int best_axis = -1, best_bin = -1;
+    const float node_area = box.surface_area();
+    if (depth < sah_depth_limit && node_area > 0.0f) {
+        for (int axis = 0; axis < 3; ++axis) {
+            const float extent = hi[axis] - lo[axis];
+            if (!(extent > 0.0f))
+                continue;
+            const float scale = bin_count / extent;
+            std::array<Bin, bin_count> bins;
+            for (auto it = begin; it != end; ++it) {
+                Bin& bin = bins[static_cast<size_t>(bin_of(triangle_center(*it)[axis], lo[axis], scale))];
+                bin.box.extend(triangle_aabb(*it));
+                ++bin.count;
+            }
+            // right_cost[i]: area times count of bins i+1 .. end.
+            std::array<float, bin_count> right_cost{};
+            AABB right;
+            int right_count = 0;
+            for (int i = bin_count - 1; i > 0; --i) {
+                right.extend(bins[static_cast<size_t>(i)].box);
+                right_count += bins[static_cast<size_t>(i)].count;
+                right_cost[static_cast<size_t>(i - 1)] = right_count > 0 ? right.surface_area() * right_count : -1.0f;
+            }
+            AABB left;
+            int left_count = 0;
+            for (int i = 0; i < bin_count - 1; ++i) {
+                left.extend(bins[static_cast<size_t>(i)].box);
+                left_count += bins[static_cast<size_t>(i)].count;
+                if (left_count == 0 || left_count == count)
+                    continue;
+                const float cost =
+                    traversal_cost + (left.surface_area() * left_count + right_cost[static_cast<size_t>(i)]) / node_area;
+                if (cost < best_cost) {
+                    best_cost = cost;
+                    best_axis = axis;
+                    best_bin = i;
+                }
+            }
+        }
+    }
+
+    if (count <= m_config.max_triangles_in_leaf && float(count) <= best_cost)
+        return; // a leaf is cheaper than any split
+
+    int left_count = 0;
+    if (best_axis >= 0) {
+        const float lo_axis = lo[best_axis];
+        const float scale = bin_count / (hi[best_axis] - lo[best_axis]);
+        const auto middle = std::partition(begin, end, [&](int t) {
+            return bin_of(triangle_center(t)[best_axis], lo_axis, scale) <= best_bin;
+        });
+        left_count = static_cast<int>(middle - begin);
+    }
+    if (left_count == 0 || left_count == count) {
+        // No plane separates the centres (all equal, or too deep): split at the object
+        // median along the widest axis of the centres, which always makes progress.
+        const glm::vec3 extent = hi - lo;
+        const int axis = !(extent.x >= extent.y && extent.x >= extent.z) ? (extent.y >= extent.z ? 1 : 2) : 0;
+        left_count = count / 2;
+        std::nth_element(begin, begin + left_count, end,
+                         [&](int a, int b) { return triangle_center(a)[axis] < triangle_center(b)[axis]; });
+    }
+
+    const int left = static_cast<int>(nodes.size());
+    Node left_node, right_node;
+    left_node.triangle_idx = first;
+    left_node.num_triangles = left_count;
+    right_node.triangle_idx = first + left_count;
+    right_node.num_triangles = count - left_count;
+    nodes.push_back(left_node);
+    nodes.push_back(right_node);
+    nodes[static_cast<size_t>(node_idx)].left = left;
+    nodes[static_cast<size_t>(node_idx)].right = left + 1;
+    build_sah(left, depth + 1);
+    build_sah(left + 1, depth + 1);
+}
