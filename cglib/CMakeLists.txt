@@ -3,6 +3,9 @@ add_library(cglib STATIC
   src/asset_paths.cpp
   src/atomic_file.cpp
   src/bitmap_font.cpp
+  src/bvh.cpp
+  src/bvh_sah.cpp
+  src/bvh_traversal.cpp
   src/camera.cpp
   src/colormap.cpp
   src/heatmap.cpp
