@@ -1,13 +1,21 @@
 // cg: the exercise's program. Without arguments it opens the viewer; with --gauss (and
 // later --fourier, --bvh) it runs batch jobs that write into assignment_images/.
 //
-// Sections: command line · task 1 batch job (gauss) · main
+// Sections: command line · task 1 batch job (gauss) · task 2 batch job (bvh) · main
 //
 // Exit status: 0 success, 1 bad input (one line naming the file and the problem), 2 usage.
 #include <cglib/core/asset_paths.h>
 #include <cglib/core/image.h>
 #include <cglib/core/kernel_arguments.h>
 #include <cglib/core/parallel.h>
+#include <cglib/core/progress.h>
+#include <cglib/rt/bvh.h>
+#include <cglib/rt/camera.h>
+#include <cglib/rt/renderer.h>
+#include <cglib/rt/scene.h>
+
+#include <glm/glm.hpp>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,7 +25,9 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -45,6 +55,13 @@ struct Options {
     std::optional<int> kernel_size;
     Image::WrapMode wrap = Image::CLAMP;
     int threads = 0; // 0: all hardware threads
+    bool bvh = false;
+    std::string scene; // empty: the shipped hall
+    BvhConfig bvh_config;
+    int width = 1024, height = 768;
+    std::optional<std::vector<float>> camera; // eye, target, vertical field of view
+    std::optional<cglib::RenderMode> mode;    // none: every mode
+    float exposure = 1.0f;
 };
 
 const char* const usage_text =
@@ -54,6 +71,8 @@ const char* const usage_text =
     "Jobs (several may be combined; results go to assignment_images/):\n"
     "  --gauss               task 1: Gaussian filter, 2D and separable, for the sheet's\n"
     "                        settings (sigma 5 with 9x9, sigma 10 with 49x49)\n"
+    "  --bvh                 task 2: build the BVH of a scene, print its statistics and\n"
+    "                        render every mode to bvh_<mode>.png\n"
     "\n"
     "Options:\n"
     "  --output-dir DIR      write results into DIR instead of assignment_images/\n"
@@ -62,6 +81,18 @@ const char* const usage_text =
     "  --sigma S             --gauss: one custom setting with standard deviation S (pixels)\n"
     "  --kernel-size K       --gauss: kernel size, odd (default with --sigma: 2*ceil(3S)+1)\n"
     "  --wrap MODE           --gauss: zero, clamp or repeat (default: clamp)\n"
+    "  --scene FILE          --bvh: the .glb/.gltf scene (default: assets/scenes/hall.glb)\n"
+    "  --builder KIND        --bvh: median (the sheet's) or sah (default: median)\n"
+    "  --leaf-size N         --bvh: at most N triangles per leaf, 1 to 255, with --builder sah\n"
+    "                        (default and the median builder's: 8)\n"
+    "  --intersector KIND    --bvh: moller or watertight (default: watertight)\n"
+    "  --resolution WxH      --bvh: image size in pixels (default: 1024x768)\n"
+    "  --camera EX,EY,EZ,TX,TY,TZ,FOV\n"
+    "                        --bvh: eye, target and vertical field of view in degrees, +y up\n"
+    "                        (default: the scene's camera, else one that frames the scene)\n"
+    "  --mode NAME           --bvh: render one mode: shaded, normals, intersection_time or\n"
+    "                        aabb_intersection_count (default: all four)\n"
+    "  --exposure X          --bvh: heatmap exposure, > 0 (default: 1)\n"
     "  --help                show this text\n";
 
 int parse_int(const std::string& flag, const std::string& text)
@@ -92,6 +123,31 @@ float parse_float(const std::string& flag, const std::string& text)
     return value;
 }
 
+std::vector<float> parse_float_list(const std::string& flag, const std::string& text, size_t count)
+{
+    std::vector<float> values;
+    std::stringstream stream(text);
+    std::string item;
+    while (std::getline(stream, item, ','))
+        values.push_back(parse_float(flag, item));
+    if (values.size() != count || (!text.empty() && text.back() == ','))
+        throw UsageError(flag + " expects " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
+    return values;
+}
+
+std::pair<int, int> parse_resolution(const std::string& text)
+{
+    const size_t x = text.find('x');
+    if (x == std::string::npos)
+        throw UsageError("--resolution expects WxH, e.g. 1024x768, got '" + text + "'");
+    const int width = parse_int("--resolution", text.substr(0, x));
+    const int height = parse_int("--resolution", text.substr(x + 1));
+    // 16384 on a side is far beyond any use here and keeps the frame's memory bounded.
+    if (width < 1 || height < 1 || width > 16384 || height > 16384)
+        throw UsageError("--resolution expects sizes from 1 to 16384, got '" + text + "'");
+    return {width, height};
+}
+
 Image::WrapMode parse_wrap(const std::string& text)
 {
     if (text == "zero")
@@ -108,6 +164,7 @@ Options parse_command_line(int argc, char** argv)
     Options options;
     const std::map<std::string, bool*> switches = {
         {"--gauss", &options.gauss},
+        {"--bvh", &options.bvh},
         {"--help", &options.help},
     };
     const std::map<std::string, std::function<void(const std::string&)>> valued = {
@@ -116,6 +173,40 @@ Options parse_command_line(int argc, char** argv)
         {"--sigma", [&](const std::string& v) { options.sigma = parse_float("--sigma", v); }},
         {"--kernel-size", [&](const std::string& v) { options.kernel_size = parse_int("--kernel-size", v); }},
         {"--wrap", [&](const std::string& v) { options.wrap = parse_wrap(v); }},
+        {"--scene", [&](const std::string& v) { options.scene = v; }},
+        {"--builder", [&](const std::string& v) {
+             if (v != "median" && v != "sah")
+                 throw UsageError("--builder expects median or sah, got '" + v + "'");
+             options.bvh_config.builder = v == "sah" ? BvhBuilder::SAH : BvhBuilder::Median;
+         }},
+        {"--leaf-size", [&](const std::string& v) {
+             options.bvh_config.max_triangles_in_leaf = parse_int("--leaf-size", v);
+             if (options.bvh_config.max_triangles_in_leaf < 1 || options.bvh_config.max_triangles_in_leaf > 255)
+                 throw UsageError("--leaf-size expects a count from 1 to 255, got '" + v + "'");
+         }},
+        {"--intersector", [&](const std::string& v) {
+             if (v != "moller" && v != "watertight")
+                 throw UsageError("--intersector expects moller or watertight, got '" + v + "'");
+             options.bvh_config.intersector =
+                 v == "moller" ? TriangleIntersector::MollerTrumbore : TriangleIntersector::Watertight;
+         }},
+        {"--resolution", [&](const std::string& v) {
+             const auto [width, height] = parse_resolution(v);
+             options.width = width;
+             options.height = height;
+         }},
+        {"--camera", [&](const std::string& v) { options.camera = parse_float_list("--camera", v, 7); }},
+        {"--mode", [&](const std::string& v) {
+             options.mode = cglib::parse_render_mode(v);
+             if (!options.mode)
+                 throw UsageError("--mode expects shaded, normals, intersection_time or aabb_intersection_count, got '" +
+                                  v + "'");
+         }},
+        {"--exposure", [&](const std::string& v) {
+             options.exposure = parse_float("--exposure", v);
+             if (!(std::isfinite(options.exposure) && options.exposure > 0.0f))
+                 throw UsageError("--exposure expects a number > 0, got '" + v + "'");
+         }},
         {"--threads", [&](const std::string& v) {
              options.threads = parse_int("--threads", v);
              if (options.threads < 1)
@@ -154,6 +245,19 @@ Options parse_command_line(int argc, char** argv)
             cglib::check_gaussian_kernel_arguments(*options.kernel_size, *options.sigma);
         } catch (const std::invalid_argument& error) {
             throw UsageError(std::string("--sigma/--kernel-size: ") + error.what());
+        }
+    }
+    // The median builder is the sheet's, with its fixed BVH::MAX_TRIANGLES_IN_LEAF.
+    if (options.bvh_config.builder == BvhBuilder::Median &&
+        options.bvh_config.max_triangles_in_leaf != BVH::MAX_TRIANGLES_IN_LEAF)
+        throw UsageError("--leaf-size other than " + std::to_string(BVH::MAX_TRIANGLES_IN_LEAF) +
+                         " needs --builder sah (the median builder keeps the sheet's leaf size)");
+    if (options.camera) {
+        const std::vector<float>& c = *options.camera;
+        try {
+            cglib::Camera({c[0], c[1], c[2]}, {c[3], c[4], c[5]}, {0.0f, 1.0f, 0.0f}, c[6], 1, 1);
+        } catch (const std::invalid_argument& error) {
+            throw UsageError(std::string("--camera: ") + error.what());
         }
     }
     return options;
@@ -228,6 +332,131 @@ Outputs gauss(const Options& options)
 }
 
 // =========================================================================================
+// Task 2 batch job: --bvh
+// =========================================================================================
+
+const char* builder_name(BvhBuilder builder)
+{
+    return builder == BvhBuilder::SAH ? "sah" : "median";
+}
+
+const char* intersector_name(TriangleIntersector intersector)
+{
+    return intersector == TriangleIntersector::MollerTrumbore ? "moller" : "watertight";
+}
+
+void print_statistics(const BvhStatistics& s)
+{
+    std::printf("  %d triangles, %d nodes, %d leaves, depth %d, SAH cost %.2f, %.1f bytes per triangle\n",
+                s.triangles, s.nodes, s.leaves, s.depth, s.sah_cost, s.bytes_per_triangle);
+    std::printf("  leaf sizes:");
+    for (size_t n = 0; n < s.leaf_size_histogram.size(); ++n)
+        if (s.leaf_size_histogram[n] > 0)
+            std::printf(" %zu:%d", n, s.leaf_size_histogram[n]);
+    std::printf("\n");
+}
+
+cglib::Camera bvh_camera(const Options& options, const Scene& scene)
+{
+    if (options.camera) {
+        const std::vector<float>& c = *options.camera;
+        return cglib::Camera({c[0], c[1], c[2]}, {c[3], c[4], c[5]}, {0.0f, 1.0f, 0.0f}, c[6], options.width,
+                             options.height);
+    }
+    if (scene.camera) {
+        const SceneCamera& c = *scene.camera;
+        return cglib::Camera(c.eye, c.target, c.up, c.vertical_fov_degrees, options.width, options.height);
+    }
+    glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+    for (const glm::vec3& v : scene.soup.vertices) {
+        lo = glm::min(lo, v);
+        hi = glm::max(hi, v);
+    }
+    return cglib::Camera::framing(lo, hi, options.width, options.height);
+}
+
+// Shows a render's progress on stderr: a bar redrawn in place on a terminal (at most ten
+// times a second), otherwise one summary line when the render is done.
+class ProgressDisplay
+{
+public:
+    explicit ProgressDisplay(const char* what) : m_what(what), m_terminal(::isatty(STDERR_FILENO) == 1) {}
+
+    void tile_done(const cglib::ProgressReporter& progress)
+    {
+        if (!m_terminal)
+            return;
+        std::unique_lock<std::mutex> lock(m_mutex, std::try_to_lock);
+        if (!lock || progress.elapsed_seconds() < m_next_draw)
+            return;
+        m_next_draw = progress.elapsed_seconds() + 0.1;
+        std::fprintf(stderr, "\r%-24s %s", m_what, cglib::progress_bar(progress).c_str());
+    }
+
+    void finish(const cglib::ProgressReporter& progress)
+    {
+        if (m_terminal)
+            std::fprintf(stderr, "\r\033[K");
+        else
+            std::fprintf(stderr, "%s: %lld of %lld tiles in %.2f s\n", m_what, static_cast<long long>(progress.done()),
+                         static_cast<long long>(progress.total()), progress.elapsed_seconds());
+    }
+
+private:
+    const char* m_what;
+    bool m_terminal;
+    std::mutex m_mutex;
+    double m_next_draw = 0.0;
+};
+
+Outputs bvh(const Options& options)
+{
+    const std::string path = options.scene.empty() ? cglib::asset_path("scenes/hall.glb") : options.scene;
+    auto start = std::chrono::steady_clock::now();
+    const Scene scene = cglib::load_scene(path);
+    std::printf("BVH: %s: %zu triangles, %zu materials, loaded in %.2f s\n", path.c_str(), scene.soup.num_triangles(),
+                scene.soup.materials.size(), seconds_since(start));
+    for (const std::string& warning : scene.warnings)
+        std::printf("  warning: %s\n", warning.c_str());
+
+    start = std::chrono::steady_clock::now();
+    std::optional<BVH> bvh;
+    try {
+        bvh.emplace(scene.soup, options.bvh_config);
+    } catch (const std::invalid_argument& error) {
+        throw std::runtime_error(path + ": cannot build a BVH: " + error.what());
+    }
+    std::printf("  built (%s, leaf size %d, %s) in %.2f s\n", builder_name(options.bvh_config.builder),
+                options.bvh_config.max_triangles_in_leaf, intersector_name(options.bvh_config.intersector),
+                seconds_since(start));
+    print_statistics(bvh->statistics());
+
+    const cglib::Camera camera = bvh_camera(options, scene);
+    Outputs outputs;
+    for (cglib::RenderMode mode : cglib::all_render_modes) {
+        if (options.mode && *options.mode != mode)
+            continue;
+        cglib::RenderSettings settings;
+        settings.mode = mode;
+        settings.threads = options.threads;
+        settings.exposure = options.exposure;
+        const cglib::Renderer renderer(*bvh, settings);
+        cglib::Frame frame;
+        cglib::RenderControl control;
+        ProgressDisplay display(cglib::render_mode_name(mode));
+        control.on_tile_done = [&](const cglib::Tile&) { display.tile_done(control.progress); };
+        const cglib::RenderStatistics statistics = renderer.render(camera, frame, &control);
+        display.finish(control.progress);
+        std::printf("  %-24s %dx%d, %d thread(s), %.3f s, %.2f Mrays/s\n", cglib::render_mode_name(mode),
+                    camera.width(), camera.height(), statistics.threads, statistics.seconds,
+                    statistics.mrays_per_second());
+        outputs.emplace_back(std::string("bvh_") + cglib::render_mode_file_name(mode) + ".png",
+                             renderer.display_image(frame));
+    }
+    return outputs;
+}
+
+// =========================================================================================
 // main
 // =========================================================================================
 
@@ -241,6 +470,8 @@ int run(const Options& options)
     };
     if (options.gauss)
         add(gauss(options));
+    if (options.bvh)
+        add(bvh(options));
 
     const std::filesystem::path folder = options.output_dir.empty() ? cglib::default_output_dir() : options.output_dir;
     std::error_code error;
@@ -268,8 +499,8 @@ int main(int argc, char** argv)
         std::fputs(usage_text, stdout);
         return 0;
     }
-    if (!options.gauss) {
-        std::fprintf(stderr, "cg: this build has no viewer; run a batch job: --gauss (see cg --help)\n");
+    if (!options.gauss && !options.bvh) {
+        std::fprintf(stderr, "cg: this build has no viewer; run a batch job: --gauss or --bvh (see cg --help)\n");
         return 1;
     }
     try {

@@ -15,6 +15,7 @@ add_library(cglib STATIC
   src/parallel.cpp
   src/pfm.cpp
   src/progress.cpp
+  src/renderer.cpp
   src/scene_loader.cpp
   src/shading.cpp
 )
@@ -26,6 +27,10 @@ target_link_libraries(cglib
   PUBLIC glm::glm Threads::Threads
   PRIVATE PkgConfig::OIIO TinyGLTF::TinyGLTF $<BUILD_INTERFACE:cglib_warnings>)
 target_compile_features(cglib PUBLIC cxx_std_17)
+# The BVH's sheet functions (build_bvh, intersect_recursive, ...) live in the exercise
+# library, which itself links cglib: declaring the cycle lets CMake repeat both static
+# libraries on the link line, so a program that only uses cglib's BVH still links.
+target_link_libraries(cglib INTERFACE $<BUILD_INTERFACE:cglib_exercise>)
 # The source tree is the last place asset_paths.cpp looks for assets/.
 set_source_files_properties(src/asset_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS CGLIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

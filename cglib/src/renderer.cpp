@@ -96,6 +96,58 @@ std::vector<Tile> make_tiles(int width, int height, int tile_size)
 }
 
 // =========================================================================================
+// AABB Intersection Count
+// =========================================================================================
+
+namespace {
+
+bool box_contains(const AABB& outer, const AABB& inner)
+{
+    return inner.empty() || (glm::all(glm::lessThanEqual(outer.min, inner.min)) &&
+                             glm::all(glm::lessThanEqual(inner.max, outer.max)));
+}
+
+// True if every child's box lies inside its parent's, as a correct build makes them.
+bool boxes_nest(const BVH& bvh)
+{
+    for (const BVH::Node& node : bvh.nodes)
+        if (node.left >= 0 && !(box_contains(node.aabb, bvh.nodes[static_cast<size_t>(node.left)].aabb) &&
+                                box_contains(node.aabb, bvh.nodes[static_cast<size_t>(node.right)].aabb)))
+            return false;
+    return true;
+}
+
+// The number of node boxes the ray intersects, counted down the tree: when boxes nest, a ray
+// that misses a box misses every box inside it, also in float, because each slab distance
+// is a monotone function of the plane's coordinate (so a child's entry is never before, and
+// its exit never after, the parent's). The result equals BVH::count_aabb_intersections,
+// which tests every node, at a cost of the boxes near the ray instead of all of them
+// (a 262k-triangle scene has 65k nodes).
+int count_box_hits_in_tree(const BVH& bvh, const Ray& ray)
+{
+    if (bvh.nodes.empty())
+        return 0;
+    const RaySlabs slabs(ray);
+    int stack[2 * BVH::max_depth + 2];
+    int size = 0, count = 0;
+    stack[size++] = 0;
+    while (size > 0) {
+        const BVH::Node& node = bvh.nodes[static_cast<size_t>(stack[--size])];
+        float t_entry = 0.0f;
+        if (!node.aabb.intersect(slabs, ray.tmin, ray.tmax, &t_entry))
+            continue;
+        ++count;
+        if (node.left >= 0) {
+            stack[size++] = node.left;
+            stack[size++] = node.right;
+        }
+    }
+    return count;
+}
+
+} // namespace
+
+// =========================================================================================
 // Rendering
 // =========================================================================================
 
@@ -103,6 +155,9 @@ Renderer::Renderer(const BVH& bvh, const RenderSettings& settings) : m_bvh(bvh),
 {
     check_render_settings(settings);
     m_light = glm::normalize(settings.light_direction);
+    // A student's build may break the nesting; then only testing every node gives the
+    // sheet's count (and shows the broken boxes).
+    m_count_in_tree = settings.mode == RenderMode::AabbIntersectionCount && boxes_nest(bvh);
 }
 
 glm::vec3 Renderer::trace(const Ray& ray, std::int64_t* rays) const
@@ -147,7 +202,8 @@ void Renderer::render_tile(const Camera& camera, const Tile& tile, Frame& frame,
                 break;
             }
             case RenderMode::AabbIntersectionCount:
-                heat = static_cast<float>(m_bvh.count_aabb_intersections(ray));
+                heat = static_cast<float>(m_count_in_tree ? count_box_hits_in_tree(m_bvh, ray)
+                                                          : m_bvh.count_aabb_intersections(ray));
                 ++*rays;
                 break;
             }

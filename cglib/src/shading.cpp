@@ -4,6 +4,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -36,8 +37,17 @@ SurfacePoint surface_point(const TriangleSoup& soup, const Ray& ray, const Inter
 
     SurfacePoint surface;
     surface.position = b0 * v0 + b1 * v1 + b2 * v2;
-    // Error of the weighted sum above: 7 roundings on the largest terms (PBR 3rd ed., 3.9.4).
-    surface.position_error = gamma(7) * (glm::abs(b0 * v0) + glm::abs(b1 * v1) + glm::abs(b2 * v2));
+    // How far off the plane a point must be so that no triangle test puts the triangle in
+    // front of it: both tests (Moller-Trumbore and watertight) compute t from vertex
+    // coordinates relative to the ray origin, with an absolute error of some ulps of the
+    // largest coordinate involved divided by the cosine of the angle to the plane, while a
+    // point at distance h is at t = h / cosine. So h must exceed a few ulps of the largest
+    // vertex coordinate, whatever the angle; the interpolation above adds 7 roundings of
+    // its own (PBR 3rd ed., 3.9.4). 32 roundings bound both with room to spare. Taking the
+    // largest coordinate of all axes matters: a floor at y = 0 has no y error, yet its
+    // t error comes from x and z.
+    const glm::vec3 m = glm::max(glm::abs(v0), glm::max(glm::abs(v1), glm::abs(v2)));
+    surface.position_error = glm::vec3(gamma(32) * std::max(m.x, std::max(m.y, m.z)));
 
     glm::vec3 geometric = glm::cross(v1 - v0, v2 - v0);
     geometric = usable_normal(geometric) ? glm::normalize(geometric) : -glm::normalize(ray.direction);

@@ -152,6 +152,7 @@ private:
     const BVH& m_bvh;
     RenderSettings m_settings;
     glm::vec3 m_light; // unit length
+    bool m_count_in_tree = false; // AABB Intersection Count may skip boxes inside missed ones
 };
 
 } // namespace cglib

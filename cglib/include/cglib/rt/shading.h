@@ -14,7 +14,10 @@ namespace cglib {
 /// The surface where a ray hit a triangle.
 struct SurfacePoint {
     glm::vec3 position{0.0f};         ///< from the barycentric coordinates (more exact than origin + t d)
-    glm::vec3 position_error{0.0f};   ///< bound on |position - exact point| per coordinate (float rounding)
+    /// Per coordinate, how far `position` must move off the surface before no triangle test
+    /// can see the triangle in front of it again: the rounding of the interpolation and of
+    /// the tests' t, a few ulps of the triangle's largest vertex coordinate.
+    glm::vec3 position_error{0.0f};
     glm::vec3 geometric_normal{0.0f}; ///< unit, turned towards the ray's origin
     glm::vec3 shading_normal{0.0f};   ///< interpolated vertex normal, unit, as the mesh stores it
     glm::vec3 facing_normal{0.0f};    ///< the shading normal turned to the geometric normal's side
@@ -31,8 +34,8 @@ SurfacePoint surface_point(const TriangleSoup& soup, const Ray& ray, const Inter
 /// rounded away from the surface: a new ray from there cannot hit the surface it starts on
 /// again, yet starts as close as the arithmetic allows. The error bound scales with the
 /// triangle's coordinates, so this works at every scale of a scene and far from the origin,
-/// where any fixed epsilon fails either for small or for large coordinates (Pharr, Jakob and
-/// Humphreys, "Physically Based Rendering", 3rd ed., section 3.9.5).
+/// where any fixed epsilon fails either for small or for large coordinates (after Pharr,
+/// Jakob and Humphreys, "Physically Based Rendering", 3rd ed., section 3.9.5).
 glm::vec3 offset_ray_origin(const glm::vec3& p, const glm::vec3& error, const glm::vec3& normal);
 
 /// The shadow ray from `surface` towards the light (`light` unit, pointing to the light), or
