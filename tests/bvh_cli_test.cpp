@@ -1,0 +1,146 @@
+// cg --bvh: the four images, the options, and how bad input is reported.
+#include "test_support.h"
+
+#include <cglib/core/heatmap.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::string small_room = std::string("'") + CGLIB_ASSETS_DIR + "/scenes/small_room.glb'";
+
+std::string in(const std::filesystem::path& dir)
+{
+    return " --output-dir '" + dir.string() + "'";
+}
+
+int lines(const std::string& text)
+{
+    return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+} // namespace
+
+TEST(BvhCli, WritesTheFourModeImages)
+{
+    const auto dir = cglib_test::scratch_dir();
+    const auto result = cglib_test::run_cg("--bvh --scene " + small_room + " --resolution 64x48" + in(dir));
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    EXPECT_EQ(cglib_test::files_in(dir), (std::vector<std::string>{"bvh_aabb_intersection_count.png",
+                                                                   "bvh_intersection_time.png", "bvh_normals.png",
+                                                                   "bvh_shaded.png"}));
+    for (const char* name : {"bvh_shaded.png", "bvh_normals.png"}) {
+        const Image image = Image::load((dir / name).string());
+        EXPECT_EQ(image.width(), 64) << name;
+        EXPECT_EQ(image.height(), 48) << name;
+    }
+    for (const char* name : {"bvh_intersection_time.png", "bvh_aabb_intersection_count.png"}) {
+        const Image image = Image::load((dir / name).string());
+        EXPECT_EQ(image.width(), 64) << name;
+        EXPECT_EQ(image.height(), 48 + cglib::heatmap_legend_height(64)) << name << " has its legend below";
+    }
+    for (const char* expected : {"364 triangles", "nodes", "leaves", "SAH cost", "loaded in", "built", "Mrays/s"})
+        EXPECT_NE(result.output.find(expected), std::string::npos) << "no '" << expected << "' in\n" << result.output;
+}
+
+TEST(BvhCli, SummaryLineInsteadOfABarWhenNotATerminal)
+{
+    const auto dir = cglib_test::scratch_dir();
+    const auto result = cglib_test::run_cg("--bvh --mode normals --scene " + small_room + " --resolution 64x48" + in(dir));
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    EXPECT_NE(result.output.find("Normals: 4 of 4 tiles"), std::string::npos) << result.output;
+    EXPECT_EQ(result.output.find('\r'), std::string::npos) << "no bar redrawing into a pipe";
+}
+
+TEST(BvhCli, ModeRendersOnlyThatMode)
+{
+    const auto dir = cglib_test::scratch_dir();
+    const auto result =
+        cglib_test::run_cg("--bvh --mode aabb_intersection_count --scene " + small_room + " --resolution 32x24" + in(dir));
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    EXPECT_EQ(cglib_test::files_in(dir), std::vector<std::string>{"bvh_aabb_intersection_count.png"});
+}
+
+TEST(BvhCli, DefaultSceneIsTheHall)
+{
+    const auto dir = cglib_test::scratch_dir();
+    const auto result = cglib_test::run_cg("--bvh --mode shaded --builder sah --resolution 32x24" + in(dir));
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    EXPECT_NE(result.output.find("hall.glb"), std::string::npos) << result.output;
+    EXPECT_EQ(cglib_test::files_in(dir), std::vector<std::string>{"bvh_shaded.png"});
+}
+
+TEST(BvhCli, CameraOptionIsUsed)
+{
+    // Far above the room, looking further up: nothing but background.
+    const auto dir = cglib_test::scratch_dir();
+    const auto result = cglib_test::run_cg("--bvh --mode shaded --scene " + small_room +
+                                           " --resolution 16x12 --camera 0,1000,0,0,2000,0.5,60" + in(dir));
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    const Image image = Image::load((dir / "bvh_shaded.png").string());
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+            ASSERT_EQ(image.pixel(x, y), image.pixel(0, 0)) << "pixel (" << x << ", " << y << ") is not background";
+}
+
+TEST(BvhCli, MissingSceneExitsOneWithOneLineAndNoFiles)
+{
+    const auto dir = cglib_test::scratch_dir();
+    const std::string missing = (dir / "no_such_scene.glb").string();
+    const auto result = cglib_test::run_cg("--bvh --scene '" + missing + "'" + in(dir / "out"));
+    EXPECT_EQ(result.exit_code, 1) << result.output;
+    EXPECT_EQ(lines(result.output), 1) << result.output;
+    EXPECT_NE(result.output.find(missing), std::string::npos) << "the message must name the file: " << result.output;
+    EXPECT_TRUE(cglib_test::files_in(dir / "out").empty());
+}
+
+TEST(BvhCli, CorruptSceneExitsOneWithOneLineAndNoFiles)
+{
+    const auto dir = cglib_test::scratch_dir();
+    const std::string corrupt = (dir / "corrupt.glb").string();
+    std::ofstream(corrupt, std::ios::binary) << "glTF\x02\0\0\0 this is no scene";
+    const auto result = cglib_test::run_cg("--bvh --scene '" + corrupt + "'" + in(dir / "out"));
+    EXPECT_EQ(result.exit_code, 1) << result.output;
+    EXPECT_EQ(lines(result.output), 1) << result.output;
+    EXPECT_NE(result.output.find(corrupt), std::string::npos) << "the message must name the file: " << result.output;
+    EXPECT_TRUE(cglib_test::files_in(dir / "out").empty());
+}
+
+TEST(BvhCli, UsageErrorsExitTwoAndWriteNothing)
+{
+    const auto dir = cglib_test::scratch_dir();
+    const std::pair<const char*, const char*> cases[] = {
+        {"--mode fancy", "--mode"},
+        {"--camera 1,2,3", "--camera"},
+        {"--camera 1,2,3,4,5,6,x", "--camera"},
+        {"--camera 1,2,3,1,2,3,45", "--camera"},
+        {"--camera 0,0,0,0,1,0,45", "--camera"},
+        {"--resolution 0x5", "--resolution"},
+        {"--resolution 640", "--resolution"},
+        {"--builder quick", "--builder"},
+        {"--intersector fast", "--intersector"},
+        {"--leaf-size 0 --builder sah", "--leaf-size"},
+        {"--leaf-size 4", "--leaf-size"},
+        {"--exposure 0", "--exposure"},
+    };
+    for (const auto& [arguments, flag] : cases) {
+        const auto result = cglib_test::run_cg(std::string("--bvh --scene ") + small_room + " " + arguments + in(dir));
+        EXPECT_EQ(result.exit_code, 2) << arguments << ":\n" << result.output;
+        EXPECT_NE(result.output.find(flag), std::string::npos) << arguments << ": the message must name " << flag;
+        EXPECT_TRUE(cglib_test::files_in(dir).empty()) << arguments;
+    }
+}
+
+TEST(BvhCli, HelpListsTheBvhOptions)
+{
+    const auto result = cglib_test::run_cg("--help");
+    ASSERT_EQ(result.exit_code, 0);
+    for (const char* flag : {"--bvh", "--scene", "--builder", "--leaf-size", "--intersector", "--resolution", "--camera",
+                             "--mode", "--exposure", "--threads"})
+        EXPECT_NE(result.output.find(flag), std::string::npos) << flag;
+}
