@@ -443,6 +443,7 @@ Outputs bvh(const Options& options)
         const cglib::Renderer renderer(*bvh, settings);
         cglib::Frame frame;
         cglib::RenderControl control;
+        std::fflush(stdout); // the report so far before the progress on stderr
         ProgressDisplay display(cglib::render_mode_name(mode));
         control.on_tile_done = [&](const cglib::Tile&) { display.tile_done(control.progress); };
         const cglib::RenderStatistics statistics = renderer.render(camera, frame, &control);

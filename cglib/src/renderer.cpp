@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -178,7 +179,26 @@ glm::vec3 Renderer::trace(const Ray& ray, std::int64_t* rays) const
     return shade_diffuse(surface, m_light, m_settings.ambient, lit);
 }
 
-void Renderer::render_tile(const Camera& camera, const Tile& tile, Frame& frame, std::int64_t* rays) const
+namespace {
+
+// The time two back-to-back clock reads take at least, in microseconds: the part of every
+// measured query time that is the clock's own (about 0.02 us natively, 0.1 us in some
+// virtual machines), subtracted so that the heatmap shows the query alone.
+double clock_overhead_microseconds()
+{
+    double least = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 64; ++i) {
+        const auto a = std::chrono::steady_clock::now();
+        const auto b = std::chrono::steady_clock::now();
+        least = std::min(least, std::chrono::duration<double, std::micro>(b - a).count());
+    }
+    return least;
+}
+
+} // namespace
+
+void Renderer::render_tile(const Camera& camera, const Tile& tile, Frame& frame, double clock_overhead,
+                           std::int64_t* rays) const
 {
     const int block = m_settings.pixel_block;
     // Blocks are aligned to the image, not the tile, so a coarse render looks the same
@@ -197,7 +217,8 @@ void Renderer::render_tile(const Camera& camera, const Tile& tile, Frame& frame,
                 const auto start = std::chrono::steady_clock::now();
                 m_bvh.intersect(ray, &isect);
                 const auto stop = std::chrono::steady_clock::now();
-                heat = static_cast<float>(std::chrono::duration<double, std::micro>(stop - start).count());
+                heat = static_cast<float>(
+                    std::max(0.0, std::chrono::duration<double, std::micro>(stop - start).count() - clock_overhead));
                 ++*rays;
                 break;
             }
@@ -233,6 +254,8 @@ RenderStatistics Renderer::render(const Camera& camera, Frame& frame, RenderCont
     }
 
     const std::vector<Tile> tiles = make_tiles(width, height, m_settings.tile_size);
+    const double clock_overhead =
+        m_settings.mode == RenderMode::BvhIntersectionTime ? clock_overhead_microseconds() : 0.0;
     if (control)
         control->progress.reset(static_cast<std::int64_t>(tiles.size()));
     const int wanted = m_settings.threads > 0 ? m_settings.threads : thread_count();
@@ -259,7 +282,7 @@ RenderStatistics Renderer::render(const Camera& camera, Frame& frame, RenderCont
                 const size_t index = next_tile.fetch_add(1, std::memory_order_relaxed);
                 if (index >= tiles.size())
                     break;
-                render_tile(camera, tiles[index], frame, &my_rays);
+                render_tile(camera, tiles[index], frame, clock_overhead, &my_rays);
                 if (control) {
                     control->progress.add(1);
                     if (control->on_tile_done)

@@ -31,7 +31,7 @@ namespace cglib {
 enum class RenderMode {
     Shaded,                ///< base colour, one directional light, hard shadows
     Normals,               ///< the shading normal n as the colour (n + 1) / 2
-    BvhIntersectionTime,   ///< heatmap: microseconds the primary ray's BVH query took
+    BvhIntersectionTime,   ///< heatmap: microseconds the primary ray's BVH query took (clock overhead removed)
     AabbIntersectionCount, ///< heatmap: node boxes of the whole hierarchy the ray intersects
 };
 
@@ -90,10 +90,10 @@ std::vector<Tile> make_tiles(int width, int height, int tile_size);
 /// What a render produces, `width x height` pixels. Colour modes fill `color` (linear RGB,
 /// alpha 1); heatmap modes fill `heat` (row by row; microseconds or counts).
 struct Frame {
-    int width = 0;
-    int height = 0;
-    Image color;
-    std::vector<float> heat;
+    int width = 0;           ///< in pixels
+    int height = 0;          ///< in pixels
+    Image color;             ///< colour modes: the picture; empty for heatmaps
+    std::vector<float> heat; ///< heatmaps: one number per pixel, row by row; empty otherwise
 };
 
 /// Steers a render from outside and watches it. Everything may be used from other threads
@@ -146,7 +146,8 @@ public:
     const BVH& bvh() const { return m_bvh; }
 
 private:
-    void render_tile(const Camera& camera, const Tile& tile, Frame& frame, std::int64_t* rays) const;
+    void render_tile(const Camera& camera, const Tile& tile, Frame& frame, double clock_overhead,
+                     std::int64_t* rays) const;
     glm::vec3 trace(const Ray& ray, std::int64_t* rays) const;
 
     const BVH& m_bvh;
