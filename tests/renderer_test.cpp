@@ -55,8 +55,10 @@ bool same_bits(const Frame& a, const Frame& b)
     if (a.width != b.width || a.height != b.height || a.heat.size() != b.heat.size() ||
         a.color.pixels().size() != b.color.pixels().size())
         return false;
-    return std::memcmp(a.heat.data(), b.heat.data(), a.heat.size() * sizeof(float)) == 0 &&
-           std::memcmp(a.color.pixels().data(), b.color.pixels().data(), a.color.pixels().size() * sizeof(glm::vec4)) == 0;
+    // memcmp must not see the null data() of an empty vector.
+    auto same = [](const void* x, const void* y, size_t bytes) { return bytes == 0 || std::memcmp(x, y, bytes) == 0; };
+    return same(a.heat.data(), b.heat.data(), a.heat.size() * sizeof(float)) &&
+           same(a.color.pixels().data(), b.color.pixels().data(), a.color.pixels().size() * sizeof(glm::vec4));
 }
 
 Frame render(const BVH& bvh, RenderSettings settings, const Camera& camera)
