@@ -515,3 +515,53 @@ TEST(Renderer, AabbIntersectionCountEqualsTheBvhsCountOverEveryNode)
                     << "pixel (" << x << ", " << y << ")" << (builder == BvhBuilder::SAH ? " (SAH)" : " (median)");
     }
 }
+
+TEST(Renderer, CameraInsideTheSmallRoomSeesNoBackground)
+{
+    const Scene scene = cglib::load_scene(std::string(CGLIB_ASSETS_DIR) + "/scenes/small_room.glb");
+    const BVH bvh(scene.soup); // watertight by default
+    RenderSettings settings;
+    settings.mode = RenderMode::Normals;
+    settings.background = {1.0f, 0.0f, 1.0f}; // no unit normal maps to magenta
+    const SceneCamera& c = scene.camera.value();
+    const glm::vec3 forward = c.target - c.eye;
+    // The scene's view, the view behind it, and straight up and down.
+    const std::pair<glm::vec3, glm::vec3> views[] = {
+        {forward, c.up}, {-forward, c.up}, {c.up, forward}, {-c.up, forward}};
+    for (const auto& [direction, up] : views) {
+        const Camera camera(c.eye, c.eye + direction, up, 100.0f, 96, 72);
+        const Frame frame = render(bvh, settings, camera);
+        for (int y = 0; y < 72; ++y)
+            for (int x = 0; x < 96; ++x)
+                ASSERT_NE(glm::vec3(frame.color.pixel(x, y)), settings.background)
+                    << "pixel (" << x << ", " << y << ") sees out of the closed room, looking along (" << direction.x
+                    << ", " << direction.y << ", " << direction.z << ")";
+    }
+}
+
+TEST(Renderer, NormalsShowTheShadingNormalAsHalfPlusHalf)
+{
+    // A quad facing +z whose vertex normals all point to (0.6, 0, 0.8): a saved PNG holds
+    // ((0.6, 0, 0.8) + 1) / 2 * 255 = (204, 128, 230) wherever the quad is seen.
+    TriangleSoup soup;
+    soup.materials = {{"grey", glm::vec3(0.5f)}};
+    cglib_test::add_quad(soup, {-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
+    for (glm::vec3& n : soup.normals)
+        n = {0.6f, 0.0f, 0.8f};
+    const BVH bvh(soup);
+    RenderSettings settings;
+    settings.mode = RenderMode::Normals;
+    const Frame frame = render(bvh, settings, Camera({0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 30.0f, 32, 32));
+    const auto dir = cglib_test::scratch_dir();
+    frame.color.save((dir / "normals.png").string());
+    const Image saved = Image::load((dir / "normals.png").string());
+    // Reading back decodes sRGB; encode again to compare the file's 8-bit values.
+    auto byte = [](float linear) {
+        const double c = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+        return static_cast<int>(std::lround(c * 255.0));
+    };
+    const glm::vec4 centre = saved.pixel(16, 16);
+    EXPECT_EQ(byte(centre.r), 204);
+    EXPECT_EQ(byte(centre.g), 128);
+    EXPECT_EQ(byte(centre.b), 230);
+}
