@@ -24,3 +24,5 @@ endfunction()
 
 cglib_add_test(image_test image_test.cpp)
 cglib_add_test(bvh_traversal_test bvh_traversal_test.cpp)
+cglib_add_test(bvh_invariants_test bvh_invariants_test.cpp)
+cglib_add_test(aabb_test aabb_test.cpp)

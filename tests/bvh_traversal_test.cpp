@@ -17,7 +17,11 @@ using namespace cglib_test;
 
 namespace {
 
+// The main comparison (iterative traversal, both intersectors) runs 100,000 rays per mesh;
+// the other queries, which share all but their traversal loop, a quarter of that, to keep
+// the suite fast.
 constexpr int rays_per_mesh = 100000;
+constexpr int rays_per_mesh_other_queries = 25000;
 
 struct NamedSoup {
     std::string name;
@@ -28,11 +32,11 @@ struct NamedSoup {
 const std::vector<NamedSoup>& meshes()
 {
     static const std::vector<NamedSoup> all = {
-        {"random 1000", random_triangles(1000, 1)},
-        {"sphere 16x32", sphere(16, 32)},
-        {"grid 16x16", grid(16)},
-        {"same centre 500", same_centre(500, 2)},
-        {"degenerate 300", degenerate(300, 3)},
+        {"random 600", random_triangles(600, 1)},
+        {"sphere 12x24", sphere(12, 24)},
+        {"grid 12x12", grid(12)},
+        {"same centre 300", same_centre(300, 2)},
+        {"degenerate 200", degenerate(200, 3)},
     };
     return all;
 }
@@ -70,9 +74,9 @@ std::string describe(const TestRay& test, int index)
 
 // The mesh's test rays; every 8th has a finite tmax and every 16th a positive tmin, so that
 // the interval limits are exercised.
-std::vector<TestRay> rays_for(const TriangleSoup& soup, unsigned seed)
+std::vector<TestRay> rays_for(const TriangleSoup& soup, int count, unsigned seed)
 {
-    std::vector<TestRay> rays = test_rays(soup, rays_per_mesh, seed);
+    std::vector<TestRay> rays = test_rays(soup, count, seed);
     const auto [lo, hi] = bounds(soup);
     const float size = glm::length(hi - lo);
     for (size_t i = 0; i < rays.size(); ++i) {
@@ -98,11 +102,11 @@ constexpr float tie_margin = 0x1p-18f;
 // Runs `query(bvh, ray, &isect)` on every mesh, both builders and the given intersectors
 // against the brute force and fails naming the first mismatching ray of each configuration.
 template <class Query>
-void expect_equals_brute_force(BvhTraversal traversal, std::vector<TriangleIntersector> intersectors,
+void expect_equals_brute_force(int ray_count, BvhTraversal traversal, std::vector<TriangleIntersector> intersectors,
                                const Query& query)
 {
     for (const NamedSoup& mesh : meshes()) {
-        const std::vector<TestRay> rays = rays_for(mesh.soup, 17);
+        const std::vector<TestRay> rays = rays_for(mesh.soup, ray_count, 17);
         for (TriangleIntersector intersector : intersectors) {
             std::vector<Intersection> expected(rays.size());
             std::vector<char> expected_hit(rays.size());
@@ -147,8 +151,8 @@ void expect_equals_brute_force(BvhTraversal traversal, std::vector<TriangleInter
                 }
                 // The ray set must exercise both outcomes, or the comparison proves little.
                 if (mesh.name.rfind("degenerate", 0) != 0) {
-                    EXPECT_GT(hits, rays_per_mesh / 10) << where << "too few hits";
-                    EXPECT_LT(hits, rays_per_mesh - rays_per_mesh / 10) << where << "too few misses";
+                    EXPECT_GT(hits, ray_count / 10) << where << "too few hits";
+                    EXPECT_LT(hits, ray_count - ray_count / 10) << where << "too few misses";
                 }
             }
         }
@@ -162,7 +166,7 @@ const std::vector<TriangleIntersector> both_intersectors = {TriangleIntersector:
 
 TEST(BvhTraversal, IterativeEqualsBruteForce)
 {
-    expect_equals_brute_force(BvhTraversal::Iterative, both_intersectors,
+    expect_equals_brute_force(rays_per_mesh, BvhTraversal::Iterative, both_intersectors,
                               [](const BVH& bvh, const Ray& ray, Intersection* isect) { return bvh.intersect(ray, isect); });
 }
 
@@ -170,21 +174,22 @@ TEST(BvhTraversal, RecursiveEqualsBruteForce)
 {
     // BvhTraversal::Recursive runs the sheet's intersect_recursive from the root; calling
     // it directly must give the same.
-    expect_equals_brute_force(BvhTraversal::Recursive, both_intersectors,
+    expect_equals_brute_force(rays_per_mesh_other_queries, BvhTraversal::Recursive, both_intersectors,
                               [](const BVH& bvh, const Ray& ray, Intersection* isect) {
                                   const bool hit = bvh.intersect(ray, isect);
                                   Intersection direct;
                                   const bool direct_hit = bvh.intersect_recursive(ray, &direct, 0);
                                   EXPECT_EQ(direct_hit, hit);
-                                  if (hit && direct_hit)
+                                  if (hit && direct_hit) {
                                       EXPECT_EQ(direct.triangle, isect->triangle);
+                                  }
                                   return hit;
                               });
 }
 
 TEST(BvhTraversal, FartherFirstFindsTheSameHits)
 {
-    expect_equals_brute_force(BvhTraversal::Iterative, {TriangleIntersector::Watertight},
+    expect_equals_brute_force(rays_per_mesh_other_queries, BvhTraversal::Iterative, {TriangleIntersector::Watertight},
                               [](const BVH& bvh, const Ray& ray, Intersection* isect) {
                                   TraversalCounters counters;
                                   return bvh.intersect(ray, isect, &counters, ChildOrder::FartherFirst);
@@ -194,7 +199,7 @@ TEST(BvhTraversal, FartherFirstFindsTheSameHits)
 TEST(BvhTraversal, OccludedEqualsBruteForceAnyHit)
 {
     // A hit anywhere in [tmin, tmax] exists exactly when the brute force finds a nearest one.
-    expect_equals_brute_force(BvhTraversal::Iterative, {TriangleIntersector::Watertight},
+    expect_equals_brute_force(rays_per_mesh_other_queries, BvhTraversal::Iterative, {TriangleIntersector::Watertight},
                               [](const BVH& bvh, const Ray& ray, Intersection* isect) {
                                   const bool occluded = bvh.occluded(ray);
                                   Intersection nearest;

@@ -14,7 +14,7 @@ constexpr int bin_count = 16;
 // Below this depth every split is a median split, which bounds the depth by 64 + 31.
 constexpr int sah_depth_limit = 64;
 // Cost of one traversal step relative to one triangle test.
-constexpr float traversal_cost = 1.0f;
+constexpr double traversal_cost = 1.0;
 
 struct Bin {
     AABB box;
@@ -56,10 +56,10 @@ void BVH::build_sah(int node_idx, int depth)
         return;
 
     // The best plane: axis and the last bin of the left part.
-    float best_cost = std::numeric_limits<float>::infinity();
+    double best_cost = std::numeric_limits<double>::infinity();
     int best_axis = -1, best_bin = -1;
-    const float node_area = box.surface_area();
-    if (depth < sah_depth_limit && node_area > 0.0f) {
+    const double node_area = box.surface_area();
+    if (depth < sah_depth_limit && node_area > 0.0) {
         for (int axis = 0; axis < 3; ++axis) {
             const float extent = hi[axis] - lo[axis];
             if (!(extent > 0.0f))
@@ -72,13 +72,13 @@ void BVH::build_sah(int node_idx, int depth)
                 ++bin.count;
             }
             // right_cost[i]: area times count of bins i+1 .. end.
-            std::array<float, bin_count> right_cost{};
+            std::array<double, bin_count> right_cost{};
             AABB right;
             int right_count = 0;
             for (int i = bin_count - 1; i > 0; --i) {
                 right.extend(bins[static_cast<size_t>(i)].box);
                 right_count += bins[static_cast<size_t>(i)].count;
-                right_cost[static_cast<size_t>(i - 1)] = right_count > 0 ? right.surface_area() * right_count : -1.0f;
+                right_cost[static_cast<size_t>(i - 1)] = right.surface_area() * right_count;
             }
             AABB left;
             int left_count = 0;
@@ -87,7 +87,7 @@ void BVH::build_sah(int node_idx, int depth)
                 left_count += bins[static_cast<size_t>(i)].count;
                 if (left_count == 0 || left_count == count)
                     continue;
-                const float cost =
+                const double cost =
                     traversal_cost + (left.surface_area() * left_count + right_cost[static_cast<size_t>(i)]) / node_area;
                 if (cost < best_cost) {
                     best_cost = cost;
@@ -98,7 +98,7 @@ void BVH::build_sah(int node_idx, int depth)
         }
     }
 
-    if (count <= m_config.max_triangles_in_leaf && float(count) <= best_cost)
+    if (count <= m_config.max_triangles_in_leaf && double(count) <= best_cost)
         return; // a leaf is cheaper than any split
 
     int left_count = 0;

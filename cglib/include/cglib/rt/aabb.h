@@ -43,7 +43,7 @@ struct AABB {
 
     /// The padding of coordinate `x`: a little more than one part in a million of |x|,
     /// and at least the smallest normal float, so that x - pad < x < x + pad for every
-    /// finite x (for |x| near FLT_MAX, x + pad rounds to infinity, which still holds x).
+    /// finite x (`extend` clamps the padded bounds to +-FLT_MAX, so a box stays finite).
     static float epsilon(float x) { return std::abs(x) * 0x1p-20f + std::numeric_limits<float>::min(); }
 
     /// True if the box holds no point (it was never extended).
@@ -54,8 +54,8 @@ struct AABB {
     {
         for (int a = 0; a < 3; ++a) {
             const float pad = epsilon(p[a]);
-            min[a] = std::fmin(min[a], p[a] - pad);
-            max[a] = std::fmax(max[a], p[a] + pad);
+            min[a] = std::fmin(min[a], std::fmax(p[a] - pad, -std::numeric_limits<float>::max()));
+            max[a] = std::fmax(max[a], std::fmin(p[a] + pad, std::numeric_limits<float>::max()));
         }
     }
 
@@ -72,13 +72,14 @@ struct AABB {
     /// max - min per axis (negative for the empty box).
     glm::vec3 extent() const { return max - min; }
 
-    /// The surface area; 0 for the empty box.
-    float surface_area() const
+    /// The surface area, in double so that it is finite for every finite box; 0 for the
+    /// empty box.
+    double surface_area() const
     {
         if (empty())
-            return 0.0f;
-        const glm::vec3 d = extent();
-        return 2.0f * (d.x * d.y + d.y * d.z + d.z * d.x);
+            return 0.0;
+        const double dx = double(max.x) - min.x, dy = double(max.y) - min.y, dz = double(max.z) - min.z;
+        return 2.0 * (dx * dy + dy * dz + dz * dx);
     }
 
     /// True if `p` lies in the closed box.
