@@ -3,6 +3,10 @@
 add_library(cglib_exercise STATIC ${CGLIB_EXERCISE_SOURCE})
 add_library(cglib::exercise ALIAS cglib_exercise)
 target_link_libraries(cglib_exercise PUBLIC cglib::cglib PRIVATE $<BUILD_INTERFACE:cglib_warnings>)
+# cglib's BVH constructor calls the sheet's build_bvh and intersect_recursive, which live in
+# the exercise file: the two static libraries need each other, and CMake repeats a cycle of
+# static libraries on the link line so that a program using only BVH links.
+target_link_libraries(cglib PUBLIC $<BUILD_INTERFACE:cglib_exercise>)
 
 add_executable(cg main.cpp)
 target_link_libraries(cg PRIVATE cglib_exercise cglib_warnings)

@@ -51,10 +51,10 @@ BVH::BVH(const TriangleSoup& soup, const BvhConfig& config) : m_soup(&soup), m_c
         else
             build_sah(0, 0);
     }
-    m_leaf_triangles.resize(triangle_indices.size());
-    for (size_t i = 0; i < triangle_indices.size(); ++i) {
-        const size_t t = static_cast<size_t>(triangle_indices[i]);
-        m_leaf_triangles[i] = {soup.vertices[3 * t], soup.vertices[3 * t + 1], soup.vertices[3 * t + 2]};
+    m_leaf_triangles.reserve(triangle_indices.size());
+    for (const int index : triangle_indices) {
+        const size_t t = static_cast<size_t>(index);
+        m_leaf_triangles.push_back({soup.vertices[3 * t], soup.vertices[3 * t + 1], soup.vertices[3 * t + 2]});
     }
     m_statistics.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     compute_statistics();
@@ -63,22 +63,25 @@ BVH::BVH(const TriangleSoup& soup, const BvhConfig& config) : m_soup(&soup), m_c
 void BVH::prepare_triangles()
 {
     const size_t count = m_soup->num_triangles();
-    m_triangle_boxes.assign(count, AABB{});
-    m_triangle_centers.assign(count, glm::vec3(std::numeric_limits<float>::infinity()));
+    m_triangle_boxes.reserve(count);
+    m_triangle_centers.reserve(count);
     for (size_t t = 0; t < count; ++t) {
         const glm::vec3* v = &m_soup->vertices[3 * t];
-        if (!is_finite(v[0]) || !is_finite(v[1]) || !is_finite(v[2]))
+        if (!is_finite(v[0]) || !is_finite(v[1]) || !is_finite(v[2])) {
+            m_triangle_boxes.emplace_back();
+            m_triangle_centers.emplace_back(std::numeric_limits<float>::infinity());
             continue;
+        }
         AABB box;
         box.extend(v[0]);
         box.extend(v[1]);
         box.extend(v[2]);
-        m_triangle_boxes[t] = box;
+        m_triangle_boxes.push_back(box);
         // The centre of the exact bounds: the padding is not quite symmetric, and the order
         // should not depend on it.
         const glm::vec3 lo = glm::min(glm::min(v[0], v[1]), v[2]);
         const glm::vec3 hi = glm::max(glm::max(v[0], v[1]), v[2]);
-        m_triangle_centers[t] = 0.5f * lo + 0.5f * hi;
+        m_triangle_centers.push_back(0.5f * lo + 0.5f * hi);
     }
 }
 

@@ -54,8 +54,13 @@ struct AABB {
     {
         for (int a = 0; a < 3; ++a) {
             const float pad = epsilon(p[a]);
-            min[a] = std::fmin(min[a], std::fmax(p[a] - pad, -std::numeric_limits<float>::max()));
-            max[a] = std::fmax(max[a], std::fmin(p[a] + pad, std::numeric_limits<float>::max()));
+            // Comparisons rather than std::fmin: the same for non-NaN values, and inlined.
+            const float lo = p[a] - pad > -std::numeric_limits<float>::max() ? p[a] - pad
+                                                                             : -std::numeric_limits<float>::max();
+            const float hi = p[a] + pad < std::numeric_limits<float>::max() ? p[a] + pad
+                                                                            : std::numeric_limits<float>::max();
+            min[a] = lo < min[a] ? lo : min[a];
+            max[a] = hi > max[a] ? hi : max[a];
         }
     }
 
@@ -107,15 +112,18 @@ struct AABB {
     bool intersect(const RaySlabs& ray, float tmin, float tmax, float* t_entry) const
     {
         float t_near = -std::numeric_limits<float>::infinity();
-        float t_far = tmax;
+        float t_far = std::numeric_limits<float>::infinity();
         for (int a = 0; a < 3; ++a) {
             const float near_plane = ray.negative[a] ? max[a] : min[a];
             const float far_plane = ray.negative[a] ? min[a] : max[a];
             const float t0 = (near_plane - ray.origin[a]) * ray.inv_direction[a];
-            const float t1 = (far_plane - ray.origin[a]) * ray.inv_direction[a] * robust_far_factor;
+            const float t1 = (far_plane - ray.origin[a]) * ray.inv_direction[a];
             t_near = t0 > t_near ? t0 : t_near; // NaN compares false: t_near stays
             t_far = t1 < t_far ? t1 : t_far;    // NaN compares false: t_far stays
         }
+        // Scaling the minimum equals scaling each t1 (the factor is positive).
+        t_far *= t_far > 0.0f ? robust_far_factor : 1.0f / robust_far_factor;
+        t_far = t_far < tmax ? t_far : tmax;
         t_near *= t_near > 0.0f ? 1.0f - entry_margin : 1.0f + entry_margin; // keeps +-inf
         t_near = t_near > tmin ? t_near : tmin;
         *t_entry = t_near;

@@ -1,0 +1,360 @@
+// BVH benchmark on the shipped hall scene (about 262,000 triangles): build time of the
+// median and SAH builders, and single-thread ray throughput (Mrays/s) for 1024 x 768
+// primary rays from the scene's camera and 1,000,000 incoherent rays, for every builder,
+// intersector and traversal. With libembree-dev installed, Embree 3 (rtcIntersect1, one
+// thread) runs on the same triangles and rays in the same process.
+//
+//   bvh_bench [--scene FILE] [Google Benchmark flags]
+#include <cglib/rt/bvh.h>
+#include <cglib/rt/scene.h>
+
+#include <benchmark/benchmark.h>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#ifdef CGLIB_HAVE_EMBREE
+#include <embree3/rtcore.h>
+#endif
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+std::string scene_path = CGLIB_ASSETS_DIR "/scenes/hall.glb";
+
+struct Workload {
+    Scene scene;
+    std::vector<Ray> primary;
+    std::vector<Ray> incoherent;
+};
+
+// 1024 x 768 pinhole rays through pixel centres from the scene's camera (or, for a file
+// without one, from outside the bounds looking at their centre).
+std::vector<Ray> primary_rays(const Scene& scene, glm::vec3 lo, glm::vec3 hi)
+{
+    SceneCamera camera{};
+    if (scene.camera) {
+        camera = *scene.camera;
+    } else {
+        camera.target = 0.5f * (lo + hi);
+        camera.eye = camera.target + glm::vec3(0.0f, 0.25f, 1.0f) * glm::length(hi - lo);
+        camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
+        camera.vertical_fov_degrees = 60.0f;
+    }
+    const int width = 1024, height = 768;
+    const glm::vec3 forward = glm::normalize(camera.target - camera.eye);
+    const glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
+    const glm::vec3 up = glm::cross(right, forward);
+    const float half_height = std::tan(glm::radians(camera.vertical_fov_degrees) * 0.5f);
+    const float half_width = half_height * float(width) / float(height);
+    std::vector<Ray> rays;
+    rays.reserve(size_t(width) * height);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const float sx = (2.0f * (float(x) + 0.5f) / float(width) - 1.0f) * half_width;
+            const float sy = (1.0f - 2.0f * (float(y) + 0.5f) / float(height)) * half_height;
+            Ray ray;
+            ray.origin = camera.eye;
+            ray.direction = glm::normalize(forward + sx * right + sy * up);
+            rays.push_back(ray);
+        }
+    return rays;
+}
+
+// 1,000,000 rays from uniform points in the scene's box in uniform directions (seeded).
+std::vector<Ray> incoherent_rays(glm::vec3 lo, glm::vec3 hi)
+{
+    std::mt19937 rng(2017);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::normal_distribution<float> normal(0.0f, 1.0f);
+    std::vector<Ray> rays(1000000);
+    for (Ray& ray : rays) {
+        ray.origin = lo + (hi - lo) * glm::vec3(unit(rng), unit(rng), unit(rng));
+        glm::vec3 d;
+        do
+            d = glm::vec3(normal(rng), normal(rng), normal(rng));
+        while (glm::length(d) < 1e-3f);
+        ray.direction = glm::normalize(d);
+    }
+    return rays;
+}
+
+const Workload& workload()
+{
+    static const Workload w = [] {
+        Workload result;
+        result.scene = cglib::load_scene(scene_path);
+        glm::vec3 lo(INFINITY), hi(-INFINITY);
+        for (const glm::vec3& v : result.scene.soup.vertices) {
+            lo = glm::min(lo, v);
+            hi = glm::max(hi, v);
+        }
+        result.primary = primary_rays(result.scene, lo, hi);
+        result.incoherent = incoherent_rays(lo, hi);
+        return result;
+    }();
+    return w;
+}
+
+BvhConfig make_config(BvhBuilder builder, TriangleIntersector intersector, BvhTraversal traversal)
+{
+    BvhConfig config;
+    config.builder = builder;
+    config.intersector = intersector;
+    config.traversal = traversal;
+    return config;
+}
+
+// One BVH per builder, built once (intersector and traversal are query-time choices, but
+// they are fixed in the config: a copy of the tree with another config is cheap enough).
+const BVH& bvh_for(const BvhConfig& config)
+{
+    static std::vector<std::unique_ptr<BVH>> cache;
+    for (const auto& bvh : cache)
+        if (bvh->config().builder == config.builder && bvh->config().intersector == config.intersector &&
+            bvh->config().traversal == config.traversal)
+            return *bvh;
+    cache.push_back(std::make_unique<BVH>(workload().scene.soup, config));
+    return *cache.back();
+}
+
+void set_ray_counters(benchmark::State& state, size_t rays, size_t hits)
+{
+    state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(rays));
+    state.counters["Mrays/s"] =
+        benchmark::Counter(double(rays) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["hit%"] = 100.0 * double(hits) / double(rays);
+}
+
+void BM_Build(benchmark::State& state, BvhBuilder builder)
+{
+    const TriangleSoup& soup = workload().scene.soup;
+    BvhStatistics statistics;
+    for (auto _ : state) {
+        BVH bvh(soup, make_config(builder, TriangleIntersector::Watertight, BvhTraversal::Iterative));
+        benchmark::DoNotOptimize(bvh.nodes.data());
+        statistics = bvh.statistics();
+    }
+    state.counters["triangles"] = statistics.triangles;
+    state.counters["nodes"] = statistics.nodes;
+    state.counters["depth"] = statistics.depth;
+    state.counters["SAH cost"] = statistics.sah_cost;
+    state.counters["bytes/tri"] = statistics.bytes_per_triangle;
+}
+
+void BM_Trace(benchmark::State& state, const std::vector<Ray>* rays, BvhConfig config)
+{
+    const BVH& bvh = bvh_for(config);
+    size_t hits = 0;
+    for (auto _ : state) {
+        hits = 0;
+        for (const Ray& ray : *rays) {
+            Intersection isect;
+            hits += bvh.intersect(ray, &isect);
+        }
+        benchmark::DoNotOptimize(hits);
+    }
+    set_ray_counters(state, rays->size(), hits);
+}
+
+void BM_Occluded(benchmark::State& state, const std::vector<Ray>* rays, BvhConfig config)
+{
+    const BVH& bvh = bvh_for(config);
+    size_t hits = 0;
+    for (auto _ : state) {
+        hits = 0;
+        for (const Ray& ray : *rays)
+            hits += bvh.occluded(ray);
+        benchmark::DoNotOptimize(hits);
+    }
+    set_ray_counters(state, rays->size(), hits);
+}
+
+#ifdef CGLIB_HAVE_EMBREE
+
+struct EmbreeScene {
+    RTCDevice device = nullptr;
+    RTCScene scene = nullptr;
+    ~EmbreeScene()
+    {
+        if (scene)
+            rtcReleaseScene(scene);
+        if (device)
+            rtcReleaseDevice(device);
+    }
+};
+
+// Embree on one thread, the same triangles as an indexed mesh with indices 0, 1, 2, ...
+std::unique_ptr<EmbreeScene> build_embree(const TriangleSoup& soup)
+{
+    auto result = std::make_unique<EmbreeScene>();
+    result->device = rtcNewDevice("threads=1");
+    if (!result->device)
+        throw std::runtime_error("rtcNewDevice failed");
+    result->scene = rtcNewScene(result->device);
+    RTCGeometry geometry = rtcNewGeometry(result->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    const size_t triangles = soup.num_triangles();
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                                 RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * triangles));
+    std::memcpy(vertices, soup.vertices.data(), 3 * triangles * sizeof(glm::vec3));
+    auto* indices = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), triangles));
+    for (size_t i = 0; i < 3 * triangles; ++i)
+        indices[i] = unsigned(i);
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(result->scene, geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(result->scene);
+    return result;
+}
+
+const EmbreeScene& embree()
+{
+    static const std::unique_ptr<EmbreeScene> scene = build_embree(workload().scene.soup);
+    return *scene;
+}
+
+void BM_EmbreeBuild(benchmark::State& state)
+{
+    const TriangleSoup& soup = workload().scene.soup;
+    for (auto _ : state) {
+        auto scene = build_embree(soup);
+        benchmark::DoNotOptimize(scene.get());
+    }
+}
+
+void BM_EmbreeTrace(benchmark::State& state, const std::vector<Ray>* rays)
+{
+    const EmbreeScene& scene = embree();
+    size_t hits = 0;
+    for (auto _ : state) {
+        hits = 0;
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        for (const Ray& ray : *rays) {
+            RTCRayHit rh;
+            rh.ray.org_x = ray.origin.x;
+            rh.ray.org_y = ray.origin.y;
+            rh.ray.org_z = ray.origin.z;
+            rh.ray.dir_x = ray.direction.x;
+            rh.ray.dir_y = ray.direction.y;
+            rh.ray.dir_z = ray.direction.z;
+            rh.ray.tnear = ray.tmin;
+            rh.ray.tfar = ray.tmax;
+            rh.ray.time = 0.0f;
+            rh.ray.mask = ~0u;
+            rh.ray.id = 0;
+            rh.ray.flags = 0;
+            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+            rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+            rtcIntersect1(scene.scene, &context, &rh);
+            hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+        }
+        benchmark::DoNotOptimize(hits);
+    }
+    set_ray_counters(state, rays->size(), hits);
+}
+
+void BM_EmbreeOccluded(benchmark::State& state, const std::vector<Ray>* rays)
+{
+    const EmbreeScene& scene = embree();
+    size_t hits = 0;
+    for (auto _ : state) {
+        hits = 0;
+        RTCIntersectContext context;
+        rtcInitIntersectContext(&context);
+        for (const Ray& r : *rays) {
+            RTCRay ray;
+            ray.org_x = r.origin.x;
+            ray.org_y = r.origin.y;
+            ray.org_z = r.origin.z;
+            ray.dir_x = r.direction.x;
+            ray.dir_y = r.direction.y;
+            ray.dir_z = r.direction.z;
+            ray.tnear = r.tmin;
+            ray.tfar = r.tmax;
+            ray.time = 0.0f;
+            ray.mask = ~0u;
+            ray.id = 0;
+            ray.flags = 0;
+            rtcOccluded1(scene.scene, &context, &ray);
+            hits += ray.tfar < 0.0f; // Embree sets tfar to -inf on a hit
+        }
+        benchmark::DoNotOptimize(hits);
+    }
+    set_ray_counters(state, rays->size(), hits);
+}
+
+#endif
+
+const char* name(BvhBuilder b) { return b == BvhBuilder::Median ? "median" : "SAH"; }
+const char* name(TriangleIntersector i) { return i == TriangleIntersector::Watertight ? "watertight" : "MT"; }
+const char* name(BvhTraversal t) { return t == BvhTraversal::Iterative ? "iterative" : "recursive"; }
+
+void register_benchmarks()
+{
+    // Every benchmark is a whole pass over its ray set or one build, so few iterations do.
+    const Workload& w = workload();
+    auto setup = [](benchmark::internal::Benchmark* b) { b->Unit(benchmark::kMillisecond)->MinTime(0.5); };
+    for (BvhBuilder builder : {BvhBuilder::Median, BvhBuilder::SAH})
+        setup(benchmark::RegisterBenchmark((std::string("build/") + name(builder)).c_str(), BM_Build, builder));
+#ifdef CGLIB_HAVE_EMBREE
+    setup(benchmark::RegisterBenchmark("build/embree", BM_EmbreeBuild));
+#endif
+    const std::pair<const char*, const std::vector<Ray>*> sets[] = {{"primary", &w.primary},
+                                                                    {"incoherent", &w.incoherent}};
+    for (const auto& [set, rays] : sets) {
+        for (BvhBuilder builder : {BvhBuilder::Median, BvhBuilder::SAH})
+            for (TriangleIntersector intersector : {TriangleIntersector::Watertight, TriangleIntersector::MollerTrumbore})
+                for (BvhTraversal traversal : {BvhTraversal::Iterative, BvhTraversal::Recursive}) {
+                    const std::string label = std::string("intersect/") + set + "/" + name(builder) + "/" +
+                                              name(intersector) + "/" + name(traversal);
+                    setup(benchmark::RegisterBenchmark(label.c_str(), BM_Trace, rays,
+                                                       make_config(builder, intersector, traversal)));
+                }
+#ifdef CGLIB_HAVE_EMBREE
+        setup(benchmark::RegisterBenchmark((std::string("intersect/") + set + "/embree").c_str(), BM_EmbreeTrace, rays));
+#endif
+        setup(benchmark::RegisterBenchmark(
+            (std::string("occluded/") + set + "/SAH/watertight").c_str(), BM_Occluded, rays,
+            make_config(BvhBuilder::SAH, TriangleIntersector::Watertight, BvhTraversal::Iterative)));
+#ifdef CGLIB_HAVE_EMBREE
+        setup(
+            benchmark::RegisterBenchmark((std::string("occluded/") + set + "/embree").c_str(), BM_EmbreeOccluded, rays));
+#endif
+    }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    for (int i = 1; i < argc; ++i)
+        if (std::string(argv[i]) == "--scene" && i + 1 < argc) {
+            scene_path = argv[i + 1];
+            for (int j = i; j + 2 <= argc; ++j)
+                argv[j] = argv[j + 2];
+            argc -= 2;
+            break;
+        }
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 2;
+    try {
+        register_benchmarks();
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "bvh_bench: %s\n", error.what());
+        return 1;
+    }
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
