@@ -29,3 +29,4 @@ target_compile_definitions(scene_loader_test PRIVATE CGLIB_MAKE_SCENES_PATH="$<T
 cglib_add_test(bvh_traversal_test bvh_traversal_test.cpp)
 cglib_add_test(bvh_invariants_test bvh_invariants_test.cpp)
 cglib_add_test(aabb_test aabb_test.cpp)
+cglib_add_test(triangle_intersection_test triangle_intersection_test.cpp)

@@ -5,9 +5,13 @@
 #include <cglib/rt/bvh.h>
 #include <cglib/rt/triangle_intersection.h>
 
+#include <glm/common.hpp>
+#include <glm/vec3.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -308,5 +312,128 @@ TEST(BvhTraversal, CountAabbIntersectionsEqualsDoublePrecisionSlabTest)
         }
         const int count = bvh.count_aabb_intersections(ray);
         ASSERT_LE(std::abs(count - expected), grazing) << describe(rays[r], int(r));
+    }
+}
+
+namespace {
+
+// A ray-triangle hit in double precision: t and the three barycentric weights.
+struct ExactHit {
+    double t = std::numeric_limits<double>::infinity();
+    double weights[3] = {0.0, 0.0, 0.0};
+    int triangle = -1;
+};
+
+bool exact_hit(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+               ExactHit* hit)
+{
+    const glm::dvec3 e1 = b - a, e2 = c - a, p = glm::cross(d, e2);
+    const double det = glm::dot(e1, p);
+    if (det == 0.0)
+        return false;
+    const glm::dvec3 s = o - a, q = glm::cross(s, e1);
+    const double u = glm::dot(s, p) / det, v = glm::dot(d, q) / det, t = glm::dot(e2, q) / det;
+    if (u < 0.0 || v < 0.0 || u + v > 1.0 || t < 0.0)
+        return false;
+    hit->t = t;
+    hit->weights[0] = 1.0 - u - v;
+    hit->weights[1] = u;
+    hit->weights[2] = v;
+    return true;
+}
+
+// Rounds every coordinate to a multiple of 1/64: such meshes and origins move by 1e5
+// without rounding (floats near 1e5 are spaced 1/128 apart).
+TriangleSoup on_64th_grid(TriangleSoup soup)
+{
+    for (glm::vec3& v : soup.vertices)
+        v = glm::round(v * 64.0f) / 64.0f;
+    return soup;
+}
+
+} // namespace
+
+TEST(BvhTraversal, HitsAreInvariantUnderScalingAndTranslation)
+{
+    // Against a double-precision brute force in the original frame: for every ray that
+    // does not graze an edge (all barycentric weights of the nearest hit >= 1e-4, the next
+    // hit or a miss more than 1e-4 of t away) the transformed scene must give the same
+    // hit or miss and the same triangle.
+    const std::vector<NamedSoup> scenes = {
+        {"random 600", on_64th_grid(transformed(random_triangles(600, 21), 64.0f, glm::vec3(0.0f)))},
+        {"sphere 16x32", on_64th_grid(sphere(16, 32, glm::vec3(32.0f), 20.0f))},
+    };
+    struct Transform {
+        const char* name;
+        float scale;
+        glm::vec3 offset;
+    };
+    const Transform transforms[] = {{"identity", 1.0f, glm::vec3(0.0f)},
+                                    {"scaled by 1e-4", 1e-4f, glm::vec3(0.0f)},
+                                    {"scaled by 1e4", 1e4f, glm::vec3(0.0f)},
+                                    {"moved by 1e5", 1.0f, glm::vec3(1e5f, -1e5f, 1e5f)}};
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::normal_distribution<float> normal(0.0f, 1.0f);
+    for (const NamedSoup& scene : scenes) {
+        std::vector<Ray> rays(20000);
+        std::vector<ExactHit> expected(rays.size());
+        std::vector<char> clear(rays.size(), 0);
+        int clear_count = 0;
+        for (size_t r = 0; r < rays.size(); ++r) {
+            Ray& ray = rays[r];
+            ray.origin = glm::round(glm::vec3(unit(rng), unit(rng), unit(rng)) * 128.0f * 64.0f - 32.0f * 64.0f) / 64.0f;
+            // Half the rays aim at the mesh so that there are many hits.
+            const glm::vec3 target = scene.soup.vertices[rng() % scene.soup.vertices.size()];
+            ray.direction = r % 2 ? glm::normalize(glm::vec3(normal(rng), normal(rng), normal(rng)))
+                                  : glm::normalize(target + glm::vec3(normal(rng), normal(rng), normal(rng)) - ray.origin);
+            ExactHit nearest, second;
+            for (size_t t = 0; t < scene.soup.num_triangles(); ++t) {
+                ExactHit hit;
+                const glm::vec3* v = &scene.soup.vertices[3 * t];
+                if (!exact_hit(ray.origin, ray.direction, v[0], v[1], v[2], &hit))
+                    continue;
+                hit.triangle = int(t);
+                if (hit.t < nearest.t) {
+                    second = nearest;
+                    nearest = hit;
+                } else if (hit.t < second.t) {
+                    second = hit;
+                }
+            }
+            expected[r] = nearest;
+            const bool miss = nearest.triangle < 0;
+            const double min_weight = std::min({nearest.weights[0], nearest.weights[1], nearest.weights[2]});
+            clear[r] = miss || (min_weight >= 1e-4 && second.t - nearest.t > 1e-4 * nearest.t && nearest.t > 1e-3);
+            clear_count += clear[r];
+        }
+        ASSERT_GT(clear_count, int(rays.size()) / 2) << scene.name << ": too few clear rays to prove anything";
+        for (const Transform& transform : transforms) {
+            const TriangleSoup moved = transformed(scene.soup, transform.scale, transform.offset);
+            for (BvhBuilder builder : {BvhBuilder::Median, BvhBuilder::SAH})
+                for (TriangleIntersector intersector : both_intersectors) {
+                    BvhConfig config;
+                    config.builder = builder;
+                    config.intersector = intersector;
+                    const BVH bvh(moved, config);
+                    int hits = 0;
+                    for (size_t r = 0; r < rays.size(); ++r) {
+                        if (!clear[r])
+                            continue;
+                        Ray ray = rays[r];
+                        ray.origin = ray.origin * transform.scale + transform.offset;
+                        Intersection isect;
+                        const bool hit = bvh.intersect(ray, &isect);
+                        hits += hit;
+                        const std::string where = scene.name + " " + transform.name + ", " + builder_name(builder) +
+                                                  ", " + intersector_name(intersector) + ": ray " + std::to_string(r);
+                        ASSERT_EQ(hit, expected[r].triangle >= 0) << where;
+                        if (hit) {
+                            ASSERT_EQ(isect.triangle, expected[r].triangle) << where;
+                        }
+                    }
+                    EXPECT_GT(hits, clear_count / 10) << scene.name << " " << transform.name << ": too few hits";
+                }
+        }
     }
 }
