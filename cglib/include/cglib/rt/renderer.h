@@ -5,6 +5,15 @@
 /// reports its progress, hands out every finished tile, and can be run coarse first
 /// (one ray per block of pixels) and fine later.
 ///
+/// A viewer renders on a thread of its own and shows each tile as it arrives:
+///
+///     cglib::RenderControl control;
+///     control.on_tile_done = [&](const cglib::Tile& tile) { copy_to_texture(frame, tile); };
+///     std::thread worker([&] { renderer.render(camera, frame, &control); });
+///     ...                        // show control.progress.fraction()
+///     control.stop = true;       // the camera moved: end after the tiles in flight
+///     worker.join();
+///
 /// Sections: modes · settings · frames and control · the renderer
 #pragma once
 
