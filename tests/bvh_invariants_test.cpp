@@ -453,3 +453,31 @@ TEST(BvhStatistics, SahBuilderHasLowerSahCostThanMedian)
     const double sah_cost = BVH(soup, sah).statistics().sah_cost;
     EXPECT_LT(sah_cost, median_cost);
 }
+
+TEST(BvhBuild, SahDepthStaysBoundedOnExponentiallySpacedTriangles)
+{
+    // Centres at 1.5^i: every binned SAH split cuts off only the farthest few triangles, so
+    // without the fallback to median splits below depth 64 the tree would be about as deep
+    // as there are triangles and overflow the traversal stack.
+    TriangleSoup soup;
+    for (int i = 0; i < 200; ++i) {
+        const float x = std::pow(1.5f, float(i) * 0.4f);
+        add_triangle(soup, glm::vec3(x, 0, 0), glm::vec3(x * 1.001f, 0, 0), glm::vec3(x, 1, 0));
+    }
+    BvhConfig config;
+    config.builder = BvhBuilder::SAH;
+    config.max_triangles_in_leaf = 1;
+    const BVH bvh(soup, config);
+    EXPECT_LT(bvh.statistics().depth, BVH::max_depth);
+    EXPECT_GT(bvh.statistics().depth, 8) << "the input should be pathological for SAH";
+    // And the deep tree is still traversed correctly: each triangle is found from above.
+    for (int i = 0; i < 200; ++i) {
+        const float x = std::pow(1.5f, float(i) * 0.4f);
+        Ray ray;
+        ray.origin = glm::vec3(x * 1.0002f, 0.1f, 5.0f);
+        ray.direction = glm::vec3(0.0f, 0.0f, -1.0f);
+        Intersection isect;
+        ASSERT_TRUE(bvh.intersect(ray, &isect)) << "triangle " << i;
+        EXPECT_EQ(isect.triangle, i);
+    }
+}

@@ -4,6 +4,7 @@
 #include <cglib/rt/bvh.h>
 #include <cglib/rt/triangle_intersection.h>
 
+#include <algorithm>
 #include <chrono>
 #include <climits>
 #include <cmath>

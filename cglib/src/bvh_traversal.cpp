@@ -20,6 +20,11 @@ bool is_valid(const Ray& ray)
            !std::isnan(ray.tmin) && !std::isnan(ray.tmax) && ray.tmin <= ray.tmax;
 }
 
+struct LeafResult {
+    bool hit;
+    float t;
+};
+
 struct StackEntry {
     int node;
     float t_entry;
@@ -30,8 +35,8 @@ struct StackEntry {
 // Depth-first: at an inner node both children's boxes are tested; of two hit children the
 // one first in `order` is visited next and the other pushed with its entry distance, which
 // is compared with the nearest hit again when it is popped (it may have become farther).
-// `test_leaf(leaf, t_max, &t_new)` tests a leaf against [ray.tmin, t_max] and on a hit
-// returns true with the new nearest distance.
+// `test_leaf(leaf, t_max)` tests a leaf against [ray.tmin, t_max] and returns whether it
+// hit and the new nearest distance (by value, so that t_best stays in a register).
 template <class LeafTest>
 bool BVH::traverse(const Ray& ray, const LeafTest& test_leaf, TraversalCounters* counters, ChildOrder order,
                    bool any_hit) const
@@ -58,7 +63,9 @@ bool BVH::traverse(const Ray& ray, const LeafTest& test_leaf, TraversalCounters*
         if (node.left < 0) {
             if (counters)
                 counters->triangle_tests += node.num_triangles;
-            if (test_leaf(node, t_best, &t_best)) {
+            const LeafResult result = test_leaf(node, t_best);
+            if (result.hit) {
+                t_best = result.t;
                 found = true;
                 if (any_hit)
                     return true;
@@ -112,12 +119,12 @@ bool BVH::intersect(const Ray& ray, Intersection* isect, TraversalCounters* coun
 {
     Intersection nearest;
     bool found = false;
-    cglib::TriangleHit hit;
     if (m_config.intersector == TriangleIntersector::Watertight) {
         const cglib::WatertightRay watertight(ray);
         found = traverse(
             ray,
-            [&](const Node& leaf, float t_max, float* t_new) {
+            [&](const Node& leaf, float t_max) {
+                cglib::TriangleHit hit;
                 bool hit_any = false;
                 for (int i = leaf.triangle_idx, end = leaf.triangle_idx + leaf.num_triangles; i < end; ++i) {
                     const LeafTriangle& tri = m_leaf_triangles[static_cast<size_t>(i)];
@@ -127,14 +134,14 @@ bool BVH::intersect(const Ray& ray, Intersection* isect, TraversalCounters* coun
                         hit_any = true;
                     }
                 }
-                *t_new = t_max;
-                return hit_any;
+                return LeafResult{hit_any, t_max};
             },
             counters, order, false);
     } else {
         found = traverse(
             ray,
-            [&](const Node& leaf, float t_max, float* t_new) {
+            [&](const Node& leaf, float t_max) {
+                cglib::TriangleHit hit;
                 bool hit_any = false;
                 for (int i = leaf.triangle_idx, end = leaf.triangle_idx + leaf.num_triangles; i < end; ++i) {
                     const LeafTriangle& tri = m_leaf_triangles[static_cast<size_t>(i)];
@@ -144,8 +151,7 @@ bool BVH::intersect(const Ray& ray, Intersection* isect, TraversalCounters* coun
                         hit_any = true;
                     }
                 }
-                *t_new = t_max;
-                return hit_any;
+                return LeafResult{hit_any, t_max};
             },
             counters, order, false);
     }
@@ -159,30 +165,31 @@ bool BVH::intersect(const Ray& ray, Intersection* isect, TraversalCounters* coun
 
 bool BVH::occluded(const Ray& ray) const
 {
-    cglib::TriangleHit hit;
     if (m_config.intersector == TriangleIntersector::Watertight) {
         const cglib::WatertightRay watertight(ray);
         return traverse(
             ray,
-            [&](const Node& leaf, float t_max, float*) {
+            [&](const Node& leaf, float t_max) {
+                cglib::TriangleHit hit;
                 for (int i = leaf.triangle_idx, end = leaf.triangle_idx + leaf.num_triangles; i < end; ++i) {
                     const LeafTriangle& tri = m_leaf_triangles[static_cast<size_t>(i)];
                     if (cglib::intersect_watertight(watertight, tri.v0, tri.v1, tri.v2, ray.tmin, t_max, &hit))
-                        return true;
+                        return LeafResult{true, hit.t};
                 }
-                return false;
+                return LeafResult{false, t_max};
             },
             nullptr, ChildOrder::NearerFirst, true);
     }
     return traverse(
         ray,
-        [&](const Node& leaf, float t_max, float*) {
+        [&](const Node& leaf, float t_max) {
+            cglib::TriangleHit hit;
             for (int i = leaf.triangle_idx, end = leaf.triangle_idx + leaf.num_triangles; i < end; ++i) {
                 const LeafTriangle& tri = m_leaf_triangles[static_cast<size_t>(i)];
                 if (cglib::intersect_moller_trumbore(ray, tri.v0, tri.v1, tri.v2, ray.tmin, t_max, &hit))
-                    return true;
+                    return LeafResult{true, hit.t};
             }
-            return false;
+            return LeafResult{false, t_max};
         },
         nullptr, ChildOrder::NearerFirst, true);
 }

@@ -34,11 +34,14 @@ enum class BvhTraversal {
 
 /// Options of a build, with their defaults.
 struct BvhConfig {
+    /// The builder; the default is the sheet's median split (SAH traces faster).
     BvhBuilder builder = BvhBuilder::Median;
     /// Leaf size limit of the SAH builder, 1 to 255. The median builder follows the sheet
     /// and always uses `BVH::MAX_TRIANGLES_IN_LEAF`, so with it this must stay at that value.
     int max_triangles_in_leaf = 8;
+    /// The ray-triangle test of every query.
     TriangleIntersector intersector = TriangleIntersector::Watertight;
+    /// The traversal `BVH::intersect(ray, isect)` runs; `occluded` is always iterative.
     BvhTraversal traversal = BvhTraversal::Iterative;
 };
 
@@ -122,8 +125,11 @@ public:
     /// hierarchy that the ray intersects in [ray.tmin, ray.tmax], testing every node.
     int count_aabb_intersections(const Ray& ray) const;
 
+    /// Counts, SAH cost, build time and memory of the built tree.
     const BvhStatistics& statistics() const { return m_statistics; }
+    /// The configuration the tree was built with.
     const BvhConfig& config() const { return m_config; }
+    /// The triangles the tree was built over.
     const TriangleSoup& soup() const { return *m_soup; }
 
     /// The padded box of triangle `triangle` (a soup index); empty if a vertex is not finite.
