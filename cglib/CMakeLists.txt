@@ -2,14 +2,24 @@
 add_library(cglib STATIC
   src/asset_paths.cpp
   src/atomic_file.cpp
+  src/bitmap_font.cpp
+  src/bvh.cpp
+  src/bvh_sah.cpp
+  src/bvh_traversal.cpp
+  src/camera.cpp
+  src/colormap.cpp
   src/complex_image.cpp
   src/fft.cpp
+  src/heatmap.cpp
   src/image.cpp
   src/image_io.cpp
   src/kernel_arguments.cpp
   src/parallel.cpp
   src/pfm.cpp
+  src/progress.cpp
+  src/renderer.cpp
   src/scene_loader.cpp
+  src/shading.cpp
 )
 add_library(cglib::cglib ALIAS cglib)
 target_include_directories(cglib PUBLIC
