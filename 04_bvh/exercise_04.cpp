@@ -4,6 +4,9 @@
 //     a) Image::create_gaussian_kernel_1d, Image::create_gaussian_kernel_2d
 //     b) Image::filter
 //     c) Image::filter_separable
+//   Task 2  Bounding volume hierarchy
+//     a) BVH::build_bvh, BVH::reorder_triangles_median
+//     b) BVH::intersect_recursive
 //   Task 3  (bonus) Fourier transform
 //     DiscreteFourier2D::transform
 //
@@ -17,12 +20,14 @@
 #include <cglib/core/image.h>
 #include <cglib/core/kernel_arguments.h>
 #include <cglib/core/parallel.h>
+#include <cglib/rt/bvh.h>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 // =========================================================================================
@@ -296,6 +301,120 @@ Image Image::filter_separable(const std::vector<float>& kernel, WrapMode wrap_mo
 }
 
 // =========================================================================================
+// Task 2: Bounding volume hierarchy (BVH) with object median split
+// =========================================================================================
+//
+// The tree lives in two arrays (cglib/include/cglib/rt/bvh.h): `nodes`, where nodes[0] is
+// the root, and `triangle_indices`, a permutation of the soup's triangle numbers. A node
+// owns the num_triangles entries of triangle_indices starting at triangle_idx.
+
+// Task 2a: builds the subtree of nodes[node_idx]. These must hold when it returns:
+//  - the node's box is the smallest box (padded by AABB::extend's epsilon) holding all its
+//    triangles;
+//  - a node holding more than MAX_TRIANGLES_IN_LEAF triangles is split: its two children
+//    get the first and the second part of its index range (so an inner node holds exactly
+//    its children's triangles), both `left` and `right` are valid; a leaf keeps -1 in both;
+//  - the split axis is X, Y, Z, X, ... by depth, X at the root (depth 0);
+//  - every leaf holds 1 to MAX_TRIANGLES_IN_LEAF triangles.
+// It terminates for every input: each split gives both children at least
+// floor(n / 2) >= 4 triangles, however the triangles lie.
+void BVH::build_bvh(int node_idx, int depth)
+{
+    // BEGIN SOLUTION
+    // Copies, not references: push_back below may move the nodes in memory.
+    const int first = nodes[static_cast<size_t>(node_idx)].triangle_idx;
+    const int count = nodes[static_cast<size_t>(node_idx)].num_triangles;
+
+    if (count <= MAX_TRIANGLES_IN_LEAF) {
+        AABB box;
+        for (int i = first; i < first + count; ++i)
+            box.extend(triangle_aabb(triangle_indices[static_cast<size_t>(i)]));
+        nodes[static_cast<size_t>(node_idx)].aabb = box;
+        return;
+    }
+
+    const int left_count = reorder_triangles_median(first, count, depth % 3);
+    const int left = static_cast<int>(nodes.size());
+    Node left_node, right_node;
+    left_node.triangle_idx = first;
+    left_node.num_triangles = left_count;
+    right_node.triangle_idx = first + left_count;
+    right_node.num_triangles = count - left_count;
+    nodes.push_back(left_node);
+    nodes.push_back(right_node);
+    nodes[static_cast<size_t>(node_idx)].left = left;
+    nodes[static_cast<size_t>(node_idx)].right = left + 1;
+
+    build_bvh(left, depth + 1);
+    build_bvh(left + 1, depth + 1);
+    // The smallest box around all triangles is the union of the children's smallest boxes;
+    // taking it here reads every triangle box once instead of once per level.
+    AABB box = nodes[static_cast<size_t>(left)].aabb;
+    box.extend(nodes[static_cast<size_t>(left + 1)].aabb);
+    nodes[static_cast<size_t>(node_idx)].aabb = box;
+    // END SOLUTION
+}
+
+// Task 2a: partitions the range so that no triangle of the first part has its box centre
+// after a centre of the second part along `split_axis`, and returns the size of the first
+// part, num_triangles / 2 (the parts differ by at most one). std::nth_element does this in
+// linear time; a full sort is not needed. It runs on (centre, index) pairs so that its
+// comparisons read one contiguous array instead of looking up a centre per comparison.
+// triangle_center() is never NaN (non-finite triangles have +inf), so the comparison is
+// a strict weak ordering as nth_element demands.
+int BVH::reorder_triangles_median(int first_triangle_idx, int num_triangles, int split_axis)
+{
+    // BEGIN SOLUTION
+    // SKELETON: return num_triangles / 2;
+    const auto begin = triangle_indices.begin() + first_triangle_idx;
+    const int half = num_triangles / 2;
+    std::vector<std::pair<float, int>> keyed(static_cast<size_t>(num_triangles));
+    for (int i = 0; i < num_triangles; ++i)
+        keyed[static_cast<size_t>(i)] = {triangle_center(begin[i])[split_axis], begin[i]};
+    std::nth_element(keyed.begin(), keyed.begin() + half, keyed.end(),
+                     [](const std::pair<float, int>& a, const std::pair<float, int>& b) { return a.first < b.first; });
+    for (int i = 0; i < num_triangles; ++i)
+        begin[i] = keyed[static_cast<size_t>(i)].second;
+    return half;
+    // END SOLUTION
+}
+
+// Task 2b: the nearest hit in the subtree that is nearer than isect->t. Leaves are the
+// framework's part (intersect_leaf). At an inner node both children's boxes are tested;
+// if the ray meets both, the nearer one (smaller entry distance) is searched first, and
+// the other only if its box begins before the nearest hit found so far: children may
+// overlap, so a hit in the nearer child does not rule out a nearer hit in the other.
+bool BVH::intersect_recursive(const Ray& ray, Intersection* isect, int node_idx) const
+{
+    const Node& node = nodes[static_cast<size_t>(node_idx)];
+    if (node.left == -1) // leaf: given by the framework
+        return intersect_leaf(node, ray, isect);
+
+    // BEGIN SOLUTION
+    // SKELETON: return false;
+    const float t_max = std::min(ray.tmax, isect->t);
+    float t_left = 0.0f, t_right = 0.0f;
+    const bool hit_left = nodes[static_cast<size_t>(node.left)].aabb.intersect(ray, ray.tmin, t_max, &t_left);
+    const bool hit_right = nodes[static_cast<size_t>(node.right)].aabb.intersect(ray, ray.tmin, t_max, &t_right);
+    if (hit_left && hit_right) {
+        const bool left_first = t_left <= t_right;
+        const int nearer = left_first ? node.left : node.right;
+        const int farther = left_first ? node.right : node.left;
+        const float t_farther = left_first ? t_right : t_left;
+        bool found = intersect_recursive(ray, isect, nearer);
+        if (t_farther <= isect->t) // skip the farther box if it begins beyond the hit
+            found = intersect_recursive(ray, isect, farther) || found;
+        return found;
+    }
+    if (hit_left)
+        return intersect_recursive(ray, isect, node.left);
+    if (hit_right)
+        return intersect_recursive(ray, isect, node.right);
+    return false;
+    // END SOLUTION
+}
+
+// =========================================================================================
 // Task 3 (bonus): Fourier transform
 // =========================================================================================
 
@@ -429,114 +548,4 @@ ComplexImage DiscreteFourier2D::transform(const ComplexImage& input, Direction d
         return ComplexImage(input.width, input.height);
     return accumulation == DOUBLE ? separable_dft<double>(input, direction) : separable_dft<float>(input, direction);
     // END SOLUTION
-}
-
-// =========================================================================================
-// Task 2: Bounding volume hierarchy (BVH) with object median split
-// =========================================================================================
-//
-// The tree lives in two arrays (cglib/include/cglib/rt/bvh.h): `nodes`, where nodes[0] is
-// the root, and `triangle_indices`, a permutation of the soup's triangle numbers. A node
-// owns the num_triangles entries of triangle_indices starting at triangle_idx.
-
-#include <cglib/rt/bvh.h>
-
-#include <utility>
-
-// Task 2a: builds the subtree of nodes[node_idx]. These must hold when it returns:
-//  - the node's box is the smallest box (padded by AABB::extend's epsilon) holding all its
-//    triangles;
-//  - a node holding more than MAX_TRIANGLES_IN_LEAF triangles is split: its two children
-//    get the first and the second part of its index range (so an inner node holds exactly
-//    its children's triangles), both `left` and `right` are valid; a leaf keeps -1 in both;
-//  - the split axis is X, Y, Z, X, ... by depth, X at the root (depth 0);
-//  - every leaf holds 1 to MAX_TRIANGLES_IN_LEAF triangles.
-// It terminates for every input: each split gives both children at least
-// floor(n / 2) >= 4 triangles, however the triangles lie.
-void BVH::build_bvh(int node_idx, int depth)
-{
-    // Copies, not references: push_back below may move the nodes in memory.
-    const int first = nodes[static_cast<size_t>(node_idx)].triangle_idx;
-    const int count = nodes[static_cast<size_t>(node_idx)].num_triangles;
-
-    if (count <= MAX_TRIANGLES_IN_LEAF) {
-        AABB box;
-        for (int i = first; i < first + count; ++i)
-            box.extend(triangle_aabb(triangle_indices[static_cast<size_t>(i)]));
-        nodes[static_cast<size_t>(node_idx)].aabb = box;
-        return;
-    }
-
-    const int left_count = reorder_triangles_median(first, count, depth % 3);
-    const int left = static_cast<int>(nodes.size());
-    Node left_node, right_node;
-    left_node.triangle_idx = first;
-    left_node.num_triangles = left_count;
-    right_node.triangle_idx = first + left_count;
-    right_node.num_triangles = count - left_count;
-    nodes.push_back(left_node);
-    nodes.push_back(right_node);
-    nodes[static_cast<size_t>(node_idx)].left = left;
-    nodes[static_cast<size_t>(node_idx)].right = left + 1;
-
-    build_bvh(left, depth + 1);
-    build_bvh(left + 1, depth + 1);
-    // The smallest box around all triangles is the union of the children's smallest boxes;
-    // taking it here reads every triangle box once instead of once per level.
-    AABB box = nodes[static_cast<size_t>(left)].aabb;
-    box.extend(nodes[static_cast<size_t>(left + 1)].aabb);
-    nodes[static_cast<size_t>(node_idx)].aabb = box;
-}
-
-// Task 2a: partitions the range so that no triangle of the first part has its box centre
-// after a centre of the second part along `split_axis`, and returns the size of the first
-// part, num_triangles / 2 (the parts differ by at most one). std::nth_element does this in
-// linear time; a full sort is not needed. It runs on (centre, index) pairs so that its
-// comparisons read one contiguous array instead of looking up a centre per comparison.
-// triangle_center() is never NaN (non-finite triangles have +inf), so the comparison is
-// a strict weak ordering as nth_element demands.
-int BVH::reorder_triangles_median(int first_triangle_idx, int num_triangles, int split_axis)
-{
-    const auto begin = triangle_indices.begin() + first_triangle_idx;
-    const int half = num_triangles / 2;
-    std::vector<std::pair<float, int>> keyed(static_cast<size_t>(num_triangles));
-    for (int i = 0; i < num_triangles; ++i)
-        keyed[static_cast<size_t>(i)] = {triangle_center(begin[i])[split_axis], begin[i]};
-    std::nth_element(keyed.begin(), keyed.begin() + half, keyed.end(),
-                     [](const std::pair<float, int>& a, const std::pair<float, int>& b) { return a.first < b.first; });
-    for (int i = 0; i < num_triangles; ++i)
-        begin[i] = keyed[static_cast<size_t>(i)].second;
-    return half;
-}
-
-// Task 2b: the nearest hit in the subtree that is nearer than isect->t. Leaves are the
-// framework's part (intersect_leaf). At an inner node both children's boxes are tested;
-// if the ray meets both, the nearer one (smaller entry distance) is searched first, and
-// the other only if its box begins before the nearest hit found so far: children may
-// overlap, so a hit in the nearer child does not rule out a nearer hit in the other.
-bool BVH::intersect_recursive(const Ray& ray, Intersection* isect, int node_idx) const
-{
-    const Node& node = nodes[static_cast<size_t>(node_idx)];
-    if (node.left == -1) // leaf: given by the framework
-        return intersect_leaf(node, ray, isect);
-
-    const float t_max = std::min(ray.tmax, isect->t);
-    float t_left = 0.0f, t_right = 0.0f;
-    const bool hit_left = nodes[static_cast<size_t>(node.left)].aabb.intersect(ray, ray.tmin, t_max, &t_left);
-    const bool hit_right = nodes[static_cast<size_t>(node.right)].aabb.intersect(ray, ray.tmin, t_max, &t_right);
-    if (hit_left && hit_right) {
-        const bool left_first = t_left <= t_right;
-        const int nearer = left_first ? node.left : node.right;
-        const int farther = left_first ? node.right : node.left;
-        const float t_farther = left_first ? t_right : t_left;
-        bool found = intersect_recursive(ray, isect, nearer);
-        if (t_farther <= isect->t) // skip the farther box if it begins beyond the hit
-            found = intersect_recursive(ray, isect, farther) || found;
-        return found;
-    }
-    if (hit_left)
-        return intersect_recursive(ray, isect, node.left);
-    if (hit_right)
-        return intersect_recursive(ray, isect, node.right);
-    return false;
 }

@@ -4,7 +4,8 @@
 //
 // Lines from "// BEGIN SOLUTION" to "// END SOLUTION" are dropped, except that a line
 // "// SKELETON: text" inside such a block becomes "text" at the same indentation, after a
-// "// TODO" line (a block without such lines, e.g. helper functions, leaves nothing).
+// "// TODO" line. An indented block (inside a function) always leaves the TODO line; a
+// block at the left margin without such lines (helper functions) leaves nothing.
 // Unbalanced markers are an error (exit 1); the output is written only when the whole
 // input is well-formed.
 #include <fstream>
@@ -70,6 +71,8 @@ int main(int argc, char** argv)
                 return 1;
             }
             in_solution = false;
+            if (!block_has_skeleton && !indent.empty()) // a function body left empty still says what to do
+                out << indent << "// TODO: your solution (see the comment above)\n";
         } else if (in_solution) {
             const size_t start = line.find_first_not_of(" \t");
             if (start != std::string::npos && line.compare(start, skeleton_prefix.size(), skeleton_prefix) == 0) {
