@@ -41,7 +41,6 @@ set_source_files_properties(src/asset_paths.cpp PROPERTIES
 set_target_properties(cglib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(CGLIB_INSTALL)
-  include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)
   install(TARGETS cglib EXPORT cglibTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
