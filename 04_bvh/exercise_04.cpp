@@ -358,9 +358,8 @@ void BVH::build_bvh(int node_idx, int depth)
 // Task 2a: partitions the range so that no triangle of the first part has its box centre
 // after a centre of the second part along `split_axis`, and returns the size of the first
 // part, num_triangles / 2 (the parts differ by at most one). std::nth_element does this in
-// linear time; a full sort is not needed. It runs on (centre, index) pairs so that its
-// comparisons read one contiguous array instead of looking up a centre per comparison.
-// triangle_center() is never NaN (non-finite triangles have +inf), so the comparison is
+// linear time; a full sort is not needed. (Sorting (centre, index) pairs instead, for
+// contiguous reads, measured no faster on the hall scene.) triangle_center() is never NaN (non-finite triangles have +inf), so the comparison is
 // a strict weak ordering as nth_element demands.
 int BVH::reorder_triangles_median(int first_triangle_idx, int num_triangles, int split_axis)
 {
@@ -368,13 +367,9 @@ int BVH::reorder_triangles_median(int first_triangle_idx, int num_triangles, int
     // SKELETON: return num_triangles / 2;
     const auto begin = triangle_indices.begin() + first_triangle_idx;
     const int half = num_triangles / 2;
-    std::vector<std::pair<float, int>> keyed(static_cast<size_t>(num_triangles));
-    for (int i = 0; i < num_triangles; ++i)
-        keyed[static_cast<size_t>(i)] = {triangle_center(begin[i])[split_axis], begin[i]};
-    std::nth_element(keyed.begin(), keyed.begin() + half, keyed.end(),
-                     [](const std::pair<float, int>& a, const std::pair<float, int>& b) { return a.first < b.first; });
-    for (int i = 0; i < num_triangles; ++i)
-        begin[i] = keyed[static_cast<size_t>(i)].second;
+    std::nth_element(begin, begin + half, begin + num_triangles, [&](int a, int b) {
+        return triangle_center(a)[split_axis] < triangle_center(b)[split_axis];
+    });
     return half;
     // END SOLUTION
 }

@@ -1,5 +1,5 @@
-// cg: the exercise's program. Without arguments it opens the viewer; with --gauss (and
-// later --fourier, --bvh) it runs batch jobs that write into assignment_images/.
+// cg: the exercise's program. Without arguments it opens the viewer; with --gauss, --bvh or
+// --fourier it runs batch jobs that write into assignment_images/.
 //
 // Sections: command line · task 1 batch job (gauss) · task 2 batch job (bvh) · task 3 batch job (fourier) · main
 //
@@ -51,6 +51,17 @@ struct UsageError : std::runtime_error {
 /// Which implementation --fourier runs.
 enum class FourierMethod { DFT, FFT };
 
+/// The largest kernel `cg --gauss` accepts (sigma up to about 166 with the automatic size).
+constexpr int max_batch_kernel_size = 1001;
+
+/// The BVH options of `cg --bvh`: the images show the students' own traversal (task 2b).
+BvhConfig students_traversal()
+{
+    BvhConfig config;
+    config.traversal = BvhTraversal::Recursive;
+    return config;
+}
+
 struct Options {
     bool gauss = false;
     bool fourier = false;
@@ -65,7 +76,7 @@ struct Options {
     FourierMethod method = FourierMethod::DFT;
     bool bvh = false;
     std::string scene; // empty: the shipped hall
-    BvhConfig bvh_config;
+    BvhConfig bvh_config = students_traversal(); // the sheet's intersect_recursive by default
     int width = 1024, height = 768;
     std::optional<std::vector<float>> camera; // eye, target, vertical field of view
     std::optional<cglib::RenderMode> mode;    // none: every mode
@@ -96,6 +107,8 @@ const char* const usage_text =
     "  --leaf-size N         --bvh: at most N triangles per leaf, 1 to 255, with --builder sah\n"
     "                        (default and the median builder's: 8)\n"
     "  --intersector KIND    --bvh: moller or watertight (default: watertight)\n"
+    "  --traversal KIND      --bvh: recursive (the exercise's BVH::intersect_recursive, the\n"
+    "                        default) or iterative (the framework's)\n"
     "  --resolution WxH      --bvh: image size in pixels (default: 1024x768)\n"
     "  --camera EX,EY,EZ,TX,TY,TZ,FOV\n"
     "                        --bvh: eye, target and vertical field of view in degrees, +y up\n"
@@ -214,6 +227,11 @@ Options parse_command_line(int argc, char** argv)
              options.bvh_config.intersector =
                  v == "moller" ? TriangleIntersector::MollerTrumbore : TriangleIntersector::Watertight;
          }},
+        {"--traversal", [&](const std::string& v) {
+             if (v != "recursive" && v != "iterative")
+                 throw UsageError("--traversal expects recursive or iterative, got '" + v + "'");
+             options.bvh_config.traversal = v == "recursive" ? BvhTraversal::Recursive : BvhTraversal::Iterative;
+         }},
         {"--resolution", [&](const std::string& v) {
              const auto [width, height] = parse_resolution(v);
              options.width = width;
@@ -269,6 +287,11 @@ Options parse_command_line(int argc, char** argv)
         try {
             options.kernel_size = options.kernel_size.value_or(cglib::gaussian_kernel_size(*options.sigma));
             cglib::check_gaussian_kernel_arguments(*options.kernel_size, *options.sigma);
+            // The 2D filter costs kernel_size^2 per pixel: beyond this it runs for hours.
+            if (*options.kernel_size > max_batch_kernel_size)
+                throw std::invalid_argument("kernel size " + std::to_string(*options.kernel_size) +
+                                            " is above the batch limit of " + std::to_string(max_batch_kernel_size) +
+                                            " (sigma " + std::to_string(*options.sigma) + ")");
         } catch (const std::invalid_argument& error) {
             throw UsageError(std::string("--sigma/--kernel-size: ") + error.what());
         }
@@ -315,6 +338,10 @@ std::string setting_name(const GaussSetting& setting)
 
 float max_difference(const Image& a, const Image& b)
 {
+    if (a.width() != b.width() || a.height() != b.height())
+        throw std::runtime_error("Image::filter returned a " + std::to_string(a.width()) + "x" +
+                                 std::to_string(a.height()) + " image, Image::filter_separable a " +
+                                 std::to_string(b.width()) + "x" + std::to_string(b.height()) + " one");
     float difference = 0.0f;
     for (size_t i = 0; i < a.pixels().size(); ++i)
         for (int c = 0; c < 4; ++c)
@@ -440,6 +467,9 @@ Outputs bvh(const Options& options)
     const std::string path = options.scene.empty() ? cglib::asset_path("scenes/hall.glb") : options.scene;
     auto start = std::chrono::steady_clock::now();
     const Scene scene = cglib::load_scene(path);
+    if (scene.soup.num_triangles() == 0)
+        throw std::runtime_error(path + ": the scene has no triangles to render" +
+                                 (scene.warnings.empty() ? std::string() : " (" + scene.warnings.front() + ")"));
     std::printf("BVH: %s: %zu triangles, %zu materials, loaded in %.2f s\n", path.c_str(), scene.soup.num_triangles(),
                 scene.soup.materials.size(), seconds_since(start));
     for (const std::string& warning : scene.warnings)
@@ -449,11 +479,12 @@ Outputs bvh(const Options& options)
     std::optional<BVH> bvh;
     try {
         bvh.emplace(scene.soup, options.bvh_config);
-    } catch (const std::invalid_argument& error) {
+    } catch (const std::exception& error) { // also a broken build_bvh's std::logic_error
         throw std::runtime_error(path + ": cannot build a BVH: " + error.what());
     }
-    std::printf("  built (%s, leaf size %d, %s) in %.2f s\n", builder_name(options.bvh_config.builder),
+    std::printf("  built (%s, leaf size %d, %s, %s traversal) in %.2f s\n", builder_name(options.bvh_config.builder),
                 options.bvh_config.max_triangles_in_leaf, intersector_name(options.bvh_config.intersector),
+                options.bvh_config.traversal == BvhTraversal::Recursive ? "recursive" : "iterative",
                 seconds_since(start));
     print_statistics(bvh->statistics());
 
@@ -523,6 +554,38 @@ Outputs fourier(const Options& options)
 // main
 // =========================================================================================
 
+// Writes every output or none: all are first saved into a staging folder beside them, and
+// only when each has been written are they renamed into place. If a rename fails, the files
+// already renamed by this run are removed again.
+void write_all_or_nothing(const std::filesystem::path& folder, const Outputs& outputs)
+{
+    namespace fs = std::filesystem;
+    const fs::path staging = folder / (".cg-staging-" + std::to_string(::getpid()));
+    std::error_code ignored;
+    std::vector<fs::path> placed;
+    try {
+        fs::create_directories(staging);
+        for (const auto& [name, image] : outputs)
+            image.save((staging / name).string());
+        for (const auto& [name, image] : outputs)
+            if (fs::is_directory(folder / name, ignored))
+                throw std::runtime_error((folder / name).string() + ": is a folder, cannot write the image there");
+        for (const auto& [name, image] : outputs) {
+            std::error_code error;
+            fs::rename(staging / name, folder / name, error);
+            if (error)
+                throw std::runtime_error((folder / name).string() + ": cannot write: " + error.message());
+            placed.push_back(folder / name);
+        }
+    } catch (...) {
+        for (const fs::path& file : placed)
+            fs::remove(file, ignored);
+        fs::remove_all(staging, ignored);
+        throw;
+    }
+    fs::remove_all(staging, ignored);
+}
+
 int run(const Options& options)
 {
     cglib::set_thread_count(options.threads);
@@ -543,8 +606,7 @@ int run(const Options& options)
     std::filesystem::create_directories(folder, error);
     if (error)
         throw std::runtime_error(folder.string() + ": cannot create output folder: " + error.message());
-    for (const auto& [name, image] : outputs)
-        image.save((folder / name).string());
+    write_all_or_nothing(folder, outputs);
     std::printf("wrote %zu file(s) to %s\n", outputs.size(), folder.string().c_str());
     return 0;
 }

@@ -27,7 +27,13 @@ endfunction()
 # cglib_add_skeleton_check(NAME) links test program NAME's objects with the students'
 # skeleton instead of the solution, and registers one test that passes when that program
 # runs to its end and reports failures: the tests can fail, and fail without crashing.
+# A student's file or a submission has no solution markers: its "skeleton" is itself, and
+# there is nothing to check.
+file(STRINGS "${CGLIB_EXERCISE_SOURCE}" cglib_solution_markers REGEX "^[ \t]*// BEGIN SOLUTION")
 function(cglib_add_skeleton_check name)
+  if(NOT cglib_solution_markers)
+    return()
+  endif()
   add_executable(${name}_on_skeleton $<TARGET_OBJECTS:${name}_objects>)
   target_link_libraries(${name}_on_skeleton PRIVATE cglib_test_support cglib_exercise_skeleton)
   set_target_properties(${name}_on_skeleton PROPERTIES CGLIB_LINK_SKELETON ON)

@@ -134,3 +134,25 @@ TEST(CliGauss, HelpListsEveryOption)
                              "--help"})
         EXPECT_NE(result.output.find(flag), std::string::npos) << flag;
 }
+
+TEST(CliGauss, FailedWriteLeavesNoOutputFile)
+{
+    // A folder where one of the images should go: that write fails, and none of the other
+    // images may be left behind.
+    const auto dir = cglib_test::scratch_dir();
+    const auto out = dir / "out";
+    std::filesystem::create_directories(out / "gauss_sigma2.5_17x17_2d.png");
+    const auto result = run_cg("--gauss --image " + quoted(write_small_image(dir)) + " --sigma 2.5 --output-dir " +
+                               quoted(out));
+    EXPECT_EQ(result.exit_code, 1) << result.output;
+    EXPECT_EQ(files_in(out), std::vector<std::string>{"gauss_sigma2.5_17x17_2d.png"}) << result.output;
+}
+
+TEST(CliGauss, KernelTooLargeForBatchIsUsageError)
+{
+    for (const char* arguments : {"--gauss --sigma 1 --kernel-size 99999", "--gauss --sigma 300"}) {
+        const auto result = run_cg(arguments);
+        EXPECT_EQ(result.exit_code, 2) << arguments << "\n" << result.output;
+        EXPECT_NE(result.output.find("limit"), std::string::npos) << result.output;
+    }
+}

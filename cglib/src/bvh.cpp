@@ -52,6 +52,7 @@ BVH::BVH(const TriangleSoup& soup, const BvhConfig& config) : m_soup(&soup), m_c
         else
             build_sah(0, 0);
     }
+    check_triangle_indices();
     m_leaf_triangles.reserve(triangle_indices.size());
     for (const int index : triangle_indices) {
         const size_t t = static_cast<size_t>(index);
@@ -59,6 +60,27 @@ BVH::BVH(const TriangleSoup& soup, const BvhConfig& config) : m_soup(&soup), m_c
     }
     m_statistics.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     compute_statistics();
+}
+
+// The build (the sheet's build_bvh, a student's code) must leave triangle_indices a
+// permutation of the triangle numbers; anything else would be read out of bounds below.
+void BVH::check_triangle_indices() const
+{
+    const size_t count = m_soup->num_triangles();
+    if (triangle_indices.size() != count)
+        throw std::logic_error("BVH: triangle_indices holds " + std::to_string(triangle_indices.size()) +
+                               " entries after the build, the soup has " + std::to_string(count) + " triangles");
+    std::vector<bool> seen(count, false);
+    for (size_t i = 0; i < count; ++i) {
+        const int t = triangle_indices[i];
+        if (t < 0 || static_cast<size_t>(t) >= count)
+            throw std::logic_error("BVH: triangle_indices[" + std::to_string(i) + "] = " + std::to_string(t) +
+                                   " is not a triangle number (0 to " + std::to_string(count - 1) + ")");
+        if (seen[static_cast<size_t>(t)])
+            throw std::logic_error("BVH: triangle " + std::to_string(t) + " appears twice in triangle_indices (again at " +
+                                   std::to_string(i) + ")");
+        seen[static_cast<size_t>(t)] = true;
+    }
 }
 
 void BVH::prepare_triangles()

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -76,8 +77,13 @@ void parallel_for(int begin, int end, const std::function<void(int)>& body)
 
     std::vector<std::thread> pool;
     pool.reserve(static_cast<size_t>(threads - 1));
-    for (int t = 1; t < threads; ++t)
-        pool.emplace_back(worker);
+    for (int t = 1; t < threads; ++t) {
+        try {
+            pool.emplace_back(worker);
+        } catch (const std::system_error&) {
+            break; // the system gives no more threads: the ones running share the work
+        }
+    }
     worker();
     for (auto& thread : pool)
         thread.join();

@@ -12,6 +12,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 /// How the hierarchy is built.
@@ -133,13 +135,15 @@ public:
     const TriangleSoup& soup() const { return *m_soup; }
 
     /// The padded box of triangle `triangle` (a soup index); empty if a vertex is not finite.
-    const AABB& triangle_aabb(int triangle) const { return m_triangle_boxes[static_cast<size_t>(triangle)]; }
+    /// Both accessors throw `std::out_of_range` for a number that is not a triangle's, so a
+    /// wrong index in a student's build is reported instead of read out of bounds.
+    const AABB& triangle_aabb(int triangle) const { return m_triangle_boxes[checked(triangle)]; }
     /// The centre of the triangle's box, by which the median split orders triangles; +inf on
     /// every axis for a triangle with a non-finite vertex, so that the order stays a strict
     /// weak ordering (NaN would break std::nth_element) and such triangles go last.
     const glm::vec3& triangle_center(int triangle) const
     {
-        return m_triangle_centers[static_cast<size_t>(triangle)];
+        return m_triangle_centers[checked(triangle)];
     }
     /// The leaf part of the sheet's traversal: tests the leaf's triangles and keeps the
     /// nearest hit in [ray.tmin, min(ray.tmax, isect->t)] in `*isect`; true if it found one.
@@ -168,6 +172,14 @@ private:
     };
 
     void prepare_triangles();
+    void check_triangle_indices() const;
+    size_t checked(int triangle) const
+    {
+        if (triangle < 0 || static_cast<size_t>(triangle) >= m_triangle_centers.size())
+            throw std::out_of_range("BVH: " + std::to_string(triangle) + " is not a triangle number (the soup has " +
+                                    std::to_string(m_triangle_centers.size()) + " triangles)");
+        return static_cast<size_t>(triangle);
+    }
     void build_sah(int node_idx, int depth);
     void compute_statistics();
     template <class Hit>
