@@ -131,6 +131,19 @@ float centre(const TriangleSoup& soup, int triangle, int axis)
 
 std::string node_name(int n) { return "node " + std::to_string(n); }
 
+// True if the tree has an inner node wherever it must: a tree that was never split passes
+// the structural invariants below trivially, so they first demand a split where one is due.
+::testing::AssertionResult split_where_due(const BVH& bvh, const Built& b)
+{
+    if (static_cast<int>(b.soup->num_triangles()) <= b.config.max_triangles_in_leaf)
+        return ::testing::AssertionSuccess();
+    for (const BVH::Node& node : bvh.nodes)
+        if (node.left >= 0)
+            return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << b.name << ": " << b.soup->num_triangles()
+                                         << " triangles but the root was never split (build_bvh does nothing?)";
+}
+
 } // namespace
 
 TEST(BvhInvariants, NodeBoxIsSmallestPaddedBoxOfItsTriangles)
@@ -158,6 +171,7 @@ TEST(BvhInvariants, InnerNodeHoldsExactlyItsChildrensTriangles)
 {
     for (const Built& b : configurations()) {
         const BVH bvh(*b.soup, b.config);
+        ASSERT_TRUE(split_where_due(bvh, b));
         for (size_t n = 0; n < bvh.nodes.size(); ++n) {
             const BVH::Node& node = bvh.nodes[n];
             if (node.left < 0)
@@ -177,6 +191,7 @@ TEST(BvhInvariants, RootHoldsAllTriangles)
 {
     for (const Built& b : configurations()) {
         const BVH bvh(*b.soup, b.config);
+        ASSERT_TRUE(split_where_due(bvh, b));
         if (b.soup->num_triangles() == 0) {
             EXPECT_TRUE(bvh.nodes.empty()) << b.name << ": no triangles, no nodes (no leaf may be empty)";
             continue;
@@ -191,6 +206,7 @@ TEST(BvhInvariants, ChildrenAreBothValidOrBothMinusOne)
 {
     for (const Built& b : configurations()) {
         const BVH bvh(*b.soup, b.config);
+        ASSERT_TRUE(split_where_due(bvh, b));
         const int count = static_cast<int>(bvh.nodes.size());
         std::vector<int> parents(bvh.nodes.size(), 0);
         for (int n = 0; n < count; ++n) {
@@ -212,6 +228,7 @@ TEST(BvhInvariants, TriangleRangeIsContiguousInsideTheIndices)
 {
     for (const Built& b : configurations()) {
         const BVH bvh(*b.soup, b.config);
+        ASSERT_TRUE(split_where_due(bvh, b));
         const long long size = static_cast<long long>(bvh.triangle_indices.size());
         for (size_t n = 0; n < bvh.nodes.size(); ++n) {
             const BVH::Node& node = bvh.nodes[n];
@@ -248,6 +265,7 @@ TEST(BvhInvariants, LeafHoldsAtLeastOneTriangle)
 {
     for (const Built& b : configurations()) {
         const BVH bvh(*b.soup, b.config);
+        ASSERT_TRUE(split_where_due(bvh, b));
         for (size_t n = 0; n < bvh.nodes.size(); ++n)
             if (bvh.nodes[n].left < 0) {
                 ASSERT_GE(bvh.nodes[n].num_triangles, 1) << b.name << ": leaf " << node_name(int(n));
@@ -261,6 +279,7 @@ TEST(BvhInvariants, MedianSplitsAlongXYZByDepth)
     // root): no centre of the left child lies after a centre of the right child there.
     for (const Built& b : configurations(true)) {
         const BVH bvh(*b.soup, b.config);
+        ASSERT_TRUE(split_where_due(bvh, b));
         const std::vector<int> depth = node_depths(bvh);
         for (size_t n = 0; n < bvh.nodes.size(); ++n) {
             const BVH::Node& node = bvh.nodes[n];
@@ -286,6 +305,7 @@ TEST(BvhInvariants, MedianSplitPartsDifferByAtMostOne)
 {
     for (const Built& b : configurations(true)) {
         const BVH bvh(*b.soup, b.config);
+        ASSERT_TRUE(split_where_due(bvh, b));
         for (size_t n = 0; n < bvh.nodes.size(); ++n) {
             const BVH::Node& node = bvh.nodes[n];
             if (node.left < 0)

@@ -320,3 +320,18 @@ TEST(GaussFilter, RejectsKernelsOfTheWrongSize)
     EXPECT_THROW(image.filter_separable(std::vector<float>(4, 0.25f), Image::CLAMP), std::invalid_argument);
     EXPECT_THROW(image.filter_separable(std::vector<float>(), Image::CLAMP), std::invalid_argument);
 }
+
+TEST(GaussFilter, AsymmetricKernelIsAppliedAsDocumented)
+{
+    // Image::filter documents out(x, y) = sum kernel[j * size + i] * in(x + i - r, y + j - r);
+    // with a Gaussian kernel a transposed or mirrored index would go unnoticed, so this
+    // kernel has nine different weights.
+    const int size = 3;
+    const std::vector<float> kernel = {0.01f, 0.02f, 0.03f, 0.04f, 0.05f, 0.06f, 0.07f, 0.08f, 0.64f};
+    const std::vector<double> reference(kernel.begin(), kernel.end());
+    for (Image::WrapMode mode : all_wrap_modes) {
+        const Image image = random_image(11, 7, 21);
+        const Mismatch m = compare(image.filter(kernel, size, mode), reference_filter(image, reference, size, mode));
+        ASSERT_LE(m.difference, 1e-6) << name_of(mode) << ": " << m;
+    }
+}
