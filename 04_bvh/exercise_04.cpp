@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -271,10 +272,12 @@ Image Image::filter_separable(const std::vector<float>& kernel, WrapMode wrap_mo
         const int columns = std::min(strip_width, width() - x0);
         const PaddedStrip strip(*this, x0, columns, radius, wrap_mode);
 
-        std::vector<glm::vec4> horizontal(static_cast<size_t>(columns) * static_cast<size_t>(height()));
+        // Not zero-filled first (new[] of glm::vec4 leaves it uninitialised): every value is
+        // written by the horizontal pass before the vertical pass reads it.
+        const std::unique_ptr<glm::vec4[]> horizontal(new glm::vec4[static_cast<size_t>(columns) * static_cast<size_t>(height())]);
         std::vector<const glm::vec4*> horizontal_rows(static_cast<size_t>(height()));
         for (int y = 0; y < height(); ++y) {
-            glm::vec4* out = horizontal.data() + static_cast<size_t>(y) * static_cast<size_t>(columns);
+            glm::vec4* out = horizontal.get() + static_cast<size_t>(y) * static_cast<size_t>(columns);
             for_each_block(columns, [&](int x, auto block) {
                 constexpr int Block = decltype(block)::value;
                 float acc[channels * Block] = {};
