@@ -16,7 +16,7 @@ endif()
 option(CGLIB_BUILD_TESTS      "Build the GoogleTest suites"         ${CGLIB_TOP_LEVEL})
 option(CGLIB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${CGLIB_TOP_LEVEL})
 option(CGLIB_INSTALL          "Generate install and export rules"   ${CGLIB_TOP_LEVEL})
-option(CGLIB_BUILD_VIEWER     "Build the interactive viewer (GLFW, OpenGL, Dear ImGui)" OFF)
+option(CGLIB_BUILD_VIEWER     "Build the interactive viewer (GLFW, OpenGL, Dear ImGui)" ON)
 set(CGLIB_EXERCISE_SOURCE "${PROJECT_SOURCE_DIR}/04_bvh/exercise_04.cpp" CACHE FILEPATH
     "The exercise file to build cg and the tests with (a student's submission when grading)")
 

@@ -6,6 +6,9 @@ target_link_libraries(cglib_exercise PUBLIC cglib::cglib PRIVATE $<BUILD_INTERFA
 
 add_executable(cg main.cpp)
 target_link_libraries(cg PRIVATE cglib_exercise cglib_warnings)
+if(CGLIB_BUILD_VIEWER)
+  target_link_libraries(cg PRIVATE cglib_viewer)
+endif()
 # The course's instructions run ./cg inside build/.
 set_target_properties(cg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

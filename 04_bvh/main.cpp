@@ -1,13 +1,16 @@
 // cg: the exercise's program. Without arguments it opens the viewer; with --gauss (and
 // later --fourier, --bvh) it runs batch jobs that write into assignment_images/.
 //
-// Sections: command line · task 1 batch job (gauss) · main
+// Sections: command line · task 1 batch job (gauss) · viewer · main
 //
 // Exit status: 0 success, 1 bad input (one line naming the file and the problem), 2 usage.
 #include <cglib/core/asset_paths.h>
 #include <cglib/core/image.h>
 #include <cglib/core/kernel_arguments.h>
 #include <cglib/core/parallel.h>
+#ifdef CGLIB_HAVE_VIEWER
+#include <cglib/gui/viewer.h>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -45,6 +48,9 @@ struct Options {
     std::optional<int> kernel_size;
     Image::WrapMode wrap = Image::CLAMP;
     int threads = 0; // 0: all hardware threads
+    std::string screenshot; // the viewer: save the framebuffer here and exit
+    std::string scene;      // the viewer: the scene to show
+    std::string input;      // the viewer: the scene's input file
 };
 
 const char* const usage_text =
@@ -62,7 +68,16 @@ const char* const usage_text =
     "  --sigma S             --gauss: one custom setting with standard deviation S (pixels)\n"
     "  --kernel-size K       --gauss: kernel size, odd (default with --sigma: 2*ceil(3S)+1)\n"
     "  --wrap MODE           --gauss: zero, clamp or repeat (default: clamp)\n"
-    "  --help                show this text\n";
+    "  --help                show this text\n"
+    "\n"
+    "Viewer (without a job; --sigma, --kernel-size and --wrap set the Gauss panel):\n"
+    "  --scene NAME          show scene NAME: Gauss\n"
+    "  --image NAME          show image NAME of the scene; Gauss: original, sigma5_9x9_2d,\n"
+    "                        sigma5_9x9_separable, sigma10_49x49_2d, sigma10_49x49_separable,\n"
+    "                        custom_2d, custom_separable (custom: --sigma, --kernel-size)\n"
+    "  --input FILE          the scene's input; Gauss: the image to filter\n"
+    "  --screenshot FILE     render until the picture is complete, save the window as PNG\n"
+    "                        FILE (top row first) and exit; needs --scene\n";
 
 int parse_int(const std::string& flag, const std::string& text)
 {
@@ -116,6 +131,9 @@ Options parse_command_line(int argc, char** argv)
         {"--sigma", [&](const std::string& v) { options.sigma = parse_float("--sigma", v); }},
         {"--kernel-size", [&](const std::string& v) { options.kernel_size = parse_int("--kernel-size", v); }},
         {"--wrap", [&](const std::string& v) { options.wrap = parse_wrap(v); }},
+        {"--screenshot", [&](const std::string& v) { options.screenshot = v; }},
+        {"--scene", [&](const std::string& v) { options.scene = v; }},
+        {"--input", [&](const std::string& v) { options.input = v; }},
         {"--threads", [&](const std::string& v) {
              options.threads = parse_int("--threads", v);
              if (options.threads < 1)
@@ -146,6 +164,9 @@ Options parse_command_line(int argc, char** argv)
         }
     }
 
+    const bool batch = options.gauss;
+    if (batch && (!options.screenshot.empty() || !options.input.empty()))
+        throw UsageError("--screenshot and --input are for the viewer, which runs without a job");
     if (options.kernel_size && !options.sigma)
         throw UsageError("--kernel-size needs --sigma");
     if (options.sigma) {
@@ -228,6 +249,42 @@ Outputs gauss(const Options& options)
 }
 
 // =========================================================================================
+// Viewer: cg without a job
+// =========================================================================================
+
+#ifdef CGLIB_HAVE_VIEWER
+int run_viewer(const Options& options)
+{
+    cglib::set_thread_count(options.threads);
+    cglib::gui::ViewerOptions viewer;
+    viewer.scene = options.scene;
+    viewer.image = options.image;
+    viewer.screenshot = options.screenshot;
+    viewer.gauss.image_path = options.input;
+    viewer.gauss.wrap = options.wrap;
+    if (options.sigma) {
+        viewer.gauss.custom_sigma = *options.sigma;
+        viewer.gauss.custom_kernel_size = *options.kernel_size;
+    }
+    try {
+        cglib::gui::check_viewer_options(viewer);
+    } catch (const std::invalid_argument& error) {
+        throw UsageError(error.what());
+    }
+    try {
+        cglib::gui::run_viewer(viewer);
+    } catch (const cglib::gui::NoDisplayError& error) {
+        std::fprintf(stderr, "cg: cannot open the viewer: %s; run a batch job instead: --gauss (see cg --help)\n",
+                     error.what());
+        return 1;
+    }
+    if (!options.screenshot.empty())
+        std::printf("wrote %s\n", options.screenshot.c_str());
+    return 0;
+}
+#endif
+
+// =========================================================================================
 // main
 // =========================================================================================
 
@@ -268,12 +325,19 @@ int main(int argc, char** argv)
         std::fputs(usage_text, stdout);
         return 0;
     }
-    if (!options.gauss) {
-        std::fprintf(stderr, "cg: this build has no viewer; run a batch job: --gauss (see cg --help)\n");
-        return 1;
-    }
     try {
+        if (!options.gauss) {
+#ifdef CGLIB_HAVE_VIEWER
+            return run_viewer(options);
+#else
+            std::fprintf(stderr, "cg: this build has no viewer; run a batch job: --gauss (see cg --help)\n");
+            return 1;
+#endif
+        }
         return run(options);
+    } catch (const UsageError& error) {
+        std::fprintf(stderr, "cg: %s\n\n%s", error.what(), usage_text);
+        return 2;
     } catch (const std::exception& error) {
         std::fprintf(stderr, "cg: error: %s\n", error.what());
         return 1;

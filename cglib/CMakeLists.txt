@@ -7,6 +7,7 @@ add_library(cglib STATIC
   src/kernel_arguments.cpp
   src/parallel.cpp
   src/pfm.cpp
+  src/srgb8.cpp
 )
 add_library(cglib::cglib ALIAS cglib)
 target_include_directories(cglib PUBLIC
@@ -20,6 +21,22 @@ target_compile_features(cglib PUBLIC cxx_std_17)
 set_source_files_properties(src/asset_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS CGLIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(cglib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The viewer is a library of its own: its scenes call the exercise's functions, which live
+# in cglib_exercise (04_bvh/CMakeLists.txt), built on top of cglib.
+if(CGLIB_BUILD_VIEWER)
+  add_library(cglib_viewer STATIC
+    src/gui/background_worker.cpp
+    src/gui/gauss_scene.cpp
+    src/gui/image_view.cpp
+    src/gui/viewer.cpp
+  )
+  add_library(cglib::viewer ALIAS cglib_viewer)
+  target_link_libraries(cglib_viewer
+    PUBLIC cglib_exercise
+    PRIVATE glfw OpenGL::GL PkgConfig::IMGUI $<BUILD_INTERFACE:cglib_warnings>)
+  target_compile_definitions(cglib_viewer PUBLIC CGLIB_HAVE_VIEWER)
+endif()
 
 if(CGLIB_INSTALL)
   include(GNUInstallDirs)

@@ -3,6 +3,7 @@
 
 #include <cglib/core/atomic_file.h>
 #include <cglib/core/pfm.h>
+#include <cglib/core/srgb8.h>
 
 #include <OpenImageIO/imageio.h>
 
@@ -31,17 +32,11 @@ std::string lower_extension(const std::string& path)
     return ext;
 }
 
-// The sRGB transfer functions (IEC 61966-2-1), computed in double.
+// The sRGB decoding function (IEC 61966-2-1), computed in double; encoding is cglib::linear_to_srgb8.
 float srgb_to_linear(float v)
 {
     const double c = v;
     return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
-}
-
-float linear_to_srgb(float v)
-{
-    const double c = std::clamp(static_cast<double>(v), 0.0, 1.0);
-    return static_cast<float>(c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
 }
 
 bool is_integer_format(OIIO::TypeDesc type)
@@ -72,7 +67,11 @@ Image Image::load(const std::string& path)
     if (lower_extension(path) == ".pfm")
         return cglib::read_pfm(path);
 
-    auto input = OIIO::ImageInput::open(path);
+    // PNG and TGA store colour unassociated with alpha; without this OpenImageIO would
+    // multiply colour by alpha while reading, so a save and a load would not meet.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto input = OIIO::ImageInput::open(path, &config);
     if (!input)
         fail(path, "cannot read image: " + oiio_error("unknown format"));
     const OIIO::ImageSpec spec = input->spec();
@@ -132,16 +131,17 @@ void Image::save(const std::string& path) const
     OIIO::ImageSpec spec(m_width, m_height, channels, eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
     if (has_alpha)
         spec.alpha_channel = 3;
+    // The pixels are not premultiplied: without this OpenImageIO would divide colour by
+    // alpha before writing a PNG (a pixel of 124 at alpha 0.5 would be stored as 247).
+    if (eight_bit)
+        spec.attribute("oiio:UnassociatedAlpha", 1);
     std::vector<unsigned char> bytes;
     std::vector<float> floats;
     if (eight_bit) {
         bytes.resize(m_pixels.size() * channels);
         for (size_t i = 0; i < m_pixels.size(); ++i)
-            for (int c = 0; c < channels; ++c) {
-                const float v = c < 3 ? linear_to_srgb(m_pixels[i][c]) : std::clamp(m_pixels[i][c], 0.0f, 1.0f);
-                // NaN compares false everywhere and would become an undefined cast: map it to 0.
-                bytes[i * channels + c] = static_cast<unsigned char>(std::isnan(v) ? 0.0f : std::lround(v * 255.0f));
-            }
+            for (int c = 0; c < channels; ++c)
+                bytes[i * channels + c] = c < 3 ? cglib::linear_to_srgb8(m_pixels[i][c]) : cglib::unit_to_8bit(m_pixels[i][c]);
     } else {
         floats.resize(m_pixels.size() * channels);
         for (size_t i = 0; i < m_pixels.size(); ++i)

@@ -1,0 +1,61 @@
+/// \file
+/// The interactive viewer: a window with the picture on the left and a Dear ImGui panel on
+/// the right, with the *Scene* selector and each scene's *Image* selector and controls
+/// (GLFW, OpenGL 3.3 core). `cg` without a batch job calls `run_viewer`.
+#pragma once
+
+#include <cglib/gui/gauss_scene.h>
+
+#include <cstddef>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace cglib::gui {
+
+/// Thrown by `run_viewer` when no window can be opened: no display, or no OpenGL 3.3 core
+/// context. The message says which, with GLFW's own words.
+struct NoDisplayError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// What the viewer starts with.
+struct ViewerOptions {
+    std::string scene;      ///< the scene chosen at start ("Gauss", ...); empty: none yet
+    std::string image;      ///< the id of its *Image* entry; empty: the scene's first
+    std::string screenshot; ///< if set: render until the picture is complete, save the
+                            ///< whole framebuffer (top row first) as this PNG, and return
+    GaussSceneOptions gauss; ///< the Gauss scene's panel values
+    int window_width = 1400, window_height = 920; ///< shrunk to the monitor's work area
+};
+
+/// What a viewer run measured, for benchmarks and the screenshot tests.
+struct ViewerReport {
+    double seconds_to_first_frame = 0.0; ///< from `run_viewer`'s start to the first frame shown
+    long frames = 0;                     ///< frames drawn
+    long busy_frames = 0;                ///< ... of which while a scene worked in the background
+    double busy_seconds = 0.0;           ///< time spent in those
+    int framebuffer_width = 0, framebuffer_height = 0;
+    int picture_width = 0;                        ///< the picture area: the framebuffer's left part
+    std::map<std::string, std::size_t> scene_memory; ///< bytes each scene held at the end
+};
+
+/// The names of the *Scene* selector, in its order.
+std::vector<std::string> viewer_scene_names();
+/// The ids `ViewerOptions::image` takes for a scene. Throws `std::invalid_argument` for an
+/// unknown scene name.
+std::vector<std::string> viewer_image_ids(const std::string& scene);
+
+/// Throws `std::invalid_argument` naming the value when `options` names an unknown scene
+/// or image, or asks for a screenshot without a scene.
+void check_viewer_options(const ViewerOptions& options);
+
+/// Opens the viewer and runs it until the window is closed (or, with a screenshot, until
+/// it is saved). Background work is stopped and joined before it returns.
+/// Throws `NoDisplayError` without a display or OpenGL 3.3, `std::invalid_argument` as
+/// `check_viewer_options` does, and `std::runtime_error` when a screenshot cannot be made
+/// (its scene failed, e.g. a bad input file, or the file cannot be written).
+ViewerReport run_viewer(const ViewerOptions& options);
+
+} // namespace cglib::gui

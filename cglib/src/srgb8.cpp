@@ -1,0 +1,106 @@
+#include <cglib/core/srgb8.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace cglib {
+namespace {
+
+double srgb_to_linear(double c)
+{
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+// thresholds[b - 1] is the linear value where the nearest code changes from b - 1 to b:
+// the sRGB curve is increasing, so rounding to the nearest code is a search in this
+// table, exact and without a pow() per pixel.
+const std::array<float, 255>& code_thresholds()
+{
+    static const std::array<float, 255> thresholds = [] {
+        std::array<float, 255> t{};
+        for (int b = 1; b <= 255; ++b)
+            t[static_cast<size_t>(b - 1)] = static_cast<float>(srgb_to_linear((b - 0.5) / 255.0));
+        return t;
+    }();
+    return thresholds;
+}
+
+const std::array<float, 256>& code_values()
+{
+    static const std::array<float, 256> values = [] {
+        std::array<float, 256> v{};
+        for (int b = 0; b < 256; ++b)
+            v[static_cast<size_t>(b)] = static_cast<float>(srgb_to_linear(b / 255.0));
+        return v;
+    }();
+    return values;
+}
+
+} // namespace
+
+std::uint8_t linear_to_srgb8(float value)
+{
+    if (!(value > 0.0f)) // also NaN
+        return 0;
+    const auto& t = code_thresholds();
+    return static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), value) - t.begin());
+}
+
+float srgb8_to_linear(std::uint8_t code)
+{
+    return code_values()[code];
+}
+
+std::uint8_t unit_to_8bit(float value)
+{
+    if (!(value > 0.0f))
+        return 0;
+    return static_cast<std::uint8_t>(std::lround(std::min(value, 1.0f) * 255.0f));
+}
+
+void to_srgb8_rows(const Image& image, int first_row, int end_row, Srgb8Image& out)
+{
+    if (out.width != image.width() || out.height != image.height()) {
+        out.width = image.width();
+        out.height = image.height();
+        out.rgba.assign(static_cast<size_t>(out.width) * out.height * 4, 0);
+    }
+    first_row = std::clamp(first_row, 0, image.height());
+    end_row = std::clamp(end_row, first_row, image.height());
+    const size_t begin = static_cast<size_t>(first_row) * image.width();
+    const size_t end = static_cast<size_t>(end_row) * image.width();
+    for (size_t i = begin; i < end; ++i) {
+        const glm::vec4& p = image.pixels()[i];
+        std::uint8_t* o = &out.rgba[i * 4];
+        o[0] = linear_to_srgb8(p.r);
+        o[1] = linear_to_srgb8(p.g);
+        o[2] = linear_to_srgb8(p.b);
+        o[3] = unit_to_8bit(p.a);
+    }
+}
+
+Srgb8Image to_srgb8(const Image& image)
+{
+    Srgb8Image out;
+    to_srgb8_rows(image, 0, image.height(), out);
+    return out;
+}
+
+Image from_srgb8(const Srgb8Image& image)
+{
+    if (image.width < 0 || image.height < 0 ||
+        image.rgba.size() != static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4)
+        throw std::invalid_argument("from_srgb8: " + std::to_string(image.rgba.size()) + " bytes do not hold " +
+                                    std::to_string(image.width) + "x" + std::to_string(image.height) + " RGBA pixels");
+    Image result(image.width, image.height);
+    for (size_t i = 0; i < result.pixels().size(); ++i) {
+        const std::uint8_t* p = &image.rgba[i * 4];
+        result.pixels()[i] = glm::vec4(srgb8_to_linear(p[0]), srgb8_to_linear(p[1]), srgb8_to_linear(p[2]), p[3] / 255.0f);
+    }
+    return result;
+}
+
+} // namespace cglib

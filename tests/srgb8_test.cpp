@@ -1,0 +1,147 @@
+// 8-bit sRGB: the conversion PNG files and the viewer share, against a double-precision
+// reference.
+#include "test_support.h"
+
+#include <cglib/core/srgb8.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace {
+
+double reference_encode(double linear)
+{
+    const double c = std::clamp(linear, 0.0, 1.0);
+    return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+
+double reference_decode(double code)
+{
+    return code <= 0.04045 ? code / 12.92 : std::pow((code + 0.055) / 1.055, 2.4);
+}
+
+} // namespace
+
+TEST(Srgb8, EveryCodeRoundTrips)
+{
+    for (int code = 0; code < 256; ++code)
+        ASSERT_EQ(cglib::linear_to_srgb8(cglib::srgb8_to_linear(std::uint8_t(code))), code) << "code " << code;
+}
+
+TEST(Srgb8, DecodingMatchesDoubleReference)
+{
+    for (int code = 0; code < 256; ++code)
+        ASSERT_NEAR(cglib::srgb8_to_linear(std::uint8_t(code)), reference_decode(code / 255.0), 1e-7)
+            << "code " << code;
+}
+
+TEST(Srgb8, EncodingIsTheNearestCode)
+{
+    // Random values and values right beside every rounding boundary: the chosen code is
+    // the nearest in sRGB space, as 255 * encode(v) rounded in double says (a value within
+    // 1e-9 of a boundary may go either way).
+    std::mt19937 random(4);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<float> values;
+    for (int i = 0; i < 100000; ++i)
+        values.push_back(unit(random));
+    for (int code = 1; code < 256; ++code) {
+        const float boundary = float(reference_decode((code - 0.5) / 255.0));
+        values.push_back(std::nextafter(boundary, 0.0f));
+        values.push_back(std::nextafter(boundary, 2.0f));
+    }
+    for (const float v : values) {
+        const double exact = 255.0 * reference_encode(v);
+        const int code = cglib::linear_to_srgb8(v);
+        if (std::abs(exact - std::floor(exact) - 0.5) < 1e-6)
+            ASSERT_NEAR(code, exact, 0.5 + 1e-6) << "value " << v;
+        else
+            ASSERT_EQ(code, int(std::lround(exact))) << "value " << v << " is " << exact << " in 8-bit sRGB";
+    }
+}
+
+TEST(Srgb8, EncodingIsMonotone)
+{
+    int previous = 0;
+    for (float v = 0.0f; v <= 1.0f; v += 1.0f / 65536.0f) {
+        const int code = cglib::linear_to_srgb8(v);
+        ASSERT_GE(code, previous) << "at " << v;
+        previous = code;
+    }
+}
+
+TEST(Srgb8, ExtremesClampAndNanIsZero)
+{
+    const float inf = std::numeric_limits<float>::infinity();
+    EXPECT_EQ(cglib::linear_to_srgb8(-1.0f), 0);
+    EXPECT_EQ(cglib::linear_to_srgb8(-inf), 0);
+    EXPECT_EQ(cglib::linear_to_srgb8(std::numeric_limits<float>::denorm_min()), 0);
+    EXPECT_EQ(cglib::linear_to_srgb8(1.0f), 255);
+    EXPECT_EQ(cglib::linear_to_srgb8(1e30f), 255);
+    EXPECT_EQ(cglib::linear_to_srgb8(inf), 255);
+    EXPECT_EQ(cglib::linear_to_srgb8(std::nanf("")), 0);
+    EXPECT_EQ(cglib::unit_to_8bit(std::nanf("")), 0);
+    EXPECT_EQ(cglib::unit_to_8bit(-0.5f), 0);
+    EXPECT_EQ(cglib::unit_to_8bit(0.5f), 128);
+    EXPECT_EQ(cglib::unit_to_8bit(7.0f), 255);
+}
+
+TEST(Srgb8, ImageConversionKeepsLayoutAndRoundTrips)
+{
+    // 411 pixels: a row of 1644 bytes, not a multiple of 8; row order must survive.
+    cglib::Srgb8Image bytes;
+    bytes.width = 411;
+    bytes.height = 3;
+    std::mt19937 random(5);
+    for (int i = 0; i < bytes.width * bytes.height * 4; ++i)
+        bytes.rgba.push_back(std::uint8_t(random() & 0xff));
+    const Image linear = cglib::from_srgb8(bytes);
+    ASSERT_EQ(linear.width(), 411);
+    ASSERT_EQ(linear.height(), 3);
+    const cglib::Srgb8Image back = cglib::to_srgb8(linear);
+    ASSERT_EQ(back.width, 411);
+    ASSERT_EQ(back.height, 3);
+    for (size_t i = 0; i < bytes.rgba.size(); ++i)
+        ASSERT_EQ(back.rgba[i], bytes.rgba[i]) << "pixel " << (i / 4) % 411 << ", " << i / 4 / 411 << " channel " << i % 4;
+}
+
+TEST(Srgb8, PartialRowsLeaveTheOthers)
+{
+    Image image(2, 3);
+    for (glm::vec4& p : image.pixels())
+        p = glm::vec4(1.0f);
+    cglib::Srgb8Image out;
+    cglib::to_srgb8_rows(image, 1, 2, out);
+    ASSERT_EQ(out.rgba.size(), 2u * 3u * 4u);
+    for (size_t i = 0; i < out.rgba.size(); ++i)
+        ASSERT_EQ(out.rgba[i], (i / 8 == 1) ? 255 : 0) << "byte " << i;
+}
+
+TEST(Srgb8, PngFileHoldsTheseBytes)
+{
+    // Alpha below 1 too: colour must be stored as it is, not divided by alpha.
+    Image image(5, 2);
+    std::mt19937 random(6);
+    std::uniform_real_distribution<float> unit(-0.1f, 1.1f);
+    for (glm::vec4& p : image.pixels())
+        p = glm::vec4(unit(random), unit(random), unit(random), std::clamp(unit(random), 0.0f, 1.0f));
+    const auto path = (cglib_test::scratch_dir() / "bytes.png").string();
+    image.save(path);
+    const cglib::Srgb8Image expected = cglib::to_srgb8(image);
+    const cglib::Srgb8Image read = cglib::to_srgb8(Image::load(path));
+    ASSERT_EQ(read.rgba.size(), expected.rgba.size());
+    for (size_t i = 0; i < read.rgba.size(); ++i)
+        ASSERT_EQ(read.rgba[i], expected.rgba[i]) << "byte " << i;
+}
+
+TEST(Srgb8, WrongByteCountIsRejected)
+{
+    cglib::Srgb8Image bad;
+    bad.width = 2;
+    bad.height = 2;
+    bad.rgba.resize(15);
+    EXPECT_THROW(cglib::from_srgb8(bad), std::invalid_argument);
+}
