@@ -23,6 +23,10 @@ function(cglib_add_test name)
 endfunction()
 
 cglib_add_test(image_test image_test.cpp)
+cglib_add_test(fourier_test fourier_test.cpp)
+cglib_add_test(pfm_test pfm_test.cpp)
+cglib_add_test(complex_image_test complex_image_test.cpp)
+cglib_add_test(cg_fourier_test cg_fourier_test.cpp)
 cglib_add_test(srgb8_test srgb8_test.cpp)
 
 # The viewer's tests, label "viewer". Those in a real window run cg under xvfb-run, one
