@@ -59,6 +59,7 @@ struct Options {
     std::string screenshot; // the viewer: save the framebuffer here and exit
     std::string scene;      // the viewer: the scene to show
     std::string input;      // the viewer: the scene's input file
+    std::optional<double> decades; // the viewer: the Fourier amplitude's scale
 };
 
 const char* const usage_text =
@@ -84,12 +85,15 @@ const char* const usage_text =
     "                        the default) or fft (the framework's fast transform)\n"
     "  --help                show this text\n"
     "\n"
-    "Viewer (without a job; --sigma, --kernel-size and --wrap set the Gauss panel):\n"
-    "  --scene NAME          show scene NAME: Gauss\n"
+    "Viewer (without a job; --sigma, --kernel-size and --wrap set the Gauss panel,\n"
+    "--spectrum and --method the Fourier panel):\n"
+    "  --scene NAME          show scene NAME: Gauss or Fourier\n"
     "  --image NAME          show image NAME of the scene; Gauss: original, sigma5_9x9_2d,\n"
     "                        sigma5_9x9_separable, sigma10_49x49_2d, sigma10_49x49_separable,\n"
-    "                        custom_2d, custom_separable (custom: --sigma, --kernel-size)\n"
-    "  --input FILE          the scene's input; Gauss: the image to filter\n"
+    "                        custom_2d, custom_separable (custom: --sigma, --kernel-size);\n"
+    "                        Fourier: reconstruction, amplitude, phase\n"
+    "  --input FILE          Gauss: the image to filter (default: assets/astronaut.png)\n"
+    "  --decades D           Fourier amplitude: decades from white to black (default 5)\n"
     "  --screenshot FILE     render until the picture is complete, save the window as PNG\n"
     "                        FILE (top row first) and exit; needs --scene\n";
 
@@ -158,6 +162,11 @@ Options parse_command_line(int argc, char** argv)
         {"--screenshot", [&](const std::string& v) { options.screenshot = v; }},
         {"--scene", [&](const std::string& v) { options.scene = v; }},
         {"--input", [&](const std::string& v) { options.input = v; }},
+        {"--decades", [&](const std::string& v) {
+             options.decades = parse_float("--decades", v);
+             if (!(*options.decades > 0.0) || !std::isfinite(*options.decades))
+                 throw UsageError("--decades expects a number > 0, got '" + v + "'");
+         }},
         {"--spectrum", [&](const std::string& v) { options.spectrum = v; }},
         {"--method", [&](const std::string& v) { options.method = parse_method(v); }},
         {"--threads", [&](const std::string& v) {
@@ -191,8 +200,8 @@ Options parse_command_line(int argc, char** argv)
     }
 
     const bool batch = options.gauss || options.fourier;
-    if (batch && (!options.screenshot.empty() || !options.input.empty()))
-        throw UsageError("--screenshot and --input are for the viewer, which runs without a job");
+    if (batch && (!options.screenshot.empty() || !options.input.empty() || options.decades))
+        throw UsageError("--screenshot, --input and --decades are for the viewer, which runs without a job");
     if (options.kernel_size && !options.sigma)
         throw UsageError("--kernel-size needs --sigma");
     if (options.sigma) {
@@ -324,6 +333,10 @@ int run_viewer(const Options& options)
     viewer.screenshot = options.screenshot;
     viewer.gauss.image_path = options.input;
     viewer.gauss.wrap = options.wrap;
+    viewer.fourier.spectrum_path = options.spectrum;
+    viewer.fourier.fast = options.method == FourierMethod::FFT;
+    if (options.decades)
+        viewer.fourier.amplitude_decades = *options.decades;
     if (options.sigma) {
         viewer.gauss.custom_sigma = *options.sigma;
         viewer.gauss.custom_kernel_size = *options.kernel_size;

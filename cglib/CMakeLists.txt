@@ -29,6 +29,7 @@ set_target_properties(cglib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(CGLIB_BUILD_VIEWER)
   add_library(cglib_viewer STATIC
     src/gui/background_worker.cpp
+    src/gui/fourier_scene.cpp
     src/gui/gauss_scene.cpp
     src/gui/image_view.cpp
     src/gui/viewer.cpp

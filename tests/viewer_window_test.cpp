@@ -1,9 +1,13 @@
 // The viewer in a real window (Xvfb with Mesa): `cg --screenshot` shows exactly the pixels
-// of the batch job's PNG for the same settings, at 100%, beside a drawn panel.
+// of the batch job's PNG for the same settings, at 100%, beside a drawn panel. Equality is
+// exact: the viewer uploads the bytes of the PNG encoding (cglib/core/srgb8.h), samples them
+// without filtering, and the framebuffer holds 8 bits per channel.
 #include "test_support.h"
 
+#include <cglib/core/complex_image.h>
 #include <cglib/core/image.h>
 #include <cglib/core/srgb8.h>
+#include <cglib/gui/fourier_scene.h>
 
 #include <gtest/gtest.h>
 
@@ -167,4 +171,34 @@ TEST(ViewerWindow, BadInputFileExitsOneAndWritesNoScreenshot)
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_NE(result.output.find("/nonexistent/photo.png"), std::string::npos) << result.output;
     EXPECT_TRUE(cglib_test::files_in(dir).empty());
+}
+
+// The Fourier scene: reconstruction and amplitude are the batch job's files; the phase in
+// the viewer's cyclic colours is cyclic_phase_image of the same spectrum.
+TEST(FourierScreenshot, ReconstructionEqualsBatch)
+{
+    const fs::path dir = cglib_test::scratch_dir();
+    const cglib_test::CommandResult batch = cglib_test::run_cg("--fourier --output-dir " + quoted(dir / "batch"));
+    ASSERT_EQ(batch.exit_code, 0) << batch.output;
+    expect_shows(dir, "--scene Fourier --image reconstruction", dir / "batch" / "reconstruction.png");
+}
+
+TEST(FourierScreenshot, AmplitudeEqualsBatch)
+{
+    const fs::path dir = cglib_test::scratch_dir();
+    const cglib_test::CommandResult batch =
+        cglib_test::run_cg("--fourier --method fft --output-dir " + quoted(dir / "batch"));
+    ASSERT_EQ(batch.exit_code, 0) << batch.output;
+    expect_shows(dir, "--scene Fourier --image amplitude", dir / "batch" / "amplitude.png");
+}
+
+TEST(FourierScreenshot, AmplitudeWithOtherDecadesAndPhaseInColour)
+{
+    const fs::path dir = cglib_test::scratch_dir();
+    const ComplexImage spectrum =
+        Image::image_to_complex(Image::load((fs::path(CGLIB_ASSETS_DIR) / "mystery.pfm").string()), Image::SPECTRUM);
+    cglib::amplitude_image(spectrum, 2.5).save((dir / "amplitude.png").string());
+    cglib::gui::cyclic_phase_image(spectrum).save((dir / "phase.png").string());
+    expect_shows(dir, "--scene Fourier --image amplitude --decades 2.5", dir / "amplitude.png");
+    expect_shows(dir, "--scene Fourier --image phase", dir / "phase.png");
 }

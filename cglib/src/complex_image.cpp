@@ -95,9 +95,11 @@ Image Image::complex_to_image(const ComplexImage& data, ComplexEncoding encoding
 
 namespace cglib {
 
-Image amplitude_image(const ComplexImage& spectrum)
+Image amplitude_image(const ComplexImage& spectrum, double decades)
 {
     check_consistent(spectrum);
+    if (!(decades > 0.0) || !std::isfinite(decades))
+        throw std::invalid_argument("amplitude_image: decades must be finite and > 0, got " + std::to_string(decades));
     std::vector<double> amplitudes(spectrum.values.size());
     double largest = 0.0;
     for (size_t i = 0; i < amplitudes.size(); ++i) {
@@ -107,12 +109,12 @@ Image amplitude_image(const ComplexImage& spectrum)
         largest = std::max(largest, amplitudes[i]);
     }
     // Grey level 1 + log10(|X| / largest) / decades: white at the largest amplitude, black
-    // `amplitude_decades` below it. Independent of the units of the spectrum.
+    // `decades` below it. Independent of the units of the spectrum.
     std::vector<double> levels(amplitudes.size(), 0.0);
     if (largest > 0.0)
         for (size_t i = 0; i < levels.size(); ++i)
             if (amplitudes[i] > 0.0)
-                levels[i] = 1.0 + std::log10(amplitudes[i] / largest) / amplitude_decades;
+                levels[i] = 1.0 + std::log10(amplitudes[i] / largest) / decades;
     return grey_image(spectrum.width, spectrum.height, levels);
 }
 

@@ -50,6 +50,10 @@ const std::vector<SceneKind>& scene_kinds()
          [](const ViewerOptions& o, const SceneContext& c) -> std::unique_ptr<Scene> {
              return std::make_unique<GaussScene>(o.gauss, c);
          }},
+        {"Fourier", &FourierScene::image_ids,
+         [](const ViewerOptions& o, const SceneContext& c) -> std::unique_ptr<Scene> {
+             return std::make_unique<FourierScene>(o.fourier, c);
+         }},
     };
     return kinds;
 }
@@ -271,7 +275,7 @@ private:
 
         Scene* s = scene();
         if (!s) {
-            ImGui::TextWrapped("Choose a scene: Gauss (task 1)."
+            ImGui::TextWrapped("Choose a scene: Gauss (task 1) or Fourier (task 3, bonus)."
                                " Nothing is loaded before a scene is chosen.");
             ImGui::End();
             return;

@@ -40,7 +40,9 @@ constexpr double amplitude_decades = 5.0;
 /// frequencies show beside the strong centre. The PNG written from it holds that level as
 /// its grey value (the pixel is stored so that the sRGB encoding of `Image::save` gives the
 /// level back). An all-zero spectrum is black.
-Image amplitude_image(const ComplexImage& spectrum);
+/// `decades` (finite, > 0) widens or narrows the scale; the viewer's slider sets it.
+/// Throws `std::invalid_argument` for another `decades`.
+Image amplitude_image(const ComplexImage& spectrum, double decades = amplitude_decades);
 
 /// The phase arg(X) of a spectrum as a grey image: -pi is black, +pi is white (grey level
 /// in the PNG, as for `amplitude_image`). A zero coefficient has phase 0 (mid grey).

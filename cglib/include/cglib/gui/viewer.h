@@ -4,6 +4,7 @@
 /// (GLFW, OpenGL 3.3 core). `cg` without a batch job calls `run_viewer`.
 #pragma once
 
+#include <cglib/gui/fourier_scene.h>
 #include <cglib/gui/gauss_scene.h>
 
 #include <cstddef>
@@ -27,6 +28,7 @@ struct ViewerOptions {
     std::string screenshot; ///< if set: render until the picture is complete, save the
                             ///< whole framebuffer (top row first) as this PNG, and return
     GaussSceneOptions gauss; ///< the Gauss scene's panel values
+    FourierSceneOptions fourier; ///< the Fourier scene's panel values
     int window_width = 1400, window_height = 920; ///< shrunk to the monitor's work area
 };
 
