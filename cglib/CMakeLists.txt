@@ -2,13 +2,24 @@
 add_library(cglib STATIC
   src/asset_paths.cpp
   src/atomic_file.cpp
+  src/bitmap_font.cpp
+  src/bvh.cpp
+  src/bvh_sah.cpp
+  src/bvh_traversal.cpp
+  src/camera.cpp
+  src/colormap.cpp
   src/complex_image.cpp
   src/fft.cpp
+  src/heatmap.cpp
   src/image.cpp
   src/image_io.cpp
   src/kernel_arguments.cpp
   src/parallel.cpp
   src/pfm.cpp
+  src/progress.cpp
+  src/renderer.cpp
+  src/scene_loader.cpp
+  src/shading.cpp
   src/srgb8.cpp
 )
 add_library(cglib::cglib ALIAS cglib)
@@ -17,8 +28,12 @@ target_include_directories(cglib PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cglib
   PUBLIC glm::glm Threads::Threads
-  PRIVATE PkgConfig::OIIO $<BUILD_INTERFACE:cglib_warnings>)
+  PRIVATE PkgConfig::OIIO TinyGLTF::TinyGLTF $<BUILD_INTERFACE:cglib_warnings>)
 target_compile_features(cglib PUBLIC cxx_std_17)
+# The BVH's sheet functions (build_bvh, intersect_recursive, ...) live in the exercise
+# library, which itself links cglib: declaring the cycle lets CMake repeat both static
+# libraries on the link line, so a program that only uses cglib's BVH still links.
+target_link_libraries(cglib INTERFACE $<BUILD_INTERFACE:cglib_exercise>)
 # The source tree is the last place asset_paths.cpp looks for assets/.
 set_source_files_properties(src/asset_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS CGLIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -29,6 +44,7 @@ set_target_properties(cglib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(CGLIB_BUILD_VIEWER)
   add_library(cglib_viewer STATIC
     src/gui/background_worker.cpp
+    src/gui/bvh_scene.cpp
     src/gui/fourier_scene.cpp
     src/gui/gauss_scene.cpp
     src/gui/image_view.cpp

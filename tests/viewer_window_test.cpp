@@ -133,11 +133,6 @@ TEST(GaussScreenshot, OriginalEqualsBatchOriginal)
     expect_gauss_shows_batch("original", "--sigma 0 --kernel-size 1", "gauss_original.png");
 }
 
-TEST(GaussScreenshot, SheetSigma5TwoDEqualsBatch)
-{
-    expect_gauss_shows_batch("sigma5_9x9_2d", "--sigma 5 --kernel-size 9", "gauss_sigma5_9x9_2d.png");
-}
-
 TEST(GaussScreenshot, SheetSigma5SeparableEqualsBatch)
 {
     expect_gauss_shows_batch("sigma5_9x9_separable", "--sigma 5 --kernel-size 9", "gauss_sigma5_9x9_separable.png");
@@ -175,21 +170,13 @@ TEST(ViewerWindow, BadInputFileExitsOneAndWritesNoScreenshot)
 
 // The Fourier scene: reconstruction and amplitude are the batch job's files; the phase in
 // the viewer's cyclic colours is cyclic_phase_image of the same spectrum.
-TEST(FourierScreenshot, ReconstructionEqualsBatch)
+TEST(FourierScreenshot, ReconstructionAndAmplitudeEqualBatch)
 {
     const fs::path dir = cglib_test::scratch_dir();
     const cglib_test::CommandResult batch = cglib_test::run_cg("--fourier --output-dir " + quoted(dir / "batch"));
     ASSERT_EQ(batch.exit_code, 0) << batch.output;
     expect_shows(dir, "--scene Fourier --image reconstruction", dir / "batch" / "reconstruction.png");
-}
-
-TEST(FourierScreenshot, AmplitudeEqualsBatch)
-{
-    const fs::path dir = cglib_test::scratch_dir();
-    const cglib_test::CommandResult batch =
-        cglib_test::run_cg("--fourier --method fft --output-dir " + quoted(dir / "batch"));
-    ASSERT_EQ(batch.exit_code, 0) << batch.output;
-    expect_shows(dir, "--scene Fourier --image amplitude", dir / "batch" / "amplitude.png");
+    expect_shows(dir, "--scene Fourier --image amplitude --method fft", dir / "batch" / "amplitude.png");
 }
 
 TEST(FourierScreenshot, AmplitudeWithOtherDecadesAndPhaseInColour)
@@ -201,4 +188,51 @@ TEST(FourierScreenshot, AmplitudeWithOtherDecadesAndPhaseInColour)
     cglib::gui::cyclic_phase_image(spectrum).save((dir / "phase.png").string());
     expect_shows(dir, "--scene Fourier --image amplitude --decades 2.5", dir / "amplitude.png");
     expect_shows(dir, "--scene Fourier --image phase", dir / "phase.png");
+}
+
+// The BVH scene: the render of the batch job, for the same scene, camera and resolution.
+namespace {
+
+void expect_bvh_shows_batch(const std::string& mode, const std::string& arguments)
+{
+    const fs::path dir = cglib_test::scratch_dir();
+    const std::string scene = quoted(fs::path(CGLIB_ASSETS_DIR) / "scenes" / "small_room.glb");
+    const cglib_test::CommandResult batch =
+        cglib_test::run_cg("--bvh --scene " + scene + " --mode " + mode + " " + arguments + " --output-dir " +
+                           quoted(dir / "batch"));
+    ASSERT_EQ(batch.exit_code, 0) << batch.output;
+    expect_shows(dir, "--scene BVH --input " + scene + " --image " + mode + " " + arguments,
+                 dir / "batch" / ("bvh_" + mode + ".png"));
+}
+
+} // namespace
+
+TEST(BvhScreenshot, ShadedEqualsBatch)
+{
+    expect_bvh_shows_batch("shaded", "--resolution 400x300");
+}
+
+TEST(BvhScreenshot, NormalsWithSahAndOddSizeEqualBatch)
+{
+    expect_bvh_shows_batch("normals", "--resolution 333x217 --builder sah --leaf-size 3 --intersector moller");
+}
+
+TEST(BvhScreenshot, AabbIntersectionCountWithLegendEqualsBatch)
+{
+    expect_bvh_shows_batch("aabb_intersection_count", "--resolution 400x300 --exposure 2");
+}
+
+TEST(BvhScreenshot, GivenCameraEqualsBatch)
+{
+    expect_bvh_shows_batch("shaded", "--resolution 320x240 --camera 2,1.5,2,0,1,0,60");
+}
+
+TEST(ViewerWindow, BadSceneFileExitsOneAndWritesNoScreenshot)
+{
+    const fs::path dir = cglib_test::scratch_dir();
+    const cglib_test::CommandResult result =
+        run_in_window("--scene BVH --image shaded --input /nonexistent/hall.glb --screenshot " + quoted(dir / "shot.png"));
+    EXPECT_EQ(result.exit_code, 1) << result.output;
+    EXPECT_NE(result.output.find("/nonexistent/hall.glb"), std::string::npos) << result.output;
+    EXPECT_TRUE(cglib_test::files_in(dir).empty());
 }

@@ -50,6 +50,10 @@ const std::vector<SceneKind>& scene_kinds()
          [](const ViewerOptions& o, const SceneContext& c) -> std::unique_ptr<Scene> {
              return std::make_unique<GaussScene>(o.gauss, c);
          }},
+        {"BVH", &BvhScene::image_ids,
+         [](const ViewerOptions& o, const SceneContext& c) -> std::unique_ptr<Scene> {
+             return std::make_unique<BvhScene>(o.bvh, c);
+         }},
         {"Fourier", &FourierScene::image_ids,
          [](const ViewerOptions& o, const SceneContext& c) -> std::unique_ptr<Scene> {
              return std::make_unique<FourierScene>(o.fourier, c);
@@ -275,7 +279,7 @@ private:
 
         Scene* s = scene();
         if (!s) {
-            ImGui::TextWrapped("Choose a scene: Gauss (task 1) or Fourier (task 3, bonus)."
+            ImGui::TextWrapped("Choose a scene: Gauss (task 1), BVH (task 2) or Fourier (task 3, bonus)."
                                " Nothing is loaded before a scene is chosen.");
             ImGui::End();
             return;
@@ -539,6 +543,8 @@ ViewerReport run_viewer(const ViewerOptions& options)
             glfwSwapBuffers(window);
             if (report.frames == 1)
                 report.seconds_to_first_frame = seconds_between(start, Clock::now());
+            if (options.frame_limit > 0 && report.frames >= options.frame_limit)
+                break;
         }
     } catch (...) {
         failure = std::current_exception();

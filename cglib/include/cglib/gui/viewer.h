@@ -4,6 +4,7 @@
 /// (GLFW, OpenGL 3.3 core). `cg` without a batch job calls `run_viewer`.
 #pragma once
 
+#include <cglib/gui/bvh_scene.h>
 #include <cglib/gui/fourier_scene.h>
 #include <cglib/gui/gauss_scene.h>
 
@@ -28,8 +29,10 @@ struct ViewerOptions {
     std::string screenshot; ///< if set: render until the picture is complete, save the
                             ///< whole framebuffer (top row first) as this PNG, and return
     GaussSceneOptions gauss; ///< the Gauss scene's panel values
+    BvhSceneOptions bvh;         ///< the BVH scene's panel values
     FourierSceneOptions fourier; ///< the Fourier scene's panel values
     int window_width = 1400, window_height = 920; ///< shrunk to the monitor's work area
+    long frame_limit = 0; ///< > 0: close after this many frames (benchmarks); 0: no limit
 };
 
 /// What a viewer run measured, for benchmarks and the screenshot tests.

@@ -1,0 +1,167 @@
+/// \file
+/// The viewer's *BVH* scene (sheet task 2): a glTF scene ray cast through its BVH by the
+/// framework's renderer (the same one `cg --bvh` uses), in the modes Shaded, Normals,
+/// *BVH Intersection Time* and *AABB Intersection Count*, with a camera to steer. Loading,
+/// building and rendering run in the background; renders are progressive (coarse blocks
+/// first, then every pixel) and restart at once when the camera moves.
+#pragma once
+
+#include <cglib/core/image.h>
+#include <cglib/gui/background_worker.h>
+#include <cglib/gui/scene.h>
+#include <cglib/rt/bvh.h>
+#include <cglib/rt/camera.h>
+#include <cglib/rt/renderer.h>
+
+#include <glm/vec3.hpp>
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+struct Scene; // cglib/rt/scene.h: the loaded glTF file
+
+namespace cglib::gui {
+
+/// A camera the user steers: position, point looked at, up direction, vertical field of
+/// view in degrees.
+struct ViewCamera {
+    glm::vec3 eye{0.0f, 0.0f, 1.0f};
+    glm::vec3 target{0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float vertical_fov_degrees = 45.0f;
+    bool operator==(const ViewCamera& o) const
+    {
+        return eye == o.eye && target == o.target && up == o.up && vertical_fov_degrees == o.vertical_fov_degrees;
+    }
+};
+
+/// The BVH scene's start values (its panel values on the command line).
+struct BvhSceneOptions {
+    std::string scene_path;            ///< .glb/.gltf; empty: assets/scenes/hall.glb
+    BvhConfig config;                  ///< builder, leaf size, intersector, traversal
+    int width = 0, height = 0;         ///< render resolution; 0: the picture area's size
+    std::optional<ViewCamera> camera;  ///< none: the file's camera, else one framing the scene
+    float exposure = 1.0f;             ///< heatmap exposure, > 0
+    int threads = 0;                   ///< render threads; 0: all
+};
+
+/// The BVH scene.
+class BvhScene final : public Scene
+{
+public:
+    /// The ids of the *Image* selector: the render modes' file names ("shaded", "normals",
+    /// "intersection_time", "aabb_intersection_count"), as `cg --bvh` names its files.
+    static std::vector<std::string> image_ids();
+
+    /// Throws `std::invalid_argument` for an invalid configuration or exposure.
+    BvhScene(const BvhSceneOptions& options, const SceneContext& context);
+    /// Stops a running render and waits for the background thread.
+    ~BvhScene() override;
+
+    std::vector<ImageChoice> images() const override;
+    int selected_image() const override { return m_selected; }
+    void select_image(int index) override;
+    void update() override;
+    void draw_panel() override;
+    const Image* picture() const override { return m_shown.get(); }
+    std::uint64_t picture_version() const override { return m_shown_version; }
+    bool picture_complete() const override { return m_complete; }
+    SceneStatus status() const override;
+    std::size_t memory_bytes() const override;
+    void set_picture_area(int width, int height) override;
+    bool handle_picture_input(const PictureInput& input) override;
+
+private:
+    /// Everything a finished picture depends on.
+    struct RenderKey {
+        ViewCamera camera;
+        int width = 0, height = 0;
+        RenderMode mode = RenderMode::Shaded;
+        float exposure = 1.0f;
+        std::uint64_t bvh_generation = 0;
+        bool operator==(const RenderKey& o) const
+        {
+            return camera == o.camera && width == o.width && height == o.height && mode == o.mode &&
+                   exposure == o.exposure && bvh_generation == o.bvh_generation;
+        }
+        bool operator!=(const RenderKey& o) const { return !(*this == o); }
+    };
+    struct ConfigKey {
+        BvhConfig config;
+        bool operator==(const ConfigKey& o) const
+        {
+            return config.builder == o.config.builder &&
+                   config.max_triangles_in_leaf == o.config.max_triangles_in_leaf &&
+                   config.intersector == o.config.intersector && config.traversal == o.config.traversal;
+        }
+    };
+
+    void pump(const std::atomic<bool>& cancelled);
+    enum class PassResult { Done, Stopped, Failed };
+    PassResult render_pass(const RenderKey& key, int pixel_block, std::unique_lock<std::mutex>& lock);
+    RenderKey wanted_key() const; // under m_mutex
+    void reset_camera();
+    void save_picture();
+
+    SceneContext m_context;
+    std::string m_scene_path;
+    int m_fixed_width, m_fixed_height;
+    int m_selected = 0;
+    std::optional<ViewCamera> m_start_camera; // from the options
+
+    // The UI's settings, copied into m_wanted under m_mutex by update().
+    BvhConfig m_config;
+    float m_exposure;
+    int m_threads;
+    ViewCamera m_camera;
+    bool m_camera_set = false; // false until the scene is loaded and the camera chosen (under m_mutex)
+    int m_area_width = 640, m_area_height = 480;
+    std::string m_save_message;
+
+    // Shared with the background thread, under m_mutex.
+    mutable std::mutex m_mutex;
+    RenderKey m_wanted;
+    ConfigKey m_wanted_config;
+    int m_wanted_threads = 0;
+    std::shared_ptr<const ::Scene> m_scene;
+    std::optional<ViewCamera> m_scene_camera; // the file's, or framing; set on load
+    std::string m_error;
+    std::shared_ptr<const BVH> m_bvh;
+    ConfigKey m_bvh_config;
+    std::uint64_t m_bvh_generation = 0;
+    std::optional<RenderKey> m_done_key; // the key of the finished (fine) picture
+    std::shared_ptr<const Image> m_latest; // the newest picture to show
+    std::uint64_t m_latest_version = 0;
+    bool m_latest_final = false;
+    RenderControl* m_active_control = nullptr;
+    RenderKey m_active_key;
+    float m_scene_size = 1.0f; // diagonal of the scene's bounds, for the fly speed
+    RenderStatistics m_last_render;
+    double m_load_seconds = 0.0;
+    bool m_pump_active = false;
+    bool m_quit = false;
+    std::string m_activity;
+    // A colour render's finished tiles, copied here as they finish (under m_mutex).
+    Image m_live;
+    bool m_live_dirty = false;
+
+    // The background thread's own: the frame renders go into, kept between passes so the
+    // fine pass starts on top of the coarse one.
+    Frame m_frame;
+
+    // The UI thread's own.
+    std::shared_ptr<const Image> m_shown;
+    std::uint64_t m_shown_version = 0;
+    std::uint64_t m_taken_version = 0;
+    bool m_complete = false;
+    double m_last_live_copy = 0.0;
+
+    BackgroundWorker m_worker; // last: destroyed (joined) first, while the rest still exists
+};
+
+} // namespace cglib::gui
