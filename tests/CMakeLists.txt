@@ -44,7 +44,12 @@ if(CGLIB_BUILD_VIEWER)
   cglib_add_viewer_test(fourier_scene_test SOURCES fourier_scene_test.cpp)
   find_program(CGLIB_XVFB_RUN xvfb-run)
   if(CGLIB_XVFB_RUN)
-    cglib_add_viewer_test(viewer_window_test SOURCES viewer_window_test.cpp PROPERTIES RESOURCE_LOCK xvfb)
+    # Under ASan, LeakSanitizer reports blocks that GLFW, Xlib and Mesa leave at exit (a bare
+    # GLFW program that only opens a GL 3.3 window reports 255 of them), so the tests with a
+    # window run without leak checks; address and undefined-behaviour errors still fail them.
+    set(CGLIB_WINDOW_TEST_ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    cglib_add_viewer_test(viewer_window_test SOURCES viewer_window_test.cpp
+                          PROPERTIES RESOURCE_LOCK xvfb ENVIRONMENT ${CGLIB_WINDOW_TEST_ENVIRONMENT})
     target_compile_definitions(viewer_window_test PRIVATE CGLIB_XVFB_RUN="${CGLIB_XVFB_RUN}")
     # These run the viewer in their own process, so the whole program runs under xvfb-run.
     add_executable(viewer_shutdown_test viewer_shutdown_test.cpp)
@@ -52,9 +57,11 @@ if(CGLIB_BUILD_VIEWER)
     foreach(case ClosingWhileGaussFiltersReturns ClosingWhileBvhWorksReturns ClosingWhileRenderingSmallRoomReturns
                  ClosingWithoutASceneReturns)
       add_test(NAME ViewerShutdown.${case}
-               COMMAND ${CGLIB_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:viewer_shutdown_test>
+               COMMAND ${CGLIB_XVFB_RUN} -a -f ${CGLIB_TEST_SCRATCH_DIR}/xvfb.ViewerShutdown.${case}.auth
+                       -s "-screen 0 1600x1000x24" $<TARGET_FILE:viewer_shutdown_test>
                        --gtest_filter=ViewerShutdown.${case})
-      set_tests_properties(ViewerShutdown.${case} PROPERTIES LABELS viewer RESOURCE_LOCK xvfb TIMEOUT 300)
+      set_tests_properties(ViewerShutdown.${case} PROPERTIES LABELS viewer RESOURCE_LOCK xvfb TIMEOUT 300
+                           ENVIRONMENT ${CGLIB_WINDOW_TEST_ENVIRONMENT})
     endforeach()
   else()
     message(STATUS "xvfb-run not found: the viewer's window tests are not registered (sudo apt-get install xvfb)")

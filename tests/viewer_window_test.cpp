@@ -29,8 +29,13 @@ const char* const xvfb_screen = "-screen 0 1600x1000x24";
 
 cglib_test::CommandResult run_in_window(const std::string& cg_arguments)
 {
-    const std::string command = std::string("'") + CGLIB_XVFB_RUN + "' -a -s '" + xvfb_screen + "' '" + CGLIB_CG_PATH +
-                                "' " + cg_arguments + " 2>&1";
+    // An authority file of our own: without one, xvfb-run makes a temporary folder and,
+    // when a command ends quickly, sometimes fails to remove it (exit status 5).
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    const std::string auth_file = std::string(CGLIB_TEST_SCRATCH_DIR) + "/xvfb." + test->test_suite_name() + "." +
+                                  test->name() + ".auth";
+    const std::string command = std::string("'") + CGLIB_XVFB_RUN + "' -a -f '" + auth_file + "' -s '" + xvfb_screen +
+                                "' '" + CGLIB_CG_PATH + "' " + cg_arguments + " 2>&1";
     cglib_test::CommandResult result;
     FILE* pipe = ::popen(command.c_str(), "r");
     if (!pipe)
