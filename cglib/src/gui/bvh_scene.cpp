@@ -132,9 +132,10 @@ void BvhScene::update()
         m_worker.submit([this](const std::atomic<bool>& cancelled) { pump(cancelled); });
     }
 
-    // Finished tiles of a colour render show as they come, up to 20 times a second.
+    // Finished tiles of a colour render show as they come, up to 8 times a second: each
+    // showing copies and converts the whole picture, which costs the UI a frame's time.
     const double now = now_seconds();
-    if (m_live_dirty && now - m_last_live_copy > 0.05) {
+    if (m_live_dirty && now - m_last_live_copy > 0.125) {
         m_shown = std::make_shared<const Image>(m_live);
         ++m_shown_version;
         m_live_dirty = false;
