@@ -1,6 +1,7 @@
 #include <cglib/gui/bvh_scene.h>
 
 #include <cglib/core/asset_paths.h>
+#include <cglib/core/heatmap.h>
 #include <cglib/core/parallel.h>
 #include <cglib/rt/camera.h>
 #include <cglib/rt/scene.h>
@@ -103,9 +104,12 @@ BvhScene::RenderKey BvhScene::wanted_key() const
 {
     RenderKey key;
     key.camera = m_camera;
+    key.mode = all_render_modes[m_selected];
     key.width = m_fixed_width > 0 ? m_fixed_width : m_area_width;
     key.height = m_fixed_height > 0 ? m_fixed_height : m_area_height;
-    key.mode = all_render_modes[m_selected];
+    // A heatmap's legend goes below the picture: together they fill the area at 100%.
+    if (m_fixed_height == 0 && is_heatmap(key.mode))
+        key.height = std::max(1, m_area_height - heatmap_legend_height(key.width));
     key.exposure = m_exposure;
     key.bvh_generation = m_bvh_generation;
     return key;
