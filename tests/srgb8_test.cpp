@@ -41,8 +41,8 @@ TEST(Srgb8, DecodingMatchesDoubleReference)
 TEST(Srgb8, EncodingIsTheNearestCode)
 {
     // Random values and values right beside every rounding boundary: the chosen code is
-    // the nearest in sRGB space, as 255 * encode(v) rounded in double says (a value within
-    // 1e-9 of a boundary may go either way).
+    // the nearest in sRGB space, as 255 * encode(v) rounded in double says; within 1e-4 of
+    // a code below a half, the documented tolerance for halves, it may already round up.
     std::mt19937 random(4);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     std::vector<float> values;
@@ -56,8 +56,13 @@ TEST(Srgb8, EncodingIsTheNearestCode)
     for (const float v : values) {
         const double exact = 255.0 * reference_encode(v);
         const int code = cglib::linear_to_srgb8(v);
-        if (std::abs(exact - std::floor(exact) - 0.5) < 1e-6)
-            ASSERT_NEAR(code, exact, 0.5 + 1e-6) << "value " << v;
+        // Float noise of the linear value is about 1e-5 of a code: near the ends of the
+        // tolerance band either code is right.
+        const double below_half = 0.5 - (exact - std::floor(exact));
+        if (below_half > -2e-5 && below_half < 0.8e-4)
+            ASSERT_EQ(code, int(std::floor(exact)) + 1) << "value " << v << " is " << exact << ": a half rounds up";
+        else if (std::abs(below_half) <= 2e-5 || std::abs(below_half - 1e-4) < 2e-5)
+            ASSERT_NEAR(code, exact, 0.5 + 1.2e-4) << "value " << v;
         else
             ASSERT_EQ(code, int(std::lround(exact))) << "value " << v << " is " << exact << " in 8-bit sRGB";
     }

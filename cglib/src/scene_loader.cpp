@@ -21,17 +21,18 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <limits>
-#include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cglib {
@@ -48,15 +49,19 @@ struct BadFile : std::runtime_error {
 
 [[noreturn]] void fail(const std::string& problem) { throw BadFile(problem); }
 
-/// tinygltf separates its messages by newlines; one line reads better in an error.
+/// tinygltf separates its messages by newlines; one line reads better in an error. Each
+/// message is cut short, since tinygltf quotes whole data URIs, which may be megabytes.
 std::string one_line(const std::string& text)
 {
+    constexpr std::size_t max_part = 240;
     std::string line;
     std::istringstream lines(text);
     std::string part;
     while (std::getline(lines, part)) {
         if (part.empty())
             continue;
+        if (part.size() > max_part)
+            part = part.substr(0, max_part) + "...";
         if (!line.empty())
             line += "; ";
         line += part;
@@ -75,6 +80,24 @@ struct SkipCounts {
     std::size_t missing_materials = 0;
     std::size_t unusable_normal_accessors = 0;
 };
+
+/// `v` in single precision. A double beyond the float range becomes an infinity of its
+/// sign (a plain conversion would be undefined behaviour), so such values are caught as
+/// non-finite like any infinity in the file.
+glm::vec3 to_float(const glm::dvec3& v)
+{
+    auto narrow = [](double x) {
+        constexpr double largest = std::numeric_limits<float>::max();
+        if (x > largest)
+            return std::numeric_limits<float>::infinity();
+        if (x < -largest)
+            return -std::numeric_limits<float>::infinity();
+        return static_cast<float>(x); // NaN stays NaN
+    };
+    return glm::vec3(narrow(v.x), narrow(v.y), narrow(v.z));
+}
+
+bool is_finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // =========================================================================================
 // Reading the file
@@ -102,6 +125,49 @@ std::vector<unsigned char> read_file(const std::string& path)
     return bytes;
 }
 
+/// The deepest nesting of JSON arrays and objects in [begin, end), strings skipped. The
+/// JSON parser and tinygltf recurse once per level, so a file of a few megabytes of
+/// brackets would overflow the stack; `load_scene` refuses such files first.
+std::size_t json_nesting_depth(const unsigned char* begin, const unsigned char* end)
+{
+    std::size_t depth = 0, deepest = 0;
+    bool in_string = false;
+    for (const unsigned char* p = begin; p < end; ++p) {
+        if (in_string) {
+            if (*p == '\\')
+                ++p; // skip the escaped character
+            else if (*p == '"')
+                in_string = false;
+        } else if (*p == '"') {
+            in_string = true;
+        } else if (*p == '[' || *p == '{') {
+            deepest = std::max(deepest, ++depth);
+        } else if ((*p == ']' || *p == '}') && depth > 0) {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
+/// The JSON part of a file: all of a .gltf, the first chunk of a .glb (if its header is
+/// sane; otherwise tinygltf reports the broken header).
+std::pair<const unsigned char*, const unsigned char*> json_part(const std::vector<unsigned char>& bytes, bool binary)
+{
+    const unsigned char* begin = bytes.data();
+    const unsigned char* end = bytes.data() + bytes.size();
+    if (!binary)
+        return {begin, end};
+    if (bytes.size() < 20)
+        return {end, end};
+    std::uint32_t length;
+    std::memcpy(&length, begin + 12, 4);
+    if (length > bytes.size() - 20)
+        return {end, end};
+    return {begin + 20, begin + 20 + length};
+}
+
+constexpr std::size_t max_json_nesting = 256;
+
 // =========================================================================================
 // External URIs
 // =========================================================================================
@@ -113,9 +179,10 @@ std::vector<unsigned char> read_file(const std::string& path)
 // folder) is never allowed.
 
 struct UriPolicy {
-    std::string base_dir;     ///< the glTF file's folder, absolute, ending in '/'
-    std::string refused_uri;  ///< the first URI refused, if any
-    std::string refusal;      ///< why it was refused
+    std::string base_dir;           ///< the glTF file's folder, absolute, ending in '/'
+    std::string canonical_base_dir; ///< the same with symbolic links resolved, ending in '/'
+    std::string refused_uri;        ///< the first URI refused, if any
+    std::string refusal;            ///< why it was refused
 };
 
 /// Why a URI (already percent-decoded) must not be opened, or "" if it may.
@@ -168,9 +235,18 @@ std::string expand_file_path(const std::string& joined, void* user_data)
     if (joined.compare(0, policy->base_dir.size(), policy->base_dir) != 0)
         return ""; // the search in the working folder
     const std::string uri = joined.substr(policy->base_dir.size());
-    const std::string reason = why_refused(uri);
-    if (reason.empty())
-        return joined;
+    std::string reason = why_refused(uri);
+    if (reason.empty()) {
+        // A symbolic link inside the folder may still lead out of it; resolving links reads
+        // only directory entries, never the file.
+        std::error_code error;
+        const std::filesystem::path target = std::filesystem::canonical(joined, error);
+        if (error)
+            return joined; // does not exist: tinygltf reports it as not found
+        if (target.string().compare(0, policy->canonical_base_dir.size(), policy->canonical_base_dir) == 0)
+            return joined;
+        reason = "a symbolic link leads out of the file's folder";
+    }
     if (policy->refused_uri.empty()) {
         policy->refused_uri = uri;
         policy->refusal = reason;
@@ -302,8 +378,8 @@ struct ElementSpan {
     std::size_t stride = 0;
 };
 
-ElementSpan checked_span(const tinygltf::Model& model, long long view_index, long long byte_offset, std::size_t count,
-                         std::size_t element_size, bool use_view_stride, const std::string& what)
+ElementSpan checked_span(const tinygltf::Model& model, long long view_index, unsigned long long byte_offset,
+                         std::size_t count, std::size_t element_size, bool use_view_stride, const std::string& what)
 {
     if (view_index < 0 || static_cast<unsigned long long>(view_index) >= model.bufferViews.size())
         fail(what + ": buffer view " + std::to_string(view_index) + " does not exist");
@@ -324,9 +400,7 @@ ElementSpan checked_span(const tinygltf::Model& model, long long view_index, lon
                  " is smaller than an element (" + std::to_string(element_size) + " bytes)");
         stride = view.byteStride;
     }
-    if (byte_offset < 0)
-        fail(what + ": negative byteOffset");
-    const auto offset = static_cast<unsigned long long>(byte_offset);
+    const unsigned long long offset = byte_offset;
     if (count > 0) {
         // The last element ends at offset + (count-1) * stride + element_size, which must
         // not pass the view's end; the divisions keep the arithmetic from overflowing.
@@ -341,10 +415,24 @@ ElementSpan checked_span(const tinygltf::Model& model, long long view_index, lon
     return {data.data() + view.byteOffset + offset, stride};
 }
 
+/// The most elements an accessor without a buffer view (all zeros, perhaps with sparse
+/// values) may have: such a count costs no bytes in the file, so it is bounded here.
+constexpr std::size_t max_elements_without_data = std::size_t(1) << 22;
+
+/// The most accessor elements one file may make cglib decode in all. Many accessors (or
+/// meshes) may name the same bytes, so a small file could otherwise demand any amount of
+/// memory; the shipped hall decodes about 0.6 million.
+constexpr std::size_t max_decoded_elements = std::size_t(1) << 27;
+
+/// How many accessor elements may still be decoded.
+struct DecodeBudget {
+    std::size_t elements_left = max_decoded_elements;
+};
+
 /// All `count` x `components` values of an accessor as doubles, sparse substitution
 /// applied. `what` names the accessor in error messages.
 std::vector<double> read_accessor(const tinygltf::Model& model, int accessor_index, const std::string& what,
-                                  bool apply_normalized = true)
+                                  DecodeBudget& budget, bool apply_normalized = true)
 {
     if (accessor_index < 0 || static_cast<std::size_t>(accessor_index) >= model.accessors.size())
         fail(what + ": accessor " + std::to_string(accessor_index) + " does not exist");
@@ -365,13 +453,17 @@ std::vector<double> read_accessor(const tinygltf::Model& model, int accessor_ind
 
     // Without a buffer view the values are zeros (to be replaced by sparse values); the
     // count is then not backed by data, so bound it before allocating.
-    if (accessor.bufferView < 0 && count > 3 * max_scene_triangles)
+    if (accessor.bufferView < 0 && count > max_elements_without_data)
         fail(name + ": " + std::to_string(count) + " elements without a buffer view is more than cglib accepts");
+    if (count > budget.elements_left)
+        fail(name + ": the file's accessors hold more than " + std::to_string(max_decoded_elements) +
+             " elements in all, more than cglib accepts");
+    budget.elements_left -= count;
     std::vector<double> values;
     if (accessor.bufferView < 0) {
         values.assign(count * components, 0.0);
     } else {
-        const ElementSpan span = checked_span(model, accessor.bufferView, static_cast<long long>(accessor.byteOffset),
+        const ElementSpan span = checked_span(model, accessor.bufferView, accessor.byteOffset,
                                               count, element_size, true, name);
         values.resize(count * components);
         for (std::size_t i = 0; i < count; ++i) {
@@ -383,15 +475,17 @@ std::vector<double> read_accessor(const tinygltf::Model& model, int accessor_ind
 
     if (accessor.sparse.isSparse) {
         const auto& sparse = accessor.sparse;
-        if (sparse.count < 0)
-            fail(name + ": negative sparse count");
+        if (sparse.count < 0 || sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0)
+            fail(name + ": negative sparse count or byteOffset");
         const auto sparse_count = static_cast<std::size_t>(sparse.count);
         if (!is_unsigned_index_type(sparse.indices.componentType))
             fail(name + ": sparse indices must be unsigned byte, short or int");
         const std::size_t index_size = component_size(sparse.indices.componentType);
-        const ElementSpan indices = checked_span(model, sparse.indices.bufferView, sparse.indices.byteOffset,
+        const ElementSpan indices = checked_span(model, sparse.indices.bufferView,
+                                                 static_cast<unsigned long long>(sparse.indices.byteOffset),
                                                  sparse_count, index_size, false, name + " sparse indices");
-        const ElementSpan substitutes = checked_span(model, sparse.values.bufferView, sparse.values.byteOffset,
+        const ElementSpan substitutes = checked_span(model, sparse.values.bufferView,
+                                                     static_cast<unsigned long long>(sparse.values.byteOffset),
                                                      sparse_count, element_size, false, name + " sparse values");
         for (std::size_t s = 0; s < sparse_count; ++s) {
             const double target = read_component(indices.first + s * indices.stride, sparse.indices.componentType,
@@ -537,26 +631,47 @@ std::vector<NodeInstance> scene_nodes(const tinygltf::Model& model)
 /// A primitive decoded once from its accessors and then instanced by every node that uses
 /// its mesh.
 struct DecodedPrimitive {
-    std::vector<glm::dvec3> positions;
-    std::vector<glm::dvec3> normals; ///< empty: flat normals are computed
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals; ///< empty: flat normals are computed
     std::vector<std::array<std::uint32_t, 3>> triangles;
     int material = -1; ///< index into the file's materials, -1 for none
     std::size_t index_out_of_range = 0;
     std::size_t trailing_indices = 0;
 };
 
-std::vector<glm::dvec3> read_vec3s(const tinygltf::Model& model, int accessor_index, const std::string& what)
+std::vector<glm::vec3> read_vec3s(const tinygltf::Model& model, int accessor_index, const std::string& what,
+                                  DecodeBudget& budget)
 {
     if (accessor_at(model, accessor_index, what).type != TINYGLTF_TYPE_VEC3)
         fail(what + " (accessor " + std::to_string(accessor_index) + ") is not of type VEC3");
-    const std::vector<double> values = read_accessor(model, accessor_index, what);
-    std::vector<glm::dvec3> vectors(values.size() / 3);
+    const tinygltf::Accessor& accessor = model.accessors[static_cast<std::size_t>(accessor_index)];
+    if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && !accessor.sparse.isSparse &&
+        accessor.bufferView >= 0) {
+        // The common case, read directly: plain floats, checked like any other accessor.
+        const std::string name = what + " (accessor " + std::to_string(accessor_index) + ")";
+        if (accessor.count > budget.elements_left)
+            fail(name + ": the file's accessors hold more than " + std::to_string(max_decoded_elements) +
+                 " elements in all, more than cglib accepts");
+        budget.elements_left -= accessor.count;
+        const ElementSpan span = checked_span(model, accessor.bufferView, accessor.byteOffset,
+                                              accessor.count, sizeof(float) * 3, true, name);
+        std::vector<glm::vec3> vectors(accessor.count);
+        for (std::size_t i = 0; i < accessor.count; ++i) {
+            float xyz[3];
+            std::memcpy(xyz, span.first + i * span.stride, sizeof xyz);
+            vectors[i] = glm::vec3(xyz[0], xyz[1], xyz[2]);
+        }
+        return vectors;
+    }
+    const std::vector<double> values = read_accessor(model, accessor_index, what, budget);
+    std::vector<glm::vec3> vectors(values.size() / 3);
     for (std::size_t i = 0; i < vectors.size(); ++i)
-        vectors[i] = glm::dvec3(values[3 * i], values[3 * i + 1], values[3 * i + 2]);
+        vectors[i] = to_float(glm::dvec3(values[3 * i], values[3 * i + 1], values[3 * i + 2]));
     return vectors;
 }
 
-std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int accessor_index, const std::string& what)
+std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int accessor_index, const std::string& what,
+                                        DecodeBudget& budget)
 {
     const tinygltf::Accessor& accessor = accessor_at(model, accessor_index, what);
     if (accessor.type != TINYGLTF_TYPE_SCALAR)
@@ -564,7 +679,7 @@ std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int access
     if (!is_unsigned_index_type(accessor.componentType))
         fail(what + " (accessor " + std::to_string(accessor_index) +
              ") must be unsigned byte, unsigned short or unsigned int");
-    const std::vector<double> values = read_accessor(model, accessor_index, what, false);
+    const std::vector<double> values = read_accessor(model, accessor_index, what, budget, false);
     std::vector<std::uint32_t> indices(values.size());
     std::transform(values.begin(), values.end(), indices.begin(),
                    [](double v) { return static_cast<std::uint32_t>(v); });
@@ -572,7 +687,7 @@ std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int access
 }
 
 DecodedPrimitive decode_primitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
-                                  const std::string& name, SkipCounts& skipped)
+                                  const std::string& name, SkipCounts& skipped, DecodeBudget& budget)
 {
     DecodedPrimitive decoded;
     decoded.material = primitive.material;
@@ -596,20 +711,20 @@ DecodedPrimitive decode_primitive(const tinygltf::Model& model, const tinygltf::
         ++skipped.primitives_without_positions;
         return decoded;
     }
-    decoded.positions = read_vec3s(model, position->second, name + " POSITION");
+    decoded.positions = read_vec3s(model, position->second, name + " POSITION", budget);
 
     const auto normal = primitive.attributes.find("NORMAL");
     if (normal != primitive.attributes.end()) {
         const tinygltf::Accessor& accessor = accessor_at(model, normal->second, name + " NORMAL");
         if (accessor.type == TINYGLTF_TYPE_VEC3 && accessor.count == decoded.positions.size())
-            decoded.normals = read_vec3s(model, normal->second, name + " NORMAL");
+            decoded.normals = read_vec3s(model, normal->second, name + " NORMAL", budget);
         else
             ++skipped.unusable_normal_accessors;
     }
 
     std::vector<std::uint32_t> indices;
     if (primitive.indices >= 0) {
-        indices = read_indices(model, primitive.indices, name + " indices");
+        indices = read_indices(model, primitive.indices, name + " indices", budget);
     } else {
         indices.resize(decoded.positions.size());
         for (std::size_t i = 0; i < indices.size(); ++i)
@@ -645,8 +760,6 @@ DecodedPrimitive decode_primitive(const tinygltf::Model& model, const tinygltf::
     return decoded;
 }
 
-bool is_finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
 /// Appends the triangles of one primitive, transformed by `world`, to the soup.
 void instance_primitive(const DecodedPrimitive& primitive, const glm::dmat4& world, int material_id,
                         TriangleSoup& soup, SkipCounts& skipped)
@@ -657,41 +770,49 @@ void instance_primitive(const DecodedPrimitive& primitive, const glm::dmat4& wor
     const bool invertible = determinant != 0.0 && std::isfinite(determinant);
     const glm::dmat3 normal_matrix = invertible ? glm::transpose(glm::inverse(linear)) : glm::dmat3(0.0);
 
+    // Each vertex is transformed once (in double), however many triangles share it.
+    const std::size_t vertex_count = primitive.positions.size();
+    std::vector<glm::vec3> positions(vertex_count);
+    std::vector<char> finite(vertex_count);
+    for (std::size_t v = 0; v < vertex_count; ++v) {
+        positions[v] = to_float(glm::dvec3(world * glm::dvec4(glm::dvec3(primitive.positions[v]), 1.0)));
+        finite[v] = is_finite(positions[v]);
+    }
+    // A normal that the transform makes zero or not finite is marked by (0, 0, 0) and
+    // replaced by the flat normal below.
+    std::vector<glm::vec3> normals;
+    if (!primitive.normals.empty() && invertible) {
+        normals.resize(vertex_count);
+        for (std::size_t v = 0; v < vertex_count; ++v) {
+            const glm::dvec3 transformed = normal_matrix * glm::dvec3(primitive.normals[v]);
+            const double length = glm::length(transformed);
+            normals[v] = length > 0.0 && std::isfinite(length) ? to_float(transformed / length) : glm::vec3(0.0f);
+        }
+    }
+
     skipped.index_out_of_range += primitive.index_out_of_range;
     skipped.trailing_indices += primitive.trailing_indices;
     for (const auto& corners : primitive.triangles) {
         std::array<std::uint32_t, 3> c = corners;
         if (flip)
             std::swap(c[1], c[2]);
-        std::array<glm::vec3, 3> p;
-        bool finite = true;
-        for (int k = 0; k < 3; ++k) {
-            p[k] = glm::vec3(world * glm::dvec4(primitive.positions[c[k]], 1.0));
-            finite = finite && is_finite(p[k]);
-        }
-        if (!finite) {
+        if (!finite[c[0]] || !finite[c[1]] || !finite[c[2]]) {
             ++skipped.non_finite;
             continue;
         }
         // The face normal of the float vertices that are stored, computed in double.
-        const glm::dvec3 p0(p[0]);
-        const glm::dvec3 face = glm::cross(glm::dvec3(p[1]) - p0, glm::dvec3(p[2]) - p0);
+        const glm::dvec3 p0(positions[c[0]]);
+        const glm::dvec3 face = glm::cross(glm::dvec3(positions[c[1]]) - p0, glm::dvec3(positions[c[2]]) - p0);
         const double face_length = glm::length(face);
         if (!(face_length > 0.0) || !std::isfinite(face_length)) {
             ++skipped.degenerate;
             continue;
         }
-        const glm::vec3 flat(face / face_length);
-        for (int k = 0; k < 3; ++k) {
-            soup.vertices.push_back(p[k]);
-            glm::vec3 n = flat;
-            if (!primitive.normals.empty() && invertible) {
-                const glm::dvec3 transformed = normal_matrix * primitive.normals[c[k]];
-                const double length = glm::length(transformed);
-                if (length > 0.0 && std::isfinite(length))
-                    n = glm::vec3(transformed / length);
-            }
-            soup.normals.push_back(n);
+        const glm::vec3 flat = to_float(face / face_length);
+        for (std::uint32_t corner : c) {
+            soup.vertices.push_back(positions[corner]);
+            const bool usable = !normals.empty() && normals[corner] != glm::vec3(0.0f);
+            soup.normals.push_back(usable ? normals[corner] : flat);
         }
         soup.material_ids.push_back(material_id);
     }
@@ -732,9 +853,9 @@ std::optional<SceneCamera> node_camera(const tinygltf::Model& model, const NodeI
     const glm::dvec3 direction = forward / forward_length;
     const glm::dvec3 up_orthogonal = up_hint - glm::dot(up_hint, direction) * direction;
     const double up_length = glm::length(up_orthogonal);
-    const glm::vec3 eye_f(eye);
-    const glm::vec3 target_f(eye + direction);
-    const glm::vec3 up_f(up_orthogonal / up_length);
+    const glm::vec3 eye_f = to_float(eye);
+    const glm::vec3 target_f = to_float(eye + direction);
+    const glm::vec3 up_f = to_float(up_orthogonal / up_length);
     if (!(forward_length > 0.0) || !(up_length > 1e-9 * forward_length) || !is_finite(eye_f) ||
         !is_finite(target_f) || !is_finite(up_f)) {
         warnings.push_back(name + " has a degenerate or non-finite transform; ignored");
@@ -759,13 +880,27 @@ std::vector<Material> convert_materials(const tinygltf::Model& model)
         const std::vector<double>& factor = source.pbrMetallicRoughness.baseColorFactor;
         material.base_color = glm::vec3(1.0f); // glTF's default factor
         if (factor.size() >= 3) {
-            const glm::vec3 color(glm::dvec3(factor[0], factor[1], factor[2]));
+            const glm::vec3 color = to_float(glm::dvec3(factor[0], factor[1], factor[2]));
             if (is_finite(color))
                 material.base_color = glm::clamp(color, 0.0f, 1.0f);
         }
         materials.push_back(material);
     }
     return materials;
+}
+
+/// Throws if the file requires an extension that changes geometry in a way cglib does not
+/// read (compressed or GPU-instanced meshes, for example). Material, texture and light
+/// extensions only change appearance beyond the base colour and are safe to ignore.
+void check_required_extensions(const tinygltf::Model& model)
+{
+    for (const std::string& extension : model.extensionsRequired) {
+        const bool supported = extension == "KHR_mesh_quantization" || extension == "KHR_lights_punctual" ||
+                               extension.rfind("KHR_materials_", 0) == 0 || extension.rfind("KHR_texture_", 0) == 0 ||
+                               extension.rfind("EXT_texture_", 0) == 0;
+        if (!supported)
+            fail("the file requires the extension " + extension + ", which cglib does not support");
+    }
 }
 
 void add_count_warning(std::vector<std::string>& warnings, std::size_t count, const std::string& text)
@@ -784,6 +919,9 @@ Scene load(const std::string& path)
     policy.base_dir = folder.lexically_normal().string();
     if (policy.base_dir.empty() || policy.base_dir.back() != '/')
         policy.base_dir += '/';
+    policy.canonical_base_dir = std::filesystem::canonical(folder, error).string();
+    if (policy.canonical_base_dir.empty() || policy.canonical_base_dir.back() != '/')
+        policy.canonical_base_dir += '/';
 
     tinygltf::TinyGLTF gltf;
     gltf.SetImageLoader(&skip_image, nullptr);
@@ -793,6 +931,9 @@ Scene load(const std::string& path)
     std::string err;
     std::string warn;
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    const auto [json_begin, json_end] = json_part(bytes, binary);
+    if (json_nesting_depth(json_begin, json_end) > max_json_nesting)
+        fail("the JSON nests arrays and objects more than " + std::to_string(max_json_nesting) + " levels deep");
     bool loaded = false;
     if (binary) {
         loaded = gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
@@ -809,6 +950,8 @@ Scene load(const std::string& path)
     if (!loaded)
         fail(err.empty() ? std::string("tinygltf could not load the file") : one_line(err));
 
+    check_required_extensions(model);
+
     Scene scene;
     std::vector<std::string>& warnings = scene.warnings;
     if (!policy.refused_uri.empty())
@@ -823,11 +966,15 @@ Scene load(const std::string& path)
     int default_material = -1; // appended when a primitive needs it
 
     SkipCounts skipped;
-    // Decoded on first use; a mesh instanced by many nodes is decoded once.
+
+    // First pass: decode every mesh the scene uses (once, however often it is instanced),
+    // find the camera, and count the triangles before any is built.
+    const std::vector<NodeInstance> instances = scene_nodes(model);
     std::vector<std::vector<DecodedPrimitive>> decoded_meshes(model.meshes.size());
     std::vector<char> is_decoded(model.meshes.size(), 0);
-
-    for (const NodeInstance& instance : scene_nodes(model)) {
+    std::size_t candidate_triangles = 0;
+    DecodeBudget budget;
+    for (const NodeInstance& instance : instances) {
         const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(instance.node)];
         if (node.camera >= 0 && !scene.camera)
             scene.camera = node_camera(model, instance, warnings);
@@ -842,13 +989,26 @@ Scene load(const std::string& path)
             for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
                 decoded_meshes[mesh_index].push_back(decode_primitive(
                     model, mesh.primitives[p], "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p),
-                    skipped));
+                    skipped, budget));
             is_decoded[mesh_index] = 1;
         }
         for (const DecodedPrimitive& primitive : decoded_meshes[mesh_index]) {
-            if (primitive.triangles.size() > max_scene_triangles - soup.num_triangles())
+            if (primitive.triangles.size() > max_scene_triangles - candidate_triangles)
                 fail("the scene has more than " + std::to_string(max_scene_triangles) +
                      " triangles, more than cglib accepts");
+            candidate_triangles += primitive.triangles.size();
+        }
+    }
+
+    // Second pass: the triangles in world space.
+    soup.vertices.reserve(3 * candidate_triangles);
+    soup.normals.reserve(3 * candidate_triangles);
+    soup.material_ids.reserve(candidate_triangles);
+    for (const NodeInstance& instance : instances) {
+        const int mesh = model.nodes[static_cast<std::size_t>(instance.node)].mesh;
+        if (mesh < 0)
+            continue;
+        for (const DecodedPrimitive& primitive : decoded_meshes[static_cast<std::size_t>(mesh)]) {
             int material_id = primitive.material;
             if (material_id < 0 || static_cast<std::size_t>(material_id) >= model.materials.size()) {
                 if (material_id >= 0)

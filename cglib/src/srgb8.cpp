@@ -16,13 +16,18 @@ double srgb_to_linear(double c)
 
 // thresholds[b - 1] is the linear value where the nearest code changes from b - 1 to b:
 // the sRGB curve is increasing, so rounding to the nearest code is a search in this
-// table, exact and without a pow() per pixel.
+// table, exact and without a pow() per pixel. A half code rounds up, as std::lround does;
+// the boundary sits a ten-thousandth of a code low so that a value meant as exactly
+// b - 0.5 codes, off by float rounding on its way to linear light, still rounds up.
+constexpr double half_code_tolerance = 1e-4;
+
 const std::array<float, 255>& code_thresholds()
 {
     static const std::array<float, 255> thresholds = [] {
         std::array<float, 255> t{};
         for (int b = 1; b <= 255; ++b)
-            t[static_cast<size_t>(b - 1)] = static_cast<float>(srgb_to_linear((b - 0.5) / 255.0));
+            t[static_cast<size_t>(b - 1)] =
+                static_cast<float>(srgb_to_linear((b - 0.5 - half_code_tolerance) / 255.0));
         return t;
     }();
     return thresholds;

@@ -20,7 +20,8 @@ struct Srgb8Image {
 };
 
 /// The 8-bit sRGB code of a linear value: the sRGB transfer function (IEC 61966-2-1) of
-/// `value` clamped to [0, 1], rounded to the nearest of the 256 codes. NaN gives 0.
+/// `value` clamped to [0, 1], rounded to the nearest of the 256 codes, halves (within
+/// 1e-4 of a code, float noise) upwards. NaN gives 0.
 std::uint8_t linear_to_srgb8(float value);
 /// The linear value of an 8-bit sRGB code; `linear_to_srgb8` maps it back to `code`.
 float srgb8_to_linear(std::uint8_t code);

@@ -43,7 +43,7 @@ struct AABB {
 
     /// The padding of coordinate `x`: a little more than one part in a million of |x|,
     /// and at least the smallest normal float, so that x - pad < x < x + pad for every
-    /// finite x (for |x| near FLT_MAX, x + pad rounds to infinity, which still holds x).
+    /// finite x (`extend` clamps the padded bounds to +-FLT_MAX, so a box stays finite).
     static float epsilon(float x) { return std::abs(x) * 0x1p-20f + std::numeric_limits<float>::min(); }
 
     /// True if the box holds no point (it was never extended).
@@ -54,8 +54,13 @@ struct AABB {
     {
         for (int a = 0; a < 3; ++a) {
             const float pad = epsilon(p[a]);
-            min[a] = std::fmin(min[a], p[a] - pad);
-            max[a] = std::fmax(max[a], p[a] + pad);
+            // Comparisons rather than std::fmin: the same for non-NaN values, and inlined.
+            const float lo = p[a] - pad > -std::numeric_limits<float>::max() ? p[a] - pad
+                                                                             : -std::numeric_limits<float>::max();
+            const float hi = p[a] + pad < std::numeric_limits<float>::max() ? p[a] + pad
+                                                                            : std::numeric_limits<float>::max();
+            min[a] = lo < min[a] ? lo : min[a];
+            max[a] = hi > max[a] ? hi : max[a];
         }
     }
 
@@ -72,13 +77,14 @@ struct AABB {
     /// max - min per axis (negative for the empty box).
     glm::vec3 extent() const { return max - min; }
 
-    /// The surface area; 0 for the empty box.
-    float surface_area() const
+    /// The surface area, in double so that it is finite for every finite box; 0 for the
+    /// empty box.
+    double surface_area() const
     {
         if (empty())
-            return 0.0f;
-        const glm::vec3 d = extent();
-        return 2.0f * (d.x * d.y + d.y * d.z + d.z * d.x);
+            return 0.0;
+        const double dx = double(max.x) - min.x, dy = double(max.y) - min.y, dz = double(max.z) - min.z;
+        return 2.0 * (dx * dy + dy * dz + dz * dx);
     }
 
     /// True if `p` lies in the closed box.
@@ -106,15 +112,18 @@ struct AABB {
     bool intersect(const RaySlabs& ray, float tmin, float tmax, float* t_entry) const
     {
         float t_near = -std::numeric_limits<float>::infinity();
-        float t_far = tmax;
+        float t_far = std::numeric_limits<float>::infinity();
         for (int a = 0; a < 3; ++a) {
             const float near_plane = ray.negative[a] ? max[a] : min[a];
             const float far_plane = ray.negative[a] ? min[a] : max[a];
             const float t0 = (near_plane - ray.origin[a]) * ray.inv_direction[a];
-            const float t1 = (far_plane - ray.origin[a]) * ray.inv_direction[a] * robust_far_factor;
+            const float t1 = (far_plane - ray.origin[a]) * ray.inv_direction[a];
             t_near = t0 > t_near ? t0 : t_near; // NaN compares false: t_near stays
             t_far = t1 < t_far ? t1 : t_far;    // NaN compares false: t_far stays
         }
+        // Scaling the minimum equals scaling each t1 (the factor is positive).
+        t_far *= t_far > 0.0f ? robust_far_factor : 1.0f / robust_far_factor;
+        t_far = t_far < tmax ? t_far : tmax;
         t_near *= t_near > 0.0f ? 1.0f - entry_margin : 1.0f + entry_margin; // keeps +-inf
         t_near = t_near > tmin ? t_near : tmin;
         *t_entry = t_near;
