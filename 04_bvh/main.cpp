@@ -1,7 +1,8 @@
 // cg: the exercise's program. Without arguments it opens the viewer; with --gauss, --bvh or
 // --fourier it runs batch jobs that write into assignment_images/.
 //
-// Sections: command line · task 1 batch job (gauss) · task 2 batch job (bvh) · task 3 batch job (fourier) · main
+// Sections: command line · task 1 batch job (gauss) · task 2 batch job (bvh) · task 3 batch job (fourier) ·
+// viewer · main
 //
 // Exit status: 0 success, 1 bad input (one line naming the file and the problem), 2 usage.
 #include <cglib/core/asset_paths.h>
@@ -18,6 +19,9 @@
 
 #include <glm/glm.hpp>
 #include <unistd.h>
+#ifdef CGLIB_HAVE_VIEWER
+#include <cglib/gui/viewer.h>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -72,15 +76,19 @@ struct Options {
     std::optional<int> kernel_size;
     Image::WrapMode wrap = Image::CLAMP;
     int threads = 0; // 0: all hardware threads
-    std::string spectrum; // empty: the shipped assets/mystery.pfm
-    FourierMethod method = FourierMethod::DFT;
     bool bvh = false;
-    std::string scene; // empty: the shipped hall
+    std::string scene; // --bvh: the scene file (empty: the shipped hall); the viewer: the scene to show
     BvhConfig bvh_config = students_traversal(); // the sheet's intersect_recursive by default
     int width = 1024, height = 768;
+    bool resolution_given = false; // the viewer renders at its window's size unless given
     std::optional<std::vector<float>> camera; // eye, target, vertical field of view
     std::optional<cglib::RenderMode> mode;    // none: every mode
     float exposure = 1.0f;
+    std::string spectrum; // empty: the shipped assets/mystery.pfm
+    FourierMethod method = FourierMethod::DFT;
+    std::string screenshot; // the viewer: save the framebuffer here and exit
+    std::string input;      // the viewer: the scene's input file
+    std::optional<double> decades; // the viewer: the Fourier amplitude's scale
 };
 
 const char* const usage_text =
@@ -120,7 +128,23 @@ const char* const usage_text =
     "                        (default: assets/mystery.pfm)\n"
     "  --method M            --fourier: dft (the exercise's DiscreteFourier2D::transform,\n"
     "                        the default) or fft (the framework's fast transform)\n"
-    "  --help                show this text\n";
+    "  --help                show this text\n"
+    "\n"
+    "Viewer (without a job; --sigma, --kernel-size and --wrap set the Gauss panel; --builder,\n"
+    "--leaf-size, --intersector, --resolution, --camera and --exposure the BVH panel;\n"
+    "--spectrum and --method the Fourier panel):\n"
+    "  --scene NAME          show scene NAME: Gauss, BVH or Fourier\n"
+    "  --image NAME          show image NAME of the scene; Gauss: original, sigma5_9x9_2d,\n"
+    "                        sigma5_9x9_separable, sigma10_49x49_2d, sigma10_49x49_separable,\n"
+    "                        custom_2d, custom_separable (custom: --sigma, --kernel-size);\n"
+    "                        BVH: shaded, normals, intersection_time, aabb_intersection_count;\n"
+    "                        Fourier: reconstruction, amplitude, phase\n"
+    "  --input FILE          the scene's input: Gauss the image (default: assets/astronaut.png),\n"
+    "                        BVH the .glb/.gltf file (default: assets/scenes/hall.glb),\n"
+    "                        Fourier the spectrum (as --spectrum)\n"
+    "  --decades D           Fourier amplitude: decades from white to black (default 5)\n"
+    "  --screenshot FILE     render until the picture is complete, save the window as PNG\n"
+    "                        FILE (top row first) and exit; needs --scene\n";
 
 int parse_int(const std::string& flag, const std::string& text)
 {
@@ -200,8 +224,8 @@ Options parse_command_line(int argc, char** argv)
     Options options;
     const std::map<std::string, bool*> switches = {
         {"--gauss", &options.gauss},
-        {"--bvh", &options.bvh},
         {"--fourier", &options.fourier},
+        {"--bvh", &options.bvh},
         {"--help", &options.help},
     };
     const std::map<std::string, std::function<void(const std::string&)>> valued = {
@@ -210,6 +234,15 @@ Options parse_command_line(int argc, char** argv)
         {"--sigma", [&](const std::string& v) { options.sigma = parse_float("--sigma", v); }},
         {"--kernel-size", [&](const std::string& v) { options.kernel_size = parse_int("--kernel-size", v); }},
         {"--wrap", [&](const std::string& v) { options.wrap = parse_wrap(v); }},
+        {"--screenshot", [&](const std::string& v) { options.screenshot = v; }},
+        {"--input", [&](const std::string& v) { options.input = v; }},
+        {"--decades", [&](const std::string& v) {
+             options.decades = parse_float("--decades", v);
+             if (!(*options.decades > 0.0) || !std::isfinite(*options.decades))
+                 throw UsageError("--decades expects a number > 0, got '" + v + "'");
+         }},
+        {"--spectrum", [&](const std::string& v) { options.spectrum = v; }},
+        {"--method", [&](const std::string& v) { options.method = parse_method(v); }},
         {"--scene", [&](const std::string& v) { options.scene = v; }},
         {"--builder", [&](const std::string& v) {
              if (v != "median" && v != "sah")
@@ -236,6 +269,7 @@ Options parse_command_line(int argc, char** argv)
              const auto [width, height] = parse_resolution(v);
              options.width = width;
              options.height = height;
+             options.resolution_given = true;
          }},
         {"--camera", [&](const std::string& v) { options.camera = parse_float_list("--camera", v, 7); }},
         {"--mode", [&](const std::string& v) {
@@ -249,8 +283,6 @@ Options parse_command_line(int argc, char** argv)
              if (!(std::isfinite(options.exposure) && options.exposure > 0.0f))
                  throw UsageError("--exposure expects a number > 0, got '" + v + "'");
          }},
-        {"--spectrum", [&](const std::string& v) { options.spectrum = v; }},
-        {"--method", [&](const std::string& v) { options.method = parse_method(v); }},
         {"--threads", [&](const std::string& v) {
              options.threads = parse_int("--threads", v);
              if (options.threads < 1)
@@ -281,6 +313,9 @@ Options parse_command_line(int argc, char** argv)
         }
     }
 
+    const bool batch = options.gauss || options.fourier || options.bvh;
+    if (batch && (!options.screenshot.empty() || !options.input.empty() || options.decades))
+        throw UsageError("--screenshot, --input and --decades are for the viewer, which runs without a job");
     if (options.kernel_size && !options.sigma)
         throw UsageError("--kernel-size needs --sigma");
     if (options.sigma) {
@@ -551,6 +586,60 @@ Outputs fourier(const Options& options)
 }
 
 // =========================================================================================
+// Viewer: cg without a job
+// =========================================================================================
+
+#ifdef CGLIB_HAVE_VIEWER
+int run_viewer(const Options& options)
+{
+    cglib::set_thread_count(options.threads);
+    cglib::gui::ViewerOptions viewer;
+    viewer.scene = options.scene;
+    viewer.image = options.image;
+    viewer.screenshot = options.screenshot;
+    if (!options.input.empty() && options.scene.empty())
+        throw UsageError("--input needs --scene: it is that scene's input file");
+    viewer.gauss.image_path = options.scene == "Gauss" ? options.input : "";
+    viewer.gauss.wrap = options.wrap;
+    viewer.bvh.scene_path = options.scene == "BVH" ? options.input : "";
+    viewer.bvh.config = options.bvh_config;
+    viewer.bvh.exposure = options.exposure;
+    viewer.bvh.threads = options.threads;
+    if (options.resolution_given) {
+        viewer.bvh.width = options.width;
+        viewer.bvh.height = options.height;
+    }
+    if (options.camera) {
+        const std::vector<float>& c = *options.camera;
+        viewer.bvh.camera = cglib::gui::ViewCamera{{c[0], c[1], c[2]}, {c[3], c[4], c[5]}, {0.0f, 1.0f, 0.0f}, c[6]};
+    }
+    viewer.fourier.spectrum_path = options.scene == "Fourier" && !options.input.empty() ? options.input : options.spectrum;
+    viewer.fourier.fast = options.method == FourierMethod::FFT;
+    if (options.decades)
+        viewer.fourier.amplitude_decades = *options.decades;
+    if (options.sigma) {
+        viewer.gauss.custom_sigma = *options.sigma;
+        viewer.gauss.custom_kernel_size = *options.kernel_size;
+    }
+    try {
+        cglib::gui::check_viewer_options(viewer);
+    } catch (const std::invalid_argument& error) {
+        throw UsageError(error.what());
+    }
+    try {
+        cglib::gui::run_viewer(viewer);
+    } catch (const cglib::gui::NoDisplayError& error) {
+        std::fprintf(stderr, "cg: cannot open the viewer: %s; run a batch job instead: --gauss, --bvh, --fourier (see cg --help)\n",
+                     error.what());
+        return 1;
+    }
+    if (!options.screenshot.empty())
+        std::printf("wrote %s\n", options.screenshot.c_str());
+    return 0;
+}
+#endif
+
+// =========================================================================================
 // main
 // =========================================================================================
 
@@ -626,12 +715,19 @@ int main(int argc, char** argv)
         std::fputs(usage_text, stdout);
         return 0;
     }
-    if (!options.gauss && !options.bvh && !options.fourier) {
-        std::fprintf(stderr, "cg: this build has no viewer; run a batch job: --gauss, --bvh or --fourier (see cg --help)\n");
-        return 1;
-    }
     try {
+        if (!options.gauss && !options.fourier && !options.bvh) {
+#ifdef CGLIB_HAVE_VIEWER
+            return run_viewer(options);
+#else
+            std::fprintf(stderr, "cg: this build has no viewer; run a batch job: --gauss, --bvh, --fourier (see cg --help)\n");
+            return 1;
+#endif
+        }
         return run(options);
+    } catch (const UsageError& error) {
+        std::fprintf(stderr, "cg: %s\n\n%s", error.what(), usage_text);
+        return 2;
     } catch (const std::exception& error) {
         std::fprintf(stderr, "cg: error: %s\n", error.what());
         return 1;

@@ -1,0 +1,73 @@
+// The viewer's numbers: time from start to the first frame, frames per second of the UI
+// while the BVH scene renders, and the memory each scene holds once its picture is shown.
+// Needs a display: run it under  xvfb-run -a -s "-screen 0 1600x1000x24" build/bench/viewer_bench
+// Times are manual (one viewer run per iteration); the counters carry the other numbers.
+#include <cglib/gui/viewer.h>
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+std::string scratch_png(const char* name)
+{
+    return (std::filesystem::temp_directory_path() / (std::string("cglib_viewer_bench_") + name + ".png")).string();
+}
+
+// `cg` as a user starts it: no scene chosen, one frame.
+void BM_TimeToFirstFrame(benchmark::State& state)
+{
+    for (auto _ : state) {
+        cglib::gui::ViewerOptions options;
+        options.frame_limit = 1;
+        const cglib::gui::ViewerReport report = cglib::gui::run_viewer(options);
+        state.SetIterationTime(report.seconds_to_first_frame);
+    }
+}
+BENCHMARK(BM_TimeToFirstFrame)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// A scene shown until its picture is complete (screenshot mode); the time is the whole
+// run, the counters the UI's frame rate while work ran and the scene's memory.
+void show_scene(benchmark::State& state, const char* scene, const char* image)
+{
+    for (auto _ : state) {
+        cglib::gui::ViewerOptions options;
+        options.scene = scene;
+        options.image = image;
+        options.screenshot = scratch_png(scene);
+        const auto start = std::chrono::steady_clock::now();
+        const cglib::gui::ViewerReport report = cglib::gui::run_viewer(options);
+        state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        state.counters["ui_fps_while_busy"] = report.busy_seconds > 0.0 ? report.busy_frames / report.busy_seconds : 0.0;
+        state.counters["busy_frames"] = double(report.busy_frames);
+        state.counters["scene_MB"] = double(report.scene_memory.at(scene)) / 1e6;
+        std::filesystem::remove(options.screenshot);
+    }
+}
+
+void BM_GaussSheetSetting(benchmark::State& state)
+{
+    show_scene(state, "Gauss", "sigma10_49x49_separable");
+}
+BENCHMARK(BM_GaussSheetSetting)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_FourierReconstruction(benchmark::State& state)
+{
+    show_scene(state, "Fourier", "reconstruction");
+}
+BENCHMARK(BM_FourierReconstruction)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The hall (261,636 triangles): load, median build, coarse and fine render of the window.
+void BM_BvhHallShaded(benchmark::State& state)
+{
+    show_scene(state, "BVH", "shaded");
+}
+BENCHMARK(BM_BvhHallShaded)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+} // namespace
+
+BENCHMARK_MAIN();
