@@ -129,8 +129,8 @@ GLFWwindow* open_window(int width, int height)
 }
 
 // Dear ImGui's context and its GLFW and OpenGL3 backends as a scope.
-struct ImGuiSession {
-    explicit ImGuiSession(GLFWwindow* window, float ui_scale)
+struct ImGuiContextScope {
+    explicit ImGuiContextScope(GLFWwindow* window, float ui_scale)
     {
         IMGUI_CHECKVERSION();
         ImGui::CreateContext();
@@ -146,14 +146,14 @@ struct ImGuiSession {
         ImGui_ImplGlfw_InitForOpenGL(window, true);
         ImGui_ImplOpenGL3_Init("#version 330 core");
     }
-    ~ImGuiSession()
+    ~ImGuiContextScope()
     {
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
     }
-    ImGuiSession(const ImGuiSession&) = delete;
-    ImGuiSession& operator=(const ImGuiSession&) = delete;
+    ImGuiContextScope(const ImGuiContextScope&) = delete;
+    ImGuiContextScope& operator=(const ImGuiContextScope&) = delete;
 };
 
 // Size of the framebuffer and of the window; they differ on HiDPI screens that scale
@@ -489,7 +489,7 @@ ViewerReport run_viewer(const ViewerOptions& options)
     // counts in logical units (macOS) only the rest is the UI's to scale.
     const float ui_scale = std::max(1.0f, xscale / g0.pixels_per_unit);
 
-    ImGuiSession imgui(window, ui_scale);
+    ImGuiContextScope imgui(window, ui_scale);
     std::optional<ImageView> view;
     view.emplace();
     auto viewer = std::make_unique<Viewer>(options, window, ui_scale);
