@@ -45,7 +45,7 @@ const std::vector<std::string> fourier_outputs = { "amplitude.png", "phase.png",
 
 } // namespace
 
-TEST(CgFourier, WritesReconstructionAmplitudeAndPhase)
+TEST(CliFourier, WritesReconstructionAmplitudeAndPhase)
 {
     const auto dir = scratch_dir();
     const auto result = run_cg("--fourier --output-dir " + quoted(dir));
@@ -71,7 +71,7 @@ TEST(CgFourier, WritesReconstructionAmplitudeAndPhase)
     EXPECT_EQ(Image::load((dir / "phase.png").string()).height(), expected.height);
 }
 
-TEST(CgFourier, FastMethodGivesTheSameReconstruction)
+TEST(CliFourier, FastMethodGivesTheSameReconstruction)
 {
     const auto dft_dir = scratch_dir() / "dft";
     const auto fft_dir = scratch_dir() / "fft";
@@ -87,7 +87,7 @@ TEST(CgFourier, FastMethodGivesTheSameReconstruction)
         ASSERT_LE(std::abs(grey_level(a.pixels()[i].r) - grey_level(b.pixels()[i].r)), 1.0 + 1e-3) << "pixel " << i;
 }
 
-TEST(CgFourier, BadSpectrumExitsOneWithOneLineAndNoOutputs)
+TEST(CliFourier, BadSpectrumExitsOneWithOneLineAndNoOutputs)
 {
     const auto dir = scratch_dir();
     const auto bad = dir / "truncated.pfm";
@@ -101,7 +101,7 @@ TEST(CgFourier, BadSpectrumExitsOneWithOneLineAndNoOutputs)
     EXPECT_TRUE(files_in(out).empty());
 }
 
-TEST(CgFourier, MissingSpectrumExitsOne)
+TEST(CliFourier, MissingSpectrumExitsOne)
 {
     const auto dir = scratch_dir();
     const auto result
@@ -111,7 +111,7 @@ TEST(CgFourier, MissingSpectrumExitsOne)
     EXPECT_TRUE(files_in(dir / "out").empty());
 }
 
-TEST(CgFourier, FailingFourierJobLeavesNoOutputOfOtherJobs)
+TEST(CliFourier, FailingFourierJobLeavesNoOutputOfOtherJobs)
 {
     const auto dir = scratch_dir();
     const auto bad = dir / "truncated.pfm";
@@ -122,14 +122,14 @@ TEST(CgFourier, FailingFourierJobLeavesNoOutputOfOtherJobs)
     EXPECT_TRUE(files_in(dir / "out").empty());
 }
 
-TEST(CgFourier, UnknownMethodIsAUsageError)
+TEST(CliFourier, UnknownMethodIsAUsageError)
 {
     const auto result = run_cg("--fourier --method fast");
     EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_NE(result.output.find("--method"), std::string::npos) << result.output;
 }
 
-TEST(CgFourier, HelpListsTheFourierFlags)
+TEST(CliFourier, HelpListsTheFourierFlags)
 {
     const auto result = run_cg("--help");
     EXPECT_EQ(result.exit_code, 0);

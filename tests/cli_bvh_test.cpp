@@ -26,7 +26,7 @@ int lines(const std::string& text)
 
 } // namespace
 
-TEST(BvhCli, WritesTheFourModeImages)
+TEST(CliBvh, WritesTheFourModeImages)
 {
     const auto dir = cglib_test::scratch_dir();
     const auto result = cglib_test::run_cg("--bvh --scene " + small_room + " --resolution 64x48" + in(dir));
@@ -48,7 +48,7 @@ TEST(BvhCli, WritesTheFourModeImages)
         EXPECT_NE(result.output.find(expected), std::string::npos) << "no '" << expected << "' in\n" << result.output;
 }
 
-TEST(BvhCli, SummaryLineInsteadOfABarWhenNotATerminal)
+TEST(CliBvh, SummaryLineInsteadOfABarWhenNotATerminal)
 {
     const auto dir = cglib_test::scratch_dir();
     const auto result = cglib_test::run_cg("--bvh --mode normals --scene " + small_room + " --resolution 64x48" + in(dir));
@@ -57,7 +57,7 @@ TEST(BvhCli, SummaryLineInsteadOfABarWhenNotATerminal)
     EXPECT_EQ(result.output.find('\r'), std::string::npos) << "no bar redrawing into a pipe";
 }
 
-TEST(BvhCli, ModeRendersOnlyThatMode)
+TEST(CliBvh, ModeRendersOnlyThatMode)
 {
     const auto dir = cglib_test::scratch_dir();
     const auto result =
@@ -66,7 +66,7 @@ TEST(BvhCli, ModeRendersOnlyThatMode)
     EXPECT_EQ(cglib_test::files_in(dir), std::vector<std::string>{"bvh_aabb_intersection_count.png"});
 }
 
-TEST(BvhCli, DefaultSceneIsTheHall)
+TEST(CliBvh, DefaultSceneIsTheHall)
 {
     const auto dir = cglib_test::scratch_dir();
     const auto result = cglib_test::run_cg("--bvh --mode shaded --builder sah --resolution 32x24" + in(dir));
@@ -75,7 +75,7 @@ TEST(BvhCli, DefaultSceneIsTheHall)
     EXPECT_EQ(cglib_test::files_in(dir), std::vector<std::string>{"bvh_shaded.png"});
 }
 
-TEST(BvhCli, CameraOptionIsUsed)
+TEST(CliBvh, CameraOptionIsUsed)
 {
     // Far above the room, looking further up: nothing but background.
     const auto dir = cglib_test::scratch_dir();
@@ -88,7 +88,7 @@ TEST(BvhCli, CameraOptionIsUsed)
             ASSERT_EQ(image.pixel(x, y), image.pixel(0, 0)) << "pixel (" << x << ", " << y << ") is not background";
 }
 
-TEST(BvhCli, MissingSceneExitsOneWithOneLineAndNoFiles)
+TEST(CliBvh, MissingSceneExitsOneWithOneLineAndNoFiles)
 {
     const auto dir = cglib_test::scratch_dir();
     const std::string missing = (dir / "no_such_scene.glb").string();
@@ -99,7 +99,7 @@ TEST(BvhCli, MissingSceneExitsOneWithOneLineAndNoFiles)
     EXPECT_TRUE(cglib_test::files_in(dir / "out").empty());
 }
 
-TEST(BvhCli, CorruptSceneExitsOneWithOneLineAndNoFiles)
+TEST(CliBvh, CorruptSceneExitsOneWithOneLineAndNoFiles)
 {
     const auto dir = cglib_test::scratch_dir();
     const std::string corrupt = (dir / "corrupt.glb").string();
@@ -111,7 +111,7 @@ TEST(BvhCli, CorruptSceneExitsOneWithOneLineAndNoFiles)
     EXPECT_TRUE(cglib_test::files_in(dir / "out").empty());
 }
 
-TEST(BvhCli, UsageErrorsExitTwoAndWriteNothing)
+TEST(CliBvh, UsageErrorsExitTwoAndWriteNothing)
 {
     const auto dir = cglib_test::scratch_dir();
     const std::pair<const char*, const char*> cases[] = {
@@ -136,7 +136,7 @@ TEST(BvhCli, UsageErrorsExitTwoAndWriteNothing)
     }
 }
 
-TEST(BvhCli, HelpListsTheBvhOptions)
+TEST(CliBvh, HelpListsTheBvhOptions)
 {
     const auto result = cglib_test::run_cg("--help");
     ASSERT_EQ(result.exit_code, 0);
