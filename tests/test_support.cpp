@@ -9,8 +9,13 @@ namespace cglib_test {
 
 CommandResult run_cg(const std::string& arguments)
 {
+    return run_command(std::string("'") + CGLIB_CG_PATH + "' " + arguments);
+}
+
+CommandResult run_command(const std::string& shell_command)
+{
     CommandResult result;
-    const std::string command = std::string("'") + CGLIB_CG_PATH + "' " + arguments + " 2>&1";
+    const std::string command = shell_command + " 2>&1";
     FILE* pipe = ::popen(command.c_str(), "r");
     if (!pipe)
         return result;

@@ -29,6 +29,8 @@ struct CommandResult {
 
 /// Runs `cg` with the given arguments (already shell-quoted where needed).
 CommandResult run_cg(const std::string& arguments);
+/// Runs a shell command, collecting standard output and standard error together.
+CommandResult run_command(const std::string& shell_command);
 
 /// The files in a folder, sorted by name.
 std::vector<std::string> files_in(const std::filesystem::path& dir);

@@ -11,14 +11,12 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <random>
 #include <set>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
@@ -35,18 +33,8 @@ cglib_test::CommandResult run_in_window(const std::string& cg_arguments)
     const std::string auth_file = std::string(CGLIB_TEST_SCRATCH_DIR) + "/xvfb." + test->test_suite_name() + "." +
                                   test->name() + ".auth";
     const std::string command = std::string("'") + CGLIB_XVFB_RUN + "' -a -f '" + auth_file + "' -s '" + xvfb_screen +
-                                "' '" + CGLIB_CG_PATH + "' " + cg_arguments + " 2>&1";
-    cglib_test::CommandResult result;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe)
-        return result;
-    std::array<char, 4096> buffer;
-    size_t n;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-        result.output.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return result;
+                                "' '" + CGLIB_CG_PATH + "' " + cg_arguments;
+    return cglib_test::run_command(command);
 }
 
 std::string quoted(const fs::path& path)

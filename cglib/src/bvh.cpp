@@ -1,6 +1,8 @@
 // BVH: construction (driving the configured builder), leaf tests, statistics and the
 // all-nodes box count. The median builder is the sheet's (04_bvh/exercise_04.cpp), the SAH
 // builder is in bvh_sah.cpp, the traversals in bvh_traversal.cpp.
+#include "finite.h"
+
 #include <cglib/rt/bvh.h>
 #include <cglib/rt/triangle_intersection.h>
 
@@ -16,10 +18,7 @@
 
 namespace {
 
-bool is_finite(const glm::vec3& p)
-{
-    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
+using cglib::is_finite;
 
 } // namespace
 

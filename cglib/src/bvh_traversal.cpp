@@ -1,5 +1,7 @@
 // BVH queries: the iterative nearest-hit traversal with an explicit stack, the any-hit
 // query for shadow rays, and the dispatch to the sheet's recursive traversal.
+#include "finite.h"
+
 #include <cglib/rt/bvh.h>
 #include <cglib/rt/triangle_intersection.h>
 
@@ -8,10 +10,7 @@
 
 namespace {
 
-bool is_finite(const glm::vec3& p)
-{
-    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
+using cglib::is_finite;
 
 // Rays that cannot hit anything: the tests below would only produce NaN for them.
 bool is_valid(const Ray& ray)

@@ -27,12 +27,6 @@ glm::vec3 inferno_srgb(float t)
     return glm::clamp(glm::vec3(value), glm::vec3(0.0f), glm::vec3(1.0f));
 }
 
-float srgb_to_linear(float value)
-{
-    const double c = std::clamp(static_cast<double>(value), 0.0, 1.0);
-    return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
-}
-
 glm::vec3 inferno(float t)
 {
     const glm::vec3 display = inferno_srgb(t);

@@ -1,5 +1,6 @@
 // ComplexImage, Image::image_to_complex / complex_to_image, and the spectrum pictures.
 #include <cglib/core/complex_image.h>
+#include <cglib/core/srgb8.h>
 #include <cglib/core/image.h>
 
 #include <algorithm>
@@ -19,18 +20,12 @@ void check_consistent(const ComplexImage& data)
             + " holds " + std::to_string(data.values.size()) + " numbers instead of width * height");
 }
 
-// The linear value whose sRGB encoding is `v`: `Image::save` encodes linear light to sRGB,
-// and a picture of a spectrum wants its grey level in the file to be exactly `v`.
-float display_to_linear(double v)
-{
-    return static_cast<float>(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
-}
-
 Image grey_image(int width, int height, const std::vector<double>& levels)
 {
     Image image(width, height);
     for (size_t i = 0; i < levels.size(); ++i) {
-        const float v = display_to_linear(std::clamp(levels[i], 0.0, 1.0));
+        // Image::save encodes linear light to sRGB, and the file's grey level is to be levels[i].
+        const float v = cglib::srgb_to_linear(levels[i]);
         image.pixels()[i] = glm::vec4(v, v, v, 1.0f);
     }
     return image;

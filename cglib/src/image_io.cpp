@@ -37,13 +37,6 @@ std::string lower_extension(const std::string& path)
     return ext;
 }
 
-// The sRGB decoding function (IEC 61966-2-1), computed in double; encoding is cglib::linear_to_srgb8.
-float srgb_to_linear(float v)
-{
-    const double c = v;
-    return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
-}
-
 bool is_integer_format(OIIO::TypeDesc type)
 {
     return type.basetype != OIIO::TypeDesc::FLOAT && type.basetype != OIIO::TypeDesc::HALF &&
@@ -138,7 +131,7 @@ Image Image::load(const std::string& path)
     Image image(spec.width, spec.height);
     for (size_t i = 0; i < image.m_pixels.size(); ++i) {
         const float* p = data.data() + i * channels;
-        auto colour = [&](int c) { return srgb ? srgb_to_linear(p[c]) : p[c]; };
+        auto colour = [&](int c) { return srgb ? cglib::srgb_to_linear(p[c]) : p[c]; };
         glm::vec4 value;
         if (channels < 3) {
             const float grey = colour(0);

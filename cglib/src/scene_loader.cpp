@@ -6,6 +6,8 @@
 // tinygltf parses the JSON and loads the buffers; it checks little of what the accessors
 // say about them. Everything here therefore checks each offset, stride and count against
 // its buffer before reading a byte, in 64-bit arithmetic that cannot overflow.
+#include "finite.h"
+
 #include <cglib/rt/scene.h>
 
 #include <tiny_gltf.h>
@@ -97,7 +99,6 @@ glm::vec3 to_float(const glm::dvec3& v)
     return glm::vec3(narrow(v.x), narrow(v.y), narrow(v.z));
 }
 
-bool is_finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // =========================================================================================
 // Reading the file

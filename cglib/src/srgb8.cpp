@@ -54,6 +54,12 @@ std::uint8_t linear_to_srgb8(float value)
     return static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), value) - t.begin());
 }
 
+float srgb_to_linear(double value)
+{
+    const double c = std::clamp(value, 0.0, 1.0);
+    return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+}
+
 float srgb8_to_linear(std::uint8_t code)
 {
     return code_values()[code];

@@ -5,6 +5,8 @@
 /// print and for colour-blind readers.
 #pragma once
 
+#include <cglib/core/srgb8.h> // srgb_to_linear, which callers of the colour maps use
+
 #include <glm/vec3.hpp>
 
 namespace cglib {
@@ -18,8 +20,5 @@ glm::vec3 inferno_srgb(float t);
 /// The same colour in linear light, ready to store in an `Image` (whose PNG writer encodes
 /// to sRGB again, so the file shows exactly `inferno_srgb(t)` up to 8-bit rounding).
 glm::vec3 inferno(float t);
-
-/// The sRGB decoding of one display value in [0, 1] (IEC 61966-2-1) to linear light.
-float srgb_to_linear(float value);
 
 } // namespace cglib

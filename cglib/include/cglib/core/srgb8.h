@@ -23,6 +23,9 @@ struct Srgb8Image {
 /// `value` clamped to [0, 1], rounded to the nearest of the 256 codes, halves (within
 /// 1e-4 of a code, float noise) upwards. NaN gives 0.
 std::uint8_t linear_to_srgb8(float value);
+/// The sRGB decoding (IEC 61966-2-1) of a display value, clamped to [0, 1], to linear
+/// light, computed in double.
+float srgb_to_linear(double value);
 /// The linear value of an 8-bit sRGB code; `linear_to_srgb8` maps it back to `code`.
 float srgb8_to_linear(std::uint8_t code);
 /// A linear value in [0, 1] (alpha) as 8 bits: clamped, times 255, rounded. NaN gives 0.
