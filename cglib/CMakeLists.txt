@@ -11,6 +11,7 @@ add_library(cglib STATIC
   src/complex_image.cpp
   src/fft.cpp
   src/heatmap.cpp
+  src/huge_pages.cpp
   src/image.cpp
   src/image_io.cpp
   src/kernel_arguments.cpp

@@ -2,6 +2,7 @@
 // all-nodes box count. The median builder is the sheet's (04_bvh/exercise_04.cpp), the SAH
 // builder is in bvh_sah.cpp, the traversals in bvh_traversal.cpp.
 #include "finite.h"
+#include <cglib/core/huge_pages.h>
 
 #include <cglib/rt/bvh.h>
 #include <cglib/rt/triangle_intersection.h>
@@ -20,6 +21,17 @@ namespace {
 
 using cglib::is_finite;
 
+// Reserves room for `count` elements of a fresh vector and advises huge pages for the
+// whole 2 MiB pages inside it (see huge_pages.h). For the public arrays, whose type the
+// sheet fixes as std::vector; the private ones use HugePageAllocator, which also covers
+// the ends.
+template <class T>
+void reserve_on_huge_pages(std::vector<T>& v, size_t count)
+{
+    v.reserve(count);
+    cglib::advise_huge_pages(v.data(), v.capacity() * sizeof(T));
+}
+
 } // namespace
 
 BVH::BVH(const TriangleSoup& soup, const BvhConfig& config) : m_soup(&soup), m_config(config)
@@ -37,11 +49,12 @@ BVH::BVH(const TriangleSoup& soup, const BvhConfig& config) : m_soup(&soup), m_c
     const auto start = std::chrono::steady_clock::now();
     prepare_triangles();
     const int count = static_cast<int>(soup.num_triangles());
+    reserve_on_huge_pages(triangle_indices, static_cast<size_t>(count));
     triangle_indices.resize(static_cast<size_t>(count));
     std::iota(triangle_indices.begin(), triangle_indices.end(), 0);
     if (count > 0) {
         // About 2 n / 6 nodes for leaves of 4 to 8 triangles; SAH may need more.
-        nodes.reserve(static_cast<size_t>(count) / 2 + 1);
+        reserve_on_huge_pages(nodes, static_cast<size_t>(count) / 2 + 1);
         Node root;
         root.triangle_idx = 0;
         root.num_triangles = count;
@@ -94,15 +107,16 @@ void BVH::prepare_triangles()
             m_triangle_centers.emplace_back(std::numeric_limits<float>::infinity());
             continue;
         }
+        // Padding is monotone, so the padded box of the three vertices is the padded box of
+        // their exact bounds: two extends instead of three.
+        const glm::vec3 lo = glm::min(glm::min(v[0], v[1]), v[2]);
+        const glm::vec3 hi = glm::max(glm::max(v[0], v[1]), v[2]);
         AABB box;
-        box.extend(v[0]);
-        box.extend(v[1]);
-        box.extend(v[2]);
+        box.extend(lo);
+        box.extend(hi);
         m_triangle_boxes.push_back(box);
         // The centre of the exact bounds: the padding is not quite symmetric, and the order
         // should not depend on it.
-        const glm::vec3 lo = glm::min(glm::min(v[0], v[1]), v[2]);
-        const glm::vec3 hi = glm::max(glm::max(v[0], v[1]), v[2]);
         m_triangle_centers.push_back(0.5f * lo + 0.5f * hi);
     }
 }

@@ -6,6 +6,7 @@
 /// those and the triangles' vertices.
 #pragma once
 
+#include <cglib/core/huge_pages.h>
 #include <cglib/rt/aabb.h>
 #include <cglib/rt/ray.h>
 #include <cglib/rt/triangle_soup.h>
@@ -189,7 +190,10 @@ private:
     const TriangleSoup* m_soup;
     BvhConfig m_config;
     BvhStatistics m_statistics;
-    std::vector<AABB> m_triangle_boxes;
-    std::vector<glm::vec3> m_triangle_centers;
-    std::vector<LeafTriangle> m_leaf_triangles;
+    // About 70 bytes per triangle that the build fills at once: on huge pages.
+    template <class T>
+    using BuildArray = std::vector<T, cglib::HugePageAllocator<T>>;
+    BuildArray<AABB> m_triangle_boxes;
+    BuildArray<glm::vec3> m_triangle_centers;
+    BuildArray<LeafTriangle> m_leaf_triangles;
 };
