@@ -36,7 +36,9 @@ struct StackEntry {
 // is compared with the nearest hit again when it is popped (it may have become farther).
 // `test_leaf(leaf, t_max)` tests a leaf against [ray.tmin, t_max] and returns whether it
 // hit and the new nearest distance (by value, so that t_best stays in a register).
-template <class LeafTest>
+// `Counting` is a template parameter so that the queries without counters carry no
+// counting code in their innermost loop.
+template <bool Counting, class LeafTest>
 bool BVH::traverse(const Ray& ray, const LeafTest& test_leaf, TraversalCounters* counters, ChildOrder order,
                    bool any_hit) const
 {
@@ -45,7 +47,7 @@ bool BVH::traverse(const Ray& ray, const LeafTest& test_leaf, TraversalCounters*
     const RaySlabs slabs(ray);
     float t_best = ray.tmax;
     float t_entry = 0.0f;
-    if (counters)
+    if (Counting)
         ++counters->box_tests;
     if (!nodes[0].aabb.intersect(slabs, ray.tmin, t_best, &t_entry))
         return false;
@@ -57,10 +59,10 @@ bool BVH::traverse(const Ray& ray, const LeafTest& test_leaf, TraversalCounters*
     const bool nearer_first = order == ChildOrder::NearerFirst;
     for (;;) {
         const Node& node = nodes[static_cast<size_t>(index)];
-        if (counters)
+        if (Counting)
             ++counters->nodes_visited;
         if (node.left < 0) {
-            if (counters)
+            if (Counting)
                 counters->triangle_tests += node.num_triangles;
             const LeafResult result = test_leaf(node, t_best);
             if (result.hit) {
@@ -74,16 +76,28 @@ bool BVH::traverse(const Ray& ray, const LeafTest& test_leaf, TraversalCounters*
             const bool hit_left = nodes[static_cast<size_t>(node.left)].aabb.intersect(slabs, ray.tmin, t_best, &t_left);
             const bool hit_right =
                 nodes[static_cast<size_t>(node.right)].aabb.intersect(slabs, ray.tmin, t_best, &t_right);
-            if (counters)
+            if (Counting)
                 counters->box_tests += 2;
-            if (hit_left && hit_right) {
-                const bool left_first = (t_left <= t_right) == nearer_first;
-                index = left_first ? node.left : node.right;
-                stack[size++] = left_first ? StackEntry{node.right, t_right} : StackEntry{node.left, t_left};
+            // Branches, not selects, choose the next node: the processor then predicts the
+            // choice and starts loading that node while the box tests are still being
+            // decided. Written with `a ? b : c`, which the compiler turned into conditional
+            // moves, every step waited for its box tests before the next load began, and
+            // this traversal was a third slower than the sheet's recursive one (the same
+            // nodes visited, 32 per primary ray of the hall).
+            if (hit_left) {
+                if (!hit_right) {
+                    index = node.left;
+                } else if ((t_left <= t_right) == nearer_first) {
+                    stack[size++] = {node.right, t_right};
+                    index = node.left;
+                } else {
+                    stack[size++] = {node.left, t_left};
+                    index = node.right;
+                }
                 continue;
             }
-            if (hit_left || hit_right) {
-                index = hit_left ? node.left : node.right;
+            if (hit_right) {
+                index = node.right;
                 continue;
             }
         }
@@ -98,6 +112,72 @@ bool BVH::traverse(const Ray& ray, const LeafTest& test_leaf, TraversalCounters*
             }
         }
     }
+}
+
+namespace {
+
+// The two ray-triangle tests behind one call shape, so that each leaf loop below is written
+// once for both.
+struct WatertightTest {
+    cglib::WatertightRay ray;
+    float tmin;
+    bool operator()(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2, float t_max,
+                    cglib::TriangleHit* hit) const
+    {
+        return cglib::intersect_watertight(ray, v0, v1, v2, tmin, t_max, hit);
+    }
+};
+
+struct MollerTrumboreTest {
+    const Ray& ray;
+    bool operator()(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2, float t_max,
+                    cglib::TriangleHit* hit) const
+    {
+        return cglib::intersect_moller_trumbore(ray, v0, v1, v2, ray.tmin, t_max, hit);
+    }
+};
+
+} // namespace
+
+template <class TriangleTest>
+bool BVH::nearest_hit(const Ray& ray, const TriangleTest& test, Intersection* nearest, TraversalCounters* counters,
+                      ChildOrder order) const
+{
+    // The leaf loop records the position in triangle_indices; it is mapped to the soup's
+    // number once, at the end.
+    const auto test_leaf = [&](const Node& leaf, float t_max) {
+        cglib::TriangleHit hit;
+        bool hit_any = false;
+        for (int i = leaf.triangle_idx, end = leaf.triangle_idx + leaf.num_triangles; i < end; ++i) {
+            const LeafTriangle& tri = m_leaf_triangles[static_cast<size_t>(i)];
+            if (test(tri.v0, tri.v1, tri.v2, t_max, &hit)) {
+                t_max = hit.t;
+                *nearest = {hit.t, i, hit.u, hit.v};
+                hit_any = true;
+            }
+        }
+        return LeafResult{hit_any, t_max};
+    };
+    const bool found = counters ? traverse<true>(ray, test_leaf, counters, order, false)
+                                : traverse<false>(ray, test_leaf, nullptr, order, false);
+    if (found)
+        nearest->triangle = triangle_indices[static_cast<size_t>(nearest->triangle)];
+    return found;
+}
+
+template <class TriangleTest>
+bool BVH::any_hit(const Ray& ray, const TriangleTest& test) const
+{
+    const auto test_leaf = [&](const Node& leaf, float t_max) {
+        cglib::TriangleHit hit;
+        for (int i = leaf.triangle_idx, end = leaf.triangle_idx + leaf.num_triangles; i < end; ++i) {
+            const LeafTriangle& tri = m_leaf_triangles[static_cast<size_t>(i)];
+            if (test(tri.v0, tri.v1, tri.v2, t_max, &hit))
+                return LeafResult{true, hit.t};
+        }
+        return LeafResult{false, t_max};
+    };
+    return traverse<false>(ray, test_leaf, nullptr, ChildOrder::NearerFirst, true);
 }
 
 bool BVH::intersect(const Ray& ray, Intersection* isect) const
@@ -117,78 +197,17 @@ bool BVH::intersect(const Ray& ray, Intersection* isect) const
 bool BVH::intersect(const Ray& ray, Intersection* isect, TraversalCounters* counters, ChildOrder order) const
 {
     Intersection nearest;
-    bool found = false;
-    if (m_config.intersector == TriangleIntersector::Watertight) {
-        const cglib::WatertightRay watertight(ray);
-        found = traverse(
-            ray,
-            [&](const Node& leaf, float t_max) {
-                cglib::TriangleHit hit;
-                bool hit_any = false;
-                for (int i = leaf.triangle_idx, end = leaf.triangle_idx + leaf.num_triangles; i < end; ++i) {
-                    const LeafTriangle& tri = m_leaf_triangles[static_cast<size_t>(i)];
-                    if (cglib::intersect_watertight(watertight, tri.v0, tri.v1, tri.v2, ray.tmin, t_max, &hit)) {
-                        t_max = hit.t;
-                        nearest = {hit.t, i, hit.u, hit.v};
-                        hit_any = true;
-                    }
-                }
-                return LeafResult{hit_any, t_max};
-            },
-            counters, order, false);
-    } else {
-        found = traverse(
-            ray,
-            [&](const Node& leaf, float t_max) {
-                cglib::TriangleHit hit;
-                bool hit_any = false;
-                for (int i = leaf.triangle_idx, end = leaf.triangle_idx + leaf.num_triangles; i < end; ++i) {
-                    const LeafTriangle& tri = m_leaf_triangles[static_cast<size_t>(i)];
-                    if (cglib::intersect_moller_trumbore(ray, tri.v0, tri.v1, tri.v2, ray.tmin, t_max, &hit)) {
-                        t_max = hit.t;
-                        nearest = {hit.t, i, hit.u, hit.v};
-                        hit_any = true;
-                    }
-                }
-                return LeafResult{hit_any, t_max};
-            },
-            counters, order, false);
-    }
-    if (!found)
-        return false;
-    // The leaf loops record the position in triangle_indices; map it to the soup's number once.
-    nearest.triangle = triangle_indices[static_cast<size_t>(nearest.triangle)];
-    *isect = nearest;
-    return true;
+    const bool found = m_config.intersector == TriangleIntersector::Watertight
+                           ? nearest_hit(ray, WatertightTest{cglib::WatertightRay(ray), ray.tmin}, &nearest, counters, order)
+                           : nearest_hit(ray, MollerTrumboreTest{ray}, &nearest, counters, order);
+    if (found)
+        *isect = nearest;
+    return found;
 }
 
 bool BVH::occluded(const Ray& ray) const
 {
-    if (m_config.intersector == TriangleIntersector::Watertight) {
-        const cglib::WatertightRay watertight(ray);
-        return traverse(
-            ray,
-            [&](const Node& leaf, float t_max) {
-                cglib::TriangleHit hit;
-                for (int i = leaf.triangle_idx, end = leaf.triangle_idx + leaf.num_triangles; i < end; ++i) {
-                    const LeafTriangle& tri = m_leaf_triangles[static_cast<size_t>(i)];
-                    if (cglib::intersect_watertight(watertight, tri.v0, tri.v1, tri.v2, ray.tmin, t_max, &hit))
-                        return LeafResult{true, hit.t};
-                }
-                return LeafResult{false, t_max};
-            },
-            nullptr, ChildOrder::NearerFirst, true);
-    }
-    return traverse(
-        ray,
-        [&](const Node& leaf, float t_max) {
-            cglib::TriangleHit hit;
-            for (int i = leaf.triangle_idx, end = leaf.triangle_idx + leaf.num_triangles; i < end; ++i) {
-                const LeafTriangle& tri = m_leaf_triangles[static_cast<size_t>(i)];
-                if (cglib::intersect_moller_trumbore(ray, tri.v0, tri.v1, tri.v2, ray.tmin, t_max, &hit))
-                    return LeafResult{true, hit.t};
-            }
-            return LeafResult{false, t_max};
-        },
-        nullptr, ChildOrder::NearerFirst, true);
+    return m_config.intersector == TriangleIntersector::Watertight
+               ? any_hit(ray, WatertightTest{cglib::WatertightRay(ray), ray.tmin})
+               : any_hit(ray, MollerTrumboreTest{ray});
 }

@@ -183,9 +183,14 @@ private:
     }
     void build_sah(int node_idx, int depth);
     void compute_statistics();
-    template <class Hit>
-    bool traverse(const Ray& ray, const Hit& hit_leaf, TraversalCounters* counters, ChildOrder order,
+    template <bool Counting, class LeafTest>
+    bool traverse(const Ray& ray, const LeafTest& test_leaf, TraversalCounters* counters, ChildOrder order,
                   bool any_hit) const;
+    template <class TriangleTest>
+    bool nearest_hit(const Ray& ray, const TriangleTest& test, Intersection* nearest, TraversalCounters* counters,
+                     ChildOrder order) const;
+    template <class TriangleTest>
+    bool any_hit(const Ray& ray, const TriangleTest& test) const;
 
     const TriangleSoup* m_soup;
     BvhConfig m_config;
