@@ -13,8 +13,10 @@ namespace {
 constexpr int bin_count = 16;
 // Below this depth every split is a median split, which bounds the depth by 64 + 31.
 constexpr int sah_depth_limit = 64;
-// Cost of one traversal step relative to one triangle test.
-constexpr double traversal_cost = 1.0;
+// Cost of one traversal step (two box tests) relative to one triangle test. Measured on
+// the hall's primary rays: 1 gave leaves of 1 to 2 triangles and 2.6 Mrays/s per thread,
+// 2 gives 3.4 Mrays/s and 4 gives 3.3.
+constexpr double traversal_cost = 2.0;
 
 struct Bin {
     AABB box;
