@@ -45,6 +45,7 @@ endfunction()
 cglib_add_test(image_test image_test.cpp)
 cglib_add_test(srgb8_test srgb8_test.cpp)
 cglib_add_test(huge_pages_test huge_pages_test.cpp)
+cglib_add_test(parallel_test parallel_test.cpp)
 
 # The viewer's tests, label "viewer". Those in a real window run cg under xvfb-run, one
 # at a time (several Xvfb servers started at once may race for a display number).

@@ -40,17 +40,30 @@ void parallel_for(int begin, int end, const std::function<void(int)>& body)
 {
     if (end <= begin)
         return;
-    const int count = end - begin;
-    const int threads = std::min(thread_count(), count);
+    const int threads = std::min(thread_count(), end - begin);
+    // Chunks small enough to balance uneven work, large enough that the counter is cheap.
+    const int chunk = std::max(1, (end - begin) / (threads * 16));
+    parallel_for(begin, end, threads, chunk, body);
+}
+
+int parallel_for(int begin, int end, int threads, int chunk, const std::function<void(int)>& body)
+{
+    if (threads < 0)
+        throw std::invalid_argument("parallel_for: thread count must be >= 0, got " + std::to_string(threads));
+    if (chunk < 1)
+        throw std::invalid_argument("parallel_for: chunk must be >= 1, got " + std::to_string(chunk));
+    if (end <= begin)
+        return 0;
+    threads = std::min(threads > 0 ? threads : thread_count(), end - begin);
     if (threads == 1) {
         for (int i = begin; i < end; ++i)
             body(i);
-        return;
+        return 1;
     }
 
-    // Chunks small enough to balance uneven work, large enough that the counter is cheap.
-    const int chunk = std::max(1, count / (threads * 16));
-    std::atomic<int> next{begin};
+    // 64 bits: the counter runs past `end` by up to a chunk per thread, which must not
+    // overflow for a range that ends near INT_MAX.
+    std::atomic<long long> next{begin};
     std::exception_ptr first_error;
     std::mutex error_mutex;
     std::atomic<bool> failed{false};
@@ -60,12 +73,12 @@ void parallel_for(int begin, int end, const std::function<void(int)>& body)
             for (;;) {
                 if (failed.load(std::memory_order_relaxed))
                     return;
-                const int start = next.fetch_add(chunk, std::memory_order_relaxed);
+                const long long start = next.fetch_add(chunk, std::memory_order_relaxed);
                 if (start >= end)
                     return;
-                const int stop = std::min(end, start + chunk);
-                for (int i = start; i < stop; ++i)
-                    body(i);
+                const long long stop = std::min<long long>(end, start + chunk);
+                for (long long i = start; i < stop; ++i)
+                    body(static_cast<int>(i));
             }
         } catch (...) {
             std::lock_guard<std::mutex> lock(error_mutex);
@@ -89,6 +102,7 @@ void parallel_for(int begin, int end, const std::function<void(int)>& body)
         thread.join();
     if (first_error)
         std::rethrow_exception(first_error);
+    return static_cast<int>(pool.size()) + 1;
 }
 
 } // namespace cglib

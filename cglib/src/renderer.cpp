@@ -9,11 +9,8 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 namespace cglib {
 
@@ -261,62 +258,33 @@ RenderStatistics Renderer::render(const Camera& camera, Frame& frame, RenderCont
     const int wanted = m_settings.threads > 0 ? m_settings.threads : thread_count();
     const int threads = std::max(1, std::min<int>(wanted, static_cast<int>(tiles.size())));
 
-    // The thread pool of one render: each worker takes the next tile until none is left,
-    // a stop is requested, or a worker failed.
-    std::atomic<size_t> next_tile{0};
+    // One tile at a time: tiles are coarse already, and a stop request is then seen
+    // within one tile's time.
     std::atomic<std::int64_t> rays{0};
-    std::atomic<bool> failed{false};
     std::atomic<bool> stopped{false};
-    std::exception_ptr first_error;
-    std::mutex error_mutex;
-    auto worker = [&] {
-        std::int64_t my_rays = 0;
-        try {
-            for (;;) {
-                if (failed.load(std::memory_order_relaxed))
-                    break;
-                if (control && control->stop.load(std::memory_order_relaxed)) {
-                    stopped.store(true, std::memory_order_relaxed);
-                    break;
-                }
-                const size_t index = next_tile.fetch_add(1, std::memory_order_relaxed);
-                if (index >= tiles.size())
-                    break;
-                render_tile(camera, tiles[index], frame, clock_overhead, &my_rays);
-                if (control) {
-                    control->progress.add(1);
-                    if (control->on_tile_done)
-                        control->on_tile_done(tiles[index]);
-                }
-            }
-        } catch (...) {
-            std::lock_guard<std::mutex> lock(error_mutex);
-            if (!first_error)
-                first_error = std::current_exception();
-            failed.store(true);
+    const int ran = parallel_for(0, static_cast<int>(tiles.size()), threads, 1, [&](int index) {
+        if (stopped.load(std::memory_order_relaxed))
+            return;
+        if (control && control->stop.load(std::memory_order_relaxed)) {
+            stopped.store(true, std::memory_order_relaxed);
+            return;
         }
-        rays.fetch_add(my_rays, std::memory_order_relaxed);
-    };
-
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<size_t>(threads - 1));
-    try {
-        for (int t = 1; t < threads; ++t)
-            pool.emplace_back(worker);
-    } catch (...) {
-        // Could not start a thread: the workers already running and this one finish the job.
-    }
-    worker();
-    for (std::thread& thread : pool)
-        thread.join();
-    if (first_error)
-        std::rethrow_exception(first_error);
+        const Tile& tile = tiles[static_cast<size_t>(index)];
+        std::int64_t tile_rays = 0;
+        render_tile(camera, tile, frame, clock_overhead, &tile_rays);
+        rays.fetch_add(tile_rays, std::memory_order_relaxed);
+        if (control) {
+            control->progress.add(1);
+            if (control->on_tile_done)
+                control->on_tile_done(tile);
+        }
+    });
 
     RenderStatistics statistics;
-    statistics.completed = !stopped.load() && next_tile.load() >= tiles.size();
+    statistics.completed = !stopped.load();
     statistics.rays = rays.load();
     statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    statistics.threads = static_cast<int>(pool.size()) + 1;
+    statistics.threads = ran;
     return statistics;
 }
 

@@ -20,4 +20,11 @@ void set_thread_count(int threads);
 /// threads have stopped.
 void parallel_for(int begin, int end, const std::function<void(int)>& body);
 
+/// `parallel_for` on `threads` threads (0: `thread_count()`), handing out `chunk` indices at
+/// a time (>= 1), for work whose units are already coarse, such as a renderer's tiles.
+/// Returns the number of threads that ran (fewer when the system gives no more, or when the
+/// range is shorter than `threads`). Throws `std::invalid_argument` for a negative `threads`
+/// or a `chunk` below 1.
+int parallel_for(int begin, int end, int threads, int chunk, const std::function<void(int)>& body);
+
 } // namespace cglib
