@@ -2,8 +2,8 @@
 // all-nodes box count. The median builder is the sheet's (04_bvh/exercise_04.cpp), the SAH
 // builder is in bvh_sah.cpp, the traversals in bvh_traversal.cpp.
 #include "finite.h"
-#include <cglib/core/huge_pages.h>
 
+#include <cglib/core/huge_pages.h>
 #include <cglib/rt/bvh.h>
 #include <cglib/rt/triangle_intersection.h>
 
