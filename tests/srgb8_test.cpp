@@ -6,9 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -66,6 +70,35 @@ TEST(Srgb8, EncodingIsTheNearestCode)
         else
             ASSERT_EQ(code, int(std::lround(exact))) << "value " << v << " is " << exact << " in 8-bit sRGB";
     }
+}
+
+TEST(Srgb8, EncodingIsTheSearchOfTheBoundaries)
+{
+    // The encoding starts from a table indexed by the value's top bits: it must give what
+    // a plain search of the 255 rounding boundaries (halves 1e-4 of a code early) gives, at
+    // every table entry's first float and its neighbours and right beside every boundary.
+    std::vector<float> boundaries;
+    for (int code = 1; code < 256; ++code)
+        boundaries.push_back(float(reference_decode((code - 0.5 - 1e-4) / 255.0)));
+    const auto search = [&](float v) {
+        return int(std::upper_bound(boundaries.begin(), boundaries.end(), v) - boundaries.begin());
+    };
+    std::vector<float> values;
+    for (std::uint32_t bits = 0; bits <= 0x3f800000u; bits += 1u << 16)
+        for (std::uint32_t near = std::max(bits, 2u) - 2; near <= bits + 2; ++near) {
+            float v = 0.0f;
+            std::memcpy(&v, &near, sizeof v);
+            values.push_back(v);
+        }
+    for (float boundary : boundaries) {
+        float v = boundary;
+        for (int i = 0; i < 4; ++i)
+            v = std::nextafter(v, 0.0f);
+        for (int i = 0; i < 9; ++i, v = std::nextafter(v, 2.0f))
+            values.push_back(v);
+    }
+    for (const float v : values)
+        ASSERT_EQ(cglib::linear_to_srgb8(v), search(v)) << "value " << v;
 }
 
 TEST(Srgb8, EncodingIsMonotone)

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace cglib {
 namespace {
@@ -44,14 +46,44 @@ const std::array<float, 256>& code_values()
     return values;
 }
 
+// The search above, started near its answer: the code of the smallest float whose bits
+// share their top 16 (sign, exponent and 7 bits of mantissa) with the value. Such a group
+// of floats spans less than one code, so at most a step or two remain; the result is
+// exactly the search's.
+constexpr int bucket_shift = 16;
+constexpr std::uint32_t one_bits = 0x3f800000u; // 1.0f
+
+const std::vector<std::uint8_t>& bucket_codes()
+{
+    static const std::vector<std::uint8_t> codes = [] {
+        const auto& t = code_thresholds();
+        std::vector<std::uint8_t> c((one_bits >> bucket_shift) + 1);
+        for (std::uint32_t bucket = 0; bucket < c.size(); ++bucket) {
+            float lowest = 0.0f;
+            const std::uint32_t bits = bucket << bucket_shift;
+            std::memcpy(&lowest, &bits, sizeof lowest);
+            c[bucket] = static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), lowest) - t.begin());
+        }
+        return c;
+    }();
+    return codes;
+}
+
 } // namespace
 
 std::uint8_t linear_to_srgb8(float value)
 {
     if (!(value > 0.0f)) // also NaN
         return 0;
+    if (value >= 1.0f)
+        return 255;
+    std::uint32_t bits = 0;
+    std::memcpy(&bits, &value, sizeof bits);
     const auto& t = code_thresholds();
-    return static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), value) - t.begin());
+    unsigned code = bucket_codes()[bits >> bucket_shift];
+    while (code < t.size() && t[code] <= value)
+        ++code;
+    return static_cast<std::uint8_t>(code);
 }
 
 float srgb_to_linear(double value)
