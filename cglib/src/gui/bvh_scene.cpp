@@ -33,11 +33,6 @@ const char* const builder_labels[2] = {"median (the sheet's)", "SAH (binned)"};
 const char* const intersector_labels[2] = {"Moller-Trumbore", "watertight"};
 const char* const traversal_labels[2] = {"iterative (framework)", "intersect_recursive (the sheet's)"};
 
-double now_seconds()
-{
-    return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-}
-
 ViewCamera from_camera(const cglib::Camera& c)
 {
     return {c.eye(), c.target(), c.up(), c.vertical_fov_degrees()};
@@ -136,18 +131,32 @@ void BvhScene::update()
         m_worker.submit([this](const std::atomic<bool>& cancelled) { pump(cancelled); });
     }
 
-    // Finished tiles of a colour render show as they come, up to 8 times a second: each
-    // showing copies and converts the whole picture, which costs the UI a frame's time.
-    const double now = now_seconds();
-    if (m_live_dirty && now - m_last_live_copy > 0.125) {
-        m_shown = std::make_shared<const Image>(m_live);
+    // Finished tiles of a colour render show at the next frame. While the UI's copy is
+    // shown, only the rows they changed are copied (and converted and uploaded by the view).
+    if (m_live_dirty) {
+        const bool same_picture = m_live_shown && m_shown == m_live_shown && m_live_shown->width() == m_live.width() &&
+                                  m_live_shown->height() == m_live.height();
+        if (same_picture) {
+            const std::size_t width = std::size_t(m_live.width());
+            std::copy(m_live.pixels().begin() + std::ptrdiff_t(std::size_t(m_dirty_first) * width),
+                      m_live.pixels().begin() + std::ptrdiff_t(std::size_t(m_dirty_end) * width),
+                      m_live_shown->pixels().begin() + std::ptrdiff_t(std::size_t(m_dirty_first) * width));
+            m_shown_change = PictureChange{m_shown_version, m_dirty_first, m_dirty_end};
+        } else {
+            if (m_live_shown)
+                *m_live_shown = m_live; // same size: no new allocation
+            else
+                m_live_shown = std::make_shared<Image>(m_live);
+            m_shown_change.reset();
+        }
+        m_shown = m_live_shown;
         ++m_shown_version;
         m_live_dirty = false;
-        m_last_live_copy = now;
     }
     if (m_latest_version != m_taken_version) {
         m_shown = m_latest;
         ++m_shown_version;
+        m_shown_change.reset();
         m_taken_version = m_latest_version;
     }
     m_complete = up_to_date && m_latest_final && m_shown == m_latest;
@@ -276,6 +285,8 @@ BvhScene::PassResult BvhScene::render_pass(const RenderKey& key, int pixel_block
         for (int y = tile.y0; y < tile.y1; ++y)
             std::copy(&m_frame.color.pixel(tile.x0, y), &m_frame.color.pixel(tile.x0, y) + (tile.x1 - tile.x0),
                       &m_live.pixel(tile.x0, y));
+        m_dirty_first = m_live_dirty ? std::min(m_dirty_first, tile.y0) : tile.y0;
+        m_dirty_end = m_live_dirty ? std::max(m_dirty_end, tile.y1) : tile.y1;
         m_live_dirty = true;
         m_context.wake();
     };
@@ -334,8 +345,9 @@ std::size_t BvhScene::memory_bytes() const
     }
     if (m_bvh)
         bytes += std::size_t(m_bvh->statistics().bytes_per_triangle * m_bvh->statistics().triangles);
-    // The render frame and the live copy have the picture's size; the shown picture too.
-    bytes += 2 * image_bytes(&m_live) + image_bytes(m_latest.get());
+    // The render frame, the live copy and the UI's copy of it have the picture's size; the
+    // shown picture too.
+    bytes += 2 * image_bytes(&m_live) + image_bytes(m_live_shown.get()) + image_bytes(m_latest.get());
     return bytes;
 }
 

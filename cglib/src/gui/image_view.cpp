@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -107,18 +108,22 @@ ImageView::~ImageView()
     glDeleteProgram(m_program);
 }
 
-void ImageView::show(const Image* image, std::uint64_t version)
+void ImageView::show(const Image* image, std::uint64_t version, const std::optional<PictureChange>& change)
 {
     if (image == m_image && version == m_version)
         return;
     const bool resized = !image || !m_image || image->width() != m_texture_width || image->height() != m_texture_height;
+    // The texture holds version m_version of this very image: only the changed rows go.
+    const bool rows_only = !resized && image == m_image && change && change->since_version == m_version;
     m_image = image;
     m_version = version;
     if (!image || image->empty()) {
         m_texture_width = m_texture_height = 0;
         return;
     }
-    to_srgb8_rows(*image, 0, image->height(), m_bytes);
+    const int first_row = rows_only ? std::clamp(change->first_row, 0, image->height()) : 0;
+    const int end_row = rows_only ? std::clamp(change->end_row, first_row, image->height()) : image->height();
+    to_srgb8_rows(*image, first_row, end_row, m_bytes);
     glBindTexture(GL_TEXTURE_2D, m_texture);
     // Rows are 4 * width bytes; alignment 1 keeps any width from being read with a skew.
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -126,9 +131,9 @@ void ImageView::show(const Image* image, std::uint64_t version)
     if (resized)
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image->width(), image->height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
                      m_bytes.rgba.data());
-    else
-        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image->width(), image->height(), GL_RGBA, GL_UNSIGNED_BYTE,
-                        m_bytes.rgba.data());
+    else if (end_row > first_row)
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, first_row, image->width(), end_row - first_row, GL_RGBA, GL_UNSIGNED_BYTE,
+                        m_bytes.rgba.data() + std::size_t(first_row) * std::size_t(image->width()) * 4);
     if (resized) {
         m_texture_width = image->width();
         m_texture_height = image->height();

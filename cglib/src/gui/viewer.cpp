@@ -215,7 +215,7 @@ public:
         if (Scene* s = scene()) {
             s->set_picture_area(m_picture_area.width, m_picture_area.height);
             s->update();
-            view.show(s->picture(), s->picture_version());
+            view.show(s->picture(), s->picture_version(), s->picture_change());
         } else {
             view.show(nullptr, 0);
         }

@@ -70,6 +70,7 @@ public:
     void draw_panel() override;
     const Image* picture() const override { return m_shown.get(); }
     std::uint64_t picture_version() const override { return m_shown_version; }
+    std::optional<PictureChange> picture_change() const override { return m_shown_change; }
     bool picture_complete() const override { return m_complete; }
     SceneStatus status() const override;
     std::size_t memory_bytes() const override;
@@ -146,20 +147,24 @@ private:
     bool m_pump_active = false;
     bool m_quit = false;
     std::string m_activity;
-    // A colour render's finished tiles, copied here as they finish (under m_mutex).
+    // A colour render's finished tiles, copied here as they finish (under m_mutex), and the
+    // rows [m_dirty_first, m_dirty_end) they changed since the UI last took them.
     Image m_live;
     bool m_live_dirty = false;
+    int m_dirty_first = 0, m_dirty_end = 0;
 
     // The background thread's own: the frame renders go into, kept between passes so the
     // fine pass starts on top of the coarse one.
     Frame m_frame;
 
-    // The UI thread's own.
+    // The UI thread's own: the picture shown, and the UI's copy of m_live, brought up to
+    // date row by row while it is shown.
     std::shared_ptr<const Image> m_shown;
     std::uint64_t m_shown_version = 0;
+    std::optional<PictureChange> m_shown_change;
     std::uint64_t m_taken_version = 0;
     bool m_complete = false;
-    double m_last_live_copy = 0.0;
+    std::shared_ptr<Image> m_live_shown;
 
     BackgroundWorker m_worker; // last: destroyed (joined) first, while the rest still exists
 };

@@ -5,6 +5,7 @@
 
 #include <cglib/core/image.h>
 #include <cglib/core/srgb8.h>
+#include <cglib/gui/scene.h>
 
 #include <glm/vec2.hpp>
 
@@ -34,9 +35,10 @@ public:
     ImageView& operator=(const ImageView&) = delete;
 
     /// Shows `image` (null: nothing). The pixels are converted and uploaded only when
-    /// `version` or the image changes. A first image, or one of another size, is placed by
+    /// `version` or the image changes; only the rows of `change` when it says how `image`
+    /// differs from the version shown. A first image, or one of another size, is placed by
     /// `reset` unless the user has zoomed or panned.
-    void show(const Image* image, std::uint64_t version);
+    void show(const Image* image, std::uint64_t version, const std::optional<PictureChange>& change = std::nullopt);
     /// Draws into `area`; `framebuffer_height` converts to OpenGL's bottom-up rows.
     void draw(const PixelRect& area, int framebuffer_height);
 

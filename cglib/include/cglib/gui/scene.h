@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,12 @@ struct SceneStatus {
     std::string error;     ///< the last failure the user should see (a file and its problem)
 };
 
+/// How a picture differs from an earlier version of it: only in rows [first_row, end_row).
+struct PictureChange {
+    std::uint64_t since_version = 0; ///< the earlier `picture_version()`
+    int first_row = 0, end_row = 0;
+};
+
 /// A scene of the viewer. It is made when the user first chooses it and kept afterwards, so
 /// that switching back is instant; its destructor stops its background work.
 class Scene
@@ -66,6 +73,10 @@ public:
     virtual const Image* picture() const = 0;
     /// Changes whenever the pixels or the size of `picture()` change.
     virtual std::uint64_t picture_version() const = 0;
+    /// If `picture()` is the same image as at an earlier version and differs from it only
+    /// in some rows: which (the viewer then converts and uploads just these). None: any
+    /// pixel may have changed.
+    virtual std::optional<PictureChange> picture_change() const { return std::nullopt; }
     /// True when `picture()` is the final result of the current settings (nothing pending).
     virtual bool picture_complete() const = 0;
 
