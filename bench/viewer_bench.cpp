@@ -44,6 +44,9 @@ void show_scene(benchmark::State& state, const char* scene, const char* image)
         state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         state.counters["ui_fps_while_busy"] = report.busy_seconds > 0.0 ? report.busy_frames / report.busy_seconds : 0.0;
         state.counters["busy_frames"] = double(report.busy_frames);
+        // While a render reports its progress: the number the viewer's issue sets a target for.
+        state.counters["ui_fps_while_rendering"] =
+            report.progress_seconds > 0.0 ? report.progress_frames / report.progress_seconds : 0.0;
         state.counters["scene_MB"] = double(report.scene_memory.at(scene)) / 1e6;
         std::filesystem::remove(options.screenshot);
     }

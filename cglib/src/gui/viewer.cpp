@@ -501,15 +501,22 @@ ViewerReport run_viewer(const ViewerOptions& options)
     try {
         while (!glfwWindowShouldClose(window)) {
             Scene* s = viewer->scene();
-            const bool busy = s && s->status().busy;
-            // Idle: sleep until input or a worker's wake-up; busy: about 60 frames per second
-            // without spinning a core that the workers need.
-            if (screenshot)
+            const SceneStatus before = s ? s->status() : SceneStatus{};
+            const bool busy = before.busy;
+            // Busy: about 60 frames per second without spinning a core that the workers
+            // need; their wake-ups (a render's come with every finished tile) do not make
+            // more frames. Idle: sleep until input or a wake-up. A screenshot waits only
+            // while work runs, as the user's window does.
+            if (busy) {
+                const Clock::time_point next = last + std::chrono::microseconds(1000000 / 60);
+                for (Clock::time_point now = Clock::now(); now < next; now = Clock::now())
+                    glfwWaitEventsTimeout(seconds_between(now, next));
                 glfwPollEvents();
-            else if (busy)
-                glfwWaitEventsTimeout(1.0 / 60.0);
-            else
+            } else if (screenshot) {
+                glfwPollEvents();
+            } else {
                 glfwWaitEventsTimeout(0.5);
+            }
 
             const Clock::time_point now = Clock::now();
             const double frame_seconds = seconds_between(last, now);
@@ -519,6 +526,10 @@ ViewerReport run_viewer(const ViewerOptions& options)
             if (busy) {
                 ++report.busy_frames;
                 report.busy_seconds += frame_seconds;
+            }
+            if (busy && before.progress >= 0.0f) {
+                ++report.progress_frames;
+                report.progress_seconds += frame_seconds;
             }
 
             if (screenshot) {

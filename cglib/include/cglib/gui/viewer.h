@@ -41,6 +41,8 @@ struct ViewerReport {
     long frames = 0;                     ///< frames drawn
     long busy_frames = 0;                ///< ... of which while a scene worked in the background
     double busy_seconds = 0.0;           ///< time spent in those
+    long progress_frames = 0;            ///< ... of which while that work reported progress (a render)
+    double progress_seconds = 0.0;       ///< time spent in those
     int framebuffer_width = 0, framebuffer_height = 0;
     int picture_width = 0;                        ///< the picture area: the framebuffer's left part
     std::map<std::string, std::size_t> scene_memory; ///< bytes each scene held at the end
