@@ -28,14 +28,26 @@ target_include_directories(cglib PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cglib
   PUBLIC glm::glm Threads::Threads
-  PRIVATE PkgConfig::OIIO TinyGLTF::TinyGLTF $<BUILD_INTERFACE:cglib_warnings>)
+  PRIVATE TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:cglib_warnings>)
 target_compile_features(cglib PUBLIC cxx_std_17)
-# OpenImageIO brings some 250 shared libraries, and loading them costs a quarter of a
-# second at every start. Programs that never read or write an image file (most test
-# programs) then do not load it at all.
+# Programs link only the shared libraries they use.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
   target_link_options(cglib INTERFACE "LINKER:--as-needed")
 endif()
+
+# OpenImageIO brings some 260 shared libraries, and loading them costs about half a second.
+# Image files are read and written by this module, which cglib loads on the first image
+# file (src/image_io.cpp): a program starts without it, the viewer shows its window first.
+# It lies beside libcglib.a, in the build tree and installed.
+add_library(cglib_image_io MODULE src/image_io_oiio.cpp)
+target_link_libraries(cglib_image_io PRIVATE PkgConfig::OIIO cglib_warnings)
+set_target_properties(cglib_image_io PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_dependencies(cglib cglib_image_io)
+file(RELATIVE_PATH cglib_lib_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_property(SOURCE src/image_io.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  CGLIB_IMAGE_IO_BUILD_PATH="$<TARGET_FILE:cglib_image_io>" CGLIB_IMAGE_IO_FROM_BINDIR="${cglib_lib_from_bin}")
+# Programs built against the installed package find the module by their run path.
+target_link_options(cglib INTERFACE "$<INSTALL_INTERFACE:LINKER:-rpath,$<INSTALL_PREFIX>/${CMAKE_INSTALL_LIBDIR}>")
 # The source tree is the last place asset_paths.cpp looks for assets/.
 set_source_files_properties(src/asset_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS CGLIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -63,6 +75,7 @@ if(CGLIB_INSTALL)
   include(CMakePackageConfigHelpers)
   install(TARGETS cglib EXPORT cglibTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(TARGETS cglib_image_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY include/cglib DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(EXPORT cglibTargets NAMESPACE cglib:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cglib)
   configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/cglibConfig.cmake.in

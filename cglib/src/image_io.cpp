@@ -1,12 +1,15 @@
-// Image::load and Image::save: OpenImageIO for most formats, cglib's own PFM code for .pfm.
+// Image::load and Image::save: OpenImageIO for most formats, through the module
+// libcglib_image_io.so that is loaded on first use (image_io_module.h); cglib's own PFM
+// code for .pfm.
 #include <cglib/core/image.h>
 
 #include <cglib/core/atomic_file.h>
 #include <cglib/core/pfm.h>
 #include <cglib/core/srgb8.h>
 
-#include <OpenImageIO/imageio.h>
+#include "image_io_module.h"
 
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -37,20 +40,48 @@ std::string lower_extension(const std::string& path)
     return ext;
 }
 
-bool is_integer_format(OIIO::TypeDesc type)
+// The module, loaded once. It is looked for beside the running program as installed
+// (bin/ and lib/), where this build made it, and then by the dynamic linker (the library
+// path, and the run path the installed package gives the programs that link cglib).
+struct LoadedModule {
+    const cglib::image_io_module::Functions* functions = nullptr;
+    std::string problem; // why it is missing
+};
+
+LoadedModule load_module()
 {
-    return type.basetype != OIIO::TypeDesc::FLOAT && type.basetype != OIIO::TypeDesc::HALF &&
-           type.basetype != OIIO::TypeDesc::DOUBLE;
+    std::vector<std::string> candidates;
+    std::error_code error;
+    const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (!error)
+        candidates.push_back((program.parent_path() / CGLIB_IMAGE_IO_FROM_BINDIR / CGLIB_IMAGE_IO_FILE).string());
+    candidates.push_back(CGLIB_IMAGE_IO_BUILD_PATH);
+    candidates.push_back(CGLIB_IMAGE_IO_FILE);
+    std::string problem;
+    for (const std::string& candidate : candidates) {
+        const bool bare_name = candidate.find('/') == std::string::npos;
+        if (!bare_name && !std::filesystem::exists(candidate, error))
+            continue;
+        void* module = ::dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
+        void* entry = module ? ::dlsym(module, CGLIB_IMAGE_IO_ENTRY) : nullptr;
+        if (entry)
+            return {reinterpret_cast<const cglib::image_io_module::Functions* (*)()>(entry)(), {}};
+        if (module || !bare_name) // a file that is there but does not load says why
+            problem = ::dlerror();
+    }
+    return {nullptr, problem};
 }
 
-// OpenImageIO keeps an error per thread; fetch it so the loader's own words reach the user.
-std::string oiio_error(const std::string& fallback)
+// The module, or an error naming the file `path` and what could not be done with it.
+const cglib::image_io_module::Functions& image_io(const std::string& path, const std::string& action)
 {
-    std::string text = OIIO::geterror();
-    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
-        text.pop_back();
-    std::replace(text.begin(), text.end(), '\n', ' ');
-    return text.empty() ? fallback : text;
+    static const LoadedModule module = load_module();
+    if (!module.functions)
+        fail(path, action + ": " + (module.problem.empty()
+                                        ? "the module " CGLIB_IMAGE_IO_FILE " (OpenImageIO) is not beside the program, "
+                                          "in " CGLIB_IMAGE_IO_BUILD_PATH " or on the library path"
+                                        : module.problem));
+    return *module.functions;
 }
 
 // libpng, inside OpenImageIO's PNG reader, prints its error text straight to stderr and
@@ -102,31 +133,17 @@ Image Image::load(const std::string& path)
     if (lower_extension(path) == ".pfm")
         return cglib::read_pfm(path);
 
-    const SilencedStderr silenced;
-    // PNG and TGA store colour unassociated with alpha; without this OpenImageIO would
-    // multiply colour by alpha while reading, so a save and a load would not meet.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto input = OIIO::ImageInput::open(path, &config);
-    if (!input)
-        fail(path, "cannot read image: " + oiio_error("unknown format"));
-    const OIIO::ImageSpec spec = input->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        fail(path, "image has no pixels (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ")");
-    if (static_cast<long long>(spec.width) * spec.height > max_pixels)
-        fail(path, "image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                       " pixels exceeds the limit of 2^28 pixels");
-
-    const int channels = spec.nchannels;
-    std::vector<float> data(static_cast<size_t>(spec.width) * spec.height * channels);
-    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data())) {
-        std::string problem = input->geterror();
-        std::replace(problem.begin(), problem.end(), '\n', ' ');
-        fail(path, "cannot read pixels: " + (problem.empty() ? oiio_error("unknown error") : problem));
+    const cglib::image_io_module::Functions& io = image_io(path, "cannot read image");
+    cglib::image_io_module::Pixels spec;
+    {
+        const SilencedStderr silenced;
+        if (const std::string problem = io.read(path, max_pixels, spec); !problem.empty())
+            fail(path, problem);
     }
-    input->close();
+    const std::vector<float>& data = spec.data;
 
-    const bool srgb = is_integer_format(spec.format);
+    const int channels = spec.channels;
+    const bool srgb = spec.integer_format;
     const int alpha = spec.alpha_channel >= 0 ? spec.alpha_channel : (channels == 2 || channels >= 4 ? channels - 1 : -1);
     Image image(spec.width, spec.height);
     for (size_t i = 0; i < image.m_pixels.size(); ++i) {
@@ -156,21 +173,14 @@ void Image::save(const std::string& path) const
         return;
     }
 
-    auto output = OIIO::ImageOutput::create(path);
-    if (!output)
-        fail(path, "cannot write this format: " + oiio_error("unknown extension"));
+    const cglib::image_io_module::Functions& io = image_io(path, "cannot write image");
+    if (const std::string problem = io.check_writable(path); !problem.empty())
+        fail(path, problem);
     // 8-bit formats hold sRGB; JPEG and HDR have no alpha channel.
     const bool eight_bit = ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tga" || ext == ".bmp";
     const bool has_alpha = !(ext == ".jpg" || ext == ".jpeg" || ext == ".hdr" || ext == ".bmp");
     const int channels = has_alpha ? 4 : 3;
 
-    OIIO::ImageSpec spec(m_width, m_height, channels, eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
-    if (has_alpha)
-        spec.alpha_channel = 3;
-    // The pixels are not premultiplied: without this OpenImageIO would divide colour by
-    // alpha before writing a PNG (a pixel of 124 at alpha 0.5 would be stored as 247).
-    if (eight_bit)
-        spec.attribute("oiio:UnassociatedAlpha", 1);
     std::vector<unsigned char> bytes;
     std::vector<float> floats;
     if (eight_bit) {
@@ -186,11 +196,9 @@ void Image::save(const std::string& path) const
     }
 
     cglib::write_atomically(path, [&](const std::string& temporary) {
-        if (!output->open(temporary, spec))
-            fail(path, "cannot create file: " + output->geterror());
-        const bool ok = eight_bit ? output->write_image(OIIO::TypeDesc::UINT8, bytes.data())
-                                  : output->write_image(OIIO::TypeDesc::FLOAT, floats.data());
-        if (!ok || !output->close())
-            fail(path, "cannot write pixels: " + output->geterror());
+        const void* pixels = eight_bit ? static_cast<const void*>(bytes.data()) : static_cast<const void*>(floats.data());
+        if (const std::string problem = io.write(path, temporary, m_width, m_height, channels, has_alpha, eight_bit, pixels);
+            !problem.empty())
+            fail(path, problem);
     });
 }
