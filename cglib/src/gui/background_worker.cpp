@@ -17,8 +17,9 @@ namespace {
 // The jobs' threads, and the threads they start (a render's), run at a lower priority
 // than the UI thread: when they want every core, the UI still gets its frames (a frame of
 // the BVH scene costs Mesa's software renderer some 13 ms of CPU). Linux keeps a nice
-// value per thread, and new threads inherit it.
-constexpr int background_niceness = 10; // added to the UI thread's
+// value per thread, and new threads inherit it. Five levels give the UI thread three times
+// a worker's share of a core without starving the render beside other programs.
+constexpr int background_niceness = 5; // added to the UI thread's
 
 void lower_this_threads_priority()
 {
