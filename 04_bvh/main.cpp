@@ -87,6 +87,7 @@ struct Options {
     std::string spectrum; // empty: the shipped assets/mystery.pfm
     FourierMethod method = FourierMethod::DFT;
     std::string screenshot; // the viewer: save the framebuffer here and exit
+    long frames = 0;        // the viewer: close after this many frames (0: when the user does)
     std::string input;      // the viewer: the scene's input file
     std::optional<double> decades; // the viewer: the Fourier amplitude's scale
 };
@@ -144,7 +145,8 @@ const char* const usage_text =
     "                        Fourier the spectrum (as --spectrum)\n"
     "  --decades D           Fourier amplitude: decades from white to black (default 5)\n"
     "  --screenshot FILE     render until the picture is complete, save the window as PNG\n"
-    "                        FILE (top row first) and exit; needs --scene\n";
+    "                        FILE (top row first) and exit; needs --scene\n"
+    "  --frames N            close the viewer after N frames (start-up benchmarks)\n";
 
 int parse_int(const std::string& flag, const std::string& text)
 {
@@ -235,6 +237,11 @@ Options parse_command_line(int argc, char** argv)
         {"--kernel-size", [&](const std::string& v) { options.kernel_size = parse_int("--kernel-size", v); }},
         {"--wrap", [&](const std::string& v) { options.wrap = parse_wrap(v); }},
         {"--screenshot", [&](const std::string& v) { options.screenshot = v; }},
+        {"--frames", [&](const std::string& v) {
+             options.frames = parse_int("--frames", v);
+             if (options.frames < 1)
+                 throw UsageError("--frames expects a count >= 1, got '" + v + "'");
+         }},
         {"--input", [&](const std::string& v) { options.input = v; }},
         {"--decades", [&](const std::string& v) {
              options.decades = parse_float("--decades", v);
@@ -314,8 +321,8 @@ Options parse_command_line(int argc, char** argv)
     }
 
     const bool batch = options.gauss || options.fourier || options.bvh;
-    if (batch && (!options.screenshot.empty() || !options.input.empty() || options.decades))
-        throw UsageError("--screenshot, --input and --decades are for the viewer, which runs without a job");
+    if (batch && (!options.screenshot.empty() || !options.input.empty() || options.decades || options.frames))
+        throw UsageError("--screenshot, --input, --decades and --frames are for the viewer, which runs without a job");
     if (options.kernel_size && !options.sigma)
         throw UsageError("--kernel-size needs --sigma");
     if (options.sigma) {
@@ -597,6 +604,7 @@ int run_viewer(const Options& options)
     viewer.scene = options.scene;
     viewer.image = options.image;
     viewer.screenshot = options.screenshot;
+    viewer.frame_limit = options.frames;
     if (!options.input.empty() && options.scene.empty())
         throw UsageError("--input needs --scene: it is that scene's input file");
     viewer.gauss.image_path = options.scene == "Gauss" ? options.input : "";

@@ -1,5 +1,5 @@
-// The viewer's numbers: time from start to the first frame, frames per second of the UI
-// while the BVH scene renders, and the memory each scene holds once its picture is shown.
+// The viewer's numbers: time from launching cg to its first frame, frames per second of the
+// UI while the BVH scene renders, and the memory each scene holds once its picture is shown.
 // Needs a display: run it under  xvfb-run -a -s "-screen 0 1600x1000x24" build/bench/viewer_bench
 // Times are manual (one viewer run per iteration); the counters carry the other numbers.
 #include <cglib/gui/viewer.h>
@@ -11,6 +11,11 @@
 #include <filesystem>
 #include <string>
 
+#include <spawn.h>
+#include <sys/wait.h>
+
+extern char** environ;
+
 namespace {
 
 std::string scratch_png(const char* name)
@@ -18,7 +23,30 @@ std::string scratch_png(const char* name)
     return (std::filesystem::temp_directory_path() / (std::string("cglib_viewer_bench_") + name + ".png")).string();
 }
 
-// `cg` as a user starts it: no scene chosen, one frame.
+// `cg` as a user starts it, from the launch of the process (loading its shared libraries
+// included) until it has closed again after its first frame: a bound from above, as it
+// also holds closing the window, some 15 ms.
+void BM_LaunchToFirstFrame(benchmark::State& state)
+{
+    for (auto _ : state) {
+        char program[] = CGLIB_CG_PROGRAM;
+        char frames[] = "--frames";
+        char one[] = "1";
+        char* argv[] = {program, frames, one, nullptr};
+        const auto start = std::chrono::steady_clock::now();
+        pid_t child = 0;
+        int status = 0;
+        if (posix_spawn(&child, program, nullptr, nullptr, argv, environ) != 0 || waitpid(child, &status, 0) != child ||
+            !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+            state.SkipWithError("cg --frames 1 failed");
+            break;
+        }
+        state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+}
+BENCHMARK(BM_LaunchToFirstFrame)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// Inside the process: from run_viewer's start, no scene chosen, one frame.
 void BM_TimeToFirstFrame(benchmark::State& state)
 {
     for (auto _ : state) {
