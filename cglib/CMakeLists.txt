@@ -9,6 +9,7 @@ add_library(cglib STATIC
   src/camera.cpp
   src/colormap.cpp
   src/complex_image.cpp
+  src/cpu_dispatch.cpp
   src/fft.cpp
   src/heatmap.cpp
   src/image.cpp
