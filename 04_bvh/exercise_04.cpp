@@ -16,6 +16,7 @@
 // (Instructors: this is the reference solution. tools/make_skeleton makes the students'
 // file from it: it drops what stands between the BEGIN SOLUTION and END SOLUTION lines,
 // and keeps the text after "SKELETON:" in their place.)
+#include <cglib/core/cpu_dispatch.h>
 #include <cglib/core/discrete_fourier_2d.h>
 #include <cglib/core/image.h>
 #include <cglib/core/kernel_arguments.h>
@@ -24,7 +25,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -93,7 +93,7 @@ std::vector<float> Image::create_gaussian_kernel_2d(int kernel_size, float sigma
 // BEGIN SOLUTION
 namespace {
 
-// How the filters are organised, for speed: the image is cut into vertical strips of
+// How the 2D filter is organised, for speed: the image is cut into vertical strips of
 // `strip_width` columns, and each thread filters whole strips. Within a strip, blocks of
 // `block_pixels` output pixels are summed together: their sums stay in registers while the
 // kernel is walked, and the compiler turns the loop over them into vector instructions.
@@ -119,21 +119,6 @@ void add_row_taps(float (&acc)[channels * Block], const float* weights, int taps
     for (int i = 0; i < taps; ++i) {
         const float w = weights[i];
         const float* s = floats(source + i);
-        for (int c = 0; c < channels * Block; ++c)
-            acc[c] += w * s[c];
-    }
-}
-
-// acc[c] += sum_j weights[j] * rows[j][x][c]; a null row stands for zeros (ZERO wrap mode).
-template <int Block>
-void add_column_taps(float (&acc)[channels * Block], const float* weights, const std::vector<const glm::vec4*>& rows,
-                     int x)
-{
-    for (size_t j = 0; j < rows.size(); ++j) {
-        if (!rows[j])
-            continue;
-        const float w = weights[j];
-        const float* s = floats(rows[j] + x);
         for (int c = 0; c < channels * Block; ++c)
             acc[c] += w * s[c];
     }
@@ -211,6 +196,145 @@ int strip_count(int width)
     return (width + strip_width - 1) / strip_width;
 }
 
+// ---- the separable filter ---------------------------------------------------------------
+//
+// Both passes compute the same thing, a weighted sum of `taps` rows of pixels,
+//   out[x] = sum_t weights[t] * rows[t][x],
+// where horizontally rows[t] is the source row moved right by t pixels, and vertically the
+// horizontal results of the rows t - radius above and below the output row. It is cheap per
+// pixel (2 * taps multiply-adds), so the time goes to how fast the multiply-adds issue and
+// how often each pixel travels through memory: the image is cut into strips of
+// `separable_strip_width` columns, and each strip is filtered row by row, horizontally into
+// a buffer of the last `taps` rows (9 KB for 9 taps), which stays in the cache, and
+// vertically from there into the result. The source is read about once (the strips overlap
+// by the kernel's radius), the result written once, and no intermediate image is made.
+//
+// The sums of a block of pixels stay in registers while the taps are walked. They are
+// independent of each other, so the CPU works on all of them at once instead of waiting
+// for each multiply-add to finish (4 cycles) before starting the next one of the same sum.
+// Every output value adds its terms in the same order, whatever the strip and the thread.
+constexpr int separable_strip_width = 64;
+
+// Writes the `Block` pixels of `out` starting at pixel x (see weighted_sum).
+template <int Block>
+CGLIB_ALWAYS_INLINE void weighted_sum_block(const float* weights, const glm::vec4* const* rows, int taps, int x,
+                                            glm::vec4* out)
+{
+    // The first tap sets the sums (a kernel has at least one), instead of adding to zeros.
+    float acc[channels * Block];
+    const float* first = floats(rows[0] + x);
+#pragma GCC unroll 64
+    for (int c = 0; c < channels * Block; ++c)
+        acc[c] = weights[0] * first[c];
+    for (int t = 1; t < taps; ++t) {
+        const float w = weights[t];
+        const float* s = floats(rows[t] + x);
+        // Unrolled completely, so that the compiler sees one vector multiply-add per register
+        // of sums; otherwise GCC's -O3 may fuse pairs of taps into a loop over single floats.
+#pragma GCC unroll 64
+        for (int c = 0; c < channels * Block; ++c)
+            acc[c] += w * s[c];
+    }
+    float* o = &out[x].x;
+    for (int c = 0; c < channels * Block; ++c)
+        o[c] = acc[c];
+}
+
+// out[x] = sum_t weights[t] * rows[t][x] for x in [0, columns), in blocks of `Block` pixels
+// and single pixels for what is left over.
+template <int Block>
+CGLIB_ALWAYS_INLINE void weighted_sum(const float* weights, const glm::vec4* const* rows, int taps, int columns,
+                                      glm::vec4* out)
+{
+    int x = 0;
+    for (; x + Block <= columns; x += Block)
+        weighted_sum_block<Block>(weights, rows, taps, x, out);
+    for (; x < columns; ++x)
+        weighted_sum_block<1>(weights, rows, taps, x, out);
+}
+
+// The source row that row y reads under the wrap mode, or -1 where ZERO gives zeros.
+int wrapped_row(int y, int height, Image::WrapMode wrap_mode)
+{
+    if (y >= 0 && y < height)
+        return y;
+    if (wrap_mode == Image::ZERO)
+        return -1;
+    return wrap_mode == Image::CLAMP ? std::clamp(y, 0, height - 1) : ((y % height) + height) % height;
+}
+
+// Filters the columns [x0, x0 + columns) of `image` into `result`, `Block` pixels at a time.
+template <int Block>
+CGLIB_ALWAYS_INLINE void separable_strip(const Image& image, const std::vector<float>& kernel,
+                                         Image::WrapMode wrap_mode, int x0, int columns, Image& result)
+{
+    const int taps = static_cast<int>(kernel.size());
+    const int radius = taps / 2;
+    const int height = image.height();
+    const auto row_size = static_cast<size_t>(columns);
+
+    // The horizontal results of the last `taps` rows, row p in slot p % taps: all that the
+    // vertical pass of an output row reads.
+    std::vector<glm::vec4> recent(static_cast<size_t>(taps) * row_size);
+    // A source row with the wrap mode's border, for strips at the left and right edges
+    // (the others read the image itself).
+    const bool inside = x0 - radius >= 0 && x0 + columns + radius <= image.width();
+    std::vector<glm::vec4> padded(inside ? 0 : row_size + 2 * static_cast<size_t>(radius));
+    std::vector<const glm::vec4*> rows(static_cast<size_t>(taps));
+
+    // Row p of the horizontal pass filters source row p - radius (through the wrap mode);
+    // output row y needs rows y .. y + taps - 1, so it is done once row y + taps - 1 is.
+    for (int p = 0; p < height + 2 * radius; ++p) {
+        glm::vec4* horizontal = &recent[static_cast<size_t>(p % taps) * row_size];
+        const int source_y = wrapped_row(p - radius, height, wrap_mode);
+        if (source_y < 0) {
+            std::fill(horizontal, horizontal + row_size, glm::vec4(0.0f));
+        } else {
+            const glm::vec4* source = nullptr;
+            if (inside) {
+                source = &image.pixel(x0 - radius, source_y);
+            } else {
+                // getPixel only for the pixels outside the image; the rest is copied.
+                const int inside_begin = std::max(0, x0 - radius);
+                const int inside_end = std::min(image.width(), x0 + columns + radius);
+                for (int x = x0 - radius; x < inside_begin; ++x)
+                    padded[static_cast<size_t>(x - (x0 - radius))] = image.getPixel(x, source_y, wrap_mode);
+                std::copy(&image.pixel(inside_begin, source_y), &image.pixel(inside_end - 1, source_y) + 1,
+                          padded.begin() + (inside_begin - (x0 - radius)));
+                for (int x = inside_end; x < x0 + columns + radius; ++x)
+                    padded[static_cast<size_t>(x - (x0 - radius))] = image.getPixel(x, source_y, wrap_mode);
+                source = padded.data();
+            }
+            for (int t = 0; t < taps; ++t)
+                rows[static_cast<size_t>(t)] = source + t;
+            weighted_sum<Block>(kernel.data(), rows.data(), taps, columns, horizontal);
+        }
+
+        const int y = p - (taps - 1);
+        if (y < 0)
+            continue;
+        for (int t = 0; t < taps; ++t)
+            rows[static_cast<size_t>(t)] = &recent[static_cast<size_t>((y + t) % taps) * row_size];
+        weighted_sum<Block>(kernel.data(), rows.data(), taps, columns, &result.pixel(x0, y));
+    }
+}
+
+// The strip in two versions, for the CPUs with AVX2 and FMA and for all others (see
+// cglib/core/cpu_dispatch.h). A block of 16 pixels is 64 sums: 8 AVX2 registers of 8 floats,
+// enough independent work for both multiply-add units; with SSE2 registers of 4 floats 8
+// pixels fill 8 of the 16 registers, and 16 pixels would not fit.
+CGLIB_TARGET_AVX2_FMA void separable_strip_avx2(const Image& image, const std::vector<float>& kernel,
+                                                Image::WrapMode wrap_mode, int x0, int columns, Image& result)
+{
+    separable_strip<16>(image, kernel, wrap_mode, x0, columns, result);
+}
+
+void separable_strip_baseline(const Image& image, const std::vector<float>& kernel, Image::WrapMode wrap_mode,
+                              int x0, int columns, Image& result)
+{
+    separable_strip<8>(image, kernel, wrap_mode, x0, columns, result);
+}
+
 } // namespace
 // END SOLUTION
 
@@ -259,45 +383,19 @@ Image Image::filter_separable(const std::vector<float>& kernel, WrapMode wrap_mo
     cglib::check_kernel_1d(kernel); // an odd number of weights
     // BEGIN SOLUTION
     // SKELETON: return Image(width(), height());
-    const int kernel_size = static_cast<int>(kernel.size());
-    const int radius = kernel_size / 2;
     Image result(width(), height());
     if (empty())
         return result;
 
-    // The horizontal pass of a strip goes into a buffer of the strip's size (it stays in
-    // the cache), and the vertical pass reads it from there: no intermediate image.
-    cglib::parallel_for(0, strip_count(width()), [&](int strip_index) {
-        const int x0 = strip_index * strip_width;
-        const int columns = std::min(strip_width, width() - x0);
-        const PaddedStrip strip(*this, x0, columns, radius, wrap_mode);
-
-        // Not zero-filled first (new[] of glm::vec4 leaves it uninitialised): every value is
-        // written by the horizontal pass before the vertical pass reads it.
-        const std::unique_ptr<glm::vec4[]> horizontal(new glm::vec4[static_cast<size_t>(columns) * static_cast<size_t>(height())]);
-        std::vector<const glm::vec4*> horizontal_rows(static_cast<size_t>(height()));
-        for (int y = 0; y < height(); ++y) {
-            glm::vec4* out = horizontal.get() + static_cast<size_t>(y) * static_cast<size_t>(columns);
-            for_each_block(columns, [&](int x, auto block) {
-                constexpr int Block = decltype(block)::value;
-                float acc[channels * Block] = {};
-                add_row_taps<Block>(acc, kernel.data(), kernel_size, strip.rows[static_cast<size_t>(y)] + x);
-                store<Block>(acc, out + x);
-            });
-            horizontal_rows[static_cast<size_t>(y)] = out;
-        }
-
-        std::vector<const glm::vec4*> rows;
-        for (int y = 0; y < height(); ++y) {
-            kernel_rows(horizontal_rows, y, kernel_size, wrap_mode, rows);
-            glm::vec4* out = &result.pixel(x0, y);
-            for_each_block(columns, [&](int x, auto block) {
-                constexpr int Block = decltype(block)::value;
-                float acc[channels * Block] = {};
-                add_column_taps<Block>(acc, kernel.data(), rows, x);
-                store<Block>(acc, out + x);
-            });
-        }
+    const bool avx2 = cglib::cpu_has_avx2_fma();
+    const int strips = (width() + separable_strip_width - 1) / separable_strip_width;
+    cglib::parallel_for(0, strips, [&](int strip_index) {
+        const int x0 = strip_index * separable_strip_width;
+        const int columns = std::min(separable_strip_width, width() - x0);
+        if (avx2)
+            separable_strip_avx2(*this, kernel, wrap_mode, x0, columns, result);
+        else
+            separable_strip_baseline(*this, kernel, wrap_mode, x0, columns, result);
     });
     return result;
     // END SOLUTION
