@@ -100,6 +100,10 @@ cglib_add_test(complex_image_test complex_image_test.cpp)
 cglib_add_test(cli_fourier_test cli_fourier_test.cpp)
 cglib_add_test(gauss_kernel_test gauss_kernel_test.cpp)
 cglib_add_test(gauss_filter_test gauss_filter_test.cpp)
+# The filters once more with their baseline (SSE2) code, as on a CPU without AVX2 and FMA
+# (cglib/core/cpu_dispatch.h).
+gtest_discover_tests(gauss_filter_test TEST_PREFIX "Baseline." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT CGLIB_DISABLE_AVX2=1)
 cglib_add_skeleton_check(gauss_kernel_test)
 cglib_add_skeleton_check(gauss_filter_test)
 cglib_add_test(cli_gauss_test cli_gauss_test.cpp)
