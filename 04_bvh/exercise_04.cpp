@@ -236,6 +236,7 @@ CGLIB_ALWAYS_INLINE void weighted_sum_block(const float* weights, const glm::vec
             acc[c] += w * s[c];
     }
     float* o = &out[x].x;
+#pragma GCC unroll 64
     for (int c = 0; c < channels * Block; ++c)
         o[c] = acc[c];
 }
