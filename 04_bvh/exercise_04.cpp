@@ -200,8 +200,8 @@ int strip_count(int width)
 //
 // Both passes compute the same thing, a weighted sum of `taps` rows of pixels,
 //   out[x] = sum_t weights[t] * rows[t][x],
-// where horizontally rows[t] is the source row moved right by t pixels, and vertically the
-// horizontal results of the rows t - radius above and below the output row. It is cheap per
+// where horizontally rows[t] is the source row moved right by t pixels, and vertically, for
+// output row y, the horizontal result of row y + t - radius. It is cheap per
 // pixel (2 * taps multiply-adds), so the time goes to how fast the multiply-adds issue and
 // how often each pixel travels through memory: the image is cut into strips of
 // `separable_strip_width` columns, and each strip is filtered row by row, horizontally into
@@ -213,9 +213,18 @@ int strip_count(int width)
 // independent of each other, so the CPU works on all of them at once instead of waiting
 // for each multiply-add to finish (4 cycles) before starting the next one of the same sum.
 // Every output value adds its terms in the same order, whatever the strip and the thread.
+//
+// 64 columns: measured as fast as wider strips for 9 taps, and faster for 49 taps, whose
+// buffer of 49 rows grows with the strip's width.
 constexpr int separable_strip_width = 64;
 
 // Writes the `Block` pixels of `out` starting at pixel x (see weighted_sum).
+//
+// The loops over the block's floats are unrolled completely ("#pragma GCC unroll 64": 64
+// floats are the largest block, 16 pixels), so that the compiler sees one vector
+// instruction per register of sums and keeps the sums in registers. Left to itself, GCC's
+// -O3 fused pairs of taps into a loop over single floats, and copied the sums through the
+// stack to the output.
 template <int Block>
 CGLIB_ALWAYS_INLINE void weighted_sum_block(const float* weights, const glm::vec4* const* rows, int taps, int x,
                                             glm::vec4* out)
@@ -229,8 +238,6 @@ CGLIB_ALWAYS_INLINE void weighted_sum_block(const float* weights, const glm::vec
     for (int t = 1; t < taps; ++t) {
         const float w = weights[t];
         const float* s = floats(rows[t] + x);
-        // Unrolled completely, so that the compiler sees one vector multiply-add per register
-        // of sums; otherwise GCC's -O3 may fuse pairs of taps into a loop over single floats.
 #pragma GCC unroll 64
         for (int c = 0; c < channels * Block; ++c)
             acc[c] += w * s[c];
