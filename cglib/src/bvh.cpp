@@ -95,6 +95,12 @@ void BVH::check_triangle_indices() const
     }
 }
 
+void BVH::throw_not_a_triangle(int triangle) const
+{
+    throw std::out_of_range("BVH: " + std::to_string(triangle) + " is not a triangle number (the soup has " +
+                            std::to_string(m_triangle_centers.size()) + " triangles)");
+}
+
 void BVH::prepare_triangles()
 {
     const size_t count = m_soup->num_triangles();

@@ -174,13 +174,16 @@ private:
 
     void prepare_triangles();
     void check_triangle_indices() const;
+    // Inline and small, as it runs in the median split's comparisons: one unsigned
+    // comparison (a negative number converts to a huge one) and a call to the out-of-line
+    // throw.
     size_t checked(int triangle) const
     {
-        if (triangle < 0 || static_cast<size_t>(triangle) >= m_triangle_centers.size())
-            throw std::out_of_range("BVH: " + std::to_string(triangle) + " is not a triangle number (the soup has " +
-                                    std::to_string(m_triangle_centers.size()) + " triangles)");
+        if (static_cast<size_t>(triangle) >= m_triangle_centers.size())
+            throw_not_a_triangle(triangle);
         return static_cast<size_t>(triangle);
     }
+    [[noreturn]] void throw_not_a_triangle(int triangle) const;
     void build_sah(int node_idx, int depth);
     void compute_statistics();
     template <bool Counting, class LeafTest>
