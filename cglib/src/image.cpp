@@ -1,9 +1,8 @@
 #include <cglib/core/image.h>
 
-#include <sys/mman.h>
+#include <cglib/core/huge_pages.h>
 
 #include <cassert>
-#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -23,24 +22,6 @@ int clamp_coordinate(int c, int size)
     return c < 0 ? 0 : (c >= size ? size - 1 : c);
 }
 
-// Large pixel buffers are fresh memory from the kernel, and touching them costs one page
-// fault per 4 KiB page; for a 10 MB image that was a third of a 9x9 filter's time. Asking
-// for transparent huge pages (2 MiB) before the first touch makes that 512 times fewer.
-// A hint only: where the kernel declines, nothing changes.
-void advise_huge_pages(const void* data, size_t bytes)
-{
-#ifdef MADV_HUGEPAGE
-    constexpr std::uintptr_t huge_page = 2u << 20;
-    const auto begin = (reinterpret_cast<std::uintptr_t>(data) + huge_page - 1) & ~(huge_page - 1);
-    const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge_page - 1);
-    if (end > begin)
-        ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-    (void)data;
-    (void)bytes;
-#endif
-}
-
 } // namespace
 
 Image::Image(int width, int height)
@@ -55,7 +36,8 @@ Image::Image(int width, int height)
     m_width = width;
     m_height = height;
     m_pixels.reserve(static_cast<size_t>(count));
-    advise_huge_pages(m_pixels.data(), static_cast<size_t>(count) * sizeof(glm::vec4));
+    // Fresh memory: huge pages make its first touch 12 times cheaper (see huge_pages.h).
+    cglib::advise_huge_pages(m_pixels.data(), static_cast<size_t>(count) * sizeof(glm::vec4));
     m_pixels.assign(static_cast<size_t>(count), glm::vec4(0.0f));
 }
 
