@@ -601,15 +601,16 @@ int run_viewer(const Options& options)
 {
     cglib::set_thread_count(options.threads);
     cglib::gui::ViewerOptions viewer;
-    viewer.scene = options.scene;
-    viewer.image = options.image;
+    // Names in any letter case: "--scene bvh --image Shaded" is what a user types.
+    viewer.scene = cglib::gui::canonical_scene_name(options.scene);
+    viewer.image = cglib::gui::canonical_image_id(viewer.scene, options.image);
     viewer.screenshot = options.screenshot;
     viewer.frame_limit = options.frames;
     if (!options.input.empty() && options.scene.empty())
         throw UsageError("--input needs --scene: it is that scene's input file");
-    viewer.gauss.image_path = options.scene == "Gauss" ? options.input : "";
+    viewer.gauss.image_path = viewer.scene == "Gauss" ? options.input : "";
     viewer.gauss.wrap = options.wrap;
-    viewer.bvh.scene_path = options.scene == "BVH" ? options.input : "";
+    viewer.bvh.scene_path = viewer.scene == "BVH" ? options.input : "";
     viewer.bvh.config = options.bvh_config;
     viewer.bvh.exposure = options.exposure;
     viewer.bvh.threads = options.threads;
@@ -621,7 +622,7 @@ int run_viewer(const Options& options)
         const std::vector<float>& c = *options.camera;
         viewer.bvh.camera = cglib::gui::ViewCamera{{c[0], c[1], c[2]}, {c[3], c[4], c[5]}, {0.0f, 1.0f, 0.0f}, c[6]};
     }
-    viewer.fourier.spectrum_path = options.scene == "Fourier" && !options.input.empty() ? options.input : options.spectrum;
+    viewer.fourier.spectrum_path = viewer.scene == "Fourier" && !options.input.empty() ? options.input : options.spectrum;
     viewer.fourier.fast = options.method == FourierMethod::FFT;
     if (options.decades)
         viewer.fourier.amplitude_decades = *options.decades;

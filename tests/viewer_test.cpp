@@ -56,6 +56,14 @@ TEST(ViewerCommandLine, UnknownSceneIsAUsageError)
     EXPECT_NE(result.output.find("Gauss"), std::string::npos) << "the message should list the scenes: " << result.output;
 }
 
+TEST(ViewerCommandLine, SceneAndImageNamesInAnyLetterCaseAreAccepted)
+{
+    forget_display(); // accepted names get as far as opening a window: exit 1, not 2
+    const cglib_test::CommandResult result = cglib_test::run_cg("--scene bvh --image Shaded");
+    EXPECT_EQ(result.exit_code, 1) << result.output;
+    EXPECT_NE(result.output.find("cannot open the viewer"), std::string::npos) << result.output;
+}
+
 TEST(ViewerCommandLine, UnknownImageIsAUsageError)
 {
     forget_display();

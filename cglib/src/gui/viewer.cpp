@@ -14,6 +14,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -442,6 +443,36 @@ std::vector<std::string> viewer_scene_names()
     for (const SceneKind& kind : scene_kinds())
         names.push_back(kind.name);
     return names;
+}
+
+namespace {
+
+bool same_ignoring_case(const std::string& a, const std::string& b)
+{
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](unsigned char x, unsigned char y) {
+               return std::tolower(x) == std::tolower(y);
+           });
+}
+
+} // namespace
+
+std::string canonical_scene_name(const std::string& name)
+{
+    for (const SceneKind& kind : scene_kinds())
+        if (same_ignoring_case(name, kind.name))
+            return kind.name;
+    return name;
+}
+
+std::string canonical_image_id(const std::string& scene, const std::string& id)
+{
+    const SceneKind* kind = find_scene_kind(scene);
+    if (!kind)
+        return id;
+    for (const std::string& candidate : kind->image_ids())
+        if (same_ignoring_case(id, candidate))
+            return candidate;
+    return id;
 }
 
 std::vector<std::string> viewer_image_ids(const std::string& scene)

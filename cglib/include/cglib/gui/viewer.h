@@ -54,6 +54,14 @@ std::vector<std::string> viewer_scene_names();
 /// unknown scene name.
 std::vector<std::string> viewer_image_ids(const std::string& scene);
 
+/// The scene name as the *Scene* selector spells it, for a name in any letter case
+/// ("bvh" gives "BVH"); a name that is no scene's comes back unchanged.
+std::string canonical_scene_name(const std::string& name);
+/// The image id of `scene` (a canonical scene name) spelled as `viewer_image_ids` gives it,
+/// for an id in any letter case ("Shaded" gives "shaded"); anything else comes back
+/// unchanged.
+std::string canonical_image_id(const std::string& scene, const std::string& id);
+
 /// Throws `std::invalid_argument` naming the value when `options` names an unknown scene
 /// or image, or asks for a screenshot without a scene.
 void check_viewer_options(const ViewerOptions& options);
