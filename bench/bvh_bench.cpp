@@ -13,12 +13,11 @@
 #include <glm/trigonometric.hpp>
 
 #ifdef CGLIB_HAVE_EMBREE
-#include <embree3/rtcore.h>
+#include "embree_scene.h"
 #endif
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <memory>
 #include <random>
@@ -180,40 +179,10 @@ void BM_Occluded(benchmark::State& state, const std::vector<Ray>* rays, BvhConfi
 
 #ifdef CGLIB_HAVE_EMBREE
 
-struct EmbreeScene {
-    RTCDevice device = nullptr;
-    RTCScene scene = nullptr;
-    ~EmbreeScene()
-    {
-        if (scene)
-            rtcReleaseScene(scene);
-        if (device)
-            rtcReleaseDevice(device);
-    }
-};
-
-// Embree on one thread, the same triangles as an indexed mesh with indices 0, 1, 2, ...
+// Embree with one build thread, as cglib's builders have.
 std::unique_ptr<EmbreeScene> build_embree(const TriangleSoup& soup)
 {
-    auto result = std::make_unique<EmbreeScene>();
-    result->device = rtcNewDevice("threads=1");
-    if (!result->device)
-        throw std::runtime_error("rtcNewDevice failed");
-    result->scene = rtcNewScene(result->device);
-    RTCGeometry geometry = rtcNewGeometry(result->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    const size_t triangles = soup.num_triangles();
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                                 RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * triangles));
-    std::memcpy(vertices, soup.vertices.data(), 3 * triangles * sizeof(glm::vec3));
-    auto* indices = static_cast<unsigned*>(
-        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), triangles));
-    for (size_t i = 0; i < 3 * triangles; ++i)
-        indices[i] = unsigned(i);
-    rtcCommitGeometry(geometry);
-    rtcAttachGeometry(result->scene, geometry);
-    rtcReleaseGeometry(geometry);
-    rtcCommitScene(result->scene);
-    return result;
+    return std::make_unique<EmbreeScene>(soup, "threads=1");
 }
 
 const EmbreeScene& embree()
@@ -240,21 +209,7 @@ void BM_EmbreeTrace(benchmark::State& state, const std::vector<Ray>* rays)
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
         for (const Ray& ray : *rays) {
-            RTCRayHit rh;
-            rh.ray.org_x = ray.origin.x;
-            rh.ray.org_y = ray.origin.y;
-            rh.ray.org_z = ray.origin.z;
-            rh.ray.dir_x = ray.direction.x;
-            rh.ray.dir_y = ray.direction.y;
-            rh.ray.dir_z = ray.direction.z;
-            rh.ray.tnear = ray.tmin;
-            rh.ray.tfar = ray.tmax;
-            rh.ray.time = 0.0f;
-            rh.ray.mask = ~0u;
-            rh.ray.id = 0;
-            rh.ray.flags = 0;
-            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-            rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+            RTCRayHit rh = embree_ray_hit(ray);
             rtcIntersect1(scene.scene, &context, &rh);
             hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
         }
@@ -272,21 +227,9 @@ void BM_EmbreeOccluded(benchmark::State& state, const std::vector<Ray>* rays)
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
         for (const Ray& r : *rays) {
-            RTCRay ray;
-            ray.org_x = r.origin.x;
-            ray.org_y = r.origin.y;
-            ray.org_z = r.origin.z;
-            ray.dir_x = r.direction.x;
-            ray.dir_y = r.direction.y;
-            ray.dir_z = r.direction.z;
-            ray.tnear = r.tmin;
-            ray.tfar = r.tmax;
-            ray.time = 0.0f;
-            ray.mask = ~0u;
-            ray.id = 0;
-            ray.flags = 0;
+            RTCRay ray = embree_ray(r);
             rtcOccluded1(scene.scene, &context, &ray);
-            hits += ray.tfar < 0.0f; // Embree sets tfar to -inf on a hit
+            hits += embree_occluded(ray);
         }
         benchmark::DoNotOptimize(hits);
     }

@@ -1,6 +1,7 @@
 // Frames per second of the Shaded mode on the hall at 1024x768: cglib's renderer with the
 // median and SAH builders on 1 and 2 threads, beside Embree 3 casting the same primary and
 // shadow rays with the same shading, tiles and threads (when libembree-dev is installed).
+#include <cglib/core/parallel.h>
 #include <cglib/rt/bvh.h>
 #include <cglib/rt/camera.h>
 #include <cglib/rt/renderer.h>
@@ -11,14 +12,13 @@
 #include <glm/glm.hpp>
 
 #ifdef CGLIB_HAVE_EMBREE
-#include <embree3/rtcore.h>
+#include "embree_scene.h"
 #endif
 
 #include <atomic>
 #include <map>
 #include <memory>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 namespace {
@@ -83,110 +83,57 @@ BENCHMARK(BM_ShadedHall)
 
 #ifdef CGLIB_HAVE_EMBREE
 
-// The hall in an Embree scene (default build quality, as applications use it).
-struct EmbreeHall {
-    RTCDevice device = nullptr;
-    RTCScene scene = nullptr;
-
-    EmbreeHall()
-    {
-        const TriangleSoup& soup = hall().soup;
-        device = rtcNewDevice(nullptr);
-        scene = rtcNewScene(device);
-        RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-            geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), soup.vertices.size()));
-        auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-            geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), soup.num_triangles()));
-        for (size_t i = 0; i < soup.vertices.size(); ++i) {
-            vertices[3 * i] = soup.vertices[i].x;
-            vertices[3 * i + 1] = soup.vertices[i].y;
-            vertices[3 * i + 2] = soup.vertices[i].z;
-            indices[i] = static_cast<unsigned>(i);
-        }
-        rtcCommitGeometry(geometry);
-        rtcAttachGeometry(scene, geometry);
-        rtcReleaseGeometry(geometry);
-        rtcCommitScene(scene);
-    }
-    ~EmbreeHall()
-    {
-        rtcReleaseScene(scene);
-        rtcReleaseDevice(device);
-    }
-};
-
 // One Shaded frame with Embree's rtcIntersect1 and rtcOccluded1 and cglib's shading, over
-// the same tiles and the same kind of thread pool as cglib's renderer. Returns the rays cast.
-std::int64_t embree_frame(const EmbreeHall& embree, const cglib::Camera& camera, int threads, Image& image)
+// the same tiles and threads as cglib's renderer. Returns the rays cast.
+std::int64_t embree_frame(const EmbreeScene& embree, const cglib::Camera& camera, int threads, Image& image)
 {
     const cglib::RenderSettings settings;
     const glm::vec3 light = glm::normalize(settings.light_direction);
     const TriangleSoup& soup = hall().soup;
     const std::vector<cglib::Tile> tiles = cglib::make_tiles(width, height, settings.tile_size);
-    std::atomic<size_t> next{0};
     std::atomic<std::int64_t> rays{0};
-    auto worker = [&] {
+    // One tile at a time on cglib's parallel_for, as cglib's renderer runs its tiles.
+    cglib::parallel_for(0, static_cast<int>(tiles.size()), threads, 1, [&](int t) {
         RTCIntersectContext context;
         rtcInitIntersectContext(&context);
-        std::int64_t my_rays = 0;
-        for (size_t t; (t = next.fetch_add(1)) < tiles.size();) {
-            const cglib::Tile& tile = tiles[t];
-            for (int y = tile.y0; y < tile.y1; ++y)
-                for (int x = tile.x0; x < tile.x1; ++x) {
-                    const Ray ray = camera.ray(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
-                    RTCRayHit hit{};
-                    hit.ray.org_x = ray.origin.x, hit.ray.org_y = ray.origin.y, hit.ray.org_z = ray.origin.z;
-                    hit.ray.dir_x = ray.direction.x, hit.ray.dir_y = ray.direction.y, hit.ray.dir_z = ray.direction.z;
-                    hit.ray.tnear = 0.0f;
-                    hit.ray.tfar = ray.tmax;
-                    hit.ray.mask = ~0u;
-                    hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-                    rtcIntersect1(embree.scene, &context, &hit);
-                    ++my_rays;
-                    glm::vec3 color = settings.background;
-                    if (hit.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
-                        Intersection isect;
-                        isect.t = hit.ray.tfar;
-                        isect.triangle = static_cast<int>(hit.hit.primID);
-                        isect.u = hit.hit.u;
-                        isect.v = hit.hit.v;
-                        const cglib::SurfacePoint surface = cglib::surface_point(soup, ray, isect);
-                        Ray shadow;
-                        bool lit = false;
-                        if (cglib::shadow_ray(surface, light, &shadow)) {
-                            RTCRay occlusion{};
-                            occlusion.org_x = shadow.origin.x, occlusion.org_y = shadow.origin.y;
-                            occlusion.org_z = shadow.origin.z;
-                            occlusion.dir_x = shadow.direction.x, occlusion.dir_y = shadow.direction.y;
-                            occlusion.dir_z = shadow.direction.z;
-                            occlusion.tnear = 0.0f;
-                            occlusion.tfar = shadow.tmax;
-                            occlusion.mask = ~0u;
-                            rtcOccluded1(embree.scene, &context, &occlusion);
-                            ++my_rays;
-                            lit = occlusion.tfar >= 0.0f; // Embree sets tfar to -inf when occluded
-                        }
-                        color = cglib::shade_diffuse(surface, light, settings.ambient, lit);
+        std::int64_t tile_rays = 0;
+        const cglib::Tile& tile = tiles[static_cast<size_t>(t)];
+        for (int y = tile.y0; y < tile.y1; ++y)
+            for (int x = tile.x0; x < tile.x1; ++x) {
+                const Ray ray = camera.ray(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
+                RTCRayHit hit = embree_ray_hit(ray);
+                rtcIntersect1(embree.scene, &context, &hit);
+                ++tile_rays;
+                glm::vec3 color = settings.background;
+                if (hit.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+                    Intersection isect;
+                    isect.t = hit.ray.tfar;
+                    isect.triangle = static_cast<int>(hit.hit.primID);
+                    isect.u = hit.hit.u;
+                    isect.v = hit.hit.v;
+                    const cglib::SurfacePoint surface = cglib::surface_point(soup, ray, isect);
+                    Ray shadow;
+                    bool lit = false;
+                    if (cglib::shadow_ray(surface, light, &shadow)) {
+                        RTCRay occlusion = embree_ray(shadow);
+                        rtcOccluded1(embree.scene, &context, &occlusion);
+                        ++tile_rays;
+                        lit = !embree_occluded(occlusion);
                     }
-                    image.pixel(x, y) = glm::vec4(color, 1.0f);
+                    color = cglib::shade_diffuse(surface, light, settings.ambient, lit);
                 }
-        }
-        rays += my_rays;
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t)
-        pool.emplace_back(worker);
-    worker();
-    for (std::thread& thread : pool)
-        thread.join();
+                image.pixel(x, y) = glm::vec4(color, 1.0f);
+            }
+        rays += tile_rays;
+    });
     return rays.load();
 }
 
 // Argument: threads.
 void BM_EmbreeShadedHall(benchmark::State& state)
 {
-    static const EmbreeHall embree;
+    // The hall at Embree's default settings, as applications use it.
+    static const EmbreeScene embree(hall().soup, nullptr);
     const cglib::Camera camera = hall_camera();
     Image image(width, height);
     std::int64_t rays = 0;
