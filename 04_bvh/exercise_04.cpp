@@ -170,16 +170,21 @@ struct PaddedStrip {
     }
 };
 
+// The source row that row y reads under the wrap mode, or -1 where ZERO gives zeros.
+int wrapped_row(int y, int height, Image::WrapMode wrap_mode)
+{
+    if (y >= 0 && y < height)
+        return y;
+    if (wrap_mode == Image::ZERO)
+        return -1;
+    return wrap_mode == Image::CLAMP ? std::clamp(y, 0, height - 1) : ((y % height) + height) % height;
+}
+
 // The row that kernel row offset `y` reads, or null where the ZERO wrap mode gives zeros.
 const glm::vec4* source_row(const std::vector<const glm::vec4*>& rows, int y, Image::WrapMode wrap_mode)
 {
-    const int height = static_cast<int>(rows.size());
-    if (y < 0 || y >= height) {
-        if (wrap_mode == Image::ZERO)
-            return nullptr;
-        y = wrap_mode == Image::CLAMP ? std::clamp(y, 0, height - 1) : ((y % height) + height) % height;
-    }
-    return rows[static_cast<size_t>(y)];
+    const int row = wrapped_row(y, static_cast<int>(rows.size()), wrap_mode);
+    return row < 0 ? nullptr : rows[static_cast<size_t>(row)];
 }
 
 // For output row y: the source rows of the kernel rows 0..kernel_size-1.
@@ -259,16 +264,6 @@ CGLIB_ALWAYS_INLINE void weighted_sum(const float* weights, const glm::vec4* con
         weighted_sum_block<Block>(weights, rows, taps, x, out);
     for (; x < columns; ++x)
         weighted_sum_block<1>(weights, rows, taps, x, out);
-}
-
-// The source row that row y reads under the wrap mode, or -1 where ZERO gives zeros.
-int wrapped_row(int y, int height, Image::WrapMode wrap_mode)
-{
-    if (y >= 0 && y < height)
-        return y;
-    if (wrap_mode == Image::ZERO)
-        return -1;
-    return wrap_mode == Image::CLAMP ? std::clamp(y, 0, height - 1) : ((y % height) + height) % height;
 }
 
 // Filters the columns [x0, x0 + columns) of `image` into `result`, `Block` pixels at a time.
