@@ -255,14 +255,11 @@ RenderStatistics Renderer::render(const Camera& camera, Frame& frame, RenderCont
         m_settings.mode == RenderMode::BvhIntersectionTime ? clock_overhead_microseconds() : 0.0;
     if (control)
         control->progress.reset(static_cast<std::int64_t>(tiles.size()));
-    const int wanted = m_settings.threads > 0 ? m_settings.threads : thread_count();
-    const int threads = std::max(1, std::min<int>(wanted, static_cast<int>(tiles.size())));
-
     // One tile at a time: tiles are coarse already, and a stop request is then seen
-    // within one tile's time.
+    // within one tile's time. Threads 0 means cglib::thread_count(), as for parallel_for.
     std::atomic<std::int64_t> rays{0};
     std::atomic<bool> stopped{false};
-    const int ran = parallel_for(0, static_cast<int>(tiles.size()), threads, 1, [&](int index) {
+    const int ran = parallel_for(0, static_cast<int>(tiles.size()), m_settings.threads, 1, [&](int index) {
         if (stopped.load(std::memory_order_relaxed))
             return;
         if (control && control->stop.load(std::memory_order_relaxed)) {

@@ -38,7 +38,8 @@ struct HugePageAllocator {
 
     T* allocate(std::size_t n)
     {
-        if (n > static_cast<std::size_t>(-1) / sizeof(T) - huge_page)
+        // n * sizeof(T) rounded up to whole huge pages must not wrap around.
+        if (n > (static_cast<std::size_t>(-1) - huge_page) / sizeof(T))
             throw std::bad_array_new_length();
         const std::size_t bytes = n * sizeof(T);
         if (bytes < threshold)
