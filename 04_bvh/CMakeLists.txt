@@ -1,23 +1,18 @@
-# The exercise: the students' file as its own library (so tests and cg share it and a
-# grader can swap it with CGLIB_EXERCISE_SOURCE), and the program cg.
+# The exercise: the students' file as its own library (so that tests and cg share it and a
+# grader can swap it with CGLIB_EXERCISE_SOURCE), and the program cg. Dependencies run one
+# way: the exercise uses cglib; cg links the job layer, the viewer and one exercise library.
 add_library(cglib_exercise STATIC ${CGLIB_EXERCISE_SOURCE})
 add_library(cglib::exercise ALIAS cglib_exercise)
 set_target_properties(cglib_exercise PROPERTIES EXPORT_NAME exercise)
 target_link_libraries(cglib_exercise PUBLIC cglib::cglib PRIVATE $<BUILD_INTERFACE:cglib_warnings>)
-# cglib's BVH constructor calls the sheet's build_bvh and intersect_recursive, which live in
-# the exercise file: the two static libraries need each other, and CMake repeats a cycle of
-# static libraries on the link line so that a program using only BVH links. Which exercise
-# library closes the cycle is the program's choice: the students' skeleton for the programs
-# that set CGLIB_LINK_SKELETON (the tests that must fail on it), the solution for all others.
-target_link_libraries(cglib PUBLIC
-  "$<BUILD_INTERFACE:$<IF:$<BOOL:$<TARGET_PROPERTY:CGLIB_LINK_SKELETON>>,cglib_exercise_skeleton,cglib_exercise>>"
-  "$<INSTALL_INTERFACE:cglib::exercise>")
 
 add_executable(cg main.cpp)
-target_link_libraries(cg PRIVATE cglib_exercise cglib_warnings)
+target_link_libraries(cg PRIVATE CLI11::CLI11 cglib_warnings)
 if(CGLIB_BUILD_VIEWER)
   target_link_libraries(cg PRIVATE cglib_viewer)
 endif()
+# The exercise after the job layer and the viewer on the link line: it defines what they call.
+target_link_libraries(cg PRIVATE cglib_jobs cglib_exercise)
 # The course's instructions run ./cg inside build/.
 set_target_properties(cg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

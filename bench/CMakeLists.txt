@@ -7,10 +7,11 @@ if(PkgConfig_FOUND)
   pkg_check_modules(FFTW3F QUIET IMPORTED_TARGET fftw3f)
 endif()
 
-# cglib_add_benchmark(NAME source...) builds benchmark program NAME.
+# cglib_add_benchmark(NAME source...) builds benchmark program NAME, with the job layer and
+# the exercise file (the reference solution is measured beside the peers).
 function(cglib_add_benchmark name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE cglib::exercise benchmark::benchmark cglib_warnings)
+  target_link_libraries(${name} PRIVATE benchmark::benchmark cglib_warnings)
   target_compile_definitions(${name} PRIVATE CGLIB_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 endfunction()
 
@@ -47,4 +48,12 @@ cglib_add_benchmark(bvh_bench bvh_bench.cpp)
 if(TARGET embree)
   target_link_libraries(bvh_bench PRIVATE embree)
   target_compile_definitions(bvh_bench PRIVATE CGLIB_HAVE_EMBREE)
+endif()
+
+# Last on each link line: the exercise defines what the job layer and the viewer call.
+foreach(bench gauss_bench fourier_bench render_bench scene_loader_bench bvh_bench)
+  target_link_libraries(${bench} PRIVATE cglib_jobs cglib::exercise)
+endforeach()
+if(CGLIB_BUILD_VIEWER)
+  target_link_libraries(viewer_bench PRIVATE cglib_jobs cglib::exercise)
 endif()

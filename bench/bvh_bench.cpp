@@ -5,8 +5,11 @@
 // thread) runs on the same triangles and rays in the same process.
 //
 //   bvh_bench [--scene FILE] [Google Benchmark flags]
+#include <cglib/jobs/bvh_job.h>
 #include <cglib/rt/bvh.h>
-#include <cglib/rt/scene.h>
+#include <cglib/rt/bvh_statistics.h>
+#include <cglib/rt/bvh_traversal.h>
+#include <cglib/rt/scene_file.h>
 
 #include <benchmark/benchmark.h>
 #include <glm/geometric.hpp>
@@ -20,6 +23,7 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -27,21 +31,27 @@
 
 namespace {
 
+using cglib::TriangleIntersector;
+using cglib::jobs::BvhBuildMethod;
+using cglib::jobs::BvhConfig;
+using cglib::jobs::BvhTraversal;
+
 std::string scene_path = CGLIB_ASSETS_DIR "/scenes/hall.glb";
 
 struct Workload {
-    Scene scene;
+    std::shared_ptr<const TriangleSoup> soup;
+    std::optional<cglib::CameraView> camera;
     std::vector<Ray> primary;
     std::vector<Ray> incoherent;
 };
 
 // 1024 x 768 pinhole rays through pixel centres from the scene's camera (or, for a file
 // without one, from outside the bounds looking at their centre).
-std::vector<Ray> primary_rays(const Scene& scene, glm::vec3 lo, glm::vec3 hi)
+std::vector<Ray> primary_rays(const std::optional<cglib::CameraView>& scene_camera, glm::vec3 lo, glm::vec3 hi)
 {
-    SceneCamera camera{};
-    if (scene.camera) {
-        camera = *scene.camera;
+    cglib::CameraView camera;
+    if (scene_camera) {
+        camera = *scene_camera;
     } else {
         camera.target = 0.5f * (lo + hi);
         camera.eye = camera.target + glm::vec3(0.0f, 0.25f, 1.0f) * glm::length(hi - lo);
@@ -90,20 +100,19 @@ const Workload& workload()
 {
     static const Workload w = [] {
         Workload result;
-        result.scene = cglib::load_scene(scene_path);
-        glm::vec3 lo(INFINITY), hi(-INFINITY);
-        for (const glm::vec3& v : result.scene.soup.vertices) {
-            lo = glm::min(lo, v);
-            hi = glm::max(hi, v);
-        }
-        result.primary = primary_rays(result.scene, lo, hi);
+        cglib::SceneFile scene = cglib::load_scene(scene_path);
+        glm::vec3 lo, hi;
+        cglib::jobs::soup_bounds(scene.soup, &lo, &hi);
+        result.camera = scene.camera;
+        result.soup = std::make_shared<const TriangleSoup>(std::move(scene.soup));
+        result.primary = primary_rays(result.camera, lo, hi);
         result.incoherent = incoherent_rays(lo, hi);
         return result;
     }();
     return w;
 }
 
-BvhConfig make_config(BvhBuilder builder, TriangleIntersector intersector, BvhTraversal traversal)
+BvhConfig make_config(BvhBuildMethod builder, TriangleIntersector intersector, BvhTraversal traversal)
 {
     BvhConfig config;
     config.builder = builder;
@@ -112,17 +121,15 @@ BvhConfig make_config(BvhBuilder builder, TriangleIntersector intersector, BvhTr
     return config;
 }
 
-// One BVH per builder, built once (intersector and traversal are query-time choices, but
-// they are fixed in the config: a copy of the tree with another config is cheap enough).
+// One BVH per builder and intersector, built once.
 const BVH& bvh_for(const BvhConfig& config)
 {
-    static std::vector<std::unique_ptr<BVH>> cache;
-    for (const auto& bvh : cache)
-        if (bvh->config().builder == config.builder && bvh->config().intersector == config.intersector &&
-            bvh->config().traversal == config.traversal)
+    static std::vector<std::pair<BvhConfig, std::shared_ptr<const BVH>>> cache;
+    for (const auto& [built, bvh] : cache)
+        if (built.builder == config.builder && built.intersector == config.intersector)
             return *bvh;
-    cache.push_back(std::make_unique<BVH>(workload().scene.soup, config));
-    return *cache.back();
+    cache.emplace_back(config, cglib::jobs::build_bvh(workload().soup, config));
+    return *cache.back().second;
 }
 
 void set_ray_counters(benchmark::State& state, size_t rays, size_t hits)
@@ -133,15 +140,16 @@ void set_ray_counters(benchmark::State& state, size_t rays, size_t hits)
     state.counters["hit%"] = 100.0 * double(hits) / double(rays);
 }
 
-void BM_Build(benchmark::State& state, BvhBuilder builder)
+void BM_Build(benchmark::State& state, BvhBuildMethod builder)
 {
-    const TriangleSoup& soup = workload().scene.soup;
-    BvhStatistics statistics;
+    const BvhConfig config = make_config(builder, TriangleIntersector::Watertight, BvhTraversal::Iterative);
+    std::shared_ptr<const BVH> bvh;
     for (auto _ : state) {
-        BVH bvh(soup, make_config(builder, TriangleIntersector::Watertight, BvhTraversal::Iterative));
-        benchmark::DoNotOptimize(bvh.nodes.data());
-        statistics = bvh.statistics();
+        bvh.reset(); // the last tree's memory goes first, as in the viewer
+        bvh = cglib::jobs::build_bvh(workload().soup, config);
+        benchmark::DoNotOptimize(bvh->nodes.data());
     }
+    const cglib::BvhStatistics statistics = cglib::bvh_statistics(*bvh);
     state.counters["triangles"] = statistics.triangles;
     state.counters["nodes"] = statistics.nodes;
     state.counters["depth"] = statistics.depth;
@@ -152,12 +160,13 @@ void BM_Build(benchmark::State& state, BvhBuilder builder)
 void BM_Trace(benchmark::State& state, const std::vector<Ray>* rays, BvhConfig config)
 {
     const BVH& bvh = bvh_for(config);
+    const auto nearest = cglib::jobs::bvh_queries(config).nearest;
     size_t hits = 0;
     for (auto _ : state) {
         hits = 0;
         for (const Ray& ray : *rays) {
             Intersection isect;
-            hits += bvh.intersect(ray, &isect);
+            hits += nearest(bvh, ray, &isect);
         }
         benchmark::DoNotOptimize(hits);
     }
@@ -171,7 +180,7 @@ void BM_Occluded(benchmark::State& state, const std::vector<Ray>* rays, BvhConfi
     for (auto _ : state) {
         hits = 0;
         for (const Ray& ray : *rays)
-            hits += bvh.occluded(ray);
+            hits += cglib::intersect_any(bvh, ray);
         benchmark::DoNotOptimize(hits);
     }
     set_ray_counters(state, rays->size(), hits);
@@ -187,13 +196,13 @@ std::unique_ptr<EmbreeScene> build_embree(const TriangleSoup& soup)
 
 const EmbreeScene& embree()
 {
-    static const std::unique_ptr<EmbreeScene> scene = build_embree(workload().scene.soup);
+    static const std::unique_ptr<EmbreeScene> scene = build_embree(*workload().soup);
     return *scene;
 }
 
 void BM_EmbreeBuild(benchmark::State& state)
 {
-    const TriangleSoup& soup = workload().scene.soup;
+    const TriangleSoup& soup = *workload().soup;
     for (auto _ : state) {
         auto scene = build_embree(soup);
         benchmark::DoNotOptimize(scene.get());
@@ -238,7 +247,7 @@ void BM_EmbreeOccluded(benchmark::State& state, const std::vector<Ray>* rays)
 
 #endif
 
-const char* name(BvhBuilder b) { return b == BvhBuilder::Median ? "median" : "SAH"; }
+const char* name(BvhBuildMethod b) { return b == BvhBuildMethod::Median ? "median" : "SAH"; }
 const char* name(TriangleIntersector i) { return i == TriangleIntersector::Watertight ? "watertight" : "MT"; }
 const char* name(BvhTraversal t) { return t == BvhTraversal::Iterative ? "iterative" : "recursive"; }
 
@@ -247,7 +256,7 @@ void register_benchmarks()
     // Every benchmark is a whole pass over its ray set or one build, so few iterations do.
     const Workload& w = workload();
     auto setup = [](benchmark::internal::Benchmark* b) { b->Unit(benchmark::kMillisecond)->MinTime(0.5); };
-    for (BvhBuilder builder : {BvhBuilder::Median, BvhBuilder::SAH})
+    for (BvhBuildMethod builder : {BvhBuildMethod::Median, BvhBuildMethod::SAH})
         setup(benchmark::RegisterBenchmark((std::string("build/") + name(builder)).c_str(), BM_Build, builder));
 #ifdef CGLIB_HAVE_EMBREE
     setup(benchmark::RegisterBenchmark("build/embree", BM_EmbreeBuild));
@@ -255,7 +264,7 @@ void register_benchmarks()
     const std::pair<const char*, const std::vector<Ray>*> sets[] = {{"primary", &w.primary},
                                                                     {"incoherent", &w.incoherent}};
     for (const auto& [set, rays] : sets) {
-        for (BvhBuilder builder : {BvhBuilder::Median, BvhBuilder::SAH})
+        for (BvhBuildMethod builder : {BvhBuildMethod::Median, BvhBuildMethod::SAH})
             for (TriangleIntersector intersector : {TriangleIntersector::Watertight, TriangleIntersector::MollerTrumbore})
                 for (BvhTraversal traversal : {BvhTraversal::Iterative, BvhTraversal::Recursive}) {
                     const std::string label = std::string("intersect/") + set + "/" + name(builder) + "/" +
@@ -268,7 +277,7 @@ void register_benchmarks()
 #endif
         setup(benchmark::RegisterBenchmark(
             (std::string("occluded/") + set + "/SAH/watertight").c_str(), BM_Occluded, rays,
-            make_config(BvhBuilder::SAH, TriangleIntersector::Watertight, BvhTraversal::Iterative)));
+            make_config(BvhBuildMethod::SAH, TriangleIntersector::Watertight, BvhTraversal::Iterative)));
 #ifdef CGLIB_HAVE_EMBREE
         setup(
             benchmark::RegisterBenchmark((std::string("occluded/") + set + "/embree").c_str(), BM_EmbreeOccluded, rays));

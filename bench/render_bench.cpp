@@ -2,10 +2,11 @@
 // median and SAH builders on 1 and 2 threads, beside Embree 3 casting the same primary and
 // shadow rays with the same shading, tiles and threads (when libembree-dev is installed).
 #include <cglib/core/parallel.h>
+#include <cglib/jobs/bvh_job.h>
 #include <cglib/rt/bvh.h>
 #include <cglib/rt/camera.h>
 #include <cglib/rt/renderer.h>
-#include <cglib/rt/scene.h>
+#include <cglib/rt/scene_file.h>
 #include <cglib/rt/shading.h>
 
 #include <benchmark/benchmark.h>
@@ -25,30 +26,36 @@ namespace {
 
 constexpr int width = 1024, height = 768;
 
-const Scene& hall()
+using cglib::jobs::BvhBuildMethod;
+
+const cglib::SceneFile& hall()
 {
-    static const Scene scene = cglib::load_scene(CGLIB_ASSETS_DIR "/scenes/hall.glb");
+    static const cglib::SceneFile scene = cglib::load_scene(CGLIB_ASSETS_DIR "/scenes/hall.glb");
     return scene;
 }
 
 cglib::Camera hall_camera()
 {
-    const Scene& scene = hall();
-    if (!scene.camera)
+    if (!hall().camera)
         throw std::runtime_error("hall.glb has no camera");
-    const SceneCamera& c = *scene.camera;
-    return cglib::Camera(c.eye, c.target, c.up, c.vertical_fov_degrees, width, height);
+    return cglib::Camera(*hall().camera, width, height);
 }
 
-const BVH& hall_bvh(BvhBuilder builder)
+// The framework's iterative traversal, over the tree of `builder`.
+cglib::jobs::BvhConfig config_of(BvhBuildMethod builder)
 {
-    static std::map<BvhBuilder, std::unique_ptr<BVH>> built;
-    std::unique_ptr<BVH>& bvh = built[builder];
-    if (!bvh) {
-        BvhConfig config;
-        config.builder = builder;
-        bvh = std::make_unique<BVH>(hall().soup, config);
-    }
+    cglib::jobs::BvhConfig config;
+    config.builder = builder;
+    config.traversal = cglib::jobs::BvhTraversal::Iterative;
+    return config;
+}
+
+const BVH& hall_bvh(BvhBuildMethod builder)
+{
+    static std::map<BvhBuildMethod, std::shared_ptr<const BVH>> built;
+    std::shared_ptr<const BVH>& bvh = built[builder];
+    if (!bvh)
+        bvh = cglib::jobs::build_bvh(std::make_shared<const TriangleSoup>(hall().soup), config_of(builder));
     return *bvh;
 }
 
@@ -64,7 +71,8 @@ void BM_ShadedHall(benchmark::State& state)
     cglib::RenderSettings settings;
     settings.mode = cglib::RenderMode::Shaded;
     settings.threads = static_cast<int>(state.range(1));
-    const cglib::Renderer renderer(hall_bvh(state.range(0) ? BvhBuilder::SAH : BvhBuilder::Median), settings);
+    const BvhBuildMethod builder = state.range(0) ? BvhBuildMethod::SAH : BvhBuildMethod::Median;
+    const cglib::Renderer renderer(hall_bvh(builder), cglib::jobs::bvh_queries(config_of(builder)), settings);
     const cglib::Camera camera = hall_camera();
     cglib::Frame frame;
     std::int64_t rays = 0;

@@ -4,7 +4,7 @@
 // the result costs at least: 24 MB of fresh memory).
 //
 //   build/bench/scene_loader_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
-#include <cglib/rt/scene.h>
+#include <cglib/rt/scene_file.h>
 
 #include <benchmark/benchmark.h>
 
@@ -27,7 +27,7 @@ void BM_LoadScene(benchmark::State& state, const std::string& name)
     const std::string path = scene_path(name);
     std::size_t triangles = 0;
     for (auto _ : state) {
-        const Scene scene = cglib::load_scene(path);
+        const cglib::SceneFile scene = cglib::load_scene(path);
         triangles = scene.soup.num_triangles();
         benchmark::DoNotOptimize(scene.soup.vertices.data());
     }

@@ -1,27 +1,30 @@
-# The cglib static library: everything of the framework except the students' exercise file.
+# The cglib static library: the framework. It never calls the sheet's functions (the
+# students' 04_bvh/exercise_04.cpp): those are handed to it, as BVH::Builder and BvhQueries,
+# by the job layer below.
 add_library(cglib STATIC
   src/asset_paths.cpp
   src/atomic_file.cpp
   src/bitmap_font.cpp
   src/bvh.cpp
-  src/bvh_sah.cpp
+  src/bvh_sah_builder.cpp
+  src/bvh_statistics.cpp
   src/bvh_traversal.cpp
   src/camera.cpp
   src/colormap.cpp
   src/complex_image.cpp
-  src/cpu_dispatch.cpp
   src/fft.cpp
   src/heatmap.cpp
-  src/huge_pages.cpp
   src/image.cpp
   src/image_io.cpp
   src/kernel_arguments.cpp
   src/parallel.cpp
   src/pfm.cpp
+  src/platform.cpp
   src/progress.cpp
   src/renderer.cpp
-  src/scene_loader.cpp
+  src/scene_file.cpp
   src/shading.cpp
+  src/spectrum_images.cpp
   src/srgb8.cpp
 )
 add_library(cglib::cglib ALIAS cglib)
@@ -55,8 +58,20 @@ set_source_files_properties(src/asset_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS CGLIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(cglib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The viewer is a library of its own: its scenes call the exercise's functions, which live
-# in cglib_exercise (04_bvh/CMakeLists.txt), built on top of cglib.
+# The job layer: each task's settings, defaults, inputs and checks, shared by cg's batch
+# mode and the viewer. It calls the sheet's functions, so a program links it together with
+# one exercise library (04_bvh/CMakeLists.txt): the solution, the skeleton or a submission.
+add_library(cglib_jobs STATIC
+  src/jobs/batch.cpp
+  src/jobs/bvh_job.cpp
+  src/jobs/fourier_job.cpp
+  src/jobs/gauss_job.cpp
+)
+add_library(cglib::jobs ALIAS cglib_jobs)
+set_target_properties(cglib_jobs PROPERTIES EXPORT_NAME jobs)
+target_link_libraries(cglib_jobs PUBLIC cglib PRIVATE $<BUILD_INTERFACE:cglib_warnings>)
+
+# The viewer, on top of the job layer (and, like it, linked with an exercise library).
 if(CGLIB_BUILD_VIEWER)
   add_library(cglib_viewer STATIC
     src/gui/background_worker.cpp
@@ -68,14 +83,14 @@ if(CGLIB_BUILD_VIEWER)
   )
   add_library(cglib::viewer ALIAS cglib_viewer)
   target_link_libraries(cglib_viewer
-    PUBLIC cglib_exercise
+    PUBLIC cglib_jobs
     PRIVATE glfw OpenGL::GL PkgConfig::IMGUI $<BUILD_INTERFACE:cglib_warnings>)
   target_compile_definitions(cglib_viewer PUBLIC CGLIB_HAVE_VIEWER)
 endif()
 
 if(CGLIB_INSTALL)
   include(CMakePackageConfigHelpers)
-  install(TARGETS cglib EXPORT cglibTargets
+  install(TARGETS cglib cglib_jobs EXPORT cglibTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(TARGETS cglib_image_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY include/cglib DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

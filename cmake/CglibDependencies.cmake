@@ -19,6 +19,7 @@ if(NOT OIIO_FOUND)
   message(FATAL_ERROR "cglib needs OpenImageIO; install it with: sudo apt-get install libopenimageio-dev")
 endif()
 cglib_require(TinyGLTF  "libtinygltf-dev")
+cglib_require(CLI11     "libcli11-dev")
 
 if(CGLIB_BUILD_TESTS)
   cglib_require(GTest "libgtest-dev")

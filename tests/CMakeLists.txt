@@ -14,19 +14,26 @@ target_compile_definitions(cglib_test_support PUBLIC
   CGLIB_CG_PATH="$<TARGET_FILE:cg>")
 target_link_libraries(cglib_test_support PUBLIC cglib::cglib GTest::gtest GTest::gtest_main cglib_warnings)
 
-# cglib_add_test(NAME source...) builds test program NAME against the exercise file and
-# registers each of its tests with ctest.
+# cglib_add_test(NAME source...) builds test program NAME of the framework alone and
+# registers each of its tests with ctest. cglib_add_exercise_test does the same for a
+# program that needs the sheet's functions: it links the job layer and the exercise file.
 function(cglib_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE cglib_test_support)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+function(cglib_add_exercise_test name)
   add_library(${name}_objects OBJECT ${ARGN})
-  target_link_libraries(${name}_objects PUBLIC cglib_test_support cglib::exercise)
+  target_link_libraries(${name}_objects PUBLIC cglib_test_support cglib_jobs)
   add_executable(${name} $<TARGET_OBJECTS:${name}_objects>)
-  target_link_libraries(${name} PRIVATE ${name}_objects)
+  # The exercise after the job layer on the link line: it defines what the jobs call.
+  target_link_libraries(${name} PRIVATE ${name}_objects cglib_jobs cglib::exercise)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-# cglib_add_skeleton_check(NAME) links test program NAME's objects with the students'
-# skeleton instead of the solution, and registers one test that passes when that program
-# runs to its end and reports failures: the tests can fail, and fail without crashing.
+# cglib_add_skeleton_check(NAME) links the objects of exercise test program NAME with the
+# students' skeleton instead of the solution, and registers one test that passes when that
+# program runs to its end and reports failures: the tests can fail, and fail without crashing.
 # A student's file or a submission has no solution markers: its "skeleton" is itself, and
 # there is nothing to check.
 file(STRINGS "${CGLIB_EXERCISE_SOURCE}" cglib_solution_markers REGEX "^[ \t]*// BEGIN SOLUTION")
@@ -35,8 +42,7 @@ function(cglib_add_skeleton_check name)
     return()
   endif()
   add_executable(${name}_on_skeleton $<TARGET_OBJECTS:${name}_objects>)
-  target_link_libraries(${name}_on_skeleton PRIVATE cglib_test_support cglib_exercise_skeleton)
-  set_target_properties(${name}_on_skeleton PROPERTIES CGLIB_LINK_SKELETON ON)
+  target_link_libraries(${name}_on_skeleton PRIVATE ${name}_objects cglib_jobs cglib_exercise_skeleton)
   add_test(NAME Skeleton.${name}FailsOnTheSkeleton
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${name}_on_skeleton>
       -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_test_failures.cmake)
@@ -44,7 +50,6 @@ endfunction()
 
 cglib_add_test(image_test image_test.cpp)
 cglib_add_test(srgb8_test srgb8_test.cpp)
-cglib_add_test(huge_pages_test huge_pages_test.cpp)
 cglib_add_test(parallel_test parallel_test.cpp)
 
 # The viewer's tests, label "viewer". Those in a real window run cg under xvfb-run, one
@@ -53,7 +58,7 @@ if(CGLIB_BUILD_VIEWER)
   function(cglib_add_viewer_test name)
     cmake_parse_arguments(VIEWER_TEST "" "" "SOURCES;PROPERTIES" ${ARGN})
     add_executable(${name} ${VIEWER_TEST_SOURCES})
-    target_link_libraries(${name} PRIVATE cglib_test_support cglib_viewer)
+    target_link_libraries(${name} PRIVATE cglib_test_support cglib_viewer cglib_jobs cglib::exercise)
     add_dependencies(${name} cg)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS viewer ${VIEWER_TEST_PROPERTIES})
   endfunction()
@@ -71,7 +76,8 @@ if(CGLIB_BUILD_VIEWER)
     target_compile_definitions(viewer_window_test PRIVATE CGLIB_XVFB_RUN="${CGLIB_XVFB_RUN}")
     # These run the viewer in their own process, so the whole program runs under xvfb-run.
     add_executable(viewer_shutdown_test viewer_shutdown_test.cpp)
-    target_link_libraries(viewer_shutdown_test PRIVATE cglib_viewer GTest::gtest GTest::gtest_main cglib_warnings)
+    target_link_libraries(viewer_shutdown_test PRIVATE cglib_viewer cglib_jobs cglib::exercise GTest::gtest
+                          GTest::gtest_main cglib_warnings)
     foreach(case ClosingWhileGaussFiltersReturns ClosingWhileBvhWorksReturns ClosingWhileRenderingSmallRoomReturns
                  ClosingWithoutASceneReturns)
       add_test(NAME ViewerShutdown.${case}
@@ -90,22 +96,18 @@ cglib_add_test(camera_test camera_test.cpp)
 cglib_add_test(colormap_test colormap_test.cpp)
 cglib_add_test(heatmap_test heatmap_test.cpp)
 cglib_add_test(progress_test progress_test.cpp)
-cglib_add_test(renderer_test renderer_test.cpp)
+cglib_add_exercise_test(renderer_test renderer_test.cpp)
 cglib_add_test(cli_bvh_test cli_bvh_test.cpp)
 cglib_add_test(scene_loader_test scene_loader_test.cpp)
 add_dependencies(scene_loader_test make_scenes)
-target_compile_definitions(scene_loader_test_objects PRIVATE CGLIB_MAKE_SCENES_PATH="$<TARGET_FILE:make_scenes>")
-cglib_add_test(fourier_test fourier_test.cpp)
+target_compile_definitions(scene_loader_test PRIVATE CGLIB_MAKE_SCENES_PATH="$<TARGET_FILE:make_scenes>")
+cglib_add_exercise_test(fourier_test fourier_test.cpp)
 cglib_add_skeleton_check(fourier_test)
 cglib_add_test(pfm_test pfm_test.cpp)
 cglib_add_test(complex_image_test complex_image_test.cpp)
-cglib_add_test(cli_fourier_test cli_fourier_test.cpp)
-cglib_add_test(gauss_kernel_test gauss_kernel_test.cpp)
-cglib_add_test(gauss_filter_test gauss_filter_test.cpp)
-# The filters once more with their baseline (SSE2) code, as on a CPU without AVX2 and FMA
-# (cglib/core/cpu_dispatch.h).
-gtest_discover_tests(gauss_filter_test TEST_PREFIX "Baseline." DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 300 ENVIRONMENT CGLIB_DISABLE_AVX2=1)
+cglib_add_exercise_test(cli_fourier_test cli_fourier_test.cpp)
+cglib_add_exercise_test(gauss_kernel_test gauss_kernel_test.cpp)
+cglib_add_exercise_test(gauss_filter_test gauss_filter_test.cpp)
 cglib_add_skeleton_check(gauss_kernel_test)
 cglib_add_skeleton_check(gauss_filter_test)
 cglib_add_test(cli_gauss_test cli_gauss_test.cpp)
@@ -123,9 +125,10 @@ if(CGLIB_INSTALL)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
   set_tests_properties(Install.AnotherProjectFindsAndLinksCglib PROPERTIES TIMEOUT 300)
 endif()
-cglib_add_test(bvh_traversal_test bvh_traversal_test.cpp)
+cglib_add_exercise_test(bvh_traversal_test bvh_traversal_test.cpp)
 cglib_add_skeleton_check(bvh_traversal_test)
-cglib_add_test(bvh_invariants_test bvh_invariants_test.cpp)
+cglib_add_exercise_test(bvh_invariants_test bvh_invariants_test.cpp)
 cglib_add_skeleton_check(bvh_invariants_test)
 cglib_add_test(aabb_test aabb_test.cpp)
 cglib_add_test(triangle_intersection_test triangle_intersection_test.cpp)
+cglib_add_test(batch_outputs_test batch_outputs_test.cpp)

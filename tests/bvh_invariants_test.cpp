@@ -2,9 +2,12 @@
 // (random, sphere, flat grid, 10,000 triangles with one centre, zero-area, huge, tiny and
 // far-off coordinates, NaN and infinite vertices, 0, 1, 8 and 9 triangles) and both
 // builders where it applies; a failure names the mesh, the builder and the node.
+#include "bvh_build.h"
 #include "bvh_meshes.h"
 
 #include <cglib/rt/bvh.h>
+#include <cglib/rt/bvh_statistics.h>
+#include <cglib/rt/bvh_traversal.h>
 
 #include <gtest/gtest.h>
 
@@ -84,7 +87,7 @@ std::vector<Built> configurations(bool median_only = false)
             continue;
         for (int leaf : {1, 4, 8}) {
             BvhConfig config;
-            config.builder = BvhBuilder::SAH;
+            config.builder = BvhBuildMethod::SAH;
             config.max_triangles_in_leaf = leaf;
             result.push_back({mesh.name + " (SAH, leaves <= " + std::to_string(leaf) + ")", &mesh.soup, config});
         }
@@ -149,7 +152,7 @@ std::string node_name(int n) { return "node " + std::to_string(n); }
 TEST(BvhInvariants, NodeBoxIsSmallestPaddedBoxOfItsTriangles)
 {
     for (const Built& b : configurations()) {
-        const BVH bvh(*b.soup, b.config);
+        const BVH bvh = make_bvh(*b.soup, b.config);
         for (size_t n = 0; n < bvh.nodes.size(); ++n) {
             const BVH::Node& node = bvh.nodes[n];
             AABB expected; // AABB::extend is checked on its own in aabb_test
@@ -170,7 +173,7 @@ TEST(BvhInvariants, NodeBoxIsSmallestPaddedBoxOfItsTriangles)
 TEST(BvhInvariants, InnerNodeHoldsExactlyItsChildrensTriangles)
 {
     for (const Built& b : configurations()) {
-        const BVH bvh(*b.soup, b.config);
+        const BVH bvh = make_bvh(*b.soup, b.config);
         ASSERT_TRUE(split_where_due(bvh, b));
         for (size_t n = 0; n < bvh.nodes.size(); ++n) {
             const BVH::Node& node = bvh.nodes[n];
@@ -190,7 +193,7 @@ TEST(BvhInvariants, InnerNodeHoldsExactlyItsChildrensTriangles)
 TEST(BvhInvariants, RootHoldsAllTriangles)
 {
     for (const Built& b : configurations()) {
-        const BVH bvh(*b.soup, b.config);
+        const BVH bvh = make_bvh(*b.soup, b.config);
         ASSERT_TRUE(split_where_due(bvh, b));
         if (b.soup->num_triangles() == 0) {
             EXPECT_TRUE(bvh.nodes.empty()) << b.name << ": no triangles, no nodes (no leaf may be empty)";
@@ -205,7 +208,7 @@ TEST(BvhInvariants, RootHoldsAllTriangles)
 TEST(BvhInvariants, ChildrenAreBothValidOrBothMinusOne)
 {
     for (const Built& b : configurations()) {
-        const BVH bvh(*b.soup, b.config);
+        const BVH bvh = make_bvh(*b.soup, b.config);
         ASSERT_TRUE(split_where_due(bvh, b));
         const int count = static_cast<int>(bvh.nodes.size());
         std::vector<int> parents(bvh.nodes.size(), 0);
@@ -227,7 +230,7 @@ TEST(BvhInvariants, ChildrenAreBothValidOrBothMinusOne)
 TEST(BvhInvariants, TriangleRangeIsContiguousInsideTheIndices)
 {
     for (const Built& b : configurations()) {
-        const BVH bvh(*b.soup, b.config);
+        const BVH bvh = make_bvh(*b.soup, b.config);
         ASSERT_TRUE(split_where_due(bvh, b));
         const long long size = static_cast<long long>(bvh.triangle_indices.size());
         for (size_t n = 0; n < bvh.nodes.size(); ++n) {
@@ -251,8 +254,8 @@ TEST(BvhInvariants, TriangleRangeIsContiguousInsideTheIndices)
 TEST(BvhInvariants, LeafHoldsAtMostMaxTriangles)
 {
     for (const Built& b : configurations()) {
-        const BVH bvh(*b.soup, b.config);
-        const int limit = b.config.builder == BvhBuilder::Median ? BVH::MAX_TRIANGLES_IN_LEAF
+        const BVH bvh = make_bvh(*b.soup, b.config);
+        const int limit = b.config.builder == BvhBuildMethod::Median ? BVH::MAX_TRIANGLES_IN_LEAF
                                                                  : b.config.max_triangles_in_leaf;
         for (size_t n = 0; n < bvh.nodes.size(); ++n)
             if (bvh.nodes[n].left < 0) {
@@ -264,7 +267,7 @@ TEST(BvhInvariants, LeafHoldsAtMostMaxTriangles)
 TEST(BvhInvariants, LeafHoldsAtLeastOneTriangle)
 {
     for (const Built& b : configurations()) {
-        const BVH bvh(*b.soup, b.config);
+        const BVH bvh = make_bvh(*b.soup, b.config);
         ASSERT_TRUE(split_where_due(bvh, b));
         for (size_t n = 0; n < bvh.nodes.size(); ++n)
             if (bvh.nodes[n].left < 0) {
@@ -278,7 +281,7 @@ TEST(BvhInvariants, MedianSplitsAlongXYZByDepth)
     // The children of an inner node at depth d are ordered along axis d % 3 (X at the
     // root): no centre of the left child lies after a centre of the right child there.
     for (const Built& b : configurations(true)) {
-        const BVH bvh(*b.soup, b.config);
+        const BVH bvh = make_bvh(*b.soup, b.config);
         ASSERT_TRUE(split_where_due(bvh, b));
         const std::vector<int> depth = node_depths(bvh);
         for (size_t n = 0; n < bvh.nodes.size(); ++n) {
@@ -304,7 +307,7 @@ TEST(BvhInvariants, MedianSplitsAlongXYZByDepth)
 TEST(BvhInvariants, MedianSplitPartsDifferByAtMostOne)
 {
     for (const Built& b : configurations(true)) {
-        const BVH bvh(*b.soup, b.config);
+        const BVH bvh = make_bvh(*b.soup, b.config);
         ASSERT_TRUE(split_where_due(bvh, b));
         for (size_t n = 0; n < bvh.nodes.size(); ++n) {
             const BVH::Node& node = bvh.nodes[n];
@@ -322,7 +325,7 @@ TEST(BvhInvariants, ReorderPutsNoFirstPartCentreAfterASecondPartCentre)
     // reorder_triangles_median on its own, on sub-ranges of every length 1 to 40 and on the
     // whole mesh, along each axis: returns n / 2, permutes only its range, and orders it.
     for (const NamedSoup& mesh : meshes()) {
-        BVH bvh(mesh.soup);
+        BVH bvh = make_bvh(mesh.soup);
         const int size = static_cast<int>(bvh.triangle_indices.size());
         std::vector<std::pair<int, int>> ranges = {{0, size}};
         for (int n = 1; n <= 40 && n <= size; ++n)
@@ -360,7 +363,7 @@ TEST(BvhInvariants, ReorderPutsNoFirstPartCentreAfterASecondPartCentre)
 TEST(BvhInvariants, TriangleIndicesArePermutation)
 {
     for (const Built& b : configurations()) {
-        const BVH bvh(*b.soup, b.config);
+        const BVH bvh = make_bvh(*b.soup, b.config);
         ASSERT_EQ(bvh.triangle_indices.size(), b.soup->num_triangles()) << b.name;
         std::vector<char> seen(bvh.triangle_indices.size(), 0);
         for (size_t i = 0; i < bvh.triangle_indices.size(); ++i) {
@@ -385,7 +388,7 @@ TEST(BvhBuild, NonFiniteTrianglesAreOrderedLastAndNeverHit)
         else
             add_triangle(soup, glm::vec3(x, 0, 0), glm::vec3(nan, 0, 0), glm::vec3(x, 1, 0));
     }
-    const BVH bvh(soup);
+    const BVH bvh = make_bvh(soup);
     for (size_t i = 0; i < bvh.triangle_indices.size(); ++i)
         EXPECT_EQ(bvh.triangle_indices[i] % 2, i < 20 ? 1 : 0) << "triangle_indices[" << i << "]";
     for (int i = 0; i < 40; i += 2)
@@ -395,7 +398,7 @@ TEST(BvhBuild, NonFiniteTrianglesAreOrderedLastAndNeverHit)
         ray.origin = glm::vec3(float(i) + 0.25f, 0.25f, 1.0f);
         ray.direction = glm::vec3(0, 0, -1);
         Intersection isect;
-        const bool hit = bvh.intersect(ray, &isect);
+        const bool hit = cglib::intersect_nearest(bvh, ray, &isect);
         EXPECT_EQ(hit, i % 2 == 1) << "ray above triangle " << i;
         if (hit) {
             EXPECT_EQ(isect.triangle, i);
@@ -406,7 +409,7 @@ TEST(BvhBuild, NonFiniteTrianglesAreOrderedLastAndNeverHit)
 TEST(BvhBuild, EightTrianglesMakeOneLeafAndNineMakeTwo)
 {
     const TriangleSoup eight = random_triangles(8, 1), nine = random_triangles(9, 1);
-    const BVH a(eight), b(nine);
+    const BVH a = make_bvh(eight), b = make_bvh(nine);
     ASSERT_EQ(a.nodes.size(), 1u);
     EXPECT_EQ(a.nodes[0].num_triangles, 8);
     ASSERT_EQ(b.nodes.size(), 3u);
@@ -419,20 +422,20 @@ TEST(BvhBuild, InvalidConfigIsRejected)
     const TriangleSoup soup = random_triangles(10, 1);
     BvhConfig config;
     config.max_triangles_in_leaf = 4; // the median builder is the sheet's: always 8
-    EXPECT_THROW(BVH(soup, config), std::invalid_argument);
-    config.builder = BvhBuilder::SAH;
-    EXPECT_NO_THROW(BVH(soup, config));
+    EXPECT_THROW(make_bvh(soup, config), std::invalid_argument);
+    config.builder = BvhBuildMethod::SAH;
+    EXPECT_NO_THROW(make_bvh(soup, config));
     config.max_triangles_in_leaf = 0;
-    EXPECT_THROW(BVH(soup, config), std::invalid_argument);
+    EXPECT_THROW(make_bvh(soup, config), std::invalid_argument);
     config.max_triangles_in_leaf = 256;
-    EXPECT_THROW(BVH(soup, config), std::invalid_argument);
+    EXPECT_THROW(make_bvh(soup, config), std::invalid_argument);
 }
 
 TEST(BvhStatistics, CountsDescribeTheTree)
 {
     for (const Built& b : configurations()) {
-        const BVH bvh(*b.soup, b.config);
-        const BvhStatistics& s = bvh.statistics();
+        const BVH bvh = make_bvh(*b.soup, b.config);
+        const cglib::BvhStatistics s = cglib::bvh_statistics(bvh);
         const std::vector<int> depth = node_depths(bvh);
         int leaves = 0, max_depth = 0;
         double cost = 0.0;
@@ -457,7 +460,6 @@ TEST(BvhStatistics, CountsDescribeTheTree)
         EXPECT_EQ(s.depth, max_depth) << b.name;
         EXPECT_EQ(s.leaf_size_histogram, histogram) << b.name;
         EXPECT_NEAR(s.sah_cost, cost, 1e-9 * std::max(1.0, cost)) << b.name;
-        EXPECT_GE(s.build_seconds, 0.0) << b.name;
         if (s.triangles > 0) {
             EXPECT_GT(s.bytes_per_triangle, 36.0) << b.name << ": at least the vertex copy";
         }
@@ -468,9 +470,9 @@ TEST(BvhStatistics, SahBuilderHasLowerSahCostThanMedian)
 {
     const TriangleSoup soup = random_triangles(20000, 4);
     BvhConfig sah;
-    sah.builder = BvhBuilder::SAH;
-    const double median_cost = BVH(soup).statistics().sah_cost;
-    const double sah_cost = BVH(soup, sah).statistics().sah_cost;
+    sah.builder = BvhBuildMethod::SAH;
+    const double median_cost = cglib::bvh_statistics(make_bvh(soup)).sah_cost;
+    const double sah_cost = cglib::bvh_statistics(make_bvh(soup, sah)).sah_cost;
     EXPECT_LT(sah_cost, median_cost);
 }
 
@@ -485,11 +487,11 @@ TEST(BvhBuild, SahDepthStaysBoundedOnExponentiallySpacedTriangles)
         add_triangle(soup, glm::vec3(x, 0, 0), glm::vec3(x * 1.001f, 0, 0), glm::vec3(x, 1, 0));
     }
     BvhConfig config;
-    config.builder = BvhBuilder::SAH;
+    config.builder = BvhBuildMethod::SAH;
     config.max_triangles_in_leaf = 1;
-    const BVH bvh(soup, config);
-    EXPECT_LT(bvh.statistics().depth, BVH::max_depth);
-    EXPECT_GT(bvh.statistics().depth, 8) << "the input should be pathological for SAH";
+    const BVH bvh = make_bvh(soup, config);
+    EXPECT_LT(cglib::bvh_statistics(bvh).depth, BVH::max_depth);
+    EXPECT_GT(cglib::bvh_statistics(bvh).depth, 8) << "the input should be pathological for SAH";
     // And the deep tree is still traversed correctly: each triangle is found from above.
     for (int i = 0; i < 200; ++i) {
         const float x = std::pow(1.5f, float(i) * 0.4f);
@@ -497,7 +499,7 @@ TEST(BvhBuild, SahDepthStaysBoundedOnExponentiallySpacedTriangles)
         ray.origin = glm::vec3(x * 1.0002f, 0.1f, 5.0f);
         ray.direction = glm::vec3(0.0f, 0.0f, -1.0f);
         Intersection isect;
-        ASSERT_TRUE(bvh.intersect(ray, &isect)) << "triangle " << i;
+        ASSERT_TRUE(cglib::intersect_nearest(bvh, ray, &isect)) << "triangle " << i;
         EXPECT_EQ(isect.triangle, i);
     }
 }

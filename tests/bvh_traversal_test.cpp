@@ -1,8 +1,11 @@
 // BVH traversal: every query against a brute-force scan over all triangles, on 100,000
 // rays per mesh (random, from inside, axis-parallel, grazing edges and vertices).
+#include "bvh_build.h"
 #include "bvh_meshes.h"
 
 #include <cglib/rt/bvh.h>
+#include <cglib/rt/bvh_traversal.h>
+#include <cglib/rt/renderer.h>
 #include <cglib/rt/triangle_intersection.h>
 
 #include <glm/common.hpp>
@@ -92,11 +95,8 @@ std::vector<TestRay> rays_for(const TriangleSoup& soup, int count, unsigned seed
     return rays;
 }
 
-const char* builder_name(BvhBuilder b) { return b == BvhBuilder::Median ? "median" : "SAH"; }
-const char* intersector_name(TriangleIntersector i)
-{
-    return i == TriangleIntersector::Watertight ? "watertight" : "Moller-Trumbore";
-}
+using cglib::jobs::builder_name;
+using cglib::jobs::intersector_name;
 
 // Two triangles through which a ray passes at a shared edge or vertex are hit at the same
 // distance in exact arithmetic, but each triangle test rounds its own t, a few ulps apart;
@@ -106,8 +106,7 @@ constexpr float tie_margin = 0x1p-18f;
 // Runs `query(bvh, ray, &isect)` on every mesh, both builders and the given intersectors
 // against the brute force and fails naming the first mismatching ray of each configuration.
 template <class Query>
-void expect_equals_brute_force(int ray_count, BvhTraversal traversal, std::vector<TriangleIntersector> intersectors,
-                               const Query& query)
+void expect_equals_brute_force(int ray_count, std::vector<TriangleIntersector> intersectors, const Query& query)
 {
     for (const NamedSoup& mesh : meshes()) {
         const std::vector<TestRay> rays = rays_for(mesh.soup, ray_count, 17);
@@ -116,12 +115,11 @@ void expect_equals_brute_force(int ray_count, BvhTraversal traversal, std::vecto
             std::vector<char> expected_hit(rays.size());
             for (size_t i = 0; i < rays.size(); ++i)
                 expected_hit[i] = brute_force(mesh.soup, rays[i].ray, intersector, &expected[i]);
-            for (BvhBuilder builder : {BvhBuilder::Median, BvhBuilder::SAH}) {
+            for (BvhBuildMethod builder : {BvhBuildMethod::Median, BvhBuildMethod::SAH}) {
                 BvhConfig config;
                 config.builder = builder;
                 config.intersector = intersector;
-                config.traversal = traversal;
-                const BVH bvh(mesh.soup, config);
+                const BVH bvh = make_bvh(mesh.soup, config);
                 const std::string where =
                     mesh.name + ", " + builder_name(builder) + ", " + intersector_name(intersector) + ": ";
                 int hits = 0;
@@ -170,17 +168,18 @@ const std::vector<TriangleIntersector> both_intersectors = {TriangleIntersector:
 
 TEST(BvhTraversal, IterativeEqualsBruteForce)
 {
-    expect_equals_brute_force(rays_per_mesh, BvhTraversal::Iterative, both_intersectors,
-                              [](const BVH& bvh, const Ray& ray, Intersection* isect) { return bvh.intersect(ray, isect); });
+    expect_equals_brute_force(rays_per_mesh, both_intersectors, [](const BVH& bvh, const Ray& ray, Intersection* isect) {
+        return cglib::intersect_nearest(bvh, ray, isect);
+    });
 }
 
 TEST(BvhTraversal, RecursiveEqualsBruteForce)
 {
-    // BvhTraversal::Recursive runs the sheet's intersect_recursive from the root; calling
-    // it directly must give the same.
-    expect_equals_brute_force(rays_per_mesh_other_queries, BvhTraversal::Recursive, both_intersectors,
+    // The job layer's query runs the sheet's intersect_recursive from the root; calling it
+    // directly must give the same.
+    expect_equals_brute_force(rays_per_mesh_other_queries, both_intersectors,
                               [](const BVH& bvh, const Ray& ray, Intersection* isect) {
-                                  const bool hit = bvh.intersect(ray, isect);
+                                  const bool hit = cglib::jobs::intersect_by_recursion(bvh, ray, isect);
                                   Intersection direct;
                                   const bool direct_hit = bvh.intersect_recursive(ray, &direct, 0);
                                   EXPECT_EQ(direct_hit, hit);
@@ -193,21 +192,22 @@ TEST(BvhTraversal, RecursiveEqualsBruteForce)
 
 TEST(BvhTraversal, FartherFirstFindsTheSameHits)
 {
-    expect_equals_brute_force(rays_per_mesh_other_queries, BvhTraversal::Iterative, {TriangleIntersector::Watertight},
+    expect_equals_brute_force(rays_per_mesh_other_queries, {TriangleIntersector::Watertight},
                               [](const BVH& bvh, const Ray& ray, Intersection* isect) {
-                                  TraversalCounters counters;
-                                  return bvh.intersect(ray, isect, &counters, ChildOrder::FartherFirst);
+                                  cglib::TraversalCounters counters;
+                                  return cglib::intersect_nearest(bvh, ray, isect, &counters,
+                                                                  cglib::ChildOrder::FartherFirst);
                               });
 }
 
 TEST(BvhTraversal, OccludedEqualsBruteForceAnyHit)
 {
     // A hit anywhere in [tmin, tmax] exists exactly when the brute force finds a nearest one.
-    expect_equals_brute_force(rays_per_mesh_other_queries, BvhTraversal::Iterative, {TriangleIntersector::Watertight},
+    expect_equals_brute_force(rays_per_mesh_other_queries, {TriangleIntersector::Watertight},
                               [](const BVH& bvh, const Ray& ray, Intersection* isect) {
-                                  const bool occluded = bvh.occluded(ray);
+                                  const bool occluded = cglib::intersect_any(bvh, ray);
                                   Intersection nearest;
-                                  const bool hit = bvh.intersect(ray, &nearest);
+                                  const bool hit = cglib::intersect_nearest(bvh, ray, &nearest);
                                   EXPECT_EQ(occluded, hit);
                                   *isect = nearest;
                                   return occluded;
@@ -219,18 +219,18 @@ TEST(BvhTraversal, NearerFirstVisitsFewerNodesThanFartherFirst)
     // On a closed sphere seen from outside the far child is mostly behind the first hit,
     // so nearer-first skips it; over many rays it must visit clearly fewer nodes.
     const TriangleSoup soup = sphere(64, 128);
-    for (BvhBuilder builder : {BvhBuilder::Median, BvhBuilder::SAH}) {
+    for (BvhBuildMethod builder : {BvhBuildMethod::Median, BvhBuildMethod::SAH}) {
         BvhConfig config;
         config.builder = builder;
-        const BVH bvh(soup, config);
-        TraversalCounters nearer, farther;
+        const BVH bvh = make_bvh(soup, config);
+        cglib::TraversalCounters nearer, farther;
         const std::vector<TestRay> rays = test_rays(soup, 20000, 5);
         for (const TestRay& test : rays) {
             if (std::string(test.kind) != "random")
                 continue;
             Intersection a, b;
-            bvh.intersect(test.ray, &a, &nearer, ChildOrder::NearerFirst);
-            bvh.intersect(test.ray, &b, &farther, ChildOrder::FartherFirst);
+            cglib::intersect_nearest(bvh, test.ray, &a, &nearer, cglib::ChildOrder::NearerFirst);
+            cglib::intersect_nearest(bvh, test.ray, &b, &farther, cglib::ChildOrder::FartherFirst);
         }
         EXPECT_LT(nearer.nodes_visited, farther.nodes_visited * 0.8)
             << builder_name(builder) << ": nearer-first " << nearer.nodes_visited << " nodes, farther-first "
@@ -242,13 +242,14 @@ TEST(BvhTraversal, NearerFirstVisitsFewerNodesThanFartherFirst)
 TEST(BvhTraversal, EmptySoupHitsNothing)
 {
     const TriangleSoup soup;
-    const BVH bvh(soup);
+    const BVH bvh = make_bvh(soup);
     EXPECT_TRUE(bvh.nodes.empty());
     Ray ray;
     Intersection isect;
-    EXPECT_FALSE(bvh.intersect(ray, &isect));
-    EXPECT_FALSE(bvh.occluded(ray));
-    EXPECT_EQ(bvh.count_aabb_intersections(ray), 0);
+    EXPECT_FALSE(cglib::intersect_nearest(bvh, ray, &isect));
+    EXPECT_FALSE(cglib::jobs::intersect_by_recursion(bvh, ray, &isect));
+    EXPECT_FALSE(cglib::intersect_any(bvh, ray));
+    EXPECT_EQ(cglib::count_aabb_intersections(bvh, ray), 0);
 }
 
 TEST(BvhTraversal, InvalidRaysHitNothingAndLeaveTheIntersection)
@@ -271,13 +272,13 @@ TEST(BvhTraversal, InvalidRaysHitNothingAndLeaveTheIntersection)
     for (BvhTraversal traversal : {BvhTraversal::Iterative, BvhTraversal::Recursive}) {
         BvhConfig config;
         config.traversal = traversal;
-        const BVH bvh(soup, config);
+        const BVH bvh = make_bvh(soup, config);
         for (size_t i = 0; i < rays.size(); ++i) {
             Intersection isect;
             isect.triangle = 12345;
-            EXPECT_FALSE(bvh.intersect(rays[i], &isect)) << "ray " << i;
+            EXPECT_FALSE(nearest_hit(bvh, config, rays[i], &isect)) << "ray " << i;
             EXPECT_EQ(isect.triangle, 12345) << "ray " << i;
-            EXPECT_FALSE(bvh.occluded(rays[i])) << "ray " << i;
+            EXPECT_FALSE(cglib::intersect_any(bvh, rays[i])) << "ray " << i;
         }
     }
 }
@@ -285,7 +286,7 @@ TEST(BvhTraversal, InvalidRaysHitNothingAndLeaveTheIntersection)
 TEST(BvhTraversal, CountAabbIntersectionsEqualsDoublePrecisionSlabTest)
 {
     const TriangleSoup soup = random_triangles(1000, 9);
-    const BVH bvh(soup);
+    const BVH bvh = make_bvh(soup);
     const std::vector<TestRay> rays = test_rays(soup, 2000, 11);
     for (size_t r = 0; r < rays.size(); ++r) {
         const Ray& ray = rays[r].ray;
@@ -310,7 +311,7 @@ TEST(BvhTraversal, CountAabbIntersectionsEqualsDoublePrecisionSlabTest)
             // Within float rounding of touching: either answer is right.
             grazing += !parallel_outside && std::abs(t_far - t_near) <= 1e-5 * std::max(1.0, std::abs(t_far));
         }
-        const int count = bvh.count_aabb_intersections(ray);
+        const int count = cglib::count_aabb_intersections(bvh, ray);
         ASSERT_LE(std::abs(count - expected), grazing) << describe(rays[r], int(r));
     }
 }
@@ -410,12 +411,12 @@ TEST(BvhTraversal, HitsAreInvariantUnderScalingAndTranslation)
         ASSERT_GT(clear_count, int(rays.size()) / 2) << scene.name << ": too few clear rays to prove anything";
         for (const Transform& transform : transforms) {
             const TriangleSoup moved = transformed(scene.soup, transform.scale, transform.offset);
-            for (BvhBuilder builder : {BvhBuilder::Median, BvhBuilder::SAH})
+            for (BvhBuildMethod builder : {BvhBuildMethod::Median, BvhBuildMethod::SAH})
                 for (TriangleIntersector intersector : both_intersectors) {
                     BvhConfig config;
                     config.builder = builder;
                     config.intersector = intersector;
-                    const BVH bvh(moved, config);
+                    const BVH bvh = make_bvh(moved, config);
                     int hits = 0;
                     for (size_t r = 0; r < rays.size(); ++r) {
                         if (!clear[r])
@@ -423,7 +424,7 @@ TEST(BvhTraversal, HitsAreInvariantUnderScalingAndTranslation)
                         Ray ray = rays[r];
                         ray.origin = ray.origin * transform.scale + transform.offset;
                         Intersection isect;
-                        const bool hit = bvh.intersect(ray, &isect);
+                        const bool hit = cglib::intersect_nearest(bvh, ray, &isect);
                         hits += hit;
                         const std::string where = scene.name + " " + transform.name + ", " + builder_name(builder) +
                                                   ", " + intersector_name(intersector) + ": ray " + std::to_string(r);

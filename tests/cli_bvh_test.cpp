@@ -29,7 +29,7 @@ int lines(const std::string& text)
 TEST(CliBvh, WritesTheFourModeImages)
 {
     const auto dir = cglib_test::scratch_dir();
-    const auto result = cglib_test::run_cg("--bvh --scene " + small_room + " --resolution 64x48" + in(dir));
+    const auto result = cglib_test::run_cg("--bvh --scene-file " + small_room + " --resolution 64x48" + in(dir));
     ASSERT_EQ(result.exit_code, 0) << result.output;
     EXPECT_EQ(cglib_test::files_in(dir), (std::vector<std::string>{"bvh_aabb_intersection_count.png",
                                                                    "bvh_intersection_time.png", "bvh_normals.png",
@@ -51,7 +51,7 @@ TEST(CliBvh, WritesTheFourModeImages)
 TEST(CliBvh, SummaryLineInsteadOfABarWhenNotATerminal)
 {
     const auto dir = cglib_test::scratch_dir();
-    const auto result = cglib_test::run_cg("--bvh --mode normals --scene " + small_room + " --resolution 64x48" + in(dir));
+    const auto result = cglib_test::run_cg("--bvh --mode normals --scene-file " + small_room + " --resolution 64x48" + in(dir));
     ASSERT_EQ(result.exit_code, 0) << result.output;
     EXPECT_NE(result.output.find("Normals: 4 of 4 tiles"), std::string::npos) << result.output;
     EXPECT_EQ(result.output.find('\r'), std::string::npos) << "no bar redrawing into a pipe";
@@ -61,9 +61,20 @@ TEST(CliBvh, ModeRendersOnlyThatMode)
 {
     const auto dir = cglib_test::scratch_dir();
     const auto result =
-        cglib_test::run_cg("--bvh --mode aabb_intersection_count --scene " + small_room + " --resolution 32x24" + in(dir));
+        cglib_test::run_cg("--bvh --mode aabb_intersection_count --scene-file " + small_room + " --resolution 32x24" + in(dir));
     ASSERT_EQ(result.exit_code, 0) << result.output;
     EXPECT_EQ(cglib_test::files_in(dir), std::vector<std::string>{"bvh_aabb_intersection_count.png"});
+}
+
+TEST(CliBvh, OldSceneSpellingStillWorksAndSaysTheNewOne)
+{
+    // --scene FILE with a job was the spelling before --scene-file; it works for one more
+    // release, with a note on stderr.
+    const auto dir = cglib_test::scratch_dir();
+    const auto result = cglib_test::run_cg("--bvh --mode normals --scene " + small_room + " --resolution 32x24" + in(dir));
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    EXPECT_NE(result.output.find("--scene-file"), std::string::npos) << result.output;
+    EXPECT_EQ(cglib_test::files_in(dir), std::vector<std::string>{"bvh_normals.png"});
 }
 
 TEST(CliBvh, DefaultSceneIsTheHall)
@@ -79,7 +90,7 @@ TEST(CliBvh, CameraOptionIsUsed)
 {
     // Far above the room, looking further up: nothing but background.
     const auto dir = cglib_test::scratch_dir();
-    const auto result = cglib_test::run_cg("--bvh --mode shaded --scene " + small_room +
+    const auto result = cglib_test::run_cg("--bvh --mode shaded --scene-file " + small_room +
                                            " --resolution 16x12 --camera 0,1000,0,0,2000,0.5,60" + in(dir));
     ASSERT_EQ(result.exit_code, 0) << result.output;
     const Image image = Image::load((dir / "bvh_shaded.png").string());
@@ -92,7 +103,7 @@ TEST(CliBvh, MissingSceneExitsOneWithOneLineAndNoFiles)
 {
     const auto dir = cglib_test::scratch_dir();
     const std::string missing = (dir / "no_such_scene.glb").string();
-    const auto result = cglib_test::run_cg("--bvh --scene '" + missing + "'" + in(dir / "out"));
+    const auto result = cglib_test::run_cg("--bvh --scene-file '" + missing + "'" + in(dir / "out"));
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_EQ(lines(result.output), 1) << result.output;
     EXPECT_NE(result.output.find(missing), std::string::npos) << "the message must name the file: " << result.output;
@@ -104,7 +115,7 @@ TEST(CliBvh, CorruptSceneExitsOneWithOneLineAndNoFiles)
     const auto dir = cglib_test::scratch_dir();
     const std::string corrupt = (dir / "corrupt.glb").string();
     std::ofstream(corrupt, std::ios::binary) << "glTF\x02\0\0\0 this is no scene";
-    const auto result = cglib_test::run_cg("--bvh --scene '" + corrupt + "'" + in(dir / "out"));
+    const auto result = cglib_test::run_cg("--bvh --scene-file '" + corrupt + "'" + in(dir / "out"));
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_EQ(lines(result.output), 1) << result.output;
     EXPECT_NE(result.output.find(corrupt), std::string::npos) << "the message must name the file: " << result.output;
@@ -129,7 +140,7 @@ TEST(CliBvh, UsageErrorsExitTwoAndWriteNothing)
         {"--exposure 0", "--exposure"},
     };
     for (const auto& [arguments, flag] : cases) {
-        const auto result = cglib_test::run_cg(std::string("--bvh --scene ") + small_room + " " + arguments + in(dir));
+        const auto result = cglib_test::run_cg(std::string("--bvh --scene-file ") + small_room + " " + arguments + in(dir));
         EXPECT_EQ(result.exit_code, 2) << arguments << ":\n" << result.output;
         EXPECT_NE(result.output.find(flag), std::string::npos) << arguments << ": the message must name " << flag;
         EXPECT_TRUE(cglib_test::files_in(dir).empty()) << arguments;
@@ -140,7 +151,7 @@ TEST(CliBvh, HelpListsTheBvhOptions)
 {
     const auto result = cglib_test::run_cg("--help");
     ASSERT_EQ(result.exit_code, 0);
-    for (const char* flag : {"--bvh", "--scene", "--builder", "--leaf-size", "--intersector", "--resolution", "--camera",
+    for (const char* flag : {"--bvh", "--scene-file", "--builder", "--leaf-size", "--intersector", "--resolution", "--camera",
                              "--mode", "--exposure", "--threads"})
         EXPECT_NE(result.output.find(flag), std::string::npos) << flag;
 }

@@ -64,7 +64,7 @@ TEST(CliGauss, OutputIsByteIdenticalAcrossRunsAndThreadCounts)
     std::vector<std::filesystem::path> outs;
     for (const char* threads : {"1", "2", "3", "2"}) {
         outs.push_back(dir / ("threads" + std::to_string(outs.size())));
-        const auto result = run_cg("--gauss --image " + quoted(image) + " --sigma 2.5 --wrap repeat --threads " +
+        const auto result = run_cg("--gauss --image-file " + quoted(image) + " --sigma 2.5 --wrap repeat --threads " +
                                    threads + " --output-dir " + quoted(outs.back()));
         ASSERT_EQ(result.exit_code, 0) << result.output;
     }
@@ -78,18 +78,30 @@ TEST(CliGauss, OutputIsByteIdenticalAcrossRunsAndThreadCounts)
 TEST(CliGauss, CustomSettingNamesItsFiles)
 {
     const auto dir = cglib_test::scratch_dir();
-    const auto result = run_cg("--gauss --image " + quoted(write_small_image(dir)) +
+    const auto result = run_cg("--gauss --image-file " + quoted(write_small_image(dir)) +
                                " --sigma 1.5 --kernel-size 5 --wrap zero --output-dir " + quoted(dir / "out"));
     ASSERT_EQ(result.exit_code, 0) << result.output;
     EXPECT_EQ(files_in(dir / "out"), (std::vector<std::string>{"gauss_original.png", "gauss_sigma1.5_5x5_2d.png",
                                                                "gauss_sigma1.5_5x5_separable.png"}));
 }
 
+TEST(CliGauss, OldImageSpellingStillWorksAndSaysTheNewOne)
+{
+    // --image FILE with a job was the spelling before --image-file; it works for one more
+    // release, with a note on stderr.
+    const auto dir = cglib_test::scratch_dir();
+    const auto result = run_cg("--gauss --image " + quoted(write_small_image(dir)) +
+                               " --sigma 1.5 --kernel-size 5 --output-dir " + quoted(dir / "out"));
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    EXPECT_NE(result.output.find("--image-file"), std::string::npos) << result.output;
+    EXPECT_EQ(files_in(dir / "out").size(), 3u) << result.output;
+}
+
 TEST(CliGauss, MissingImageExitsOneWithOneLineAndWritesNothing)
 {
     const auto dir = cglib_test::scratch_dir();
     const auto missing = dir / "missing.png";
-    const auto result = run_cg("--gauss --image " + quoted(missing) + " --output-dir " + quoted(dir / "out"));
+    const auto result = run_cg("--gauss --image-file " + quoted(missing) + " --output-dir " + quoted(dir / "out"));
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_EQ(line_count(result.output), 1) << result.output;
     EXPECT_NE(result.output.find(missing.string()), std::string::npos) << result.output;
@@ -101,7 +113,7 @@ TEST(CliGauss, BrokenImageExitsOneWithOneLineAndWritesNothing)
     const auto dir = cglib_test::scratch_dir();
     const auto broken = dir / "broken.png";
     std::ofstream(broken) << "\x89PNG\r\n\x1a\n but then nothing sensible";
-    const auto result = run_cg("--gauss --image " + quoted(broken) + " --output-dir " + quoted(dir / "out"));
+    const auto result = run_cg("--gauss --image-file " + quoted(broken) + " --output-dir " + quoted(dir / "out"));
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_EQ(line_count(result.output), 1) << result.output;
     EXPECT_NE(result.output.find(broken.string()), std::string::npos) << result.output;
@@ -120,7 +132,7 @@ TEST(CliGauss, BadValuesAreUsageErrors)
 {
     for (const char* arguments : {"--gauss --sigma -1", "--gauss --sigma nan", "--gauss --sigma 2 --kernel-size 4",
                                   "--gauss --sigma 2 --kernel-size x", "--gauss --wrap mirror", "--gauss --threads 0",
-                                  "--gauss --kernel-size 5", "--gauss --image"}) {
+                                  "--gauss --kernel-size 5", "--gauss --image-file"}) {
         const auto result = run_cg(arguments);
         EXPECT_EQ(result.exit_code, 2) << arguments << "\n" << result.output;
     }
@@ -130,7 +142,7 @@ TEST(CliGauss, HelpListsEveryOption)
 {
     const auto result = run_cg("--help");
     EXPECT_EQ(result.exit_code, 0);
-    for (const char* flag : {"--gauss", "--output-dir", "--threads", "--image", "--sigma", "--kernel-size", "--wrap",
+    for (const char* flag : {"--gauss", "--output-dir", "--threads", "--image-file", "--sigma", "--kernel-size", "--wrap",
                              "--help"})
         EXPECT_NE(result.output.find(flag), std::string::npos) << flag;
 }
@@ -142,7 +154,7 @@ TEST(CliGauss, FailedWriteLeavesNoOutputFile)
     const auto dir = cglib_test::scratch_dir();
     const auto out = dir / "out";
     std::filesystem::create_directories(out / "gauss_sigma2.5_17x17_2d.png");
-    const auto result = run_cg("--gauss --image " + quoted(write_small_image(dir)) + " --sigma 2.5 --output-dir " +
+    const auto result = run_cg("--gauss --image-file " + quoted(write_small_image(dir)) + " --sigma 2.5 --output-dir " +
                                quoted(out));
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_EQ(files_in(out), std::vector<std::string>{"gauss_sigma2.5_17x17_2d.png"}) << result.output;

@@ -3,6 +3,7 @@
 #include "test_support.h"
 
 #include <cglib/core/complex_image.h>
+#include <cglib/core/spectrum_images.h>
 #include <cglib/core/image.h>
 
 #include <gtest/gtest.h>

@@ -1,6 +1,7 @@
 // The Fourier scene's pictures without a window: the cyclic phase colours and the
 // amplitude's adjustable scale.
 #include <cglib/core/complex_image.h>
+#include <cglib/core/spectrum_images.h>
 #include <cglib/core/image.h>
 #include <cglib/core/srgb8.h>
 #include <cglib/gui/fourier_scene.h>

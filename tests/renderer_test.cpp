@@ -1,12 +1,14 @@
 // Renderer: independent of threads and tiles, stoppable, exact against brute-force
 // references for the AABB count and the shaded image, watertight in a closed room.
+#include "bvh_build.h"
 #include "render_test_scenes.h"
 #include "test_support.h"
 
 #include <cglib/core/heatmap.h>
 #include <cglib/rt/bvh.h>
 #include <cglib/rt/renderer.h>
-#include <cglib/rt/scene.h>
+#include <cglib/rt/bvh_traversal.h>
+#include <cglib/rt/scene_file.h>
 #include <cglib/rt/triangle_intersection.h>
 
 #include <gtest/gtest.h>
@@ -21,6 +23,7 @@
 #include <stdexcept>
 #include <string>
 
+using namespace cglib_test;
 using cglib::Camera;
 using cglib::Frame;
 using cglib::RenderControl;
@@ -64,7 +67,7 @@ bool same_bits(const Frame& a, const Frame& b)
 Frame render(const BVH& bvh, RenderSettings settings, const Camera& camera)
 {
     Frame frame;
-    const cglib::RenderStatistics statistics = Renderer(bvh, settings).render(camera, frame);
+    const cglib::RenderStatistics statistics = Renderer(bvh, iterative_queries(), settings).render(camera, frame);
     EXPECT_TRUE(statistics.completed);
     return frame;
 }
@@ -74,7 +77,7 @@ Frame render(const BVH& bvh, RenderSettings settings, const Camera& camera)
 TEST(Renderer, ImageDoesNotDependOnThreadCountOrTileSize)
 {
     const TriangleSoup soup = clutter_scene();
-    const BVH bvh(soup);
+    const BVH bvh = make_bvh(soup);
     const Camera camera = clutter_camera(97, 61); // sizes that leave partial tiles
     for (RenderMode mode : {RenderMode::Shaded, RenderMode::Normals, RenderMode::AabbIntersectionCount}) {
         RenderSettings settings;
@@ -94,7 +97,7 @@ TEST(Renderer, ImageDoesNotDependOnThreadCountOrTileSize)
 TEST(Renderer, StopsBetweenTilesAndKeepsTheRest)
 {
     const TriangleSoup soup = clutter_scene();
-    const BVH bvh(soup);
+    const BVH bvh = make_bvh(soup);
     const Camera camera = clutter_camera(64, 64);
     RenderSettings settings;
     settings.threads = 2;
@@ -112,7 +115,7 @@ TEST(Renderer, StopsBetweenTilesAndKeepsTheRest)
         ++tiles_done;
         control.stop = true;
     };
-    const cglib::RenderStatistics statistics = Renderer(bvh, settings).render(camera, frame, &control);
+    const cglib::RenderStatistics statistics = Renderer(bvh, iterative_queries(), settings).render(camera, frame, &control);
     EXPECT_FALSE(statistics.completed);
     EXPECT_LE(tiles_done.load(), 2) << "each of the 2 workers may finish the tile it was on";
     EXPECT_EQ(control.progress.done(), tiles_done.load());
@@ -126,7 +129,7 @@ TEST(Renderer, StopsBetweenTilesAndKeepsTheRest)
 TEST(Renderer, ReportsEveryTileOnceAndCoversEveryPixel)
 {
     const TriangleSoup soup = clutter_scene();
-    const BVH bvh(soup);
+    const BVH bvh = make_bvh(soup);
     RenderSettings settings;
     settings.threads = 3;
     settings.tile_size = 10;
@@ -138,7 +141,7 @@ TEST(Renderer, ReportsEveryTileOnceAndCoversEveryPixel)
             for (int x = tile.x0; x < tile.x1; ++x)
                 ++covered[static_cast<size_t>(y * 45 + x)];
     };
-    const cglib::RenderStatistics statistics = Renderer(bvh, settings).render(clutter_camera(45, 23), frame, &control);
+    const cglib::RenderStatistics statistics = Renderer(bvh, iterative_queries(), settings).render(clutter_camera(45, 23), frame, &control);
     EXPECT_TRUE(statistics.completed);
     EXPECT_TRUE(control.progress.finished());
     EXPECT_EQ(control.progress.total(), 5 * 3);
@@ -150,7 +153,7 @@ TEST(Renderer, ReportsEveryTileOnceAndCoversEveryPixel)
 TEST(Renderer, CoarseBlocksRepeatTheFinePixelAtTheirCorner)
 {
     const TriangleSoup soup = clutter_scene();
-    const BVH bvh(soup);
+    const BVH bvh = make_bvh(soup);
     const Camera camera = clutter_camera(50, 30);
     RenderSettings settings;
     const Frame fine = render(bvh, settings, camera);
@@ -165,7 +168,7 @@ TEST(Renderer, CoarseBlocksRepeatTheFinePixelAtTheirCorner)
 TEST(Renderer, WorkerExceptionIsRethrownAfterAllStop)
 {
     const TriangleSoup soup = clutter_scene();
-    const BVH bvh(soup);
+    const BVH bvh = make_bvh(soup);
     RenderSettings settings;
     settings.threads = 2;
     settings.tile_size = 4;
@@ -175,24 +178,24 @@ TEST(Renderer, WorkerExceptionIsRethrownAfterAllStop)
         if (tile.x0 == 8 && tile.y0 == 4)
             throw std::runtime_error("tile failed");
     };
-    EXPECT_THROW(Renderer(bvh, settings).render(clutter_camera(16, 16), frame, &control), std::runtime_error);
+    EXPECT_THROW(Renderer(bvh, iterative_queries(), settings).render(clutter_camera(16, 16), frame, &control), std::runtime_error);
 }
 
 TEST(Renderer, BadSettingsAreRejected)
 {
     const TriangleSoup soup = clutter_scene();
-    const BVH bvh(soup);
+    const BVH bvh = make_bvh(soup);
     auto with = [](auto change) {
         RenderSettings settings;
         change(settings);
         return settings;
     };
-    EXPECT_THROW(Renderer(bvh, with([](RenderSettings& s) { s.threads = -1; })), std::invalid_argument);
-    EXPECT_THROW(Renderer(bvh, with([](RenderSettings& s) { s.tile_size = 0; })), std::invalid_argument);
-    EXPECT_THROW(Renderer(bvh, with([](RenderSettings& s) { s.pixel_block = 0; })), std::invalid_argument);
-    EXPECT_THROW(Renderer(bvh, with([](RenderSettings& s) { s.light_direction = glm::vec3(0.0f); })), std::invalid_argument);
-    EXPECT_THROW(Renderer(bvh, with([](RenderSettings& s) { s.exposure = 0.0f; })), std::invalid_argument);
-    EXPECT_THROW(Renderer(bvh, with([](RenderSettings& s) { s.ambient = 1.5f; })), std::invalid_argument);
+    EXPECT_THROW(Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.threads = -1; })), std::invalid_argument);
+    EXPECT_THROW(Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.tile_size = 0; })), std::invalid_argument);
+    EXPECT_THROW(Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.pixel_block = 0; })), std::invalid_argument);
+    EXPECT_THROW(Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.light_direction = glm::vec3(0.0f); })), std::invalid_argument);
+    EXPECT_THROW(Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.exposure = 0.0f; })), std::invalid_argument);
+    EXPECT_THROW(Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.ambient = 1.5f; })), std::invalid_argument);
 }
 
 TEST(RenderMode, NamesRoundTrip)
@@ -215,7 +218,7 @@ TEST(Renderer, CameraInsideAClosedMeshSeesNoBackground)
     const TriangleSoup soup = cglib_test::cube_sphere(48, 3.0f, {0.3f, -0.2f, 0.1f});
     BvhConfig config;
     config.intersector = TriangleIntersector::Watertight;
-    const BVH bvh(soup, config);
+    const BVH bvh = make_bvh(soup, config);
     RenderSettings settings;
     settings.mode = RenderMode::Normals;
     settings.background = {1.0f, 0.0f, 1.0f}; // no normal maps to magenta: (n + 1) / 2 = (1, 0, 1) is no unit n
@@ -275,7 +278,7 @@ TEST(Renderer, ShadowsHaveNoAcneAndNoLeaksAtAnyScale)
                 cglib_test::add_box(soup, place(box_lo), place(box_hi));
                 BvhConfig config;
                 config.intersector = intersector;
-                const BVH bvh(soup, config);
+                const BVH bvh = make_bvh(soup, config);
                 RenderSettings settings;
                 settings.light_direction = glm::vec3(light);
                 const Camera camera(place({0, 9, 11}), place({0, 0, 0}), {0, 1, 0}, 60.0f, 96, 72);
@@ -378,12 +381,12 @@ int double_slab_test(const Ray& ray, const AABB& box)
 
 TEST(Renderer, AabbIntersectionCountEqualsBruteForceOverAllNodes)
 {
-    const Scene scene = cglib::load_scene(std::string(CGLIB_ASSETS_DIR) + "/scenes/small_room.glb");
-    for (BvhBuilder builder : {BvhBuilder::Median, BvhBuilder::SAH}) {
+    const cglib::SceneFile scene = cglib::load_scene(std::string(CGLIB_ASSETS_DIR) + "/scenes/small_room.glb");
+    for (BvhBuildMethod builder : {BvhBuildMethod::Median, BvhBuildMethod::SAH}) {
         BvhConfig config;
         config.builder = builder;
-        const BVH bvh(scene.soup, config);
-        const SceneCamera& c = scene.camera.value();
+        const BVH bvh = make_bvh(scene.soup, config);
+        const cglib::CameraView& c = scene.camera.value();
         const Camera camera(c.eye, c.target, c.up, c.vertical_fov_degrees, 80, 60);
         RenderSettings settings;
         settings.mode = RenderMode::AabbIntersectionCount;
@@ -403,7 +406,7 @@ TEST(Renderer, AabbIntersectionCountEqualsBruteForceOverAllNodes)
                 ASSERT_TRUE(count >= at_least && count <= at_most)
                     << "pixel (" << x << ", " << y << "): the renderer counts " << count << " boxes, the brute force "
                     << at_least << (at_most != at_least ? " to " + std::to_string(at_most) : std::string())
-                    << " of " << bvh.nodes.size() << (builder == BvhBuilder::SAH ? " (SAH)" : " (median)");
+                    << " of " << bvh.nodes.size() << (builder == BvhBuildMethod::SAH ? " (SAH)" : " (median)");
             }
         EXPECT_LT(grazing, 10) << "too many grazing rays for the comparison to mean much";
     }
@@ -420,7 +423,7 @@ struct LightCounts {
 LightCounts expect_shaded_equals_brute_force(const TriangleSoup& soup, const Camera& camera,
                                              const RenderSettings& settings = {})
 {
-    const BVH bvh(soup); // watertight, as the brute force
+    const BVH bvh = make_bvh(soup); // watertight, as the brute force
     const Frame frame = render(bvh, settings, camera);
     const glm::vec3 light = glm::normalize(settings.light_direction);
     LightCounts counts;
@@ -442,7 +445,7 @@ LightCounts expect_shaded_equals_brute_force(const TriangleSoup& soup, const Cam
             // The one allowed difference: two triangles hit at exactly the same t (a shared
             // edge), where the BVH may meet the other one first.
             Intersection via_bvh;
-            EXPECT_TRUE(bvh.intersect(ray, &via_bvh) && via_bvh.t == isect.t && via_bvh.triangle != isect.triangle)
+            EXPECT_TRUE(cglib::intersect_nearest(bvh, ray, &via_bvh) && via_bvh.t == isect.t && via_bvh.triangle != isect.triangle)
                 << "pixel (" << x << ", " << y << "): rendered (" << actual.r << ", " << actual.g << ", " << actual.b
                 << "), brute force (" << expected.r << ", " << expected.g << ", " << expected.b << "), triangle "
                 << isect.triangle << " at t = " << isect.t;
@@ -457,8 +460,8 @@ LightCounts expect_shaded_equals_brute_force(const TriangleSoup& soup, const Cam
 TEST(Renderer, ShadedEqualsBruteForceRenderOfTheSmallRoom)
 {
     // The room is closed, so the sun reaches no pixel: every shadow ray must be occluded.
-    const Scene scene = cglib::load_scene(std::string(CGLIB_ASSETS_DIR) + "/scenes/small_room.glb");
-    const SceneCamera& c = scene.camera.value();
+    const cglib::SceneFile scene = cglib::load_scene(std::string(CGLIB_ASSETS_DIR) + "/scenes/small_room.glb");
+    const cglib::CameraView& c = scene.camera.value();
     const LightCounts counts =
         expect_shaded_equals_brute_force(scene.soup, Camera(c.eye, c.target, c.up, c.vertical_fov_degrees, 160, 120));
     EXPECT_EQ(counts.lit + counts.shadowed, 160 * 120) << "inside the room every pixel sees a wall";
@@ -476,10 +479,10 @@ TEST(Renderer, ShadedEqualsBruteForceRenderWithCastShadows)
 TEST(Renderer, IntersectionTimeIsPositiveAndShownWithALegend)
 {
     const TriangleSoup soup = clutter_scene();
-    const BVH bvh(soup);
+    const BVH bvh = make_bvh(soup);
     RenderSettings settings;
     settings.mode = RenderMode::BvhIntersectionTime;
-    const Renderer renderer(bvh, settings);
+    const Renderer renderer(bvh, iterative_queries(), settings);
     Frame frame;
     renderer.render(clutter_camera(40, 30), frame);
     ASSERT_EQ(frame.heat.size(), 40u * 30u);
@@ -500,10 +503,10 @@ TEST(Renderer, AabbIntersectionCountEqualsTheBvhsCountOverEveryNode)
         scene.normals.push_back(soup.normals[i]);
     }
     scene.material_ids.resize(scene.vertices.size() / 3, 0);
-    for (BvhBuilder builder : {BvhBuilder::Median, BvhBuilder::SAH}) {
+    for (BvhBuildMethod builder : {BvhBuildMethod::Median, BvhBuildMethod::SAH}) {
         BvhConfig config;
         config.builder = builder;
-        const BVH bvh(scene, config);
+        const BVH bvh = make_bvh(scene, config);
         RenderSettings settings;
         settings.mode = RenderMode::AabbIntersectionCount;
         const Camera camera = clutter_camera(64, 48);
@@ -511,19 +514,19 @@ TEST(Renderer, AabbIntersectionCountEqualsTheBvhsCountOverEveryNode)
         for (int y = 0; y < 48; ++y)
             for (int x = 0; x < 64; ++x)
                 ASSERT_EQ(frame.heat[static_cast<size_t>(y * 64 + x)],
-                          bvh.count_aabb_intersections(camera.ray(x + 0.5f, y + 0.5f)))
-                    << "pixel (" << x << ", " << y << ")" << (builder == BvhBuilder::SAH ? " (SAH)" : " (median)");
+                          cglib::count_aabb_intersections(bvh, camera.ray(x + 0.5f, y + 0.5f)))
+                    << "pixel (" << x << ", " << y << ")" << (builder == BvhBuildMethod::SAH ? " (SAH)" : " (median)");
     }
 }
 
 TEST(Renderer, CameraInsideTheSmallRoomSeesNoBackground)
 {
-    const Scene scene = cglib::load_scene(std::string(CGLIB_ASSETS_DIR) + "/scenes/small_room.glb");
-    const BVH bvh(scene.soup); // watertight by default
+    const cglib::SceneFile scene = cglib::load_scene(std::string(CGLIB_ASSETS_DIR) + "/scenes/small_room.glb");
+    const BVH bvh = make_bvh(scene.soup); // watertight by default
     RenderSettings settings;
     settings.mode = RenderMode::Normals;
     settings.background = {1.0f, 0.0f, 1.0f}; // no unit normal maps to magenta
-    const SceneCamera& c = scene.camera.value();
+    const cglib::CameraView& c = scene.camera.value();
     const glm::vec3 forward = c.target - c.eye;
     // The scene's view, the view behind it, and straight up and down.
     const std::pair<glm::vec3, glm::vec3> views[] = {
@@ -548,7 +551,7 @@ TEST(Renderer, NormalsShowTheShadingNormalAsHalfPlusHalf)
     cglib_test::add_quad(soup, {-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
     for (glm::vec3& n : soup.normals)
         n = {0.6f, 0.0f, 0.8f};
-    const BVH bvh(soup);
+    const BVH bvh = make_bvh(soup);
     RenderSettings settings;
     settings.mode = RenderMode::Normals;
     const Frame frame = render(bvh, settings, Camera({0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 30.0f, 32, 32));

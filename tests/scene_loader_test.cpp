@@ -5,7 +5,7 @@
 //           corrupted files
 #include "test_support.h"
 
-#include <cglib/rt/scene.h>
+#include <cglib/rt/scene_file.h>
 
 #include <gtest/gtest.h>
 
@@ -120,7 +120,7 @@ std::string glb(std::string json, const Bytes& bin)
 }
 
 /// Writes `json` as scene.gltf into the test's scratch folder and loads it.
-Scene load_json(const std::string& json)
+cglib::SceneFile load_json(const std::string& json)
 {
     return cglib::load_scene(write_file(cglib_test::scratch_dir() / "scene.gltf", json));
 }
@@ -145,7 +145,7 @@ void expect_json_error(const std::string& json, const std::string& problem)
 }
 
 /// Some warning of `scene` starts with the file's path and contains `text`.
-::testing::AssertionResult has_warning(const Scene& scene, const std::string& text)
+::testing::AssertionResult has_warning(const cglib::SceneFile& scene, const std::string& text)
 {
     for (const std::string& warning : scene.warnings)
         if (warning.find(text) != std::string::npos && warning.find(".gltf: ") != std::string::npos)
@@ -205,7 +205,7 @@ glm::dvec3 face_normal(const TriangleSoup& soup, std::size_t t)
 
 TEST(SceneLoader, LoadsATriangleWithItsNormalsAndMaterial)
 {
-    const Scene scene = load_json(with_buffer(one_triangle(), R"({
+    const cglib::SceneFile scene = load_json(with_buffer(one_triangle(), R"({
       "asset": {"version": "2.0"},
       BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36}],
@@ -230,7 +230,7 @@ TEST(SceneLoader, ComputesFlatNormalsWhereTheFileHasNone)
 {
     Bytes b;
     b.floats({0, 0, 0, 0, 2, 0, 0, 0, 3}); // in the yz plane, counter-clockwise seen from +x
-    const Scene scene = load_json(with_buffer(b, R"({
+    const cglib::SceneFile scene = load_json(with_buffer(b, R"({
       "asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
@@ -244,7 +244,7 @@ TEST(SceneLoader, ComputesFlatNormalsWhereTheFileHasNone)
 
 TEST(SceneLoader, PrimitiveWithoutMaterialGetsTheDefaultMaterial)
 {
-    const Scene scene = load_json(triangle_file(one_node));
+    const cglib::SceneFile scene = load_json(triangle_file(one_node));
     ASSERT_EQ(scene.soup.num_triangles(), 1u);
     ASSERT_EQ(scene.soup.materials.size(), 1u);
     EXPECT_EQ(scene.soup.material_ids[0], 0);
@@ -270,7 +270,7 @@ TEST(SceneLoader, ReadsEveryIndexComponentType)
             else
                 b.put<std::uint32_t>({i});
         }
-        const Scene scene = load_json(with_buffer(b, R"({
+        const cglib::SceneFile scene = load_json(with_buffer(b, R"({
           "asset": {"version": "2.0"}, BUFFERS,
           "bufferViews": [{"buffer": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": )" +
                                                      std::to_string(6 * size) + R"(}],
@@ -292,7 +292,7 @@ TEST(SceneLoader, IndicesAboveSixteenBitsAreRead)
         b.floats({float(i), 0, 0});
     b.floats({5, 5, 5, 6, 5, 5, 5, 6, 5});
     b.put<std::uint32_t>({69997, 69998, 69999});
-    const Scene scene = load_json(with_buffer(b, R"({
+    const cglib::SceneFile scene = load_json(with_buffer(b, R"({
       "asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 840000}, {"buffer": 0, "byteOffset": 840000, "byteLength": 12}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 70000, "type": "VEC3"},
@@ -305,7 +305,7 @@ TEST(SceneLoader, IndicesAboveSixteenBitsAreRead)
 
 TEST(SceneLoader, NonIndexedPrimitiveUsesVerticesInOrder)
 {
-    const Scene scene = load_json(triangle_file(one_node));
+    const cglib::SceneFile scene = load_json(triangle_file(one_node));
     EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
 }
 
@@ -334,7 +334,7 @@ std::string zigzag_file(int mode)
 
 TEST(SceneLoader, TriangleStripBecomesTrianglesOfOneWinding)
 {
-    const Scene scene = load_json(zigzag_file(5));
+    const cglib::SceneFile scene = load_json(zigzag_file(5));
     // Triangles (0,1,2), (2,1,3), (2,3,4) as glTF defines strips; all face the same way.
     ASSERT_EQ(scene.soup.num_triangles(), 3u);
     const std::vector<glm::vec3> expected = {{0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 0, 0}, {0, 1, 0},
@@ -346,7 +346,7 @@ TEST(SceneLoader, TriangleStripBecomesTrianglesOfOneWinding)
 
 TEST(SceneLoader, TriangleFanBecomesTriangles)
 {
-    const Scene scene = load_json(zigzag_file(6));
+    const cglib::SceneFile scene = load_json(zigzag_file(6));
     // Fans: (1,2,0), (2,3,0), (3,4,0).
     const std::vector<glm::vec3> expected = {{0, 1, 0}, {1, 0, 0}, {0, 0, 0}, {1, 0, 0}, {1, 1, 0},
                                              {0, 0, 0}, {1, 1, 0}, {2, 0, 0}, {0, 0, 0}};
@@ -357,7 +357,7 @@ TEST(SceneLoader, PointAndLinePrimitivesAreSkippedWithAWarning)
 {
     for (int mode : {0, 1, 2, 3}) {
         SCOPED_TRACE("mode " + std::to_string(mode));
-        const Scene scene = load_json(zigzag_file(mode));
+        const cglib::SceneFile scene = load_json(zigzag_file(mode));
         EXPECT_EQ(scene.soup.num_triangles(), 0u);
         EXPECT_TRUE(has_warning(scene, "1 point or line primitives skipped"));
     }
@@ -367,7 +367,7 @@ TEST(SceneLoader, AppliesMatrixAndTrsTransformsDownTheHierarchy)
 {
     // Parent: a column-major matrix translating by (10, 0, 0) and scaling x by 2.
     // Child: TRS with translation (0, 5, 0), a 90 degree rotation about z and scale 3.
-    const Scene scene = load_json(triangle_file(R"(
+    const cglib::SceneFile scene = load_json(triangle_file(R"(
       "nodes": [{"matrix": [2,0,0,0, 0,1,0,0, 0,0,1,0, 10,0,0,1], "children": [1]},
                 {"translation": [0, 5, 0], "rotation": [0, 0, 0.7071067811865476, 0.7071067811865476],
                  "scale": [3, 3, 3], "mesh": 0}],
@@ -394,7 +394,7 @@ TEST(SceneLoader, NormalsUseTheInverseTransposeOfTheTransform)
     b.floats({0, 0, 0, 0, 1, 0, -1, 0, 1});
     const float s = static_cast<float>(1 / std::sqrt(2.0));
     b.floats({s, 0, s, s, 0, s, s, 0, s});
-    const Scene scene = load_json(with_buffer(b, R"({
+    const cglib::SceneFile scene = load_json(with_buffer(b, R"({
       "asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
@@ -419,7 +419,7 @@ TEST(SceneLoader, ReadsInterleavedBufferViewsWithByteStride)
         b.floats({0, 0, 1});
         b.put<std::uint32_t>({0xDEADBEEF});
     }
-    const Scene scene = load_json(with_buffer(b, R"({
+    const cglib::SceneFile scene = load_json(with_buffer(b, R"({
       "asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 84, "byteStride": 28}],
       "accessors": [{"bufferView": 0, "byteOffset": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
@@ -437,7 +437,7 @@ TEST(SceneLoader, ReadsNormalizedIntegerPositions)
     // scaled back by the node. Each element is padded to 8 bytes as glTF requires.
     Bytes b;
     b.put<std::uint16_t>({0, 0, 0, 0, 65535, 0, 0, 0, 0, 65535, 0, 0});
-    const Scene scene = load_json(with_buffer(b, R"({
+    const cglib::SceneFile scene = load_json(with_buffer(b, R"({
       "asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 24, "byteStride": 8}],
       "accessors": [{"bufferView": 0, "componentType": 5123, "normalized": true, "count": 3, "type": "VEC3"}],
@@ -449,7 +449,7 @@ TEST(SceneLoader, ReadsNormalizedIntegerPositions)
 
 TEST(SceneLoader, RequiredExtensionsThatOnlyChangeAppearanceAreAccepted)
 {
-    const Scene scene = load_json(triangle_file(
+    const cglib::SceneFile scene = load_json(triangle_file(
         one_node + R"(, "extensionsUsed": ["KHR_mesh_quantization", "KHR_materials_unlit", "KHR_texture_transform"],
                       "extensionsRequired": ["KHR_mesh_quantization", "KHR_materials_unlit", "KHR_texture_transform"])"));
     EXPECT_EQ(scene.soup.num_triangles(), 1u);
@@ -462,7 +462,7 @@ TEST(SceneLoader, SparseAccessorReplacesValues)
     b.floats({0, 0, 0, 1, 0, 0, 5, 0, 0}); // 0..35
     b.put<std::uint16_t>({2}).pad4();     // 36..39: sparse index
     b.floats({0, 1, 0});                   // 40..51: sparse value
-    const Scene scene = load_json(with_buffer(b, R"({
+    const cglib::SceneFile scene = load_json(with_buffer(b, R"({
       "asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 2},
                       {"buffer": 0, "byteOffset": 40, "byteLength": 12}],
@@ -481,7 +481,7 @@ TEST(SceneLoader, SparseAccessorWithoutBufferViewStartsFromZeros)
     Bytes b;
     b.put<std::uint8_t>({1, 2}).pad4();
     b.floats({1, 0, 0, 0, 1, 0});
-    const Scene scene = load_json(with_buffer(b, R"({
+    const cglib::SceneFile scene = load_json(with_buffer(b, R"({
       "asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 2}, {"buffer": 0, "byteOffset": 4, "byteLength": 24}],
       "accessors": [{"componentType": 5126, "count": 3, "type": "VEC3",
@@ -495,7 +495,7 @@ TEST(SceneLoader, SparseAccessorWithoutBufferViewStartsFromZeros)
 
 TEST(SceneLoader, MeshUsedByTwoNodesIsInstancedOncePerNode)
 {
-    const Scene scene = load_json(triangle_file(R"(
+    const cglib::SceneFile scene = load_json(triangle_file(R"(
       "nodes": [{"mesh": 0}, {"mesh": 0, "translation": [0, 0, 7]}], "scenes": [{"nodes": [0, 1]}])"));
     ASSERT_EQ(scene.soup.num_triangles(), 2u);
     EXPECT_EQ(scene.soup.vertices,
@@ -506,7 +506,7 @@ TEST(SceneLoader, NegativeDeterminantFlipsWindingAndNormals)
 {
     // Mirrored in x: the triangle's front (+z in the file) must still be the side its
     // counter-clockwise winding shows, and the normal stays +z (a mirror in x keeps z).
-    const Scene scene = load_json(triangle_file(R"(
+    const cglib::SceneFile scene = load_json(triangle_file(R"(
       "nodes": [{"mesh": 0, "scale": [-1, 1, 1]}], "scenes": [{"nodes": [0]}])"));
     ASSERT_EQ(scene.soup.num_triangles(), 1u);
     EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{0, 0, 0}, {0, 1, 0}, {-1, 0, 0}}));
@@ -518,7 +518,7 @@ TEST(SceneLoader, NegativeDeterminantFlipsWindingAndNormals)
 TEST(SceneLoader, MirrorAcrossTheSurfaceFlipsTheNormal)
 {
     // Mirrored in z: the triangle's front now faces -z, and so must winding and normal.
-    const Scene scene = load_json(triangle_file(R"(
+    const cglib::SceneFile scene = load_json(triangle_file(R"(
       "nodes": [{"mesh": 0, "matrix": [1,0,0,0, 0,1,0,0, 0,0,-1,0, 0,0,0,1]}], "scenes": [{"nodes": [0]}])"));
     ASSERT_EQ(scene.soup.num_triangles(), 1u);
     expect_near(glm::vec3(face_normal(scene.soup, 0)), {0, 0, -1}, 1e-12, "face normal");
@@ -528,7 +528,7 @@ TEST(SceneLoader, MirrorAcrossTheSurfaceFlipsTheNormal)
 
 TEST(SceneLoader, FileWithoutDefaultSceneShowsSceneZero)
 {
-    const Scene scene = load_json(triangle_file(R"(
+    const cglib::SceneFile scene = load_json(triangle_file(R"(
       "nodes": [{"mesh": 0}, {"mesh": 0, "translation": [0, 0, 7]}], "scenes": [{"nodes": [1]}, {"nodes": [0]}])"));
     ASSERT_EQ(scene.soup.num_triangles(), 1u);
     EXPECT_EQ(scene.soup.vertices[0], glm::vec3(0, 0, 7));
@@ -536,7 +536,7 @@ TEST(SceneLoader, FileWithoutDefaultSceneShowsSceneZero)
 
 TEST(SceneLoader, DefaultSceneIsShown)
 {
-    const Scene scene = load_json(triangle_file(R"(
+    const cglib::SceneFile scene = load_json(triangle_file(R"(
       "nodes": [{"mesh": 0}, {"mesh": 0, "translation": [0, 0, 7]}], "scenes": [{"nodes": [1]}, {"nodes": [0]}],
       "scene": 1)"));
     ASSERT_EQ(scene.soup.num_triangles(), 1u);
@@ -546,7 +546,7 @@ TEST(SceneLoader, DefaultSceneIsShown)
 TEST(SceneLoader, FileWithoutScenesShowsEveryRootNode)
 {
     // Node 1 is node 0's child; node 2 is a root of its own.
-    const Scene scene = load_json(triangle_file(R"(
+    const cglib::SceneFile scene = load_json(triangle_file(R"(
       "nodes": [{"children": [1]}, {"mesh": 0, "translation": [0, 0, 1]}, {"mesh": 0, "translation": [0, 0, 2]}])"));
     ASSERT_EQ(scene.soup.num_triangles(), 2u);
     EXPECT_EQ(scene.soup.vertices[0].z, 1.0f);
@@ -561,7 +561,7 @@ TEST(SceneLoader, LongNodeChainIsTraversedWithoutRecursion)
     for (int i = 0; i < depth; ++i)
         nodes += std::string(i ? "," : "") + R"({"translation": [0, 0, 1], "children": [)" + std::to_string(i + 1) + "]}";
     nodes += R"(, {"mesh": 0}], "scenes": [{"nodes": [0]}])";
-    const Scene scene = load_json(triangle_file(nodes));
+    const cglib::SceneFile scene = load_json(triangle_file(nodes));
     ASSERT_EQ(scene.soup.num_triangles(), 1u);
     EXPECT_EQ(scene.soup.vertices[0], glm::vec3(0, 0, float(depth)));
 }
@@ -569,7 +569,7 @@ TEST(SceneLoader, LongNodeChainIsTraversedWithoutRecursion)
 TEST(SceneLoader, ReadsThePerspectiveCameraOfANode)
 {
     // A camera at (1, 2, 3) turned 90 degrees about y: it looks down -x with +y up.
-    const Scene scene = load_json(triangle_file(R"(
+    const cglib::SceneFile scene = load_json(triangle_file(R"(
       "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7853981633974483, "znear": 0.1}}],
       "nodes": [{"mesh": 0}, {"camera": 0, "translation": [1, 2, 3],
                               "rotation": [0, 0.7071067811865476, 0, 0.7071067811865476]}],
@@ -583,7 +583,7 @@ TEST(SceneLoader, ReadsThePerspectiveCameraOfANode)
 
 TEST(SceneLoader, CameraOfAChildNodeFollowsItsParents)
 {
-    const Scene scene = load_json(triangle_file(R"(
+    const cglib::SceneFile scene = load_json(triangle_file(R"(
       "cameras": [{"type": "perspective", "perspective": {"yfov": 1.0, "znear": 0.1}}],
       "nodes": [{"mesh": 0}, {"translation": [0, 0, 10], "children": [2]}, {"camera": 0, "translation": [0, 1, 0]}],
       "scenes": [{"nodes": [0, 1]}])"));
@@ -594,7 +594,7 @@ TEST(SceneLoader, CameraOfAChildNodeFollowsItsParents)
 
 TEST(SceneLoader, OrthographicCameraIsIgnoredWithAWarning)
 {
-    const Scene scene = load_json(triangle_file(R"(
+    const cglib::SceneFile scene = load_json(triangle_file(R"(
       "cameras": [{"type": "orthographic", "orthographic": {"xmag": 1, "ymag": 1, "znear": 0.1, "zfar": 10}}],
       "nodes": [{"mesh": 0}, {"camera": 0}], "scenes": [{"nodes": [0, 1]}])"));
     EXPECT_FALSE(scene.camera);
@@ -610,7 +610,7 @@ TEST(SceneLoader, LoadsBinaryGlb)
                     {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}}]}],
       "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})";
-    const Scene scene =
+    const cglib::SceneFile scene =
         cglib::load_scene(write_file(cglib_test::scratch_dir() / "scene.glb", glb(json, one_triangle())));
     EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
     EXPECT_TRUE(scene.warnings.empty());
@@ -627,14 +627,14 @@ TEST(SceneLoader, LoadsExternalBuffersInsideTheFilesFolder)
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
       "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})");
-    const Scene scene = cglib::load_scene(path);
+    const cglib::SceneFile scene = cglib::load_scene(path);
     EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
 }
 
 TEST(SceneLoader, TexturesAreNeverRequired)
 {
     // The material names a texture whose image file does not exist.
-    const Scene scene = load_json(triangle_file(R"(
+    const cglib::SceneFile scene = load_json(triangle_file(R"(
       "images": [{"uri": "missing.png"}], "textures": [{"source": 0}],
       "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.6, 0.7, 1],
                                                "baseColorTexture": {"index": 0}}}],
@@ -873,7 +873,7 @@ TEST(SceneLoaderBadFile, NodeThatIsItsOwnChild)
 TEST(SceneLoaderBadFile, CycleWithoutRootsInAFileWithoutScenes)
 {
     // Every node is some node's child, so there is no root: nothing to show, no hang.
-    const Scene scene = load_json(triangle_file(R"("nodes": [{"mesh": 0, "children": [1]}, {"children": [0]}])"));
+    const cglib::SceneFile scene = load_json(triangle_file(R"("nodes": [{"mesh": 0, "children": [1]}, {"children": [0]}])"));
     EXPECT_EQ(scene.soup.num_triangles(), 0u);
 }
 
@@ -1001,7 +1001,7 @@ TEST(SceneLoaderBadFile, DeeplyNestedJsonIsRefusedInsteadOfOverflowingTheStack)
 
 TEST(SceneLoaderBadFile, BracketsInsideStringsDoNotCountAsNesting)
 {
-    const Scene scene = load_json(triangle_file(one_node + R"(, "extras": {"text": ")" + std::string(1000, '[') +
+    const cglib::SceneFile scene = load_json(triangle_file(one_node + R"(, "extras": {"text": ")" + std::string(1000, '[') +
                                                 R"(\"{"})"));
     EXPECT_EQ(scene.soup.num_triangles(), 1u);
 }
@@ -1043,7 +1043,7 @@ TEST(SceneLoaderSkips, TrianglesWithNanOrInfinitePositions)
     b.floats({nan, 0, 0, 1, 0, 0, 0, 1, 0}); // NaN
     b.floats({0, 0, 0, inf, 0, 0, 0, 1, 0}); // +inf
     b.floats({0, 0, 0, 1, 0, 0, 0, -inf, 0}); // -inf
-    const Scene scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
+    const cglib::SceneFile scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 144}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 12, "type": "VEC3"}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"));
@@ -1056,7 +1056,7 @@ TEST(SceneLoaderSkips, TrianglesThatATransformMakesInfinite)
     // Finite in the file, beyond float range after the node's scale.
     Bytes b;
     b.floats({0, 0, 0, 1e30f, 0, 0, 0, 1, 0});
-    const Scene scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
+    const cglib::SceneFile scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
@@ -1069,7 +1069,7 @@ TEST(SceneLoaderSkips, TrianglesWithVertexIndicesBeyondThePositions)
 {
     Bytes b = one_triangle();
     b.put<std::uint16_t>({0, 1, 2, 0, 1, 3, 65535, 1, 2});
-    const Scene scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
+    const cglib::SceneFile scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 72, "byteLength": 18}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
                     {"bufferView": 1, "componentType": 5123, "count": 9, "type": "SCALAR"}],
@@ -1084,7 +1084,7 @@ TEST(SceneLoaderSkips, ZeroAreaTriangles)
     Bytes b = one_triangle();
     b.put<std::uint8_t>({0, 1, 2, 0, 0, 1, 2, 2, 2}).pad4();
     Bytes collinear;
-    const Scene scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
+    const cglib::SceneFile scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 72, "byteLength": 9}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
                     {"bufferView": 1, "componentType": 5121, "count": 9, "type": "SCALAR"}],
@@ -1098,7 +1098,7 @@ TEST(SceneLoaderSkips, CollinearTriangles)
 {
     Bytes b;
     b.floats({0, 0, 0, 1, 1, 1, 2, 2, 2});
-    const Scene scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
+    const cglib::SceneFile scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"));
@@ -1110,7 +1110,7 @@ TEST(SceneLoaderSkips, IndicesAfterTheLastWholeTriangle)
 {
     Bytes b = one_triangle();
     b.put<std::uint8_t>({0, 1, 2, 0, 1}).pad4();
-    const Scene scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
+    const cglib::SceneFile scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 72, "byteLength": 5}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
                     {"bufferView": 1, "componentType": 5121, "count": 5, "type": "SCALAR"}],
@@ -1122,7 +1122,7 @@ TEST(SceneLoaderSkips, IndicesAfterTheLastWholeTriangle)
 
 TEST(SceneLoaderSkips, PrimitiveWithoutPositions)
 {
-    const Scene scene = load_json(R"({"asset": {"version": "2.0"},
+    const cglib::SceneFile scene = load_json(R"({"asset": {"version": "2.0"},
       "meshes": [{"primitives": [{"attributes": {}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})");
     EXPECT_EQ(scene.soup.num_triangles(), 0u);
     EXPECT_TRUE(has_warning(scene, "1 primitives without POSITION skipped"));
@@ -1132,7 +1132,7 @@ TEST(SceneLoaderSkips, NormalsThatDoNotMatchThePositionsGiveFlatNormals)
 {
     // The NORMAL accessor has 2 elements for 3 positions.
     Bytes b = one_triangle();
-    const Scene scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
+    const cglib::SceneFile scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
                     {"bufferView": 1, "componentType": 5126, "count": 2, "type": "VEC3"}],
@@ -1148,7 +1148,7 @@ TEST(SceneLoaderSkips, ZeroNormalsAreReplacedByFlatNormals)
     Bytes b;
     b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0});
     b.floats({0, 0, 0, 0, 0, 0, 0, 0, 0});
-    const Scene scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
+    const cglib::SceneFile scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
                     {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"}],
@@ -1161,7 +1161,7 @@ TEST(SceneLoaderSkips, ZeroNormalsAreReplacedByFlatNormals)
 
 TEST(SceneLoaderSkips, MaterialThatDoesNotExistGivesTheDefault)
 {
-    const Scene scene = load_json(triangle_file(one_node, R"(, "material": 5)"));
+    const cglib::SceneFile scene = load_json(triangle_file(one_node, R"(, "material": 5)"));
     ASSERT_EQ(scene.soup.num_triangles(), 1u);
     ASSERT_EQ(scene.soup.materials.size(), 1u);
     EXPECT_EQ(scene.soup.materials[0].base_color, glm::vec3(0.8f));
@@ -1236,7 +1236,7 @@ double hit_distance(const TriangleSoup& soup, std::size_t t, const glm::dvec3& o
 
 TEST(SceneFiles, HallHasItsTrianglesAndACameraLookingDownTheHall)
 {
-    const Scene hall = cglib::load_scene(shipped("hall.glb"));
+    const cglib::SceneFile hall = cglib::load_scene(shipped("hall.glb"));
     EXPECT_EQ(hall.soup.num_triangles(), 262020u);
     EXPECT_TRUE(hall.warnings.empty()) << hall.warnings.front();
     ASSERT_TRUE(hall.camera);
@@ -1300,7 +1300,7 @@ TEST(SceneFiles, ShadingNormalsAgreeWithTheWinding)
 
 TEST(SceneFiles, SmallRoomHasAFewHundredTrianglesAndACameraInside)
 {
-    const Scene room = cglib::load_scene(shipped("small_room.glb"));
+    const cglib::SceneFile room = cglib::load_scene(shipped("small_room.glb"));
     EXPECT_EQ(room.soup.num_triangles(), 364u);
     EXPECT_TRUE(room.warnings.empty());
     ASSERT_TRUE(room.camera);
@@ -1336,7 +1336,7 @@ TEST(SceneFiles, SmallRoomIsClosed)
 
 TEST(SceneFiles, SmallRoomShowsTheCameraItsFronts)
 {
-    const Scene room = cglib::load_scene(shipped("small_room.glb"));
+    const cglib::SceneFile room = cglib::load_scene(shipped("small_room.glb"));
     ASSERT_TRUE(room.camera);
     const glm::dvec3 eye(room.camera->eye);
     for (std::size_t t : room_box_triangles(room.soup))
@@ -1346,7 +1346,7 @@ TEST(SceneFiles, SmallRoomShowsTheCameraItsFronts)
 
 TEST(SceneFiles, EveryRayFromTheSmallRoomsCameraHitsTheRoom)
 {
-    const Scene room = cglib::load_scene(shipped("small_room.glb"));
+    const cglib::SceneFile room = cglib::load_scene(shipped("small_room.glb"));
     ASSERT_TRUE(room.camera);
     const glm::dvec3 eye(room.camera->eye);
     const std::vector<std::size_t> box = room_box_triangles(room.soup);
@@ -1449,7 +1449,7 @@ TEST(SceneLoaderBadFile, CorruptedFilesNeverCrash)
     for (int trial = 0; trial < 400; ++trial) {
         const std::string path = write_file(dir / "corrupted.glb", corrupted(original, random));
         try {
-            const Scene scene = cglib::load_scene(path);
+            const cglib::SceneFile scene = cglib::load_scene(path);
             ++loaded;
             for (std::size_t t = 0; t < scene.soup.num_triangles(); ++t)
                 ASSERT_LT(static_cast<std::size_t>(scene.soup.material_ids[t]), scene.soup.materials.size())

@@ -5,6 +5,8 @@
 #include "bvh_meshes.h"
 
 #include <cglib/rt/bvh.h>
+#include <cglib/rt/bvh_sah_builder.h>
+#include <cglib/rt/bvh_traversal.h>
 #include <cglib/rt/triangle_intersection.h>
 
 #include <gtest/gtest.h>
@@ -130,6 +132,18 @@ TEST(TriangleIntersection, DegenerateAndNonFiniteTrianglesNeverHit)
     EXPECT_FALSE(both(in_plane, v0, v1, v2).watertight);
 }
 
+namespace {
+
+using cglib::TriangleIntersector;
+
+// A BVH of the framework's own builder, so that these tests need no exercise file.
+BVH sah_bvh(const TriangleSoup& soup, TriangleIntersector intersector)
+{
+    return BVH(std::make_shared<const TriangleSoup>(soup), cglib::sah_builder(BVH::MAX_TRIANGLES_IN_LEAF), intersector);
+}
+
+} // namespace
+
 TEST(TriangleIntersection, WatertightNeverMissesSharedEdgesAndVerticesFromInside)
 {
     // A closed sphere. Rays start at random points well inside and aim exactly at a mesh
@@ -138,10 +152,8 @@ TEST(TriangleIntersection, WatertightNeverMissesSharedEdgesAndVerticesFromInside
     // force over all triangles) and through the BVH; the Moller-Trumbore misses of the
     // same rays are counted and reported.
     const TriangleSoup soup = sphere(24, 64, glm::vec3(0.3f, -0.2f, 0.1f), 3.0f);
-    BvhConfig watertight_config, mt_config;
-    watertight_config.intersector = TriangleIntersector::Watertight;
-    mt_config.intersector = TriangleIntersector::MollerTrumbore;
-    const BVH watertight_bvh(soup, watertight_config), mt_bvh(soup, mt_config);
+    const BVH watertight_bvh = sah_bvh(soup, TriangleIntersector::Watertight);
+    const BVH mt_bvh = sah_bvh(soup, TriangleIntersector::MollerTrumbore);
     std::mt19937 rng(31);
     std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
     int rays = 0, mt_misses = 0, mt_bvh_misses = 0;
@@ -164,11 +176,11 @@ TEST(TriangleIntersection, WatertightNeverMissesSharedEdgesAndVerticesFromInside
         const std::string where = std::string(s == 0.0f ? "vertex" : "edge") + " ray " + std::to_string(i);
         ASSERT_TRUE(watertight_hit) << where << ": the watertight test let a ray out of the closed mesh";
         Intersection isect;
-        ASSERT_TRUE(watertight_bvh.intersect(ray, &isect)) << where << ": the BVH lost the watertight hit";
-        ASSERT_TRUE(watertight_bvh.occluded(ray)) << where;
+        ASSERT_TRUE(cglib::intersect_nearest(watertight_bvh, ray, &isect)) << where << ": the BVH lost the watertight hit";
+        ASSERT_TRUE(cglib::intersect_any(watertight_bvh, ray)) << where;
         ++rays;
         mt_misses += !mt_hit;
-        mt_bvh_misses += !mt_bvh.intersect(ray, &isect);
+        mt_bvh_misses += !cglib::intersect_nearest(mt_bvh, ray, &isect);
     }
     std::cout << "[ report   ] " << rays << " rays at shared edges and vertices: watertight 0 misses, "
               << "Moller-Trumbore " << mt_misses << " misses (" << mt_bvh_misses << " through the BVH)\n";
@@ -181,9 +193,8 @@ TEST(TriangleIntersection, WatertightNeverMissesAGridOfSharedEdges)
     // points above aim exactly at interior grid vertices and at edge midpoints (exact in
     // float), where two to six triangles meet. Also from the far side (rays going up).
     const TriangleSoup soup = grid(16);
-    BvhConfig watertight_config, mt_config;
-    mt_config.intersector = TriangleIntersector::MollerTrumbore;
-    const BVH watertight_bvh(soup, watertight_config), mt_bvh(soup, mt_config);
+    const BVH watertight_bvh = sah_bvh(soup, TriangleIntersector::Watertight);
+    const BVH mt_bvh = sah_bvh(soup, TriangleIntersector::MollerTrumbore);
     std::mt19937 rng(37);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     int rays = 0, mt_misses = 0;
@@ -197,11 +208,11 @@ TEST(TriangleIntersection, WatertightNeverMissesAGridOfSharedEdges)
         const glm::vec3 origin(16.0f * unit(rng), 16.0f * unit(rng), side * (0.5f + 10.0f * unit(rng)));
         const Ray ray = ray_to(origin, target);
         Intersection isect;
-        ASSERT_TRUE(watertight_bvh.intersect(ray, &isect))
+        ASSERT_TRUE(cglib::intersect_nearest(watertight_bvh, ray, &isect))
             << "ray " << i << " at (" << target.x << ", " << target.y << ") from (" << origin.x << ", " << origin.y
             << ", " << origin.z << ") slipped through the grid";
         ++rays;
-        mt_misses += !mt_bvh.intersect(ray, &isect);
+        mt_misses += !cglib::intersect_nearest(mt_bvh, ray, &isect);
     }
     std::cout << "[ report   ] " << rays << " rays at grid edges and vertices: watertight 0 misses, Moller-Trumbore "
               << mt_misses << " misses\n";

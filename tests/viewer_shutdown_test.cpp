@@ -44,7 +44,7 @@ TEST(ViewerShutdown, ClosingWhileRenderingSmallRoomReturns)
     cglib::gui::ViewerOptions options;
     options.scene = "BVH";
     options.image = "normals";
-    options.bvh.scene_path = cglib::asset_path("scenes/small_room.glb");
+    options.bvh.scene_file = cglib::asset_path("scenes/small_room.glb");
     options.bvh.width = 1200;
     options.bvh.height = 900;
     const cglib::gui::ViewerReport report = close_after(options, 10);

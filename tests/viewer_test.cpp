@@ -41,7 +41,7 @@ TEST(ViewerCommandLine, ScreenshotWithoutDisplayWritesNothing)
     forget_display();
     const auto dir = cglib_test::scratch_dir();
     const cglib_test::CommandResult result =
-        cglib_test::run_cg("--scene Gauss --image original --screenshot '" + (dir / "shot.png").string() + "'");
+        cglib_test::run_cg("--viewer-scene Gauss --viewer-image original --screenshot '" + (dir / "shot.png").string() + "'");
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_EQ(line_count(result.output), 1) << result.output;
     EXPECT_TRUE(cglib_test::files_in(dir).empty());
@@ -50,16 +50,27 @@ TEST(ViewerCommandLine, ScreenshotWithoutDisplayWritesNothing)
 TEST(ViewerCommandLine, UnknownSceneIsAUsageError)
 {
     forget_display(); // a usage error comes before any attempt to open a window
-    const cglib_test::CommandResult result = cglib_test::run_cg("--scene Mandelbrot");
+    const cglib_test::CommandResult result = cglib_test::run_cg("--viewer-scene Mandelbrot");
     EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_NE(result.output.find("Mandelbrot"), std::string::npos) << result.output;
     EXPECT_NE(result.output.find("Gauss"), std::string::npos) << "the message should list the scenes: " << result.output;
 }
 
+TEST(ViewerCommandLine, OldSceneAndImageSpellingsStillNameTheViewersScene)
+{
+    // Without a job, --scene NAME and --image NAME were the viewer's spellings before
+    // --viewer-scene and --viewer-image; they work for one more release, with a note.
+    forget_display();
+    const cglib_test::CommandResult result = cglib_test::run_cg("--scene Mandelbrot --image shaded");
+    EXPECT_EQ(result.exit_code, 2) << result.output;
+    EXPECT_NE(result.output.find("unknown scene 'Mandelbrot'"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("--viewer-scene"), std::string::npos) << result.output;
+}
+
 TEST(ViewerCommandLine, SceneAndImageNamesInAnyLetterCaseAreAccepted)
 {
     forget_display(); // accepted names get as far as opening a window: exit 1, not 2
-    const cglib_test::CommandResult result = cglib_test::run_cg("--scene bvh --image Shaded");
+    const cglib_test::CommandResult result = cglib_test::run_cg("--viewer-scene bvh --viewer-image Shaded");
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_NE(result.output.find("cannot open the viewer"), std::string::npos) << result.output;
 }
@@ -67,7 +78,7 @@ TEST(ViewerCommandLine, SceneAndImageNamesInAnyLetterCaseAreAccepted)
 TEST(ViewerCommandLine, UnknownImageIsAUsageError)
 {
     forget_display();
-    const cglib_test::CommandResult result = cglib_test::run_cg("--scene Gauss --image sigma7_3x3_2d");
+    const cglib_test::CommandResult result = cglib_test::run_cg("--viewer-scene Gauss --viewer-image sigma7_3x3_2d");
     EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_NE(result.output.find("sigma7_3x3_2d"), std::string::npos) << result.output;
     EXPECT_NE(result.output.find("sigma10_49x49_separable"), std::string::npos)

@@ -5,6 +5,7 @@
 #include "test_support.h"
 
 #include <cglib/core/complex_image.h>
+#include <cglib/core/spectrum_images.h>
 #include <cglib/core/image.h>
 #include <cglib/core/srgb8.h>
 #include <cglib/gui/fourier_scene.h>
@@ -114,7 +115,7 @@ void expect_gauss_shows_batch(const std::string& image, const std::string& setti
     const cglib_test::CommandResult batch =
         cglib_test::run_cg("--gauss " + setting_arguments + " --output-dir " + quoted(dir / "batch"));
     ASSERT_EQ(batch.exit_code, 0) << batch.output;
-    expect_shows(dir, "--scene Gauss --image " + image + " " + setting_arguments, dir / "batch" / reference_name);
+    expect_shows(dir, "--viewer-scene Gauss --viewer-image " + image + " " + setting_arguments, dir / "batch" / reference_name);
 }
 
 } // namespace
@@ -148,14 +149,14 @@ TEST(GaussScreenshot, OddWidthImageIsShownWithoutSkew)
     const fs::path dir = cglib_test::scratch_dir();
     const fs::path input = dir / "odd.png";
     image.save(input.string());
-    expect_shows(dir, "--scene Gauss --image original --input " + quoted(input), input);
+    expect_shows(dir, "--viewer-scene Gauss --viewer-image original --image-file " + quoted(input), input);
 }
 
 TEST(ViewerWindow, BadInputFileExitsOneAndWritesNoScreenshot)
 {
     const fs::path dir = cglib_test::scratch_dir();
     const cglib_test::CommandResult result =
-        run_in_window("--scene Gauss --image original --input /nonexistent/photo.png --screenshot " + quoted(dir / "shot.png"));
+        run_in_window("--viewer-scene Gauss --viewer-image original --image-file /nonexistent/photo.png --screenshot " + quoted(dir / "shot.png"));
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_NE(result.output.find("/nonexistent/photo.png"), std::string::npos) << result.output;
     EXPECT_TRUE(cglib_test::files_in(dir).empty());
@@ -168,8 +169,8 @@ TEST(FourierScreenshot, ReconstructionAndAmplitudeEqualBatch)
     const fs::path dir = cglib_test::scratch_dir();
     const cglib_test::CommandResult batch = cglib_test::run_cg("--fourier --output-dir " + quoted(dir / "batch"));
     ASSERT_EQ(batch.exit_code, 0) << batch.output;
-    expect_shows(dir, "--scene Fourier --image reconstruction", dir / "batch" / "reconstruction.png");
-    expect_shows(dir, "--scene Fourier --image amplitude --method fft", dir / "batch" / "amplitude.png");
+    expect_shows(dir, "--viewer-scene Fourier --viewer-image reconstruction", dir / "batch" / "reconstruction.png");
+    expect_shows(dir, "--viewer-scene Fourier --viewer-image amplitude --method fft", dir / "batch" / "amplitude.png");
 }
 
 TEST(FourierScreenshot, AmplitudeWithOtherDecadesAndPhaseInColour)
@@ -179,8 +180,8 @@ TEST(FourierScreenshot, AmplitudeWithOtherDecadesAndPhaseInColour)
         Image::image_to_complex(Image::load((fs::path(CGLIB_ASSETS_DIR) / "mystery.pfm").string()), Image::SPECTRUM);
     cglib::amplitude_image(spectrum, 2.5).save((dir / "amplitude.png").string());
     cglib::gui::cyclic_phase_image(spectrum).save((dir / "phase.png").string());
-    expect_shows(dir, "--scene Fourier --image amplitude --decades 2.5", dir / "amplitude.png");
-    expect_shows(dir, "--scene Fourier --image phase", dir / "phase.png");
+    expect_shows(dir, "--viewer-scene Fourier --viewer-image amplitude --decades 2.5", dir / "amplitude.png");
+    expect_shows(dir, "--viewer-scene Fourier --viewer-image phase", dir / "phase.png");
 }
 
 // The BVH scene: the render of the batch job, for the same scene, camera and resolution.
@@ -191,10 +192,10 @@ void expect_bvh_shows_batch(const std::string& mode, const std::string& argument
     const fs::path dir = cglib_test::scratch_dir();
     const std::string scene = quoted(fs::path(CGLIB_ASSETS_DIR) / "scenes" / "small_room.glb");
     const cglib_test::CommandResult batch =
-        cglib_test::run_cg("--bvh --scene " + scene + " --mode " + mode + " " + arguments + " --output-dir " +
+        cglib_test::run_cg("--bvh --scene-file " + scene + " --mode " + mode + " " + arguments + " --output-dir " +
                            quoted(dir / "batch"));
     ASSERT_EQ(batch.exit_code, 0) << batch.output;
-    expect_shows(dir, "--scene BVH --input " + scene + " --image " + mode + " " + arguments,
+    expect_shows(dir, "--viewer-scene BVH --scene-file " + scene + " --viewer-image " + mode + " " + arguments,
                  dir / "batch" / ("bvh_" + mode + ".png"));
 }
 
@@ -224,7 +225,7 @@ TEST(ViewerWindow, BadSceneFileExitsOneAndWritesNoScreenshot)
 {
     const fs::path dir = cglib_test::scratch_dir();
     const cglib_test::CommandResult result =
-        run_in_window("--scene BVH --image shaded --input /nonexistent/hall.glb --screenshot " + quoted(dir / "shot.png"));
+        run_in_window("--viewer-scene BVH --viewer-image shaded --scene-file /nonexistent/hall.glb --screenshot " + quoted(dir / "shot.png"));
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_NE(result.output.find("/nonexistent/hall.glb"), std::string::npos) << result.output;
     EXPECT_TRUE(cglib_test::files_in(dir).empty());

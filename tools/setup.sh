@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libglm-dev libopenimageio-dev libtinygltf-dev          # the library
+  libcli11-dev                                           # cg's command line
   libglfw3-dev libimgui-dev libgl-dev                    # the viewer
   libgtest-dev libgmock-dev libbenchmark-dev             # tests and benchmarks
   libembree-dev libopencv-dev libfftw3-dev               # peers in the benchmarks

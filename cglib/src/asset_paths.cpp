@@ -1,5 +1,7 @@
 #include <cglib/core/asset_paths.h>
 
+#include <cglib/core/platform.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -25,9 +27,8 @@ std::string assets_dir()
             throw std::runtime_error(std::string(from_environment) + ": CGLIB_ASSETS is not a folder");
         return from_environment;
     }
-    std::error_code error;
-    const fs::path executable = fs::read_symlink("/proc/self/exe", error);
-    if (!error)
+    const fs::path executable = platform::executable_path();
+    if (!executable.empty())
         for (fs::path folder = executable.parent_path(); !folder.empty(); folder = folder.parent_path()) {
             if (is_folder(folder / "assets"))
                 return (folder / "assets").string();

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include <unistd.h>
+#include <cglib/core/platform.h>
 
 namespace cglib {
 
@@ -15,7 +15,7 @@ std::string temporary_path_for(const std::string& path)
     static std::atomic<unsigned> counter{0};
     const std::filesystem::path target(path);
     std::filesystem::path temporary = target.parent_path();
-    temporary /= "." + target.stem().string() + ".tmp" + std::to_string(::getpid()) + "-" +
+    temporary /= "." + target.stem().string() + ".tmp" + std::to_string(platform::process_id()) + "-" +
                  std::to_string(counter.fetch_add(1)) + target.extension().string();
     return temporary.string();
 }

@@ -1,23 +1,17 @@
-// BVH queries: the iterative nearest-hit traversal with an explicit stack, the any-hit
-// query for shadow rays, and the dispatch to the sheet's recursive traversal.
-#include "finite.h"
-
-#include <cglib/rt/bvh.h>
+// The framework's BVH queries (see bvh_traversal.h): the iterative nearest-hit traversal
+// with an explicit stack and the any-hit query for shadow rays.
+#include <cglib/rt/bvh_traversal.h>
 #include <cglib/rt/triangle_intersection.h>
 
 #include <cmath>
 #include <utility>
 
+namespace cglib {
+
 namespace {
 
-using cglib::is_finite;
-
-// Rays that cannot hit anything: the tests below would only produce NaN for them.
-bool is_valid(const Ray& ray)
-{
-    return is_finite(ray.origin) && is_finite(ray.direction) && ray.direction != glm::vec3(0.0f) &&
-           !std::isnan(ray.tmin) && !std::isnan(ray.tmax) && ray.tmin <= ray.tmax;
-}
+using Node = BVH::Node;
+using LeafTriangle = BVH::LeafTriangle;
 
 struct LeafResult {
     bool hit;
@@ -29,8 +23,6 @@ struct StackEntry {
     float t_entry;
 };
 
-} // namespace
-
 // Depth-first: at an inner node both children's boxes are tested; of two hit children the
 // one first in `order` is visited next and the other pushed with its entry distance, which
 // is compared with the nearest hit again when it is popped (it may have become farther).
@@ -39,10 +31,11 @@ struct StackEntry {
 // `Counting` is a template parameter so that the queries without counters carry no
 // counting code in their innermost loop.
 template <bool Counting, class LeafTest>
-bool BVH::traverse(const Ray& ray, const LeafTest& test_leaf, TraversalCounters* counters, ChildOrder order,
-                   bool any_hit) const
+bool traverse(const BVH& bvh, const Ray& ray, const LeafTest& test_leaf, TraversalCounters* counters, ChildOrder order,
+              bool any_hit)
 {
-    if (nodes.empty() || !is_valid(ray))
+    const std::vector<Node>& nodes = bvh.nodes;
+    if (nodes.empty() || !is_valid_query(ray))
         return false;
     const RaySlabs slabs(ray);
     float t_best = ray.tmax;
@@ -52,7 +45,7 @@ bool BVH::traverse(const Ray& ray, const LeafTest& test_leaf, TraversalCounters*
     if (!nodes[0].aabb.intersect(slabs, ray.tmin, t_best, &t_entry))
         return false;
 
-    StackEntry stack[max_depth];
+    StackEntry stack[BVH::max_depth];
     int size = 0;
     int index = 0;
     bool found = false;
@@ -114,42 +107,39 @@ bool BVH::traverse(const Ray& ray, const LeafTest& test_leaf, TraversalCounters*
     }
 }
 
-namespace {
-
 // The two ray-triangle tests behind one call shape, so that each leaf loop below is written
 // once for both.
 struct WatertightTest {
-    cglib::WatertightRay ray;
+    WatertightRay ray;
     float tmin;
     bool operator()(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2, float t_max,
-                    cglib::TriangleHit* hit) const
+                    TriangleHit* hit) const
     {
-        return cglib::intersect_watertight(ray, v0, v1, v2, tmin, t_max, hit);
+        return intersect_watertight(ray, v0, v1, v2, tmin, t_max, hit);
     }
 };
 
 struct MollerTrumboreTest {
     const Ray& ray;
     bool operator()(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2, float t_max,
-                    cglib::TriangleHit* hit) const
+                    TriangleHit* hit) const
     {
-        return cglib::intersect_moller_trumbore(ray, v0, v1, v2, ray.tmin, t_max, hit);
+        return intersect_moller_trumbore(ray, v0, v1, v2, ray.tmin, t_max, hit);
     }
 };
 
-} // namespace
-
 template <class TriangleTest>
-bool BVH::nearest_hit(const Ray& ray, const TriangleTest& test, Intersection* nearest, TraversalCounters* counters,
-                      ChildOrder order) const
+bool nearest_hit(const BVH& bvh, const Ray& ray, const TriangleTest& test, Intersection* nearest,
+                 TraversalCounters* counters, ChildOrder order)
 {
+    const std::vector<LeafTriangle>& triangles = bvh.leaf_triangles();
     // The leaf loop records the position in triangle_indices; it is mapped to the soup's
     // number once, at the end.
     const auto test_leaf = [&](const Node& leaf, float t_max) {
-        cglib::TriangleHit hit;
+        TriangleHit hit;
         bool hit_any = false;
         for (int i = leaf.triangle_idx, end = leaf.triangle_idx + leaf.num_triangles; i < end; ++i) {
-            const LeafTriangle& tri = m_leaf_triangles[static_cast<size_t>(i)];
+            const LeafTriangle& tri = triangles[static_cast<size_t>(i)];
             if (test(tri.v0, tri.v1, tri.v2, t_max, &hit)) {
                 t_max = hit.t;
                 *nearest = {hit.t, i, hit.u, hit.v};
@@ -158,56 +148,54 @@ bool BVH::nearest_hit(const Ray& ray, const TriangleTest& test, Intersection* ne
         }
         return LeafResult{hit_any, t_max};
     };
-    const bool found = counters ? traverse<true>(ray, test_leaf, counters, order, false)
-                                : traverse<false>(ray, test_leaf, nullptr, order, false);
+    const bool found = counters ? traverse<true>(bvh, ray, test_leaf, counters, order, false)
+                                : traverse<false>(bvh, ray, test_leaf, nullptr, order, false);
     if (found)
-        nearest->triangle = triangle_indices[static_cast<size_t>(nearest->triangle)];
+        nearest->triangle = bvh.triangle_indices[static_cast<size_t>(nearest->triangle)];
     return found;
 }
 
 template <class TriangleTest>
-bool BVH::any_hit(const Ray& ray, const TriangleTest& test) const
+bool any_hit(const BVH& bvh, const Ray& ray, const TriangleTest& test)
 {
+    const std::vector<LeafTriangle>& triangles = bvh.leaf_triangles();
     const auto test_leaf = [&](const Node& leaf, float t_max) {
-        cglib::TriangleHit hit;
+        TriangleHit hit;
         for (int i = leaf.triangle_idx, end = leaf.triangle_idx + leaf.num_triangles; i < end; ++i) {
-            const LeafTriangle& tri = m_leaf_triangles[static_cast<size_t>(i)];
+            const LeafTriangle& tri = triangles[static_cast<size_t>(i)];
             if (test(tri.v0, tri.v1, tri.v2, t_max, &hit))
                 return LeafResult{true, hit.t};
         }
         return LeafResult{false, t_max};
     };
-    return traverse<false>(ray, test_leaf, nullptr, ChildOrder::NearerFirst, true);
+    return traverse<false>(bvh, ray, test_leaf, nullptr, ChildOrder::NearerFirst, true);
 }
 
-bool BVH::intersect(const Ray& ray, Intersection* isect) const
+} // namespace
+
+bool intersect_nearest(const BVH& bvh, const Ray& ray, Intersection* isect)
 {
-    if (m_config.traversal == BvhTraversal::Recursive) {
-        if (nodes.empty() || !is_valid(ray))
-            return false;
-        Intersection nearest;
-        if (!intersect_recursive(ray, &nearest, 0))
-            return false;
-        *isect = nearest;
-        return true;
-    }
-    return intersect(ray, isect, nullptr, ChildOrder::NearerFirst);
+    return intersect_nearest(bvh, ray, isect, nullptr, ChildOrder::NearerFirst);
 }
 
-bool BVH::intersect(const Ray& ray, Intersection* isect, TraversalCounters* counters, ChildOrder order) const
+bool intersect_nearest(const BVH& bvh, const Ray& ray, Intersection* isect, TraversalCounters* counters,
+                       ChildOrder order)
 {
     Intersection nearest;
-    const bool found = m_config.intersector == TriangleIntersector::Watertight
-                           ? nearest_hit(ray, WatertightTest{cglib::WatertightRay(ray), ray.tmin}, &nearest, counters, order)
-                           : nearest_hit(ray, MollerTrumboreTest{ray}, &nearest, counters, order);
+    const bool found =
+        bvh.intersector() == TriangleIntersector::Watertight
+            ? nearest_hit(bvh, ray, WatertightTest{WatertightRay(ray), ray.tmin}, &nearest, counters, order)
+            : nearest_hit(bvh, ray, MollerTrumboreTest{ray}, &nearest, counters, order);
     if (found)
         *isect = nearest;
     return found;
 }
 
-bool BVH::occluded(const Ray& ray) const
+bool intersect_any(const BVH& bvh, const Ray& ray)
 {
-    return m_config.intersector == TriangleIntersector::Watertight
-               ? any_hit(ray, WatertightTest{cglib::WatertightRay(ray), ray.tmin})
-               : any_hit(ray, MollerTrumboreTest{ray});
+    return bvh.intersector() == TriangleIntersector::Watertight
+               ? any_hit(bvh, ray, WatertightTest{WatertightRay(ray), ray.tmin})
+               : any_hit(bvh, ray, MollerTrumboreTest{ray});
 }
+
+} // namespace cglib

@@ -26,6 +26,11 @@ void check_resolution(int width, int height)
 
 } // namespace
 
+Camera::Camera(const CameraView& view, int width, int height)
+    : Camera(view.eye, view.target, view.up, view.vertical_fov_degrees, width, height)
+{
+}
+
 Camera::Camera(const glm::vec3& eye, const glm::vec3& target, const glm::vec3& up, float vertical_fov_degrees,
                int width, int height)
     : m_eye(eye), m_target(target), m_up(up), m_vertical_fov_degrees(vertical_fov_degrees), m_width(width),

@@ -1,7 +1,5 @@
 #include <cglib/core/image.h>
 
-#include <cglib/core/huge_pages.h>
-
 #include <cassert>
 #include <limits>
 #include <stdexcept>
@@ -35,9 +33,6 @@ Image::Image(int width, int height)
                                     std::to_string(height) + " is too large");
     m_width = width;
     m_height = height;
-    m_pixels.reserve(static_cast<size_t>(count));
-    // Fresh memory: huge pages make its first touch 12 times cheaper (see huge_pages.h).
-    cglib::advise_huge_pages(m_pixels.data(), static_cast<size_t>(count) * sizeof(glm::vec4));
     m_pixels.assign(static_cast<size_t>(count), glm::vec4(0.0f));
 }
 
@@ -53,12 +48,10 @@ glm::vec4& Image::pixel(int x, int y)
     return m_pixels[static_cast<size_t>(y) * static_cast<size_t>(m_width) + static_cast<size_t>(x)];
 }
 
-glm::vec4 Image::getPixel(int x, int y, WrapMode wrap_mode) const
+glm::vec4 Image::outside_pixel(int x, int y, WrapMode wrap_mode) const
 {
     if (empty())
         return glm::vec4(0.0f);
-    if (x >= 0 && x < m_width && y >= 0 && y < m_height)
-        return pixel(x, y);
     switch (wrap_mode) {
     case ZERO:
         return glm::vec4(0.0f);
@@ -68,4 +61,32 @@ glm::vec4 Image::getPixel(int x, int y, WrapMode wrap_mode) const
         return pixel(repeat_coordinate(x, m_width), repeat_coordinate(y, m_height));
     }
     throw std::invalid_argument("unknown wrap mode " + std::to_string(static_cast<int>(wrap_mode)));
+}
+
+ComplexImage Image::image_to_complex(const Image& image, ComplexEncoding encoding)
+{
+    ComplexImage data(image.width(), image.height());
+    for (size_t i = 0; i < data.values.size(); ++i) {
+        const glm::vec4& p = image.pixels()[i];
+        if (encoding == SPECTRUM) {
+            data.values[i] = { p.r, p.g };
+        } else {
+            const bool grey = p.r == p.g && p.g == p.b;
+            const double luminance = 0.2126 * p.r + 0.7152 * p.g + 0.0722 * p.b;
+            data.values[i] = { grey ? p.r : static_cast<float>(luminance), 0.0f };
+        }
+    }
+    return data;
+}
+
+Image Image::complex_to_image(const ComplexImage& data, ComplexEncoding encoding)
+{
+    data.check_size();
+    Image image(data.width, data.height);
+    for (size_t i = 0; i < data.values.size(); ++i) {
+        const std::complex<float> z = data.values[i];
+        image.m_pixels[i] = encoding == SPECTRUM ? glm::vec4(z.real(), z.imag(), 0.0f, 1.0f)
+                                                 : glm::vec4(z.real(), z.real(), z.real(), 1.0f);
+    }
+    return image;
 }

@@ -118,7 +118,7 @@ bool boxes_nest(const BVH& bvh)
 // The number of node boxes the ray intersects, counted down the tree: when boxes nest, a ray
 // that misses a box misses every box inside it, also in float, because each slab distance
 // is a monotone function of the plane's coordinate (so a child's entry is never before, and
-// its exit never after, the parent's). The result equals BVH::count_aabb_intersections,
+// its exit never after, the parent's). The result equals count_aabb_intersections,
 // which tests every node, at a cost of the boxes near the ray instead of all of them
 // (a 262k-triangle scene has 65k nodes).
 int count_box_hits_in_tree(const BVH& bvh, const Ray& ray)
@@ -145,13 +145,26 @@ int count_box_hits_in_tree(const BVH& bvh, const Ray& ray)
 
 } // namespace
 
+int count_aabb_intersections(const BVH& bvh, const Ray& ray)
+{
+    const RaySlabs slabs(ray);
+    int count = 0;
+    float t_entry = 0.0f;
+    for (const BVH::Node& node : bvh.nodes)
+        count += node.aabb.intersect(slabs, ray.tmin, ray.tmax, &t_entry) ? 1 : 0;
+    return count;
+}
+
 // =========================================================================================
 // Rendering
 // =========================================================================================
 
-Renderer::Renderer(const BVH& bvh, const RenderSettings& settings) : m_bvh(bvh), m_settings(settings)
+Renderer::Renderer(const BVH& bvh, const BvhQueries& queries, const RenderSettings& settings)
+    : m_bvh(bvh), m_queries(queries), m_settings(settings)
 {
     check_render_settings(settings);
+    if (!queries.nearest)
+        throw std::invalid_argument("Renderer: no nearest-hit query");
     m_light = glm::normalize(settings.light_direction);
     // A student's build may break the nesting; then only testing every node gives the
     // sheet's count (and shows the broken boxes).
@@ -162,7 +175,7 @@ glm::vec3 Renderer::trace(const Ray& ray, std::int64_t* rays) const
 {
     ++*rays;
     Intersection isect;
-    if (!m_bvh.intersect(ray, &isect))
+    if (!m_queries.nearest(m_bvh, ray, &isect))
         return m_settings.background;
     const SurfacePoint surface = surface_point(m_bvh.soup(), ray, isect);
     if (m_settings.mode == RenderMode::Normals)
@@ -171,9 +184,17 @@ glm::vec3 Renderer::trace(const Ray& ray, std::int64_t* rays) const
     bool lit = false;
     if (shadow_ray(surface, m_light, &shadow)) {
         ++*rays;
-        lit = !m_bvh.occluded(shadow);
+        lit = !occluded(shadow);
     }
     return shade_diffuse(surface, m_light, m_settings.ambient, lit);
+}
+
+bool Renderer::occluded(const Ray& ray) const
+{
+    if (m_queries.any)
+        return m_queries.any(m_bvh, ray);
+    Intersection isect;
+    return m_queries.nearest(m_bvh, ray, &isect);
 }
 
 namespace {
@@ -212,7 +233,7 @@ void Renderer::render_tile(const Camera& camera, const Tile& tile, Frame& frame,
             case RenderMode::BvhIntersectionTime: {
                 Intersection isect;
                 const auto start = std::chrono::steady_clock::now();
-                m_bvh.intersect(ray, &isect);
+                m_queries.nearest(m_bvh, ray, &isect);
                 const auto stop = std::chrono::steady_clock::now();
                 heat = static_cast<float>(
                     std::max(0.0, std::chrono::duration<double, std::micro>(stop - start).count() - clock_overhead));
@@ -221,7 +242,7 @@ void Renderer::render_tile(const Camera& camera, const Tile& tile, Frame& frame,
             }
             case RenderMode::AabbIntersectionCount:
                 heat = static_cast<float>(m_count_in_tree ? count_box_hits_in_tree(m_bvh, ray)
-                                                          : m_bvh.count_aabb_intersections(ray));
+                                                          : count_aabb_intersections(m_bvh, ray));
                 ++*rays;
                 break;
             }

@@ -1,38 +1,13 @@
 #include <cglib/gui/background_worker.h>
 
+#include <cglib/core/platform.h>
+
 #include <algorithm>
 #include <exception>
 #include <memory>
 #include <utility>
 
-#ifdef __linux__
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-#endif
-
 namespace cglib::gui {
-namespace {
-
-// The jobs' threads, and the threads they start (a render's), run at a lower priority
-// than the UI thread: when they want every core, the UI still gets its frames (a frame of
-// the BVH scene costs Mesa's software renderer some 13 ms of CPU). Linux keeps a nice
-// value per thread, and new threads inherit it. Five levels give the UI thread three times
-// a worker's share of a core without starving the render beside other programs.
-constexpr int background_niceness = 5; // added to the UI thread's
-
-void lower_this_threads_priority()
-{
-#ifdef __linux__
-    // A failure (a sandbox that forbids it) leaves the priority as it was.
-    const auto thread = static_cast<id_t>(::syscall(SYS_gettid));
-    const int nice = ::getpriority(PRIO_PROCESS, thread);
-    (void)::setpriority(PRIO_PROCESS, thread, std::min(19, nice + background_niceness));
-#endif
-}
-
-} // namespace
-
 BackgroundWorker::BackgroundWorker(std::function<void()> on_job_done)
     : m_on_job_done(std::move(on_job_done)), m_thread([this] { run(); })
 {
@@ -81,7 +56,10 @@ std::string BackgroundWorker::take_error()
 
 void BackgroundWorker::run()
 {
-    lower_this_threads_priority();
+    // The jobs' threads, and the threads they start (a render's), run at a lower priority
+    // than the UI thread: when they want every core, the UI still gets its frames (a frame
+    // of the BVH scene costs Mesa's software renderer some 13 ms of CPU).
+    cglib::platform::lower_this_threads_priority();
     for (;;) {
         Job job;
         std::shared_ptr<std::atomic<bool>> cancelled;

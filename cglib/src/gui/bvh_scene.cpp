@@ -4,7 +4,7 @@
 #include <cglib/core/heatmap.h>
 #include <cglib/core/parallel.h>
 #include <cglib/rt/camera.h>
-#include <cglib/rt/scene.h>
+#include <cglib/rt/scene_file.h>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -33,11 +33,6 @@ const char* const builder_labels[2] = {"median (the sheet's)", "SAH (binned)"};
 const char* const intersector_labels[2] = {"Moller-Trumbore", "watertight"};
 const char* const traversal_labels[2] = {"iterative (framework)", "intersect_recursive (the sheet's)"};
 
-ViewCamera from_camera(const cglib::Camera& c)
-{
-    return {c.eye(), c.target(), c.up(), c.vertical_fov_degrees()};
-}
-
 std::size_t image_bytes(const Image* image)
 {
     return image ? image->pixels().size() * sizeof(glm::vec4) : 0;
@@ -53,18 +48,12 @@ std::vector<std::string> BvhScene::image_ids()
     return ids;
 }
 
-BvhScene::BvhScene(const BvhSceneOptions& options, const SceneContext& context)
-    : m_context(context),
-      m_scene_path(options.scene_path.empty() ? cglib::asset_path("scenes/hall.glb") : options.scene_path),
-      m_fixed_width(options.width), m_fixed_height(options.height), m_start_camera(options.camera),
-      m_config(options.config), m_exposure(options.exposure), m_threads(options.threads), m_worker(context.wake)
+BvhScene::BvhScene(const jobs::BvhOptions& options, const SceneContext& context)
+    : m_context(context), m_scene_path(jobs::bvh_scene_file(options)), m_fixed_width(options.width),
+      m_fixed_height(options.height), m_start_camera(options.camera), m_config(options.config),
+      m_exposure(options.exposure), m_threads(options.threads), m_worker(context.wake)
 {
-    if (!(options.exposure > 0.0f) || !std::isfinite(options.exposure))
-        throw std::invalid_argument("exposure must be finite and > 0, got " + std::to_string(options.exposure));
-    if (options.width < 0 || options.height < 0 || (options.width == 0) != (options.height == 0))
-        throw std::invalid_argument("render resolution must be positive");
-    if (options.config.builder == BvhBuilder::Median && options.config.max_triangles_in_leaf != BVH::MAX_TRIANGLES_IN_LEAF)
-        throw std::invalid_argument("the median builder uses the sheet's leaf size of 8");
+    jobs::check_bvh_options(options);
 }
 
 BvhScene::~BvhScene()
@@ -113,19 +102,19 @@ BvhScene::RenderKey BvhScene::wanted_key() const
 void BvhScene::update()
 {
     std::lock_guard<std::mutex> lock(m_mutex);
-    if (!m_camera_set && m_scene_camera) {
-        m_camera = m_start_camera.value_or(*m_scene_camera);
+    if (!m_camera_set && m_initial_camera) {
+        m_camera = *m_initial_camera;
         m_camera_set = true;
     }
     m_wanted = wanted_key();
-    m_wanted_config = {m_config};
+    m_wanted_config = m_config;
     m_wanted_threads = m_threads;
     // A render of another picture than the wanted one stops at once.
     if (m_active_control && m_active_key != m_wanted)
         m_active_control->stop = true;
 
-    const bool up_to_date = m_scene && m_bvh && m_bvh_config == m_wanted_config && m_done_key && *m_done_key == m_wanted;
-    const bool work_left = m_error.empty() && !m_quit && (!m_scene || (m_camera_set && !up_to_date));
+    const bool up_to_date = m_soup && m_bvh && m_bvh_config == m_wanted_config && m_done_key && *m_done_key == m_wanted;
+    const bool work_left = m_error.empty() && !m_quit && (!m_soup || (m_camera_set && !up_to_date));
     if (work_left && !m_pump_active) {
         m_pump_active = true;
         m_worker.submit([this](const std::atomic<bool>& cancelled) { pump(cancelled); });
@@ -166,14 +155,23 @@ void BvhScene::pump(const std::atomic<bool>& cancelled)
 {
     std::unique_lock<std::mutex> lock(m_mutex);
     while (!cancelled && !m_quit && m_error.empty()) {
-        if (!m_scene) {
+        if (!m_soup) {
             m_activity = "loading " + m_scene_path;
+            const int width = m_fixed_width > 0 ? m_fixed_width : m_area_width;
+            const int height = m_fixed_height > 0 ? m_fixed_height : m_area_height;
             lock.unlock();
-            std::shared_ptr<const ::Scene> scene;
+            std::shared_ptr<const TriangleSoup> soup;
+            CameraView camera;
+            float size = 1.0f;
             std::string error;
             const auto start = Clock::now();
             try {
-                scene = std::make_shared<const ::Scene>(cglib::load_scene(m_scene_path));
+                SceneFile scene = jobs::load_bvh_scene(m_scene_path);
+                camera = jobs::choose_camera(m_start_camera, scene, width, height);
+                glm::vec3 lo, hi;
+                jobs::soup_bounds(scene.soup, &lo, &hi);
+                size = std::max(1e-3f, glm::length(hi - lo));
+                soup = std::make_shared<const TriangleSoup>(std::move(scene.soup));
             } catch (const std::exception& e) {
                 error = e.what();
             }
@@ -183,21 +181,9 @@ void BvhScene::pump(const std::atomic<bool>& cancelled)
                 m_error = error;
                 break;
             }
-            glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
-            for (const glm::vec3& v : scene->soup.vertices) {
-                lo = glm::min(lo, v);
-                hi = glm::max(hi, v);
-            }
-            m_scene_size = scene->soup.vertices.empty() ? 1.0f : std::max(1e-3f, glm::length(hi - lo));
-            if (scene->camera) {
-                const SceneCamera& c = *scene->camera;
-                m_scene_camera = ViewCamera{c.eye, c.target, c.up, c.vertical_fov_degrees};
-            } else {
-                const int w = m_fixed_width > 0 ? m_fixed_width : m_area_width;
-                const int h = m_fixed_height > 0 ? m_fixed_height : m_area_height;
-                m_scene_camera = from_camera(cglib::Camera::framing(lo, hi, w, h));
-            }
-            m_scene = scene;
+            m_scene_size = size;
+            m_initial_camera = camera;
+            m_soup = soup;
             m_load_seconds = seconds;
             m_context.wake();
             continue;
@@ -205,23 +191,23 @@ void BvhScene::pump(const std::atomic<bool>& cancelled)
         if (!m_camera_set)
             break; // the UI picks the camera in update() and starts the work again
 
-        if (!m_bvh || !(m_bvh_config == m_wanted_config)) {
-            const ConfigKey config = m_wanted_config;
-            const std::shared_ptr<const ::Scene> scene = m_scene;
-            m_activity = std::string("building the BVH, ") + builder_labels[config.config.builder == BvhBuilder::SAH];
+        if (!m_bvh || m_bvh_config != m_wanted_config) {
+            const jobs::BvhConfig config = m_wanted_config;
+            const std::shared_ptr<const TriangleSoup> soup = m_soup;
+            m_activity = std::string("building the BVH, ") + builder_labels[config.builder == jobs::BvhBuildMethod::SAH];
             m_bvh.reset(); // its memory goes before the new one is built
             lock.unlock();
             std::shared_ptr<const BVH> bvh;
+            BvhStatistics statistics;
             std::string error;
+            const auto start = Clock::now();
             try {
-                // The BVH refers to the soup; the aliasing pointer keeps the scene alive with it.
-                auto built = std::make_shared<const BVH>(scene->soup, config.config);
-                bvh = std::shared_ptr<const BVH>(std::make_shared<std::pair<std::shared_ptr<const ::Scene>,
-                                                                            std::shared_ptr<const BVH>>>(scene, built),
-                                                 built.get());
+                bvh = jobs::build_bvh(soup, config);
+                statistics = bvh_statistics(*bvh);
             } catch (const std::exception& e) {
                 error = m_scene_path + ": cannot build a BVH: " + e.what();
             }
+            const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
             lock.lock();
             if (!error.empty()) {
                 m_error = error;
@@ -229,6 +215,8 @@ void BvhScene::pump(const std::atomic<bool>& cancelled)
             }
             m_bvh = bvh;
             m_bvh_config = config;
+            m_bvh_statistics = statistics;
+            m_build_seconds = seconds;
             ++m_bvh_generation;
             m_context.wake();
             continue;
@@ -256,6 +244,7 @@ void BvhScene::pump(const std::atomic<bool>& cancelled)
 BvhScene::PassResult BvhScene::render_pass(const RenderKey& key, int pixel_block, std::unique_lock<std::mutex>& lock)
 {
     const std::shared_ptr<const BVH> bvh = m_bvh;
+    const BvhQueries queries = jobs::bvh_queries(m_bvh_config);
     RenderSettings settings;
     settings.mode = key.mode;
     settings.threads = m_wanted_threads;
@@ -264,9 +253,8 @@ BvhScene::PassResult BvhScene::render_pass(const RenderKey& key, int pixel_block
     std::optional<Renderer> renderer;
     std::optional<cglib::Camera> camera;
     try {
-        renderer.emplace(*bvh, settings);
-        camera.emplace(key.camera.eye, key.camera.target, key.camera.up, key.camera.vertical_fov_degrees, key.width,
-                       key.height);
+        renderer.emplace(*bvh, queries, settings);
+        camera.emplace(key.camera, key.width, key.height);
     } catch (const std::exception& e) {
         m_error = std::string("cannot render: ") + e.what();
         return PassResult::Failed;
@@ -338,13 +326,13 @@ std::size_t BvhScene::memory_bytes() const
 {
     std::lock_guard<std::mutex> lock(m_mutex);
     std::size_t bytes = 0;
-    if (m_scene) {
-        const TriangleSoup& soup = m_scene->soup;
+    if (m_soup) {
+        const TriangleSoup& soup = *m_soup;
         bytes += (soup.vertices.capacity() + soup.normals.capacity()) * sizeof(glm::vec3) +
                  soup.material_ids.capacity() * sizeof(int) + soup.materials.size() * sizeof(Material);
     }
     if (m_bvh)
-        bytes += std::size_t(m_bvh->statistics().bytes_per_triangle * m_bvh->statistics().triangles);
+        bytes += std::size_t(m_bvh_statistics.bytes_per_triangle * m_bvh_statistics.triangles);
     // The render frame, the live copy and the UI's copy of it have the picture's size; the
     // shown picture too.
     bytes += 2 * image_bytes(&m_live) + image_bytes(m_live_shown.get()) + image_bytes(m_latest.get());
@@ -354,8 +342,8 @@ std::size_t BvhScene::memory_bytes() const
 void BvhScene::reset_camera()
 {
     std::lock_guard<std::mutex> lock(m_mutex);
-    if (m_scene_camera)
-        m_camera = m_start_camera.value_or(*m_scene_camera);
+    if (m_initial_camera)
+        m_camera = *m_initial_camera;
 }
 
 bool BvhScene::handle_picture_input(const PictureInput& input)
@@ -365,7 +353,7 @@ bool BvhScene::handle_picture_input(const PictureInput& input)
         if (!m_camera_set)
             return false;
     }
-    ViewCamera camera = m_camera;
+    CameraView camera = m_camera;
     bool used = false;
     const glm::vec3 world_up(0.0f, 1.0f, 0.0f);
 
@@ -454,21 +442,21 @@ void BvhScene::draw_panel()
         ImGui::TextWrapped("%s", m_save_message.c_str());
 
     ImGui::Separator();
-    int builder = m_config.builder == BvhBuilder::SAH ? 1 : 0;
+    int builder = m_config.builder == jobs::BvhBuildMethod::SAH ? 1 : 0;
     if (ImGui::Combo("builder", &builder, builder_labels, 2)) {
-        m_config.builder = builder == 1 ? BvhBuilder::SAH : BvhBuilder::Median;
-        if (m_config.builder == BvhBuilder::Median)
+        m_config.builder = builder == 1 ? jobs::BvhBuildMethod::SAH : jobs::BvhBuildMethod::Median;
+        if (m_config.builder == jobs::BvhBuildMethod::Median)
             m_config.max_triangles_in_leaf = BVH::MAX_TRIANGLES_IN_LEAF; // the sheet's rule
     }
-    ImGui::BeginDisabled(m_config.builder == BvhBuilder::Median);
+    ImGui::BeginDisabled(m_config.builder == jobs::BvhBuildMethod::Median);
     ImGui::SliderInt("leaf size", &m_config.max_triangles_in_leaf, 1, 32);
     ImGui::EndDisabled();
     int intersector = m_config.intersector == TriangleIntersector::Watertight ? 1 : 0;
     if (ImGui::Combo("intersector", &intersector, intersector_labels, 2))
         m_config.intersector = intersector == 1 ? TriangleIntersector::Watertight : TriangleIntersector::MollerTrumbore;
-    int traversal = m_config.traversal == BvhTraversal::Recursive ? 1 : 0;
+    int traversal = m_config.traversal == jobs::BvhTraversal::Recursive ? 1 : 0;
     if (ImGui::Combo("traversal", &traversal, traversal_labels, 2))
-        m_config.traversal = traversal == 1 ? BvhTraversal::Recursive : BvhTraversal::Iterative;
+        m_config.traversal = traversal == 1 ? jobs::BvhTraversal::Recursive : jobs::BvhTraversal::Iterative;
     int threads = m_threads > 0 ? m_threads : cglib::thread_count();
     if (ImGui::SliderInt("threads", &threads, 1, std::max(1, int(std::thread::hardware_concurrency()))))
         m_threads = threads;
@@ -480,13 +468,13 @@ void BvhScene::draw_panel()
     ImGui::Separator();
     std::lock_guard<std::mutex> lock(m_mutex);
     ImGui::TextWrapped("%s", m_scene_path.c_str());
-    if (m_scene)
+    if (m_soup)
         ImGui::Text("loaded in %.2f s", m_load_seconds);
     if (m_bvh) {
-        const BvhStatistics& s = m_bvh->statistics();
+        const BvhStatistics& s = m_bvh_statistics;
         ImGui::Text("%d triangles, %d nodes, %d leaves", s.triangles, s.nodes, s.leaves);
         ImGui::Text("depth %d, SAH cost %.2f", s.depth, s.sah_cost);
-        ImGui::Text("built in %.3f s, %.1f bytes per triangle", s.build_seconds, s.bytes_per_triangle);
+        ImGui::Text("built in %.3f s, %.1f bytes per triangle", m_build_seconds, s.bytes_per_triangle);
     }
     if (m_last_render.rays > 0)
         ImGui::Text("last pass: %.3f s, %d thread(s), %.2f Mrays/s", m_last_render.seconds, m_last_render.threads,

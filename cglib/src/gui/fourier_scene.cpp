@@ -1,8 +1,6 @@
 #include <cglib/gui/fourier_scene.h>
 
-#include <cglib/core/asset_paths.h>
-#include <cglib/core/discrete_fourier_2d.h>
-#include <cglib/core/fft.h>
+#include <cglib/core/spectrum_images.h>
 #include <cglib/core/srgb8.h>
 
 #include <glm/vec3.hpp>
@@ -19,6 +17,7 @@ namespace {
 
 constexpr int reconstruction_image = 0, amplitude_image_index = 1, phase_image_index = 2;
 const char* const method_labels[2] = {"DFT (DiscreteFourier2D::transform)", "FFT (cglib::fft_2d)"};
+constexpr jobs::FourierMethod methods[2] = {jobs::FourierMethod::DFT, jobs::FourierMethod::FFT};
 constexpr double pi = 3.14159265358979323846;
 
 double display_to_linear(double v)
@@ -63,14 +62,12 @@ std::vector<std::string> FourierScene::image_ids()
     return {"reconstruction", "amplitude", "phase"};
 }
 
-FourierScene::FourierScene(const FourierSceneOptions& options, const SceneContext& context)
-    : m_context(context),
-      m_spectrum_path(options.spectrum_path.empty() ? cglib::asset_path("mystery.pfm") : options.spectrum_path),
-      m_decades(options.amplitude_decades), m_method(options.fast ? 1 : 0), m_wanted_decades(options.amplitude_decades),
+FourierScene::FourierScene(const jobs::FourierOptions& options, const SceneContext& context)
+    : m_context(context), m_spectrum_path(jobs::spectrum_file(options)), m_decades(options.amplitude_decades),
+      m_method(options.method == jobs::FourierMethod::FFT ? 1 : 0), m_wanted_decades(options.amplitude_decades),
       m_worker(context.wake)
 {
-    if (!(m_decades > 0.0) || !std::isfinite(m_decades))
-        throw std::invalid_argument("amplitude decades must be finite and > 0, got " + std::to_string(m_decades));
+    jobs::check_fourier_options(options);
 }
 
 FourierScene::~FourierScene() = default;
@@ -142,8 +139,7 @@ void FourierScene::pump(const std::atomic<bool>& cancelled)
             std::shared_ptr<const Image> phase;
             std::string error;
             try {
-                spectrum = std::make_shared<const ComplexImage>(
-                    Image::image_to_complex(Image::load(m_spectrum_path), Image::SPECTRUM));
+                spectrum = std::make_shared<const ComplexImage>(jobs::load_spectrum(m_spectrum_path));
                 phase = std::make_shared<const Image>(cyclic_phase_image(*spectrum));
             } catch (const std::exception& e) {
                 error = e.what();
@@ -178,19 +174,13 @@ void FourierScene::pump(const std::atomic<bool>& cancelled)
             lock.unlock();
             std::shared_ptr<const Image> reconstruction;
             double seconds = 0.0;
-            float ratio = 0.0f;
+            double ratio = 0.0;
             std::string error;
             try {
                 const auto start = std::chrono::steady_clock::now();
-                const ComplexImage result = method == 1 ? cglib::fft_2d(*spectrum, DiscreteFourier2D::INVERSE)
-                                                        : DiscreteFourier2D::transform(*spectrum);
+                const ComplexImage result = jobs::reconstruct(*spectrum, methods[method]);
                 seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                float largest_real = 0.0f, largest_imaginary = 0.0f;
-                for (const auto& z : result.values) {
-                    largest_real = std::max(largest_real, std::abs(z.real()));
-                    largest_imaginary = std::max(largest_imaginary, std::abs(z.imag()));
-                }
-                ratio = largest_real > 0.0f ? largest_imaginary / largest_real : 0.0f;
+                ratio = jobs::imaginary_ratio(result);
                 reconstruction = std::make_shared<const Image>(Image::complex_to_image(result, Image::GREY));
             } catch (const std::exception& e) {
                 error = std::string("inverse transform failed: ") + e.what();
@@ -266,7 +256,7 @@ void FourierScene::draw_panel()
     for (int m = 0; m < 2; ++m)
         if (m_reconstruction[m])
             ImGui::Text("%s: %.2f ms,\n  largest |imaginary| / largest |real| = %.3g", method_labels[m],
-                        m_seconds[m] * 1e3, double(m_imaginary_ratio[m]));
+                        m_seconds[m] * 1e3, m_imaginary_ratio[m]);
 }
 
 } // namespace cglib::gui

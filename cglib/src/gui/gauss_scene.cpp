@@ -1,6 +1,5 @@
 #include <cglib/gui/gauss_scene.h>
 
-#include <cglib/core/asset_paths.h>
 #include <cglib/core/kernel_arguments.h>
 
 #include <imgui.h>
@@ -13,16 +12,14 @@
 namespace cglib::gui {
 namespace {
 
-struct SheetSetting {
-    float sigma;
-    int kernel_size;
-};
-// The sheet's figure 1, as `cg --gauss` writes them.
-constexpr SheetSetting sheet_settings[2] = {{5.0f, 9}, {10.0f, 49}};
+using jobs::GaussMethod;
+using jobs::GaussSetting;
+
+// The sheet's two settings (as `cg --gauss` writes them) are settings 0 and 1.
 constexpr int custom_setting = 2;
-const char* const method_ids[2] = {"2d", "separable"};
-const char* const method_labels[2] = {"2D", "separable"};
 const char* const wrap_labels[3] = {"zero", "clamp", "repeat"};
+// The custom entry's sigma when the command line gives none.
+constexpr float default_custom_sigma = 2.0f;
 // Results kept besides the one on screen: each is two images of the original's size.
 constexpr size_t cached_results = 4;
 // The panel's limits for the custom setting; larger 2D kernels take minutes. The command
@@ -30,32 +27,9 @@ constexpr size_t cached_results = 4;
 constexpr float panel_max_sigma = 16.0f;
 constexpr int panel_max_kernel_size = 99;
 
-std::string setting_id(float sigma, int kernel_size)
-{
-    std::ostringstream id;
-    id << "sigma" << sigma << "_" << kernel_size << "x" << kernel_size;
-    return id.str();
-}
-
-std::string setting_label(float sigma, int kernel_size)
-{
-    std::ostringstream label;
-    label << "sigma " << sigma << ", " << kernel_size << "x" << kernel_size;
-    return label.str();
-}
-
 std::size_t image_bytes(const Image* image)
 {
     return image ? image->pixels().size() * sizeof(glm::vec4) : 0;
-}
-
-float max_abs_difference(const Image& a, const Image& b)
-{
-    float difference = 0.0f;
-    for (size_t i = 0; i < a.pixels().size(); ++i)
-        for (int c = 0; c < 4; ++c)
-            difference = std::max(difference, std::abs(a.pixels()[i][c] - b.pixels()[i][c]));
-    return difference;
 }
 
 } // namespace
@@ -63,21 +37,20 @@ float max_abs_difference(const Image& a, const Image& b)
 std::vector<std::string> GaussScene::image_ids()
 {
     std::vector<std::string> ids = {"original"};
-    for (const SheetSetting& s : sheet_settings)
-        for (const char* method : method_ids)
-            ids.push_back(setting_id(s.sigma, s.kernel_size) + "_" + method);
-    for (const char* method : method_ids)
-        ids.push_back(std::string("custom_") + method);
+    for (const GaussSetting& s : jobs::sheet_gauss_settings())
+        for (GaussMethod method : jobs::gauss_methods)
+            ids.push_back(jobs::setting_id(s) + "_" + jobs::method_id(method));
+    for (GaussMethod method : jobs::gauss_methods)
+        ids.push_back(std::string("custom_") + jobs::method_id(method));
     return ids;
 }
 
-GaussScene::GaussScene(const GaussSceneOptions& options, const SceneContext& context)
-    : m_context(context),
-      m_image_path(options.image_path.empty() ? cglib::asset_path("astronaut.png") : options.image_path),
-      m_custom_sigma(options.custom_sigma), m_custom_kernel_size(options.custom_kernel_size), m_wrap(options.wrap),
-      m_worker(context.wake)
+GaussScene::GaussScene(const jobs::GaussOptions& options, const SceneContext& context)
+    : m_context(context), m_image_path(jobs::gauss_image_file(options)),
+      m_custom_sigma(options.sigma.value_or(default_custom_sigma)), m_custom_kernel_size(options.kernel_size.value_or(0)),
+      m_wrap(options.wrap), m_worker(context.wake)
 {
-    cglib::check_gaussian_kernel_arguments(custom_kernel_size(), m_custom_sigma);
+    jobs::check_gauss_options(options);
 }
 
 GaussScene::~GaussScene() = default;
@@ -101,7 +74,7 @@ GaussScene::Key GaussScene::key_of(int setting) const
 {
     if (setting == custom_setting)
         return {m_custom_sigma, custom_kernel_size(), m_wrap};
-    const SheetSetting& s = sheet_settings[setting];
+    const GaussSetting s = jobs::sheet_gauss_settings()[static_cast<size_t>(setting)];
     return {s.sigma, s.kernel_size, m_wrap};
 }
 
@@ -114,8 +87,8 @@ std::vector<ImageChoice> GaussScene::images() const
         std::string label = "original";
         if (setting >= 0) {
             const Key key = key_of(setting);
-            label = std::string(method_labels[method_of(int(i))]) + ": " + setting_label(key.sigma, key.kernel_size) +
-                    (setting == custom_setting ? " (custom)" : "");
+            label = std::string(jobs::method_label(jobs::gauss_methods[method_of(int(i))])) + ": " +
+                    jobs::setting_label({key.sigma, key.kernel_size}) + (setting == custom_setting ? " (custom)" : "");
         }
         choices.push_back({ids[i], label});
     }
@@ -201,8 +174,8 @@ void GaussScene::pump(const std::atomic<bool>& cancelled)
         if (method < 0 || !result.error.empty())
             break;
 
-        m_activity = std::string("filtering ") + method_labels[method] + ", " + setting_label(key.sigma, key.kernel_size) +
-                     ", " + wrap_labels[key.wrap];
+        m_activity = std::string("filtering ") + jobs::method_label(jobs::gauss_methods[method]) + ", " +
+                     jobs::setting_label({key.sigma, key.kernel_size}) + ", " + wrap_labels[key.wrap];
         const std::shared_ptr<const Image> original = m_original;
         evict_old_results();
         lock.unlock();
@@ -212,13 +185,10 @@ void GaussScene::pump(const std::atomic<bool>& cancelled)
         try {
             const auto start = std::chrono::steady_clock::now();
             filtered = std::make_shared<const Image>(
-                method == 0 ? original->filter(Image::create_gaussian_kernel_2d(key.kernel_size, key.sigma),
-                                               key.kernel_size, key.wrap)
-                            : original->filter_separable(Image::create_gaussian_kernel_1d(key.kernel_size, key.sigma),
-                                                         key.wrap));
+                jobs::gauss_filter(*original, {key.sigma, key.kernel_size}, key.wrap, jobs::gauss_methods[method]));
             seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         } catch (const std::exception& e) {
-            error = std::string(method_labels[method]) + " filter failed: " + e.what();
+            error = std::string(jobs::method_label(jobs::gauss_methods[method])) + " filter failed: " + e.what();
         }
         lock.lock();
         Result& stored = m_results[key]; // evict_old_results never removes the wanted key
@@ -226,7 +196,7 @@ void GaussScene::pump(const std::atomic<bool>& cancelled)
         stored.filtered[method] = filtered;
         stored.seconds[method] = seconds;
         if (stored.filtered[0] && stored.filtered[1])
-            stored.max_difference = max_abs_difference(*stored.filtered[0], *stored.filtered[1]);
+            stored.max_difference = jobs::max_abs_difference(*stored.filtered[0], *stored.filtered[1]);
         m_context.wake();
     }
     m_activity.clear();
@@ -282,8 +252,9 @@ void GaussScene::draw_panel()
 
     ImGui::TextUnformatted("Setting");
     ImGui::RadioButton("original##setting", &setting, -1);
-    for (int s = 0; s < 2; ++s) {
-        const std::string label = "sheet: " + setting_label(sheet_settings[s].sigma, sheet_settings[s].kernel_size);
+    const std::vector<GaussSetting> sheet_settings = jobs::sheet_gauss_settings();
+    for (int s = 0; s < int(sheet_settings.size()); ++s) {
+        const std::string label = "sheet: " + jobs::setting_label(sheet_settings[static_cast<size_t>(s)]);
         ImGui::RadioButton(label.c_str(), &setting, s);
     }
     ImGui::RadioButton("custom", &setting, custom_setting);
@@ -334,13 +305,13 @@ void GaussScene::draw_panel()
         ImGui::Text("%s\n%d x %d pixels", m_image_path.c_str(), m_original->width(), m_original->height());
     if (setting >= 0) {
         const Key key = key_of(setting);
-        ImGui::Text("Results for %s, %s", setting_label(key.sigma, key.kernel_size).c_str(), wrap_labels[key.wrap]);
+        ImGui::Text("Results for %s, %s", jobs::setting_label({key.sigma, key.kernel_size}).c_str(), wrap_labels[key.wrap]);
         const auto found = m_results.find(key);
         for (int m = 0; m < 2; ++m) {
             if (found != m_results.end() && found->second.filtered[m])
-                ImGui::Text("  %-10s %10.2f ms", method_labels[m], found->second.seconds[m] * 1e3);
+                ImGui::Text("  %-10s %10.2f ms", jobs::method_label(jobs::gauss_methods[m]), found->second.seconds[m] * 1e3);
             else
-                ImGui::Text("  %-10s %10s", method_labels[m], "...");
+                ImGui::Text("  %-10s %10s", jobs::method_label(jobs::gauss_methods[m]), "...");
         }
         if (found != m_results.end() && found->second.max_difference >= 0.0f)
             ImGui::Text("  max |2D - separable| = %.3g", double(found->second.max_difference));

@@ -11,6 +11,8 @@
 
 #include <glm/vec4.hpp>
 
+#include <cstddef>
+
 #include <string>
 #include <vector>
 
@@ -40,7 +42,15 @@ public:
 
     /// The pixel at integer coordinates (`x` to the right, `y` down). Any `int` is allowed;
     /// coordinates outside the image are answered as `wrap_mode` says.
-    glm::vec4 getPixel(int x, int y, WrapMode wrap_mode) const;
+    glm::vec4 getPixel(int x, int y, WrapMode wrap_mode) const
+    {
+        // Inline, as the filters of task 1 call it for every tap; only pixels outside the
+        // image take a call. A negative coordinate converts to a huge unsigned one.
+        if (static_cast<unsigned>(x) < static_cast<unsigned>(m_width) &&
+            static_cast<unsigned>(y) < static_cast<unsigned>(m_height))
+            return m_pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(m_width) + static_cast<std::size_t>(x)];
+        return outside_pixel(x, y, wrap_mode);
+    }
     /// The pixel at (x, y), which must lie inside the image (checked in debug builds).
     const glm::vec4& pixel(int x, int y) const;
     glm::vec4& pixel(int x, int y);
@@ -87,7 +97,7 @@ public:
     /// kernel size is `kernel.size()`, which must be odd.
     Image filter_separable(const std::vector<float>& kernel, WrapMode wrap_mode) const;
 
-    // ---- bonus task: complex images (bodies in cglib/src/complex_image.cpp) --------------
+    // ---- bonus task: complex images (given by the framework, in cglib/src/image.cpp) -----
 
     /// How an `Image` holds complex numbers.
     enum ComplexEncoding {
@@ -108,6 +118,8 @@ public:
     static Image complex_to_image(const ComplexImage& data, ComplexEncoding encoding);
 
 private:
+    glm::vec4 outside_pixel(int x, int y, WrapMode wrap_mode) const;
+
     int m_width = 0;
     int m_height = 0;
     std::vector<glm::vec4> m_pixels;

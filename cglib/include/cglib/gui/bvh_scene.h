@@ -9,7 +9,9 @@
 #include <cglib/core/image.h>
 #include <cglib/gui/background_worker.h>
 #include <cglib/gui/scene.h>
+#include <cglib/jobs/bvh_job.h>
 #include <cglib/rt/bvh.h>
+#include <cglib/rt/bvh_statistics.h>
 #include <cglib/rt/camera.h>
 #include <cglib/rt/renderer.h>
 
@@ -23,32 +25,7 @@
 #include <string>
 #include <vector>
 
-struct Scene; // cglib/rt/scene.h: the loaded glTF file
-
 namespace cglib::gui {
-
-/// A camera the user steers: position, point looked at, up direction, vertical field of
-/// view in degrees.
-struct ViewCamera {
-    glm::vec3 eye{0.0f, 0.0f, 1.0f};
-    glm::vec3 target{0.0f};
-    glm::vec3 up{0.0f, 1.0f, 0.0f};
-    float vertical_fov_degrees = 45.0f;
-    bool operator==(const ViewCamera& o) const
-    {
-        return eye == o.eye && target == o.target && up == o.up && vertical_fov_degrees == o.vertical_fov_degrees;
-    }
-};
-
-/// The BVH scene's start values (its panel values on the command line).
-struct BvhSceneOptions {
-    std::string scene_path;            ///< .glb/.gltf; empty: assets/scenes/hall.glb
-    BvhConfig config;                  ///< builder, leaf size, intersector, traversal
-    int width = 0, height = 0;         ///< render resolution; 0: the picture area's size
-    std::optional<ViewCamera> camera;  ///< none: the file's camera, else one framing the scene
-    float exposure = 1.0f;             ///< heatmap exposure, > 0
-    int threads = 0;                   ///< render threads; 0: all
-};
 
 /// The BVH scene.
 class BvhScene final : public Scene
@@ -58,8 +35,9 @@ public:
     /// "intersection_time", "aabb_intersection_count"), as `cg --bvh` names its files.
     static std::vector<std::string> image_ids();
 
-    /// Throws `std::invalid_argument` for an invalid configuration or exposure.
-    BvhScene(const BvhSceneOptions& options, const SceneContext& context);
+    /// Throws `std::invalid_argument` as `jobs::check_bvh_options` does. A resolution of
+    /// 0 x 0 renders at the picture area's size.
+    BvhScene(const jobs::BvhOptions& options, const SceneContext& context);
     /// Stops a running render and waits for the background thread.
     ~BvhScene() override;
 
@@ -80,7 +58,7 @@ public:
 private:
     /// Everything a finished picture depends on.
     struct RenderKey {
-        ViewCamera camera;
+        CameraView camera;
         int width = 0, height = 0;
         RenderMode mode = RenderMode::Shaded;
         float exposure = 1.0f;
@@ -91,15 +69,6 @@ private:
                    exposure == o.exposure && bvh_generation == o.bvh_generation;
         }
         bool operator!=(const RenderKey& o) const { return !(*this == o); }
-    };
-    struct ConfigKey {
-        BvhConfig config;
-        bool operator==(const ConfigKey& o) const
-        {
-            return config.builder == o.config.builder &&
-                   config.max_triangles_in_leaf == o.config.max_triangles_in_leaf &&
-                   config.intersector == o.config.intersector && config.traversal == o.config.traversal;
-        }
     };
 
     void pump(const std::atomic<bool>& cancelled);
@@ -113,13 +82,13 @@ private:
     std::string m_scene_path;
     int m_fixed_width, m_fixed_height;
     int m_selected = 0;
-    std::optional<ViewCamera> m_start_camera; // from the options
+    std::optional<CameraView> m_start_camera; // from the options
 
     // The UI's settings, copied into m_wanted under m_mutex by update().
-    BvhConfig m_config;
+    jobs::BvhConfig m_config;
     float m_exposure;
     int m_threads;
-    ViewCamera m_camera;
+    CameraView m_camera;
     bool m_camera_set = false; // false until the scene is loaded and the camera chosen (under m_mutex)
     int m_area_width = 640, m_area_height = 480;
     std::string m_save_message;
@@ -127,13 +96,15 @@ private:
     // Shared with the background thread, under m_mutex.
     mutable std::mutex m_mutex;
     RenderKey m_wanted;
-    ConfigKey m_wanted_config;
+    jobs::BvhConfig m_wanted_config;
     int m_wanted_threads = 0;
-    std::shared_ptr<const ::Scene> m_scene;
-    std::optional<ViewCamera> m_scene_camera; // the file's, or framing; set on load
+    std::shared_ptr<const TriangleSoup> m_soup;  // the loaded scene's triangles
+    std::optional<CameraView> m_initial_camera; // the given, the file's or a framing one; set on load
     std::string m_error;
     std::shared_ptr<const BVH> m_bvh;
-    ConfigKey m_bvh_config;
+    jobs::BvhConfig m_bvh_config;
+    BvhStatistics m_bvh_statistics;
+    double m_build_seconds = 0.0;
     std::uint64_t m_bvh_generation = 0;
     std::optional<RenderKey> m_done_key; // the key of the finished (fine) picture
     std::shared_ptr<const Image> m_latest; // the newest picture to show

@@ -9,6 +9,7 @@
 #include <cglib/core/image.h>
 #include <cglib/gui/background_worker.h>
 #include <cglib/gui/scene.h>
+#include <cglib/jobs/fourier_job.h>
 
 #include <atomic>
 #include <cstdint>
@@ -18,13 +19,6 @@
 #include <vector>
 
 namespace cglib::gui {
-
-/// The Fourier scene's start values (its panel values on the command line).
-struct FourierSceneOptions {
-    std::string spectrum_path; ///< the spectrum (R real, G imaginary); empty: assets/mystery.pfm
-    double amplitude_decades = cglib::amplitude_decades; ///< decades from white to black
-    bool fast = false; ///< reconstruct with cglib::fft_2d instead of the exercise's transform
-};
 
 /// The phase arg(X) of a spectrum in a cyclic colour map: equal phases, equal colours, and
 /// -pi and +pi meet in the same colour, so the wrap-around of the phase leaves no seam.
@@ -43,7 +37,7 @@ public:
     static std::vector<std::string> image_ids();
 
     /// Throws `std::invalid_argument` for decades that are not finite and > 0.
-    FourierScene(const FourierSceneOptions& options, const SceneContext& context);
+    FourierScene(const jobs::FourierOptions& options, const SceneContext& context);
     ~FourierScene() override;
 
     std::vector<ImageChoice> images() const override;
@@ -67,7 +61,7 @@ private:
     std::string m_spectrum_path;
     int m_selected = 0;
     double m_decades;
-    int m_method; // 0 the exercise's DFT, 1 cglib::fft_2d
+    int m_method; // 0 the exercise's DFT, 1 cglib::fft_2d (jobs::FourierMethod's order)
 
     // Shared with the background thread, under m_mutex.
     mutable std::mutex m_mutex;
@@ -81,7 +75,7 @@ private:
     double m_amplitude_decades = 0.0; // of m_amplitude
     std::shared_ptr<const Image> m_reconstruction[2];
     double m_seconds[2] = {0.0, 0.0};
-    float m_imaginary_ratio[2] = {0.0f, 0.0f}; // largest |imaginary| / largest |real|
+    double m_imaginary_ratio[2] = {0.0, 0.0}; // largest |imaginary| / largest |real|
     std::string m_transform_error[2];
     bool m_pump_active = false;
     std::string m_activity;

@@ -7,6 +7,7 @@
 #include <cglib/core/image.h>
 #include <cglib/gui/background_worker.h>
 #include <cglib/gui/scene.h>
+#include <cglib/jobs/gauss_job.h>
 
 #include <atomic>
 #include <cstdint>
@@ -18,14 +19,6 @@
 #include <vector>
 
 namespace cglib::gui {
-
-/// The Gauss scene's start values (its panel values on the command line).
-struct GaussSceneOptions {
-    std::string image_path;         ///< the image to filter; empty: assets/astronaut.png
-    float custom_sigma = 2.0f;      ///< sigma of the custom setting, pixels
-    int custom_kernel_size = 0;     ///< its kernel size (odd); 0: 2 * ceil(3 sigma) + 1
-    Image::WrapMode wrap = Image::CLAMP;
-};
 
 /// The Gauss scene. The image is loaded and filtered on a background thread when first
 /// needed; every result (both methods, their times and their largest difference) is
@@ -39,8 +32,9 @@ public:
     /// "custom_separable".
     static std::vector<std::string> image_ids();
 
-    /// Throws `std::invalid_argument` for a custom sigma or kernel size the kernels refuse.
-    GaussScene(const GaussSceneOptions& options, const SceneContext& context);
+    /// The options' sigma and kernel size start the custom entry (sigma 2 with the
+    /// automatic size if none). Throws `std::invalid_argument` as `jobs::check_gauss_options`.
+    GaussScene(const jobs::GaussOptions& options, const SceneContext& context);
     ~GaussScene() override;
 
     std::vector<ImageChoice> images() const override;

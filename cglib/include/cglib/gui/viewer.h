@@ -28,9 +28,9 @@ struct ViewerOptions {
     std::string image;      ///< the id of its *Image* entry; empty: the scene's first
     std::string screenshot; ///< if set: render until the picture is complete, save the
                             ///< whole framebuffer (top row first) as this PNG, and return
-    GaussSceneOptions gauss; ///< the Gauss scene's panel values
-    BvhSceneOptions bvh;         ///< the BVH scene's panel values
-    FourierSceneOptions fourier; ///< the Fourier scene's panel values
+    jobs::GaussOptions gauss;     ///< the Gauss scene's start values, as for `cg --gauss`
+    jobs::BvhOptions bvh;         ///< the BVH scene's, as for `cg --bvh` (0 x 0: the window's size)
+    jobs::FourierOptions fourier; ///< the Fourier scene's, as for `cg --fourier`
     int window_width = 1400, window_height = 920; ///< shrunk to the monitor's work area
     long frame_limit = 0; ///< > 0: close after this many frames (benchmarks); 0: no limit
 };

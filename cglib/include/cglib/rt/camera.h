@@ -1,5 +1,6 @@
 /// \file
-/// `Camera`: a pinhole camera that turns pixel positions into primary rays.
+/// `CameraView` and `Camera`: where a pinhole camera stands and looks, and the camera that
+/// turns pixel positions into primary rays.
 #pragma once
 
 #include <cglib/rt/ray.h>
@@ -7,6 +8,23 @@
 #include <glm/vec3.hpp>
 
 namespace cglib {
+
+/// Where a camera stands and looks: position, a point it looks at, the direction that is up
+/// in the picture, and the vertical field of view in degrees (full opening angle from the
+/// bottom to the top edge). A scene file's camera, the command line's `--camera` and the
+/// viewer's steered camera are all one of these.
+struct CameraView {
+    glm::vec3 eye{0.0f, 0.0f, 1.0f};
+    glm::vec3 target{0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float vertical_fov_degrees = 45.0f;
+
+    bool operator==(const CameraView& o) const
+    {
+        return eye == o.eye && target == o.target && up == o.up && vertical_fov_degrees == o.vertical_fov_degrees;
+    }
+    bool operator!=(const CameraView& o) const { return !(*this == o); }
+};
 
 /// A pinhole camera at `eye` looking at `target`, with `up` pointing up in the picture, a
 /// vertical field of view in degrees, and a resolution of `width x height` pixels (square
@@ -19,6 +37,8 @@ public:
     /// degrees and the resolution is at least 1 x 1.
     Camera(const glm::vec3& eye, const glm::vec3& target, const glm::vec3& up, float vertical_fov_degrees,
            int width, int height);
+    /// The camera of `view` at a resolution of `width x height` (checked as above).
+    Camera(const CameraView& view, int width, int height);
 
     /// A camera with a 45 degree field of view, +y up, that sees all of the box
     /// [bounds_min, bounds_max] from above and in front (the +z side, as glTF's front).
@@ -35,6 +55,7 @@ public:
     const glm::vec3& target() const { return m_target; }
     const glm::vec3& up() const { return m_up; }
     float vertical_fov_degrees() const { return m_vertical_fov_degrees; }
+    CameraView view() const { return {m_eye, m_target, m_up, m_vertical_fov_degrees}; }
     int width() const { return m_width; }
     int height() const { return m_height; }
 

@@ -4,6 +4,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cmath>
 #include <limits>
 
 /// The half-line origin + t * direction for t in [tmin, tmax]. `direction` need not have
@@ -24,3 +25,16 @@ struct Intersection {
     float u = 0.0f;
     float v = 0.0f;
 };
+
+namespace cglib {
+
+/// True if a ray can hit anything: a finite origin and direction, a direction that is not
+/// zero, and tmin <= tmax (neither NaN). Every query returns "no hit" for other rays.
+inline bool is_valid_query(const Ray& ray)
+{
+    const auto finite = [](const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+    return finite(ray.origin) && finite(ray.direction) && ray.direction != glm::vec3(0.0f) && !std::isnan(ray.tmin) &&
+           !std::isnan(ray.tmax) && ray.tmin <= ray.tmax;
+}
+
+} // namespace cglib

@@ -1,6 +1,6 @@
 /// \file
-/// `Renderer`: ray casts a triangle mesh through its BVH, in tiles over a small thread pool,
-/// in the visualisation modes of exercise sheet 4. Batch mode (`cg --bvh`) and the viewer
+/// `Renderer`: ray casts a triangle mesh through its BVH, in tiles on the framework's worker
+/// threads, in the visualisation modes of exercise sheet 4. Batch mode (`cg --bvh`) and the viewer
 /// call the same renderer: a render can be stopped between tiles from another thread,
 /// reports its progress, hands out every finished tile, and can be run coarse first
 /// (one ray per block of pixels) and fine later.
@@ -13,6 +13,9 @@
 ///     ...                        // show control.progress.fraction()
 ///     control.stop = true;       // the camera moved: end after the tiles in flight
 ///     worker.join();
+///
+/// The renderer is handed the queries it asks the BVH (`BvhQueries`): the sheet's
+/// `intersect_recursive` or the framework's iterative traversal.
 ///
 /// Sections: modes · settings · frames and control · the renderer
 #pragma once
@@ -58,6 +61,10 @@ std::optional<RenderMode> parse_render_mode(const std::string& name);
 /// True for the modes whose result is a heatmap (a number per pixel).
 bool is_heatmap(RenderMode mode);
 
+/// The sheet's "AABB Intersection Count" of one ray: the number of node boxes of the whole
+/// hierarchy that the ray intersects in [ray.tmin, ray.tmax], testing every node.
+int count_aabb_intersections(const BVH& bvh, const Ray& ray);
+
 // ---- settings ------------------------------------------------------------------------------
 
 /// How to render, with the defaults batch mode uses.
@@ -84,6 +91,14 @@ struct RenderSettings {
 
 /// Throws `std::invalid_argument` naming the first setting out of its range.
 void check_render_settings(const RenderSettings& settings);
+
+/// The traversals a renderer runs: the nearest-hit query of primary rays, and the any-hit
+/// query of shadow rays (none: the nearest-hit query serves for both). Each returns false
+/// for a ray that hits nothing, leaving `*isect` unchanged.
+struct BvhQueries {
+    bool (*nearest)(const BVH& bvh, const Ray& ray, Intersection* isect) = nullptr;
+    bool (*any)(const BVH& bvh, const Ray& ray) = nullptr;
+};
 
 // ---- frames and control ----------------------------------------------------------------------
 
@@ -129,13 +144,14 @@ struct RenderStatistics {
 
 // ---- the renderer ----------------------------------------------------------------------------
 
-/// Ray casts the triangles of a BVH. The BVH (and its soup) must outlive the renderer. A
-/// renderer holds no per-frame state: several may render the same BVH at once.
+/// Ray casts the triangles of a BVH with the given queries. The BVH must outlive the
+/// renderer. A renderer holds no per-frame state: several may render the same BVH at once.
 class Renderer
 {
 public:
-    /// Throws `std::invalid_argument` for settings out of range (see `check_render_settings`).
-    explicit Renderer(const BVH& bvh, const RenderSettings& settings = {});
+    /// Throws `std::invalid_argument` for settings out of range (see `check_render_settings`)
+    /// or queries without a nearest-hit query.
+    Renderer(const BVH& bvh, const BvhQueries& queries, const RenderSettings& settings = {});
 
     /// Renders `camera`'s view into `frame`, which is resized (and cleared) if its size or
     /// kind differs from the camera's resolution and the mode; otherwise pixels of tiles not
@@ -153,13 +169,17 @@ public:
 
     const RenderSettings& settings() const { return m_settings; }
     const BVH& bvh() const { return m_bvh; }
+    const BvhQueries& queries() const { return m_queries; }
 
 private:
     void render_tile(const Camera& camera, const Tile& tile, Frame& frame, double clock_overhead,
                      std::int64_t* rays) const;
     glm::vec3 trace(const Ray& ray, std::int64_t* rays) const;
 
+    bool occluded(const Ray& ray) const;
+
     const BVH& m_bvh;
+    BvhQueries m_queries;
     RenderSettings m_settings;
     glm::vec3 m_light; // unit length
     bool m_count_in_tree = false; // AABB Intersection Count may skip boxes inside missed ones

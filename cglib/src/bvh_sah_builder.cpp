@@ -1,13 +1,14 @@
-// The binned surface area heuristic builder (Wald, "On fast Construction of SAH-based
-// Bounding Volume Hierarchies", 2007): triangle centres are sorted into 16 bins per axis,
-// and of the 3 x 15 planes between bins the one with the least expected cost wins.
-#include <cglib/rt/bvh.h>
+// The binned surface area heuristic builder (see bvh_sah_builder.h).
+#include <cglib/rt/bvh_sah_builder.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
+namespace cglib {
 namespace {
 
 constexpr int bin_count = 16;
@@ -34,20 +35,19 @@ int bin_of(float c, float lo, float scale)
     return f < float(bin_count) ? static_cast<int>(f) : bin_count - 1;
 }
 
-} // namespace
-
-void BVH::build_sah(int node_idx, int depth)
+void build_node(BVH& bvh, int max_leaf, int node_idx, int depth)
 {
+    std::vector<BVH::Node>& nodes = bvh.nodes;
     const int first = nodes[static_cast<size_t>(node_idx)].triangle_idx;
     const int count = nodes[static_cast<size_t>(node_idx)].num_triangles;
-    const auto begin = triangle_indices.begin() + first;
+    const auto begin = bvh.triangle_indices.begin() + first;
     const auto end = begin + count;
 
     AABB box;
     glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
     for (auto it = begin; it != end; ++it) {
-        box.extend(triangle_aabb(*it));
-        const glm::vec3& c = triangle_center(*it);
+        box.extend(bvh.triangle_aabb(*it));
+        const glm::vec3& c = bvh.triangle_center(*it);
         if (std::isfinite(c.x)) { // centres are finite on all axes or +inf on all
             lo = glm::min(lo, c);
             hi = glm::max(hi, c);
@@ -69,8 +69,8 @@ void BVH::build_sah(int node_idx, int depth)
             const float scale = bin_count / extent;
             std::array<Bin, bin_count> bins;
             for (auto it = begin; it != end; ++it) {
-                Bin& bin = bins[static_cast<size_t>(bin_of(triangle_center(*it)[axis], lo[axis], scale))];
-                bin.box.extend(triangle_aabb(*it));
+                Bin& bin = bins[static_cast<size_t>(bin_of(bvh.triangle_center(*it)[axis], lo[axis], scale))];
+                bin.box.extend(bvh.triangle_aabb(*it));
                 ++bin.count;
             }
             // right_cost[i]: area times count of bins i+1 .. end.
@@ -100,7 +100,7 @@ void BVH::build_sah(int node_idx, int depth)
         }
     }
 
-    if (count <= m_config.max_triangles_in_leaf && double(count) <= best_cost)
+    if (count <= max_leaf && double(count) <= best_cost)
         return; // a leaf is cheaper than any split
 
     int left_count = 0;
@@ -108,7 +108,7 @@ void BVH::build_sah(int node_idx, int depth)
         const float lo_axis = lo[best_axis];
         const float scale = bin_count / (hi[best_axis] - lo[best_axis]);
         const auto middle = std::partition(begin, end, [&](int t) {
-            return bin_of(triangle_center(t)[best_axis], lo_axis, scale) <= best_bin;
+            return bin_of(bvh.triangle_center(t)[best_axis], lo_axis, scale) <= best_bin;
         });
         left_count = static_cast<int>(middle - begin);
     }
@@ -119,11 +119,11 @@ void BVH::build_sah(int node_idx, int depth)
         const int axis = !(extent.x >= extent.y && extent.x >= extent.z) ? (extent.y >= extent.z ? 1 : 2) : 0;
         left_count = count / 2;
         std::nth_element(begin, begin + left_count, end,
-                         [&](int a, int b) { return triangle_center(a)[axis] < triangle_center(b)[axis]; });
+                         [&](int a, int b) { return bvh.triangle_center(a)[axis] < bvh.triangle_center(b)[axis]; });
     }
 
     const int left = static_cast<int>(nodes.size());
-    Node left_node, right_node;
+    BVH::Node left_node, right_node;
     left_node.triangle_idx = first;
     left_node.num_triangles = left_count;
     right_node.triangle_idx = first + left_count;
@@ -132,6 +132,31 @@ void BVH::build_sah(int node_idx, int depth)
     nodes.push_back(right_node);
     nodes[static_cast<size_t>(node_idx)].left = left;
     nodes[static_cast<size_t>(node_idx)].right = left + 1;
-    build_sah(left, depth + 1);
-    build_sah(left + 1, depth + 1);
+    build_node(bvh, max_leaf, left, depth + 1);
+    build_node(bvh, max_leaf, left + 1, depth + 1);
 }
+
+void check_leaf_size(int max_triangles_in_leaf)
+{
+    if (max_triangles_in_leaf < min_sah_leaf_size || max_triangles_in_leaf > max_sah_leaf_size)
+        throw std::invalid_argument("SAH builder: the leaf size must be in [" + std::to_string(min_sah_leaf_size) +
+                                    ", " + std::to_string(max_sah_leaf_size) + "], got " +
+                                    std::to_string(max_triangles_in_leaf));
+}
+
+} // namespace
+
+void build_sah(BVH& bvh, int max_triangles_in_leaf)
+{
+    check_leaf_size(max_triangles_in_leaf);
+    if (!bvh.nodes.empty())
+        build_node(bvh, max_triangles_in_leaf, 0, 0);
+}
+
+BVH::Builder sah_builder(int max_triangles_in_leaf)
+{
+    check_leaf_size(max_triangles_in_leaf);
+    return [max_triangles_in_leaf](BVH& bvh) { build_sah(bvh, max_triangles_in_leaf); };
+}
+
+} // namespace cglib

@@ -1,7 +1,9 @@
 /// \file
-/// `Scene` and `load_scene`: a glTF 2.0 file (.gltf or .glb) as a triangle soup and a camera.
+/// `cglib::SceneFile` and `cglib::load_scene`: a glTF 2.0 file (.gltf or .glb) as a
+/// triangle soup and a camera.
 #pragma once
 
+#include <cglib/rt/camera.h>
 #include <cglib/rt/triangle_soup.h>
 
 #include <glm/vec3.hpp>
@@ -10,26 +12,19 @@
 #include <string>
 #include <vector>
 
-/// A perspective camera in world space, as a glTF file defines it.
-struct SceneCamera {
-    glm::vec3 eye;              ///< the camera's position
-    glm::vec3 target;           ///< a point it looks at (one unit in front of `eye`)
-    glm::vec3 up;               ///< unit vector, perpendicular to the view direction
-    float vertical_fov_degrees; ///< full opening angle from the bottom to the top edge
-};
+namespace cglib {
 
 /// What a scene file holds for rendering: every triangle in world space, the first
 /// perspective camera met in the shown scene (depth first, children in file order), if
 /// any, and warnings about what was skipped.
-struct Scene {
+struct SceneFile {
     TriangleSoup soup;
-    std::optional<SceneCamera> camera;
+    /// A glTF camera: its `target` is one unit in front of `eye`, `up` has unit length.
+    std::optional<CameraView> camera;
     /// One line each, starting with the file's path, e.g.
     /// "hall.glb: skipped 3 triangles with NaN or infinite vertex positions".
     std::vector<std::string> warnings;
 };
-
-namespace cglib {
 
 /// The largest number of triangles `load_scene` accepts, so that a small file that
 /// instances a mesh very often cannot exhaust the memory.
@@ -66,10 +61,7 @@ constexpr std::size_t max_scene_triangles = 50'000'000;
 /// meshes, nodes or scenes out of range, an unknown primitive mode, indices that are not
 /// unsigned, a node graph with a cycle or a node with two parents, or would hold more than
 /// `max_scene_triangles` triangles.
-Scene load_scene(const std::string& path);
+SceneFile load_scene(const std::string& path);
 
 } // namespace cglib
 
-/// `load_scene` is also reachable unqualified, beside the global `Scene` it returns, as the
-/// BVH issue spells its interface.
-using cglib::load_scene;

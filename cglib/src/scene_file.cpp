@@ -8,7 +8,7 @@
 // its buffer before reading a byte, in 64-bit arithmetic that cannot overflow.
 #include "finite.h"
 
-#include <cglib/rt/scene.h>
+#include <cglib/rt/scene_file.h>
 
 #include <tiny_gltf.h>
 
@@ -824,7 +824,7 @@ void instance_primitive(const DecodedPrimitive& primitive, const glm::dmat4& wor
 // =========================================================================================
 
 /// The camera of a node, or nothing (with a warning) if it cannot be used.
-std::optional<SceneCamera> node_camera(const tinygltf::Model& model, const NodeInstance& instance,
+std::optional<CameraView> node_camera(const tinygltf::Model& model, const NodeInstance& instance,
                                        std::vector<std::string>& warnings)
 {
     const int index = model.nodes[static_cast<std::size_t>(instance.node)].camera;
@@ -862,7 +862,7 @@ std::optional<SceneCamera> node_camera(const tinygltf::Model& model, const NodeI
         warnings.push_back(name + " has a degenerate or non-finite transform; ignored");
         return std::nullopt;
     }
-    return SceneCamera{eye_f, target_f, up_f, static_cast<float>(glm::degrees(yfov))};
+    return CameraView{eye_f, target_f, up_f, static_cast<float>(glm::degrees(yfov))};
 }
 
 } // namespace
@@ -910,7 +910,7 @@ void add_count_warning(std::vector<std::string>& warnings, std::size_t count, co
         warnings.push_back(std::to_string(count) + " " + text);
 }
 
-Scene load(const std::string& path)
+SceneFile load(const std::string& path)
 {
     const std::vector<unsigned char> bytes = read_file(path);
 
@@ -953,7 +953,7 @@ Scene load(const std::string& path)
 
     check_required_extensions(model);
 
-    Scene scene;
+    SceneFile scene;
     std::vector<std::string>& warnings = scene.warnings;
     if (!policy.refused_uri.empty())
         warnings.push_back("refused the external URI '" + policy.refused_uri + "': " + policy.refusal);
@@ -1041,7 +1041,7 @@ Scene load(const std::string& path)
 
 } // namespace
 
-Scene load_scene(const std::string& path)
+SceneFile load_scene(const std::string& path)
 {
     try {
         return load(path);

@@ -1,0 +1,68 @@
+/// \file
+/// What the batch jobs of `cg` share: the images they make, written all or nothing, and the
+/// report through which they tell the user what they did.
+///
+/// The job layer (`cglib/jobs/`) holds each task's settings, defaults, inputs and checks,
+/// used alike by `cg`'s batch mode and the viewer's scenes. It calls the sheet's functions
+/// (04_bvh/exercise_04.cpp), so a program links it together with one exercise library: the
+/// reference solution, the students' skeleton or a submission.
+#pragma once
+
+#include <cglib/core/image.h>
+#include <cglib/core/progress.h>
+
+#include <string>
+#include <vector>
+
+namespace cglib::jobs {
+
+/// An image a batch job made, to be written as `file_name` into the output folder.
+struct Output {
+    std::string file_name;
+    Image image;
+};
+
+/// Where a batch job reports. The job layer never prints; `cg` shows these lines on stdout
+/// and the progress on stderr.
+class Report
+{
+public:
+    virtual ~Report() = default;
+    /// One line of the job's report, without a newline.
+    virtual void line(const std::string& text) = 0;
+    /// A long step (`what`, e.g. "Shaded") has made progress. Called from worker threads,
+    /// possibly at once.
+    virtual void progress(const std::string& what, const ProgressReporter& progress)
+    {
+        (void)what;
+        (void)progress;
+    }
+    /// The long step `what` has ended.
+    virtual void step_done(const std::string& what, const ProgressReporter& progress)
+    {
+        (void)what;
+        (void)progress;
+    }
+};
+
+/// A `Report` that drops everything (for callers that only want the outputs).
+class SilentReport final : public Report
+{
+public:
+    void line(const std::string&) override {}
+};
+
+/// Writes every output into `folder` (created if missing) or none: all are first saved into
+/// a staging folder inside it, and only when each has been written are they renamed into
+/// place; if a rename fails, the files already placed by this call are removed again.
+/// Throws `std::runtime_error` naming the folder or file and the problem.
+void write_outputs(const std::string& folder, const std::vector<Output>& outputs);
+
+/// "%.2f"-style formatting for report lines: `format("%d triangles", n)`.
+std::string format(const char* pattern, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+
+} // namespace cglib::jobs

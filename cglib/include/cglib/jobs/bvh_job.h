@@ -1,0 +1,113 @@
+/// \file
+/// Task 2, the BVH, as a job: the choice of builder, leaf size, triangle test and traversal
+/// (one struct with documented defaults, one entry point), the scene file and the camera,
+/// and the batch job `cg --bvh`. The viewer's BVH scene renders the same pictures.
+#pragma once
+
+#include <cglib/jobs/batch.h>
+#include <cglib/rt/bvh.h>
+#include <cglib/rt/camera.h>
+#include <cglib/rt/renderer.h>
+#include <cglib/rt/scene_file.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cglib::jobs {
+
+/// How the hierarchy is built.
+enum class BvhBuildMethod {
+    Median, ///< the sheet's object median split, `BVH::build_bvh` (task 2a)
+    SAH,    ///< the framework's binned surface area heuristic, `cglib::build_sah`
+};
+
+/// Which traversal answers the nearest-hit queries.
+enum class BvhTraversal {
+    Recursive, ///< the sheet's `BVH::intersect_recursive` (task 2b)
+    Iterative, ///< the framework's, with an explicit stack (`cglib::intersect_nearest`)
+};
+
+/// How a BVH is built and queried, with the defaults of `cg --bvh` and the viewer: the
+/// students' own builder and traversal.
+struct BvhConfig {
+    BvhBuildMethod builder = BvhBuildMethod::Median;
+    /// At most this many triangles per leaf: 1 to 255 with the SAH builder; the median
+    /// builder follows the sheet and always uses `BVH::MAX_TRIANGLES_IN_LEAF`.
+    int max_triangles_in_leaf = BVH::MAX_TRIANGLES_IN_LEAF;
+    /// The ray-triangle test of every query.
+    TriangleIntersector intersector = TriangleIntersector::Watertight;
+    BvhTraversal traversal = BvhTraversal::Recursive;
+
+    bool operator==(const BvhConfig& o) const
+    {
+        return builder == o.builder && max_triangles_in_leaf == o.max_triangles_in_leaf &&
+               intersector == o.intersector && traversal == o.traversal;
+    }
+    bool operator!=(const BvhConfig& o) const { return !(*this == o); }
+};
+
+/// Throws `std::invalid_argument` naming the setting for a leaf size out of range, or one
+/// other than the sheet's with the median builder.
+void check_bvh_config(const BvhConfig& config);
+
+/// The names the command line takes and the report prints: "median", "sah"; "moller",
+/// "watertight"; "recursive", "iterative".
+const char* builder_name(BvhBuildMethod builder);
+const char* intersector_name(TriangleIntersector intersector);
+const char* traversal_name(BvhTraversal traversal);
+/// The choice of that name; none for another.
+std::optional<BvhBuildMethod> parse_builder(const std::string& name);
+std::optional<TriangleIntersector> parse_intersector(const std::string& name);
+std::optional<BvhTraversal> parse_traversal(const std::string& name);
+
+/// The builder of `config`: the sheet's `build_bvh(0, 0)` or the SAH builder.
+BVH::Builder bvh_builder(const BvhConfig& config);
+/// The queries a renderer runs for `config`: its nearest-hit traversal, and the framework's
+/// any-hit traversal for shadow rays.
+BvhQueries bvh_queries(const BvhConfig& config);
+/// The nearest hit by the sheet's `intersect_recursive`, from the root, as a query.
+bool intersect_by_recursion(const BVH& bvh, const Ray& ray, Intersection* isect);
+
+/// Builds the BVH of `config` over `soup` (checked first).
+std::shared_ptr<const BVH> build_bvh(std::shared_ptr<const TriangleSoup> soup, const BvhConfig& config);
+
+/// The resolution of `cg --bvh` unless one is given.
+constexpr int batch_width = 1024, batch_height = 768;
+/// The largest width and height a render may have.
+constexpr int max_resolution = 16384;
+
+/// What `cg --bvh` and the viewer's BVH scene start from.
+struct BvhOptions {
+    std::string scene_file; ///< .glb or .gltf; empty: assets/scenes/hall.glb
+    BvhConfig config;
+    /// Render resolution; 0 x 0: the front end's own (batch_width x batch_height, or the
+    /// viewer's picture area).
+    int width = 0, height = 0;
+    /// none: the scene file's camera, else one that frames the scene.
+    std::optional<CameraView> camera;
+    float exposure = 1.0f; ///< heatmap exposure, > 0
+    int threads = 0;       ///< render threads; 0: all
+};
+
+/// Throws `std::invalid_argument` naming the setting for a configuration, resolution,
+/// camera or exposure out of range.
+void check_bvh_options(const BvhOptions& options);
+/// The scene file the options name, or the shipped hall.
+std::string bvh_scene_file(const BvhOptions& options);
+
+/// Loads a scene file to render: as `cglib::load_scene`, and throws `std::runtime_error`
+/// naming the file if it holds no triangles.
+SceneFile load_bvh_scene(const std::string& path);
+/// The bounds of every vertex of `soup` (min > max for no vertex).
+void soup_bounds(const TriangleSoup& soup, glm::vec3* lo, glm::vec3* hi);
+/// The camera to render with: `given`, else the scene file's, else one that frames the
+/// scene at the aspect of `width x height`.
+CameraView choose_camera(const std::optional<CameraView>& given, const SceneFile& scene, int width, int height);
+
+/// `cg --bvh`: loads the scene, builds its BVH (reporting its statistics) and renders every
+/// mode, or only `only_mode`, into `bvh_<mode>.png`.
+std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode> only_mode, Report& report);
+
+} // namespace cglib::jobs

@@ -1,0 +1,51 @@
+/// \file
+/// Task 3 (bonus), the Fourier transform, as a job: the spectrum file, the reconstruction by
+/// the students' `DiscreteFourier2D::transform` or the framework's FFT, the check that the
+/// result is real, and the batch job `cg --fourier`. The viewer's Fourier scene shows the
+/// same pictures.
+#pragma once
+
+#include <cglib/core/complex_image.h>
+#include <cglib/core/spectrum_images.h>
+#include <cglib/jobs/batch.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cglib::jobs {
+
+/// Which transform reconstructs the image.
+enum class FourierMethod {
+    DFT, ///< the sheet's separable DFT, `DiscreteFourier2D::transform` (task 3)
+    FFT, ///< the framework's fast transform, `cglib::fft_2d`
+};
+/// "dft" or "fft", as the command line takes them; and the method of such a name.
+const char* method_name(FourierMethod method);
+std::optional<FourierMethod> parse_fourier_method(const std::string& name);
+
+/// What `cg --fourier` and the viewer's Fourier scene start from.
+struct FourierOptions {
+    std::string spectrum_file; ///< R real, G imaginary part; empty: assets/mystery.pfm
+    FourierMethod method = FourierMethod::DFT;
+    double amplitude_decades = cglib::amplitude_decades; ///< the amplitude picture: decades from white to black
+};
+
+/// Throws `std::invalid_argument` for amplitude decades that are not finite and > 0.
+void check_fourier_options(const FourierOptions& options);
+/// The spectrum file the options name, or the shipped one.
+std::string spectrum_file(const FourierOptions& options);
+/// The spectrum in a file: red as the real, green as the imaginary part.
+ComplexImage load_spectrum(const std::string& path);
+
+/// The inverse transform (2) of `spectrum` by `method`.
+ComplexImage reconstruct(const ComplexImage& spectrum, FourierMethod method);
+/// Largest |imaginary part| over largest |real part| of a reconstruction (0 for all zeros).
+/// The spectrum of a real image inverts to a real image, so what is left is rounding; a
+/// large value points at a wrong transform or a wrong spectrum.
+double imaginary_ratio(const ComplexImage& reconstruction);
+
+/// `cg --fourier`: reconstruction.png (grey), amplitude.png and phase.png of the spectrum.
+std::vector<Output> run_fourier(const FourierOptions& options, Report& report);
+
+} // namespace cglib::jobs

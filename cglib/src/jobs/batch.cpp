@@ -1,0 +1,67 @@
+// Outputs written all or nothing, and the report's formatting (see jobs/batch.h).
+#include <cglib/jobs/batch.h>
+
+#include <cglib/core/platform.h>
+
+#include <cstdarg>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+
+namespace cglib::jobs {
+
+void write_outputs(const std::string& folder_name, const std::vector<Output>& outputs)
+{
+    namespace fs = std::filesystem;
+    const fs::path folder = folder_name;
+    std::error_code error;
+    fs::create_directories(folder, error);
+    if (error || !fs::is_directory(folder, error))
+        throw std::runtime_error(folder.string() + ": cannot create the output folder" +
+                                 (error ? ": " + error.message() : std::string(": a file of that name is in the way")));
+
+    const fs::path staging = folder / (".cg-staging-" + std::to_string(cglib::platform::process_id()));
+    std::error_code ignored;
+    std::vector<fs::path> placed;
+    try {
+        fs::create_directories(staging, error);
+        if (error)
+            throw std::runtime_error(folder.string() + ": cannot write into the output folder: " + error.message());
+        for (const Output& output : outputs)
+            output.image.save((staging / output.file_name).string());
+        for (const Output& output : outputs)
+            if (fs::is_directory(folder / output.file_name, ignored))
+                throw std::runtime_error((folder / output.file_name).string() +
+                                         ": is a folder, cannot write the image there");
+        for (const Output& output : outputs) {
+            fs::rename(staging / output.file_name, folder / output.file_name, error);
+            if (error)
+                throw std::runtime_error((folder / output.file_name).string() + ": cannot write: " + error.message());
+            placed.push_back(folder / output.file_name);
+        }
+    } catch (...) {
+        for (const fs::path& file : placed)
+            fs::remove(file, ignored);
+        fs::remove_all(staging, ignored);
+        throw;
+    }
+    fs::remove_all(staging, ignored);
+}
+
+std::string format(const char* pattern, ...)
+{
+    std::va_list arguments;
+    va_start(arguments, pattern);
+    std::va_list copy;
+    va_copy(copy, arguments);
+    const int size = std::vsnprintf(nullptr, 0, pattern, copy);
+    va_end(copy);
+    std::string text(size > 0 ? static_cast<std::size_t>(size) : 0, '\0');
+    if (size > 0)
+        std::vsnprintf(text.data(), text.size() + 1, pattern, arguments);
+    va_end(arguments);
+    return text;
+}
+
+} // namespace cglib::jobs

@@ -1,0 +1,234 @@
+// Task 2 as a job (see jobs/bvh_job.h).
+#include <cglib/jobs/bvh_job.h>
+
+#include <cglib/core/asset_paths.h>
+#include <cglib/rt/bvh_sah_builder.h>
+#include <cglib/rt/bvh_statistics.h>
+#include <cglib/rt/bvh_traversal.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+namespace cglib::jobs {
+
+void check_bvh_config(const BvhConfig& config)
+{
+    if (config.builder == BvhBuildMethod::Median) {
+        if (config.max_triangles_in_leaf != BVH::MAX_TRIANGLES_IN_LEAF)
+            throw std::invalid_argument("the median builder keeps the sheet's leaf size of " +
+                                        std::to_string(BVH::MAX_TRIANGLES_IN_LEAF) + "; leaf size " +
+                                        std::to_string(config.max_triangles_in_leaf) + " needs the SAH builder");
+    } else if (config.max_triangles_in_leaf < min_sah_leaf_size || config.max_triangles_in_leaf > max_sah_leaf_size) {
+        throw std::invalid_argument("the leaf size must be from " + std::to_string(min_sah_leaf_size) + " to " +
+                                    std::to_string(max_sah_leaf_size) + ", got " +
+                                    std::to_string(config.max_triangles_in_leaf));
+    }
+}
+
+const char* builder_name(BvhBuildMethod builder)
+{
+    return builder == BvhBuildMethod::SAH ? "sah" : "median";
+}
+
+const char* intersector_name(TriangleIntersector intersector)
+{
+    return intersector == TriangleIntersector::MollerTrumbore ? "moller" : "watertight";
+}
+
+const char* traversal_name(BvhTraversal traversal)
+{
+    return traversal == BvhTraversal::Recursive ? "recursive" : "iterative";
+}
+
+std::optional<BvhBuildMethod> parse_builder(const std::string& name)
+{
+    for (BvhBuildMethod b : {BvhBuildMethod::Median, BvhBuildMethod::SAH})
+        if (name == builder_name(b))
+            return b;
+    return std::nullopt;
+}
+
+std::optional<TriangleIntersector> parse_intersector(const std::string& name)
+{
+    for (TriangleIntersector i : {TriangleIntersector::MollerTrumbore, TriangleIntersector::Watertight})
+        if (name == intersector_name(i))
+            return i;
+    return std::nullopt;
+}
+
+std::optional<BvhTraversal> parse_traversal(const std::string& name)
+{
+    for (BvhTraversal t : {BvhTraversal::Recursive, BvhTraversal::Iterative})
+        if (name == traversal_name(t))
+            return t;
+    return std::nullopt;
+}
+
+BVH::Builder bvh_builder(const BvhConfig& config)
+{
+    check_bvh_config(config);
+    if (config.builder == BvhBuildMethod::SAH)
+        return sah_builder(config.max_triangles_in_leaf);
+    return [](BVH& bvh) { bvh.build_bvh(0, 0); };
+}
+
+bool intersect_by_recursion(const BVH& bvh, const Ray& ray, Intersection* isect)
+{
+    if (bvh.nodes.empty() || !is_valid_query(ray))
+        return false;
+    Intersection nearest;
+    if (!bvh.intersect_recursive(ray, &nearest, 0))
+        return false;
+    *isect = nearest;
+    return true;
+}
+
+namespace {
+
+bool nearest_by_iteration(const BVH& bvh, const Ray& ray, Intersection* isect)
+{
+    return intersect_nearest(bvh, ray, isect);
+}
+
+} // namespace
+
+BvhQueries bvh_queries(const BvhConfig& config)
+{
+    BvhQueries queries;
+    queries.nearest = config.traversal == BvhTraversal::Recursive ? intersect_by_recursion : nearest_by_iteration;
+    queries.any = intersect_any;
+    return queries;
+}
+
+std::shared_ptr<const BVH> build_bvh(std::shared_ptr<const TriangleSoup> soup, const BvhConfig& config)
+{
+    const BVH::Builder builder = bvh_builder(config);
+    return std::make_shared<const BVH>(std::move(soup), builder, config.intersector);
+}
+
+void check_bvh_options(const BvhOptions& options)
+{
+    check_bvh_config(options.config);
+    if (options.width < 0 || options.height < 0 || (options.width == 0) != (options.height == 0) ||
+        options.width > max_resolution || options.height > max_resolution)
+        throw std::invalid_argument("the resolution must be from 1 to " + std::to_string(max_resolution) +
+                                    " on each side, got " + std::to_string(options.width) + "x" +
+                                    std::to_string(options.height));
+    if (!(std::isfinite(options.exposure) && options.exposure > 0.0f))
+        throw std::invalid_argument("the exposure must be a number > 0, got " + std::to_string(options.exposure));
+    if (options.threads < 0)
+        throw std::invalid_argument("the thread count must not be negative");
+    if (options.camera)
+        Camera(*options.camera, 1, 1); // throws naming what is wrong with it
+}
+
+std::string bvh_scene_file(const BvhOptions& options)
+{
+    return options.scene_file.empty() ? cglib::asset_path("scenes/hall.glb") : options.scene_file;
+}
+
+SceneFile load_bvh_scene(const std::string& path)
+{
+    SceneFile scene = load_scene(path);
+    if (scene.soup.num_triangles() == 0)
+        throw std::runtime_error(path + ": the scene has no triangles to render" +
+                                 (scene.warnings.empty() ? std::string() : " (" + scene.warnings.front() + ")"));
+    return scene;
+}
+
+void soup_bounds(const TriangleSoup& soup, glm::vec3* lo, glm::vec3* hi)
+{
+    *lo = glm::vec3(std::numeric_limits<float>::infinity());
+    *hi = glm::vec3(-std::numeric_limits<float>::infinity());
+    for (const glm::vec3& v : soup.vertices) {
+        *lo = glm::min(*lo, v);
+        *hi = glm::max(*hi, v);
+    }
+}
+
+CameraView choose_camera(const std::optional<CameraView>& given, const SceneFile& scene, int width, int height)
+{
+    if (given)
+        return *given;
+    if (scene.camera)
+        return *scene.camera;
+    glm::vec3 lo, hi;
+    soup_bounds(scene.soup, &lo, &hi);
+    return Camera::framing(lo, hi, width, height).view();
+}
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void report_statistics(const BvhStatistics& s, Report& report)
+{
+    report.line(format("  %d triangles, %d nodes, %d leaves, depth %d, SAH cost %.2f, %.1f bytes per triangle",
+                       s.triangles, s.nodes, s.leaves, s.depth, s.sah_cost, s.bytes_per_triangle));
+    std::string sizes = "  leaf sizes:";
+    for (size_t n = 0; n < s.leaf_size_histogram.size(); ++n)
+        if (s.leaf_size_histogram[n] > 0)
+            sizes += format(" %zu:%d", n, s.leaf_size_histogram[n]);
+    report.line(sizes);
+}
+
+} // namespace
+
+std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode> only_mode, Report& report)
+{
+    check_bvh_options(options);
+    const std::string path = bvh_scene_file(options);
+    auto start = std::chrono::steady_clock::now();
+    SceneFile scene = load_bvh_scene(path);
+    report.line(format("BVH: %s: %zu triangles, %zu materials, loaded in %.2f s", path.c_str(),
+                       scene.soup.num_triangles(), scene.soup.materials.size(), seconds_since(start)));
+    for (const std::string& warning : scene.warnings)
+        report.line("  warning: " + warning);
+
+    const int width = options.width > 0 ? options.width : batch_width;
+    const int height = options.height > 0 ? options.height : batch_height;
+    const Camera camera(choose_camera(options.camera, scene, width, height), width, height);
+    const auto soup = std::make_shared<const TriangleSoup>(std::move(scene.soup));
+
+    start = std::chrono::steady_clock::now();
+    std::shared_ptr<const BVH> bvh;
+    try {
+        bvh = build_bvh(soup, options.config);
+    } catch (const std::exception& error) { // also a broken build_bvh's std::logic_error
+        throw std::runtime_error(path + ": cannot build a BVH: " + error.what());
+    }
+    const BvhConfig& config = options.config;
+    report.line(format("  built (%s, leaf size %d, %s, %s traversal) in %.2f s", builder_name(config.builder),
+                       config.max_triangles_in_leaf, intersector_name(config.intersector),
+                       traversal_name(config.traversal), seconds_since(start)));
+    report_statistics(bvh_statistics(*bvh), report);
+
+    std::vector<Output> outputs;
+    for (RenderMode mode : all_render_modes) {
+        if (only_mode && *only_mode != mode)
+            continue;
+        RenderSettings settings;
+        settings.mode = mode;
+        settings.threads = options.threads;
+        settings.exposure = options.exposure;
+        const Renderer renderer(*bvh, bvh_queries(config), settings);
+        Frame frame;
+        RenderControl control;
+        const std::string what = render_mode_name(mode);
+        control.on_tile_done = [&](const Tile&) { report.progress(what, control.progress); };
+        const RenderStatistics statistics = renderer.render(camera, frame, &control);
+        report.step_done(what, control.progress);
+        report.line(format("  %-24s %dx%d, %d thread(s), %.3f s, %.2f Mrays/s", what.c_str(), camera.width(),
+                           camera.height(), statistics.threads, statistics.seconds, statistics.mrays_per_second()));
+        outputs.push_back({std::string("bvh_") + render_mode_file_name(mode) + ".png", renderer.display_image(frame)});
+    }
+    return outputs;
+}
+
+} // namespace cglib::jobs
