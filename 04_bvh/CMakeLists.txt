@@ -6,7 +6,7 @@ add_library(cglib::exercise ALIAS cglib_exercise)
 set_target_properties(cglib_exercise PROPERTIES EXPORT_NAME exercise)
 target_link_libraries(cglib_exercise PUBLIC cglib::cglib PRIVATE $<BUILD_INTERFACE:cglib_warnings>)
 
-add_executable(cg main.cpp)
+add_executable(cg main.cpp console_report.cpp)
 target_link_libraries(cg PRIVATE CLI11::CLI11 cglib_warnings)
 if(CGLIB_BUILD_VIEWER)
   target_link_libraries(cg PRIVATE cglib_viewer)

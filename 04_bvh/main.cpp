@@ -2,7 +2,7 @@
 // --fourier it runs batch jobs that write into assignment_images/. It only reads the command
 // line and hands it to the job layer (cglib/jobs/) or the viewer, which share every setting.
 //
-// Sections: command line · the report on the terminal · main
+// Sections: command line · running the jobs or the viewer · main
 //
 // Exit status: 0 success, 1 bad input (one line naming the file and the problem), 2 usage.
 #include <cglib/core/asset_paths.h>
@@ -15,13 +15,13 @@
 #include <cglib/gui/viewer.h>
 #endif
 
+#include "console_report.h"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <iostream>
 #include <map>
-#include <mutex>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -45,8 +45,9 @@ struct CommandLine {
     jobs::GaussOptions gauss_options;
     jobs::BvhOptions bvh_options;
     jobs::FourierOptions fourier_options;
-    std::string resolution, camera, mode; // parsed after the rest
-    std::string viewer_scene, viewer_image, screenshot;
+    std::vector<int> resolution; // width, height
+    std::vector<float> camera;   // eye, target, field of view
+    std::string mode, viewer_scene, viewer_image, screenshot;
     long frames = 0;
     std::string old_scene, old_image, old_input; // the spellings before --scene-file and --image-file
 };
@@ -88,9 +89,9 @@ void define_options(CLI::App& app, CommandLine& c)
     app.add_option("--leaf-size", c.bvh_options.config.max_triangles_in_leaf, "at most N triangles per leaf, 1 to 255, with --builder sah (default and the median builder's: 8)")->type_name("N")->group(g2);
     add_choice(app, "--intersector", c.bvh_options.config.intersector, {{"moller", cglib::TriangleIntersector::MollerTrumbore}, {"watertight", cglib::TriangleIntersector::Watertight}}, "moller or watertight (default)")->type_name("KIND")->group(g2);
     add_choice(app, "--traversal", c.bvh_options.config.traversal, {{"recursive", jobs::BvhTraversal::Recursive}, {"iterative", jobs::BvhTraversal::Iterative}}, "recursive (the exercise's BVH::intersect_recursive, default) or iterative (the framework's)")->type_name("KIND")->group(g2);
-    app.add_option("--resolution", c.resolution, "image size in pixels (default: 1024x768; the viewer: its window)")->type_name("WxH")->group(g2);
-    app.add_option("--camera", c.camera, "eye, target and vertical field of view in degrees, +y up (default: the scene's camera, else one that frames the scene)")->type_name("EX,EY,EZ,TX,TY,TZ,FOV")->group(g2);
-    app.add_option("--mode", c.mode, "with --bvh, render one mode: shaded, normals, intersection_time or aabb_intersection_count (default: all four)")->type_name("NAME")->group(g2);
+    app.add_option("--resolution", c.resolution, "image size in pixels (default: 1024x768; the viewer: its window)")->delimiter('x')->expected(2)->type_name("WxH")->group(g2);
+    app.add_option("--camera", c.camera, "eye, target and vertical field of view in degrees, +y up (default: the scene's camera, else one that frames the scene)")->delimiter(',')->expected(7)->type_name("EX,EY,EZ,TX,TY,TZ,FOV")->group(g2);
+    app.add_option("--mode", c.mode, "with --bvh, render one mode: shaded, normals, intersection_time or aabb_intersection_count (default: all four)")->check(CLI::IsMember({"shaded", "normals", "intersection_time", "aabb_intersection_count"}).description(""))->type_name("NAME")->group(g2);
     app.add_option("--exposure", c.bvh_options.exposure, "heatmap exposure, > 0 (default: 1)")->type_name("X")->group(g2);
 
     app.add_option("--spectrum", c.fourier_options.spectrum_file, "the spectrum, R real and G imaginary part (default: assets/mystery.pfm)")->type_name("FILE")->group(g3);
@@ -118,33 +119,12 @@ void check(const std::string& what, Check check)
     }
 }
 
-std::vector<float> numbers(const std::string& flag, const std::string& text, char separator, size_t count)
-{
-    std::vector<float> values;
-    std::stringstream stream(text);
-    std::string item;
-    while (std::getline(stream, item, separator)) {
-        size_t used = 0;
-        try {
-            values.push_back(std::stof(item, &used));
-        } catch (const std::exception&) {
-        }
-        if (used == 0 || used != item.size())
-            break;
-    }
-    if (values.size() != count || text.empty() || text.back() == separator)
-        throw UsageError(flag + " expects " + std::to_string(count) + " numbers separated by '" + separator + "', got '" + text + "'");
-    return values;
-}
-
 // The rest of the command line's meaning: old spellings, values with a syntax of their own,
 // and the job layer's checks, so that every setting is a usage error before any work.
 void finish(CommandLine& c)
 {
     const bool batch = c.gauss || c.bvh || c.fourier;
-    auto note = [](const char* old_flag, const char* new_flag) {
-        std::fprintf(stderr, "cg: note: %s is now %s; the old spelling goes in the next release\n", old_flag, new_flag);
-    };
+    auto note = [](const char* old, const char* now) { std::fprintf(stderr, "cg: note: %s is now %s; the old spelling goes in the next release\n", old, now); };
     if (!c.old_scene.empty())
         batch ? (note("--scene FILE", "--scene-file FILE"), c.bvh_options.scene_file = c.old_scene)
               : (note("--scene NAME", "--viewer-scene NAME"), c.viewer_scene = c.old_scene);
@@ -156,65 +136,29 @@ void finish(CommandLine& c)
     if (!c.mode.empty() && !c.bvh)
         throw UsageError("--mode is for --bvh");
     if (!c.resolution.empty()) {
-        const std::vector<float> size = numbers("--resolution", c.resolution, 'x', 2);
-        c.bvh_options.width = static_cast<int>(size[0]);
-        c.bvh_options.height = static_cast<int>(size[1]);
-        if (float(c.bvh_options.width) != size[0] || float(c.bvh_options.height) != size[1] || size[0] < 1 || size[1] < 1)
-            throw UsageError("--resolution expects WxH, e.g. 1024x768, got '" + c.resolution + "'");
+        c.bvh_options.width = c.resolution[0];
+        c.bvh_options.height = c.resolution[1];
     }
-    if (!c.camera.empty()) {
-        const std::vector<float> v = numbers("--camera", c.camera, ',', 7);
+    const std::vector<float>& v = c.camera;
+    if (!v.empty())
         c.bvh_options.camera = cglib::CameraView{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, {0.0f, 1.0f, 0.0f}, v[6]};
-    }
-    if (!c.mode.empty() && !cglib::parse_render_mode(c.mode))
-        throw UsageError("--mode expects shaded, normals, intersection_time or aabb_intersection_count, got '" + c.mode + "'");
     c.bvh_options.threads = c.threads;
     check("--sigma/--kernel-size", [&] { jobs::check_gauss_options(c.gauss_options); });
-    check("--builder/--leaf-size/--resolution/--camera/--exposure", [&] { jobs::check_bvh_options(c.bvh_options); });
+    const jobs::BvhOptions& b = c.bvh_options;
+    check("--builder/--leaf-size", [&] { jobs::check_bvh_config(b.config); });
+    check("--resolution", [&] { jobs::check_resolution(b.width, b.height); });
+    check("--camera", [&] { b.camera ? jobs::check_camera(*b.camera) : void(); });
+    check("--exposure", [&] { jobs::check_exposure(b.exposure); });
     check("--decades", [&] { jobs::check_fourier_options(c.fourier_options); });
 }
 
 // =========================================================================================
-// The report on the terminal
+// Running the jobs or the viewer
 // =========================================================================================
-
-// Report lines go to stdout. A render's progress goes to stderr: a bar redrawn in place on
-// a terminal (at most ten times a second), otherwise one summary line when it is done.
-class ConsoleReport final : public jobs::Report
-{
-public:
-    void line(const std::string& text) override
-    {
-        std::printf("%s\n", text.c_str());
-        std::fflush(stdout); // before any progress on stderr
-    }
-    void progress(const std::string& what, const cglib::ProgressReporter& progress) override
-    {
-        std::unique_lock<std::mutex> lock(m_mutex, std::try_to_lock);
-        if (!m_terminal || !lock || progress.elapsed_seconds() < m_next_draw)
-            return;
-        m_next_draw = progress.elapsed_seconds() + 0.1;
-        std::fprintf(stderr, "\r%-24s %s", what.c_str(), cglib::progress_bar(progress).c_str());
-    }
-    void step_done(const std::string& what, const cglib::ProgressReporter& progress) override
-    {
-        m_next_draw = 0.0;
-        if (m_terminal)
-            std::fprintf(stderr, "\r\033[K");
-        else
-            std::fprintf(stderr, "%s: %lld of %lld tiles in %.2f s\n", what.c_str(), static_cast<long long>(progress.done()),
-                         static_cast<long long>(progress.total()), progress.elapsed_seconds());
-    }
-
-private:
-    bool m_terminal = cglib::platform::stderr_is_terminal();
-    std::mutex m_mutex;
-    double m_next_draw = 0.0;
-};
 
 int run_batch(const CommandLine& c)
 {
-    ConsoleReport report;
+    ConsoleReport report(cglib::platform::stderr_is_terminal());
     std::vector<jobs::Output> outputs;
     auto add = [&](std::vector<jobs::Output> more) {
         for (jobs::Output& output : more)

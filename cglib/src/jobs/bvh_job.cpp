@@ -109,20 +109,33 @@ std::shared_ptr<const BVH> build_bvh(std::shared_ptr<const TriangleSoup> soup, c
     return std::make_shared<const BVH>(std::move(soup), builder, config.intersector);
 }
 
+void check_resolution(int width, int height)
+{
+    if (width < 0 || height < 0 || (width == 0) != (height == 0) || width > max_resolution || height > max_resolution)
+        throw std::invalid_argument("the resolution must be from 1 to " + std::to_string(max_resolution) +
+                                    " on each side, got " + std::to_string(width) + "x" + std::to_string(height));
+}
+
+void check_camera(const CameraView& camera)
+{
+    Camera(camera, 1, 1); // throws "camera: ..." naming what is wrong with it
+}
+
+void check_exposure(float exposure)
+{
+    if (!(std::isfinite(exposure) && exposure > 0.0f))
+        throw std::invalid_argument("the exposure must be a number > 0, got " + std::to_string(exposure));
+}
+
 void check_bvh_options(const BvhOptions& options)
 {
     check_bvh_config(options.config);
-    if (options.width < 0 || options.height < 0 || (options.width == 0) != (options.height == 0) ||
-        options.width > max_resolution || options.height > max_resolution)
-        throw std::invalid_argument("the resolution must be from 1 to " + std::to_string(max_resolution) +
-                                    " on each side, got " + std::to_string(options.width) + "x" +
-                                    std::to_string(options.height));
-    if (!(std::isfinite(options.exposure) && options.exposure > 0.0f))
-        throw std::invalid_argument("the exposure must be a number > 0, got " + std::to_string(options.exposure));
+    check_resolution(options.width, options.height);
+    if (options.camera)
+        check_camera(*options.camera);
+    check_exposure(options.exposure);
     if (options.threads < 0)
         throw std::invalid_argument("the thread count must not be negative");
-    if (options.camera)
-        Camera(*options.camera, 1, 1); // throws naming what is wrong with it
 }
 
 std::string bvh_scene_file(const BvhOptions& options)

@@ -92,8 +92,13 @@ struct BvhOptions {
 };
 
 /// Throws `std::invalid_argument` naming the setting for a configuration, resolution,
-/// camera or exposure out of range.
+/// camera or exposure out of range (the checks below, and a negative thread count).
 void check_bvh_options(const BvhOptions& options);
+/// The parts of `check_bvh_options`: a resolution of 1 to `max_resolution` on each side
+/// (or 0 x 0: the front end's own), a camera that `Camera` accepts, a finite exposure > 0.
+void check_resolution(int width, int height);
+void check_camera(const CameraView& camera);
+void check_exposure(float exposure);
 /// The scene file the options name, or the shipped hall.
 std::string bvh_scene_file(const BvhOptions& options);
 
