@@ -552,7 +552,12 @@ std::string make_hall()
     const int pot_mesh = gltf.add_mesh("pot", {{&pot, pot_material}});
     for (int i = 0; i < 80; ++i) {
         const float radius = random.uniform(0.12f, 0.3f);
-        const glm::vec3 position(random.uniform(-l + 0.5f, l - 0.5f), radius, random.uniform(-w + 0.5f, w - 0.5f));
+        // One draw a statement: the order in which a call's arguments are evaluated is
+        // unspecified (g++ takes them right to left, clang left to right). The committed
+        // files have z drawn before x.
+        const float z = random.uniform(-w + 0.5f, w - 0.5f);
+        const float x = random.uniform(-l + 0.5f, l - 0.5f);
+        const glm::vec3 position(x, radius, z);
         const glm::quat turn = glm::angleAxis(random.uniform(0.0f, 2.0f * pi), glm::vec3(0, 1, 0));
         gltf.add_node("pot " + std::to_string(i), pot_mesh, position, turn, radius);
     }
