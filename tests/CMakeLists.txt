@@ -129,3 +129,21 @@ cglib_add_test(bvh_invariants_test bvh_invariants_test.cpp)
 cglib_add_skeleton_check(bvh_invariants_test)
 cglib_add_test(aabb_test aabb_test.cpp)
 cglib_add_test(triangle_intersection_test triangle_intersection_test.cpp)
+
+# The grader's building blocks (tools/grade), without cglib or the exercise file.
+# sandbox_probe misbehaves on purpose (fork storm, allocation storm, endless output, ...).
+# It is built without sanitizers: under AddressSanitizer it would reserve terabytes of
+# address space and fail every memory limit at once.
+add_executable(sandbox_probe sandbox_probe.cpp)
+target_compile_options(sandbox_probe PRIVATE -fno-sanitize=all)
+target_link_options(sandbox_probe PRIVATE -fno-sanitize=all)
+function(cglib_add_grade_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE cglib_grade_support GTest::gtest GTest::gtest_main cglib_warnings)
+  target_compile_definitions(${name} PRIVATE GRADE_TEST_SCRATCH_DIR="${CGLIB_TEST_SCRATCH_DIR}"
+                             GRADE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endfunction()
+cglib_add_grade_test(sandboxed_run_test)
+target_compile_definitions(sandboxed_run_test PRIVATE SANDBOX_PROBE_PATH="$<TARGET_FILE:sandbox_probe>")
+add_dependencies(sandboxed_run_test sandbox_probe)
