@@ -1,0 +1,199 @@
+#include "similarity.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+namespace grade {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> read_lines(const fs::path& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw std::runtime_error(path.string() + ": cannot read the file");
+    std::vector<std::string> lines;
+    std::string line;
+    while (std::getline(in, line))
+        lines.push_back(line);
+    return lines;
+}
+
+void write_lines(const fs::path& path, const std::vector<std::string>& lines)
+{
+    std::ofstream out(path, std::ios::binary);
+    for (const std::string& line : lines)
+        out << line << '\n';
+    if (!out)
+        throw std::runtime_error(path.string() + ": cannot write the file");
+}
+
+// The copies carry plain names: sim reads '/' and '|' as separators, and its output is
+// parsed by file name.
+std::string copy_name(const char* prefix, std::size_t index)
+{
+    return prefix + std::to_string(index) + ".cpp";
+}
+
+std::size_t copy_index(const std::string& name)
+{
+    return std::size_t(std::stoul(name.substr(1)));
+}
+
+// A working folder: the given one, or a temporary one removed at the end.
+struct WorkFolder {
+    fs::path path;
+    bool temporary = false;
+    explicit WorkFolder(const fs::path& given)
+    {
+        if (!given.empty()) {
+            if (!fs::is_directory(given))
+                throw std::runtime_error(given.string() + ": the work folder for the similarity check does not exist");
+            path = given;
+            return;
+        }
+        std::string pattern = (fs::temp_directory_path() / "grade-similarity-XXXXXX").string();
+        if (!mkdtemp(pattern.data()))
+            throw std::runtime_error(pattern + ": cannot create a temporary folder");
+        path = pattern;
+        temporary = true;
+    }
+    ~WorkFolder()
+    {
+        std::error_code ignored;
+        if (temporary)
+            fs::remove_all(path, ignored);
+    }
+    WorkFolder(const WorkFolder&) = delete;
+    WorkFolder& operator=(const WorkFolder&) = delete;
+};
+
+// Runs sim with `arguments`; on failure returns false and says why in `why`.
+bool run_sim(const std::string& program, std::vector<std::string> arguments, const fs::path& work_dir,
+    const SimilaritySettings& settings, std::string* output, std::string* why)
+{
+    arguments.insert(arguments.begin(), program);
+    SandboxSettings sandbox = settings.sandbox;
+    sandbox.scratch_dir = work_dir;
+    const RunResult result = run_sandboxed(arguments, sandbox, settings.limits);
+    if (result.outcome != RunResult::Outcome::Exited || result.exit_code != 0) {
+        const std::string first_line = result.output.substr(0, result.output.find('\n'));
+        *why = program + " " + result.describe() + (first_line.empty() ? "" : ": " + first_line);
+        return false;
+    }
+    *output = result.output;
+    return true;
+}
+
+} // namespace
+
+SimilarityReport find_similar_submissions(
+    const std::vector<fs::path>& submissions, const fs::path& skeleton, const SimilaritySettings& settings)
+{
+    SimilarityReport report;
+    const std::string sim = find_program(settings.sim_program);
+    if (sim.empty()) {
+        report.note
+            = settings.sim_program + " is not installed (Debian package similarity-tester): no plagiarism check";
+        return report;
+    }
+
+    std::vector<std::vector<std::string>> sources;
+    for (const fs::path& submission : submissions)
+        sources.push_back(read_lines(submission));
+    const std::vector<std::string> skeleton_lines
+        = skeleton.empty() ? std::vector<std::string>() : read_lines(skeleton);
+    if (submissions.size() < 2) {
+        report.checked = true;
+        report.note = "fewer than two submissions: nothing to compare";
+        return report;
+    }
+
+    const WorkFolder work(settings.work_dir);
+    const std::string r = std::to_string(settings.min_run_tokens);
+    std::string output, why;
+
+    // Step 1: the lines each submission shares with the skeleton ...
+    if (!skeleton.empty()) {
+        std::vector<std::string> arguments = { "-S", "-n", "-T", "-r", r };
+        for (std::size_t i = 0; i < sources.size(); ++i) {
+            write_lines(work.path / copy_name("s", i), sources[i]);
+            arguments.push_back(copy_name("s", i));
+        }
+        write_lines(work.path / "skeleton.cpp", skeleton_lines);
+        arguments.insert(arguments.end(), { "/", "skeleton.cpp" });
+        if (!run_sim(sim, arguments, work.path, settings, &output, &why)) {
+            report.note = why;
+            return report;
+        }
+        // "s3.cpp: line 14-68   |skeleton.cpp: line 14-68   [547]"
+        static const std::regex run(R"(^(s\d+\.cpp): line (\d+)-(\d+)\s*\|)");
+        std::istringstream lines(output);
+        std::string line;
+        while (std::getline(lines, line)) {
+            std::smatch match;
+            if (!std::regex_search(line, match, run))
+                continue;
+            std::vector<std::string>& source = sources[copy_index(match[1])];
+            const std::size_t first = std::stoul(match[2]), last = std::stoul(match[3]);
+            // ... are blanked; the others keep their numbers.
+            for (std::size_t number = first; number <= last && number <= source.size(); ++number)
+                source[number - 1].clear();
+        }
+    }
+
+    // Step 2: every pair of what remains, in both directions.
+    std::vector<std::string> arguments
+        = { "-p", "-a", "-e", "-r", r, "-t", std::to_string(settings.threshold_percent) };
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+        write_lines(work.path / copy_name("o", i), sources[i]);
+        arguments.push_back(copy_name("o", i));
+    }
+    if (!run_sim(sim, arguments, work.path, settings, &output, &why)) {
+        report.note = why;
+        return report;
+    }
+    // "File o2.cpp: 571 tokens, 120 lines" and "o0.cpp consists for 100 % of o2.cpp material"
+    static const std::regex file(R"(^File (o\d+\.cpp): (\d+) tokens?,)");
+    static const std::regex share(R"(^(o\d+\.cpp) consists for (\d+) % of (o\d+\.cpp) material$)");
+    std::vector<std::size_t> tokens(sources.size(), 0);
+    // For each pair (by its indices in order): the direction with the larger share.
+    struct Direction {
+        std::size_t from = 0, to = 0;
+        int percent = -1;
+    };
+    std::map<std::pair<std::size_t, std::size_t>, Direction> pairs;
+    std::istringstream lines(output);
+    std::string line;
+    while (std::getline(lines, line)) {
+        std::smatch match;
+        if (std::regex_search(line, match, file)) {
+            tokens[copy_index(match[1])] = std::stoul(match[2]);
+        } else if (std::regex_search(line, match, share)) {
+            const std::size_t a = copy_index(match[1]), b = copy_index(match[3]);
+            const int percent = std::stoi(match[2]);
+            Direction& larger = pairs[std::minmax(a, b)];
+            if (percent > larger.percent)
+                larger = { a, b, percent };
+        }
+    }
+    for (const auto& [indices, larger] : pairs)
+        if (larger.percent >= settings.threshold_percent)
+            report.pairs.push_back({ submissions[larger.from], submissions[larger.to], larger.percent,
+                tokens[larger.from], tokens[larger.to] });
+    std::stable_sort(report.pairs.begin(), report.pairs.end(),
+        [](const SimilarPair& x, const SimilarPair& y) { return x.percent > y.percent; });
+    report.checked = true;
+    report.note = "compared " + std::to_string(submissions.size()) + " submissions with " + sim
+        + (skeleton.empty() ? "" : ", leaving out " + skeleton.filename().string());
+    return report;
+}
+
+} // namespace grade
