@@ -1,10 +1,10 @@
 #include "similarity.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -40,11 +40,6 @@ void write_lines(const fs::path& path, const std::vector<std::string>& lines)
 std::string copy_name(const char* prefix, std::size_t index)
 {
     return prefix + std::to_string(index) + ".cpp";
-}
-
-std::size_t copy_index(const std::string& name)
-{
-    return std::size_t(std::stoul(name.substr(1)));
 }
 
 // A working folder: the given one, or a temporary one removed at the end.
@@ -134,17 +129,17 @@ SimilarityReport find_similar_submissions(
             return report;
         }
         // "s3.cpp: line 14-68   |skeleton.cpp: line 14-68   [547]"
-        static const std::regex run(R"(^(s\d+\.cpp): line (\d+)-(\d+)\s*\|)");
         std::istringstream lines(output);
         std::string line;
         while (std::getline(lines, line)) {
-            std::smatch match;
-            if (!std::regex_search(line, match, run))
+            std::size_t index = 0, first = 0, last = 0;
+            if (std::sscanf(line.c_str(), "s%zu.cpp: line %zu-%zu", &index, &first, &last) != 3
+                || index >= sources.size())
                 continue;
-            std::vector<std::string>& source = sources[copy_index(match[1])];
-            const std::size_t first = std::stoul(match[2]), last = std::stoul(match[3]);
             // ... are blanked; the others keep their numbers.
-            for (std::size_t number = first; number <= last && number <= source.size(); ++number)
+            std::vector<std::string>& source = sources[index];
+            for (std::size_t number = std::max<std::size_t>(first, 1); number <= last && number <= source.size();
+                 ++number)
                 source[number - 1].clear();
         }
     }
@@ -161,8 +156,6 @@ SimilarityReport find_similar_submissions(
         return report;
     }
     // "File o2.cpp: 571 tokens, 120 lines" and "o0.cpp consists for 100 % of o2.cpp material"
-    static const std::regex file(R"(^File (o\d+\.cpp): (\d+) tokens?,)");
-    static const std::regex share(R"(^(o\d+\.cpp) consists for (\d+) % of (o\d+\.cpp) material$)");
     std::vector<std::size_t> tokens(sources.size(), 0);
     // For each pair (by its indices in order): the direction with the larger share.
     struct Direction {
@@ -173,12 +166,12 @@ SimilarityReport find_similar_submissions(
     std::istringstream lines(output);
     std::string line;
     while (std::getline(lines, line)) {
-        std::smatch match;
-        if (std::regex_search(line, match, file)) {
-            tokens[copy_index(match[1])] = std::stoul(match[2]);
-        } else if (std::regex_search(line, match, share)) {
-            const std::size_t a = copy_index(match[1]), b = copy_index(match[3]);
-            const int percent = std::stoi(match[2]);
+        std::size_t a = 0, b = 0, count = 0;
+        int percent = 0;
+        if (std::sscanf(line.c_str(), "File o%zu.cpp: %zu token", &a, &count) == 2 && a < sources.size()) {
+            tokens[a] = count;
+        } else if (std::sscanf(line.c_str(), "o%zu.cpp consists for %d %% of o%zu.cpp material", &a, &percent, &b) == 3
+            && a < sources.size() && b < sources.size()) {
             Direction& larger = pairs[std::minmax(a, b)];
             if (percent > larger.percent)
                 larger = { a, b, percent };
