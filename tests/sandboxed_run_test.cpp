@@ -393,6 +393,28 @@ TEST(SandboxedRun, WithoutTheSandboxTheLimitsStillHold)
     EXPECT_EQ(crash.signal, SIGSEGV) << summary(crash);
 }
 
+TEST(SandboxedRun, FallsBackToTheLimitsWhenBubblewrapCannotStart)
+{
+    // A "bubblewrap" that fails, as bwrap does where user namespaces are not allowed.
+    SandboxSettings settings = settings_for("FallsBackToTheLimitsWhenBubblewrapCannotStart", 20);
+    settings.bwrap_program = grade::find_program("false");
+    ASSERT_FALSE(settings.bwrap_program.empty());
+    EXPECT_FALSE(grade::check_sandbox(settings).bubblewrap);
+    const RunResult result = grade::run_sandboxed({ probe, "exit", "3" }, settings, small_limits());
+    EXPECT_EQ(result.outcome, Outcome::Exited) << summary(result);
+    EXPECT_EQ(result.exit_code, 3) << summary(result);
+    EXPECT_FALSE(result.sandboxed);
+    EXPECT_EQ(result.isolation_note,
+        "bubblewrap cannot start a sandbox here (exited with status 1): resource limits only, no sandbox");
+
+    settings.bwrap_program = "/nonexistent/bwrap";
+    const RunResult without = grade::run_sandboxed({ probe, "exit", "0" }, settings, small_limits());
+    EXPECT_EQ(without.exit_code, 0) << summary(without);
+    EXPECT_FALSE(without.sandboxed);
+    EXPECT_EQ(without.isolation_note,
+        "/nonexistent/bwrap is not installed (Debian package bubblewrap): resource limits only, no sandbox");
+}
+
 TEST(SandboxedRun, AMissingProgramCouldNotStart)
 {
     const SandboxSettings settings = settings_for("AMissingProgramCouldNotStart", 16);

@@ -392,10 +392,10 @@ RunResult execute(const Execution& execution, const SandboxSettings& settings, c
         plan.limits.push_back({ RLIMIT_FSIZE, limit_of(limits.file_bytes) });
     if (limits.max_processes > 0) {
         // Counted per user: as root the run has a user of its own; otherwise the caller's
-        // other processes count too and are added.
+        // processes count too and are added, and so is the monitor.
         long processes = limits.max_processes + (execution.bubblewrap ? bwrap_processes : 0);
         if (!root)
-            processes += tasks_of_user(getuid());
+            processes += tasks_of_user(getuid()) + 1;
         plan.limits.push_back({ RLIMIT_NPROC, limit_of(rlim_t(processes)) });
     }
     plan.limits.push_back({ RLIMIT_CORE, limit_of(0) });
