@@ -277,11 +277,19 @@ TEST(SandboxedRun, StopsASpinnerAtTheCpuTimeLimit)
 {
     RunLimits limits = small_limits();
     limits.cpu_seconds = 1;
+    // On a busy machine the spinner gets a fraction of a core: plenty of wall time, so that
+    // only the CPU limit can stop it.
+    limits.wall_seconds = 20;
     const RunResult result
         = grade::run_sandboxed({ probe, "spin" }, settings_for("StopsASpinnerAtTheCpuTimeLimit", 9), limits);
     EXPECT_EQ(result.outcome, Outcome::CpuTimeLimit) << summary(result);
     EXPECT_EQ(result.describe(), "exceeded the CPU time limit of 1 s");
-    EXPECT_GE(result.cpu_seconds, 0.9) << summary(result);
+    // The CPU time reaches the caller (through bubblewrap, too). It may read below the limit
+    // that stopped the program: RLIMIT_CPU compares the tick-sampled user + system time,
+    // getrusage reports them scaled to the scheduler's exact run time, and ticks overcharge
+    // a process that shares its core. On this machine under load: 0.86-1.0 s for the 1 s
+    // limit, with or without bubblewrap.
+    EXPECT_GT(result.cpu_seconds, 0.5) << summary(result);
 }
 
 TEST(SandboxedRun, StopsAFileAtTheFileSizeLimit)
