@@ -124,9 +124,9 @@ struct RunResult {
 
 /// Runs argv (argv[0] a path, or a name looked up in PATH) in settings.scratch_dir with the
 /// given limits. Inside bubblewrap /tmp is empty: the program must live elsewhere (e.g. in
-/// the scratch folder). Always returns, within about wall_seconds plus a second; a program that
-/// cannot start is reported as Outcome::CouldNotStart. Throws std::invalid_argument for an
-/// empty argv.
+/// the scratch folder). Always returns: within about wall_seconds plus a second (five more if
+/// a killed program does not end); a program that cannot start is reported as
+/// Outcome::CouldNotStart. Throws std::invalid_argument for an empty argv.
 RunResult run_sandboxed(const std::vector<std::string>& argv, const SandboxSettings& settings, const RunLimits& limits);
 
 /// The path run_sandboxed executes for argv[0]: the name itself when it contains a '/',
