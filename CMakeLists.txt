@@ -34,6 +34,7 @@ if(CGLIB_ARCH)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(CglibEdition)
 # Before any target: the install paths appear in the targets' include directories.
 include(GNUInstallDirs)
 include(CglibDependencies)

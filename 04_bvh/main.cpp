@@ -85,17 +85,17 @@ void define_options(CLI::App& app, CommandLine& c)
     add_choice(app, "--wrap", c.gauss_options.wrap, {{"zero", Image::ZERO}, {"clamp", Image::CLAMP}, {"repeat", Image::REPEAT}}, "zero, clamp or repeat (default: clamp)")->type_name("MODE")->group(g1);
 
     app.add_option("--scene-file", c.bvh_options.scene_file, "the .glb/.gltf scene (default: assets/scenes/hall.glb)")->type_name("FILE")->group(g2);
-    add_choice(app, "--builder", c.bvh_options.config.builder, {{"median", jobs::BvhBuildMethod::Median}, {"sah", jobs::BvhBuildMethod::SAH}}, "median (the sheet's, default) or sah")->type_name("KIND")->group(g2);
+    add_choice(app, "--builder", c.bvh_options.config.builder, {{"median", jobs::BvhBuildMethod::Median}, {"sah", jobs::BvhBuildMethod::SAH}}, jobs::framework_methods ? "median (the sheet's, default) or sah" : "median (the sheet's)")->type_name("KIND")->group(g2);
     app.add_option("--leaf-size", c.bvh_options.config.max_triangles_in_leaf, "at most N triangles per leaf, 1 to 255, with --builder sah (default and the median builder's: 8)")->type_name("N")->group(g2);
     add_choice(app, "--intersector", c.bvh_options.config.intersector, {{"moller", cglib::TriangleIntersector::MollerTrumbore}, {"watertight", cglib::TriangleIntersector::Watertight}}, "moller or watertight (default)")->type_name("KIND")->group(g2);
-    add_choice(app, "--traversal", c.bvh_options.config.traversal, {{"recursive", jobs::BvhTraversal::Recursive}, {"iterative", jobs::BvhTraversal::Iterative}}, "recursive (the exercise's BVH::intersect_recursive, default) or iterative (the framework's)")->type_name("KIND")->group(g2);
+    add_choice(app, "--traversal", c.bvh_options.config.traversal, {{"recursive", jobs::BvhTraversal::Recursive}, {"iterative", jobs::BvhTraversal::Iterative}}, jobs::framework_methods ? "recursive (the exercise's BVH::intersect_recursive, default) or iterative (the framework's)" : "recursive (the exercise's BVH::intersect_recursive)")->type_name("KIND")->group(g2);
     app.add_option("--resolution", c.resolution, "image size in pixels (default: 1024x768; the viewer: its window)")->delimiter('x')->expected(2)->type_name("WxH")->group(g2);
     app.add_option("--camera", c.camera, "eye, target and vertical field of view in degrees, +y up (default: the scene's camera, else one that frames the scene)")->delimiter(',')->expected(7)->type_name("EX,EY,EZ,TX,TY,TZ,FOV")->group(g2);
     app.add_option("--mode", c.mode, "with --bvh, render one mode: shaded, normals, intersection_time or aabb_intersection_count (default: all four)")->check(CLI::IsMember({"shaded", "normals", "intersection_time", "aabb_intersection_count"}).description(""))->type_name("NAME")->group(g2);
     app.add_option("--exposure", c.bvh_options.exposure, "heatmap exposure, > 0 (default: 1)")->type_name("X")->group(g2);
 
     app.add_option("--spectrum", c.fourier_options.spectrum_file, "the spectrum, R real and G imaginary part (default: assets/mystery.pfm)")->type_name("FILE")->group(g3);
-    add_choice(app, "--method", c.fourier_options.method, {{"dft", jobs::FourierMethod::DFT}, {"fft", jobs::FourierMethod::FFT}}, "dft (the exercise's DiscreteFourier2D::transform, default) or fft (the framework's)")->type_name("M")->group(g3);
+    add_choice(app, "--method", c.fourier_options.method, {{"dft", jobs::FourierMethod::DFT}, {"fft", jobs::FourierMethod::FFT}}, jobs::framework_methods ? "dft (the exercise's DiscreteFourier2D::transform, default) or fft (the framework's)" : "dft (the exercise's DiscreteFourier2D::transform)")->type_name("M")->group(g3);
     app.add_option("--decades", c.fourier_options.amplitude_decades, "amplitude picture: decades from white to black (default 5)")->type_name("D")->group(g3);
 
     app.add_option("--viewer-scene", c.viewer_scene, "show scene NAME: Gauss, BVH or Fourier")->type_name("NAME")->group(gv);

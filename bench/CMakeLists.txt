@@ -42,7 +42,7 @@ if(CGLIB_BUILD_VIEWER)
   add_dependencies(viewer_bench cg)
 endif()
 cglib_add_benchmark(scene_loader_bench scene_loader_bench.cpp)
-target_link_libraries(scene_loader_bench PRIVATE TinyGLTF::TinyGLTF)
+target_link_libraries(scene_loader_bench PRIVATE ${CGLIB_TINYGLTF_TARGET})
 
 cglib_add_benchmark(bvh_bench bvh_bench.cpp)
 if(TARGET embree)

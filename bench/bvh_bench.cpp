@@ -86,11 +86,15 @@ std::vector<Ray> incoherent_rays(glm::vec3 lo, glm::vec3 hi)
     std::normal_distribution<float> normal(0.0f, 1.0f);
     std::vector<Ray> rays(1000000);
     for (Ray& ray : rays) {
-        ray.origin = lo + (hi - lo) * glm::vec3(unit(rng), unit(rng), unit(rng));
+        // One draw a statement, z first: the order of a call's arguments is unspecified, and
+        // g++ took them right to left when these rays were first measured.
+        const float z = unit(rng), y = unit(rng), x = unit(rng);
+        ray.origin = lo + (hi - lo) * glm::vec3(x, y, z);
         glm::vec3 d;
-        do
-            d = glm::vec3(normal(rng), normal(rng), normal(rng));
-        while (glm::length(d) < 1e-3f);
+        do {
+            const float dz = normal(rng), dy = normal(rng), dx = normal(rng);
+            d = glm::vec3(dx, dy, dz);
+        } while (glm::length(d) < 1e-3f);
         ray.direction = glm::normalize(d);
     }
     return rays;

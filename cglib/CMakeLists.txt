@@ -6,13 +6,10 @@ add_library(cglib STATIC
   src/atomic_file.cpp
   src/bitmap_font.cpp
   src/bvh.cpp
-  src/bvh_sah_builder.cpp
   src/bvh_statistics.cpp
-  src/bvh_traversal.cpp
   src/camera.cpp
   src/colormap.cpp
   src/complex_image.cpp
-  src/fft.cpp
   src/heatmap.cpp
   src/image.cpp
   src/image_io.cpp
@@ -28,12 +25,18 @@ add_library(cglib STATIC
   src/srgb8.cpp
 )
 add_library(cglib::cglib ALIAS cglib)
+# The framework's own answers to tasks 2a, 2b and 3 in another form: instructors only
+# (cmake/CglibEdition.cmake).
+if(CGLIB_INSTRUCTOR_EDITION)
+  target_sources(cglib PRIVATE src/bvh_sah_builder.cpp src/bvh_traversal.cpp src/fft.cpp)
+  target_compile_definitions(cglib PUBLIC CGLIB_INSTRUCTOR_EDITION=1)
+endif()
 target_include_directories(cglib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cglib
   PUBLIC glm::glm Threads::Threads
-  PRIVATE TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:cglib_warnings>)
+  PRIVATE ${CGLIB_TINYGLTF_TARGET} ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:cglib_warnings>)
 target_compile_features(cglib PUBLIC cxx_std_17)
 # Programs link only the shared libraries they use.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
@@ -45,7 +48,7 @@ endif()
 # file (src/image_io.cpp): a program starts without it, the viewer shows its window first.
 # It lies beside libcglib.a, in the build tree and installed.
 add_library(cglib_image_io MODULE src/image_io_oiio.cpp)
-target_link_libraries(cglib_image_io PRIVATE PkgConfig::OIIO cglib_warnings)
+target_link_libraries(cglib_image_io PRIVATE ${CGLIB_OIIO_TARGET} cglib_warnings)
 set_target_properties(cglib_image_io PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 add_dependencies(cglib cglib_image_io)
 file(RELATIVE_PATH cglib_lib_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
@@ -84,7 +87,7 @@ if(CGLIB_BUILD_VIEWER)
   add_library(cglib::viewer ALIAS cglib_viewer)
   target_link_libraries(cglib_viewer
     PUBLIC cglib_jobs
-    PRIVATE glfw OpenGL::GL PkgConfig::IMGUI $<BUILD_INTERFACE:cglib_warnings>)
+    PRIVATE glfw OpenGL::GL ${CGLIB_IMGUI_TARGET} $<BUILD_INTERFACE:cglib_warnings>)
   target_compile_definitions(cglib_viewer PUBLIC CGLIB_HAVE_VIEWER)
 endif()
 

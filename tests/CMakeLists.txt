@@ -151,3 +151,9 @@ cglib_add_grade_test(sandboxed_run_test)
 target_compile_definitions(sandboxed_run_test PRIVATE SANDBOX_PROBE_PATH="$<TARGET_FILE:sandbox_probe>")
 add_dependencies(sandboxed_run_test sandbox_probe)
 cglib_add_grade_test(similarity_test)
+
+# The link graph runs one way: exercise -> cglib, programs -> both (cmake --graphviz).
+add_test(NAME Layout.LibraryLinksNothingOfTheExerciseAndNoCycle
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CGLIB_TEST_SCRATCH_DIR}/link_graph
+          -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_link_graph.cmake)
+set_tests_properties(Layout.LibraryLinksNothingOfTheExerciseAndNoCycle PROPERTIES TIMEOUT 300)

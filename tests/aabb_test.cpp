@@ -1,6 +1,8 @@
 // AABB: the empty box, extend by points and boxes with the relative epsilon at every
 // magnitude of float, and the ray-slab test against a double-precision reference,
 // including axis-parallel rays with +0 and -0 and origins exactly on a slab plane.
+#include "bvh_meshes.h"
+
 #include <cglib/rt/aabb.h>
 
 #include <gtest/gtest.h>
@@ -111,7 +113,7 @@ TEST(AABB, BoxOfPointsIsThePaddedExactBounds)
             AABB box;
             glm::vec3 lo(inf), hi(-inf);
             for (int i = 0; i < 10; ++i) {
-                const glm::vec3 p(unit(rng) * scale, unit(rng) * scale, unit(rng) * scale);
+                const glm::vec3 p = cglib_test::draw_vec3([&] { return unit(rng) * scale; });
                 box.extend(p);
                 lo = glm::min(lo, p);
                 hi = glm::max(hi, p);
@@ -214,11 +216,11 @@ TEST(AABB, SlabTestMatchesDoublePrecision)
     for (float scale : {1e-20f, 1.0f, 1e5f, 1e20f})
         for (int trial = 0; trial < 20000; ++trial) {
             AABB box;
-            box.extend(scale * glm::vec3(unit(rng), unit(rng), unit(rng)));
-            box.extend(scale * glm::vec3(unit(rng), unit(rng), unit(rng)));
+            box.extend(scale * cglib_test::draw_vec3([&] { return unit(rng); }));
+            box.extend(scale * cglib_test::draw_vec3([&] { return unit(rng); }));
             Ray ray;
-            ray.origin = 2.0f * scale * glm::vec3(unit(rng), unit(rng), unit(rng));
-            ray.direction = glm::vec3(unit(rng), unit(rng), unit(rng));
+            ray.origin = 2.0f * scale * cglib_test::draw_vec3([&] { return unit(rng); });
+            ray.direction = cglib_test::draw_vec3([&] { return unit(rng); });
             double t_near = 0.0, t_far = std::numeric_limits<double>::infinity();
             for (int a = 0; a < 3; ++a) {
                 double t0 = (double(box.min[a]) - ray.origin[a]) / ray.direction[a];

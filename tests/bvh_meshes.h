@@ -16,6 +16,19 @@
 
 namespace cglib_test {
 
+/// A vector of three draws of `draw()`, made in a fixed order. The order in which a call's
+/// arguments are evaluated is unspecified (g++ takes them right to left, clang left to
+/// right), so `glm::vec3(draw(), draw(), draw())` would give other meshes and rays with
+/// another compiler. z, y, x: the order in which g++ made the sets the tests were written with.
+template <class Draw>
+glm::vec3 draw_vec3(Draw&& draw)
+{
+    const float z = draw();
+    const float y = draw();
+    const float x = draw();
+    return glm::vec3(x, y, z);
+}
+
 inline void add_triangle(TriangleSoup& soup, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c)
 {
     soup.vertices.insert(soup.vertices.end(), {a, b, c});
@@ -36,9 +49,9 @@ inline TriangleSoup random_triangles(int count, unsigned seed)
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     TriangleSoup soup;
     for (int i = 0; i < count; ++i) {
-        const glm::vec3 centre(unit(rng), unit(rng), unit(rng));
+        const glm::vec3 centre = draw_vec3([&] { return unit(rng); });
         const float size = 0.005f * std::pow(100.0f, unit(rng));
-        auto vertex = [&] { return centre + size * glm::vec3(unit(rng) - 0.5f, unit(rng) - 0.5f, unit(rng) - 0.5f); };
+        auto vertex = [&] { return centre + size * draw_vec3([&] { return unit(rng) - 0.5f; }); };
         const glm::vec3 a = vertex(), b = vertex(), c = vertex();
         add_triangle(soup, a, b, c);
     }
@@ -100,8 +113,8 @@ inline TriangleSoup same_centre(int count, unsigned seed)
     TriangleSoup soup;
     for (int i = 0; i < count; ++i) {
         // Vertices p, -p and a point inside the box of those two: centre exactly 0.
-        const glm::vec3 p(unit(rng), unit(rng), unit(rng));
-        const glm::vec3 q = glm::abs(p) * glm::vec3(unit(rng), unit(rng), unit(rng));
+        const glm::vec3 p = draw_vec3([&] { return unit(rng); });
+        const glm::vec3 q = glm::abs(p) * draw_vec3([&] { return unit(rng); });
         add_triangle(soup, p, -p, q);
     }
     return soup;
@@ -114,8 +127,8 @@ inline TriangleSoup degenerate(int count, unsigned seed)
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     TriangleSoup soup;
     for (int i = 0; i < count; ++i) {
-        const glm::vec3 a(unit(rng), unit(rng), unit(rng));
-        const glm::vec3 d(unit(rng) * 0.1f, unit(rng) * 0.1f, unit(rng) * 0.1f);
+        const glm::vec3 a = draw_vec3([&] { return unit(rng); });
+        const glm::vec3 d = draw_vec3([&] { return unit(rng) * 0.1f; });
         if (i % 2 == 0)
             add_triangle(soup, a, a + d, a + 2.0f * d);
         else
@@ -165,12 +178,12 @@ inline std::vector<TestRay> test_rays(const TriangleSoup& soup, int count, unsig
     const auto [lo, hi] = bounds(soup);
     const glm::vec3 size = glm::max(hi - lo, glm::vec3(1e-3f) * glm::max(glm::abs(lo), glm::abs(hi)));
     auto random_in = [&](glm::vec3 a, glm::vec3 b) {
-        return glm::vec3(a.x + (b.x - a.x) * unit(rng), a.y + (b.y - a.y) * unit(rng), a.z + (b.z - a.z) * unit(rng));
+        return a + (b - a) * draw_vec3([&] { return unit(rng); });
     };
     auto random_direction = [&] {
         glm::vec3 d;
         do
-            d = glm::vec3(normal(rng), normal(rng), normal(rng));
+            d = draw_vec3([&] { return normal(rng); });
         while (glm::length(d) < 1e-3f);
         return glm::normalize(d);
     };

@@ -383,11 +383,11 @@ TEST(BvhTraversal, HitsAreInvariantUnderScalingAndTranslation)
         int clear_count = 0;
         for (size_t r = 0; r < rays.size(); ++r) {
             Ray& ray = rays[r];
-            ray.origin = glm::round(glm::vec3(unit(rng), unit(rng), unit(rng)) * 128.0f * 64.0f - 32.0f * 64.0f) / 64.0f;
+            ray.origin = glm::round(draw_vec3([&] { return unit(rng); }) * 128.0f * 64.0f - 32.0f * 64.0f) / 64.0f;
             // Half the rays aim at the mesh so that there are many hits.
             const glm::vec3 target = scene.soup.vertices[rng() % scene.soup.vertices.size()];
-            ray.direction = r % 2 ? glm::normalize(glm::vec3(normal(rng), normal(rng), normal(rng)))
-                                  : glm::normalize(target + glm::vec3(normal(rng), normal(rng), normal(rng)) - ray.origin);
+            ray.direction = r % 2 ? glm::normalize(draw_vec3([&] { return normal(rng); }))
+                                  : glm::normalize(target + draw_vec3([&] { return normal(rng); }) - ray.origin);
             ExactHit nearest, second;
             for (size_t t = 0; t < scene.soup.num_triangles(); ++t) {
                 ExactHit hit;

@@ -163,7 +163,7 @@ TEST(TriangleIntersection, WatertightNeverMissesSharedEdgesAndVerticesFromInside
         const glm::vec3 a = soup.vertices[corner], b = soup.vertices[next];
         const float s = i % 3 == 0 ? 0.0f : (unit(rng) + 1.0f) * 0.5f;
         const glm::vec3 target = a + s * (b - a);
-        const glm::vec3 origin = glm::vec3(0.3f, -0.2f, 0.1f) + 1.5f * glm::vec3(unit(rng), unit(rng), unit(rng));
+        const glm::vec3 origin = glm::vec3(0.3f, -0.2f, 0.1f) + 1.5f * draw_vec3([&] { return unit(rng); });
         const Ray ray = ray_to(origin, target);
         const cglib::WatertightRay prepared(ray);
         bool watertight_hit = false, mt_hit = false;
@@ -205,7 +205,10 @@ TEST(TriangleIntersection, WatertightNeverMissesAGridOfSharedEdges)
         else if (i % 3 == 2)
             target += glm::vec3(0.5f, 0.5f, 0.0f); // midpoint of a diagonal edge
         const float side = i % 2 ? 1.0f : -1.0f;
-        const glm::vec3 origin(16.0f * unit(rng), 16.0f * unit(rng), side * (0.5f + 10.0f * unit(rng)));
+        // One draw a statement (argument order is unspecified): z, y, x as g++ drew them.
+        const float oz = side * (0.5f + 10.0f * unit(rng));
+        const float oy = 16.0f * unit(rng);
+        const glm::vec3 origin(16.0f * unit(rng), oy, oz);
         const Ray ray = ray_to(origin, target);
         Intersection isect;
         ASSERT_TRUE(cglib::intersect_nearest(watertight_bvh, ray, &isect))

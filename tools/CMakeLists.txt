@@ -11,7 +11,7 @@ target_link_libraries(make_mystery PRIVATE cglib::cglib cglib_warnings)
 
 # make_scenes: the shipped scenes (assets/scenes/*.glb); see assets/README.md.
 add_executable(make_scenes make_scenes.cpp)
-target_link_libraries(make_scenes PRIVATE TinyGLTF::TinyGLTF glm::glm cglib_warnings)
+target_link_libraries(make_scenes PRIVATE ${CGLIB_TINYGLTF_TARGET} glm::glm cglib_warnings)
 
 # grade: the course grader's building blocks (see grade/CMakeLists.txt).
 add_subdirectory(grade)

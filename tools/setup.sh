@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
+  clang-14 libclang-rt-14-dev                            # the second compiler, its sanitizers
   libglm-dev libopenimageio-dev libtinygltf-dev          # the library
   libcli11-dev                                           # cg's command line
   libglfw3-dev libimgui-dev libgl-dev                    # the viewer

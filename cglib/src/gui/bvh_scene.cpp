@@ -442,21 +442,30 @@ void BvhScene::draw_panel()
         ImGui::TextWrapped("%s", m_save_message.c_str());
 
     ImGui::Separator();
-    int builder = m_config.builder == jobs::BvhBuildMethod::SAH ? 1 : 0;
-    if (ImGui::Combo("builder", &builder, builder_labels, 2)) {
-        m_config.builder = builder == 1 ? jobs::BvhBuildMethod::SAH : jobs::BvhBuildMethod::Median;
-        if (m_config.builder == jobs::BvhBuildMethod::Median)
-            m_config.max_triangles_in_leaf = BVH::MAX_TRIANGLES_IN_LEAF; // the sheet's rule
+    // The students' package has only the sheet's builder and traversal (jobs::framework_methods).
+    if (jobs::framework_methods) {
+        int builder = m_config.builder == jobs::BvhBuildMethod::SAH ? 1 : 0;
+        if (ImGui::Combo("builder", &builder, builder_labels, 2)) {
+            m_config.builder = builder == 1 ? jobs::BvhBuildMethod::SAH : jobs::BvhBuildMethod::Median;
+            if (m_config.builder == jobs::BvhBuildMethod::Median)
+                m_config.max_triangles_in_leaf = BVH::MAX_TRIANGLES_IN_LEAF; // the sheet's rule
+        }
+        ImGui::BeginDisabled(m_config.builder == jobs::BvhBuildMethod::Median);
+        ImGui::SliderInt("leaf size", &m_config.max_triangles_in_leaf, 1, 32);
+        ImGui::EndDisabled();
+    } else {
+        ImGui::TextUnformatted("builder: BVH::build_bvh (task 2a)");
     }
-    ImGui::BeginDisabled(m_config.builder == jobs::BvhBuildMethod::Median);
-    ImGui::SliderInt("leaf size", &m_config.max_triangles_in_leaf, 1, 32);
-    ImGui::EndDisabled();
     int intersector = m_config.intersector == TriangleIntersector::Watertight ? 1 : 0;
     if (ImGui::Combo("intersector", &intersector, intersector_labels, 2))
         m_config.intersector = intersector == 1 ? TriangleIntersector::Watertight : TriangleIntersector::MollerTrumbore;
-    int traversal = m_config.traversal == jobs::BvhTraversal::Recursive ? 1 : 0;
-    if (ImGui::Combo("traversal", &traversal, traversal_labels, 2))
-        m_config.traversal = traversal == 1 ? jobs::BvhTraversal::Recursive : jobs::BvhTraversal::Iterative;
+    if (jobs::framework_methods) {
+        int traversal = m_config.traversal == jobs::BvhTraversal::Recursive ? 1 : 0;
+        if (ImGui::Combo("traversal", &traversal, traversal_labels, 2))
+            m_config.traversal = traversal == 1 ? jobs::BvhTraversal::Recursive : jobs::BvhTraversal::Iterative;
+    } else {
+        ImGui::TextUnformatted("traversal: BVH::intersect_recursive (task 2b)");
+    }
     int threads = m_threads > 0 ? m_threads : cglib::thread_count();
     if (ImGui::SliderInt("threads", &threads, 1, std::max(1, int(std::thread::hardware_concurrency()))))
         m_threads = threads;

@@ -223,7 +223,8 @@ void FourierScene::draw_panel()
     if (m_selected == reconstruction_image) {
         ImGui::TextUnformatted("Inverse transform");
         ImGui::RadioButton(method_labels[0], &m_method, 0);
-        ImGui::RadioButton(method_labels[1], &m_method, 1);
+        if (jobs::framework_methods) // the students' package has only the sheet's transform
+            ImGui::RadioButton(method_labels[1], &m_method, 1);
     } else if (m_selected == amplitude_image_index) {
         float decades = float(m_decades);
         if (ImGui::SliderFloat("decades", &decades, 1.0f, 12.0f, "%.1f"))

@@ -2,9 +2,11 @@
 #include <cglib/jobs/bvh_job.h>
 
 #include <cglib/core/asset_paths.h>
-#include <cglib/rt/bvh_sah_builder.h>
 #include <cglib/rt/bvh_statistics.h>
+#if CGLIB_INSTRUCTOR_EDITION
+#include <cglib/rt/bvh_sah_builder.h>
 #include <cglib/rt/bvh_traversal.h>
+#endif
 
 #include <chrono>
 #include <cmath>
@@ -16,16 +18,23 @@ namespace cglib::jobs {
 
 void check_bvh_config(const BvhConfig& config)
 {
+    if (!framework_methods && config.builder == BvhBuildMethod::SAH)
+        throw std::invalid_argument("the SAH builder is not part of the students' package");
+    if (!framework_methods && config.traversal == BvhTraversal::Iterative)
+        throw std::invalid_argument("the iterative traversal is not part of the students' package");
     if (config.builder == BvhBuildMethod::Median) {
         if (config.max_triangles_in_leaf != BVH::MAX_TRIANGLES_IN_LEAF)
             throw std::invalid_argument("the median builder keeps the sheet's leaf size of " +
                                         std::to_string(BVH::MAX_TRIANGLES_IN_LEAF) + "; leaf size " +
                                         std::to_string(config.max_triangles_in_leaf) + " needs the SAH builder");
-    } else if (config.max_triangles_in_leaf < min_sah_leaf_size || config.max_triangles_in_leaf > max_sah_leaf_size) {
+    }
+#if CGLIB_INSTRUCTOR_EDITION
+    else if (config.max_triangles_in_leaf < min_sah_leaf_size || config.max_triangles_in_leaf > max_sah_leaf_size) {
         throw std::invalid_argument("the leaf size must be from " + std::to_string(min_sah_leaf_size) + " to " +
                                     std::to_string(max_sah_leaf_size) + ", got " +
                                     std::to_string(config.max_triangles_in_leaf));
     }
+#endif
 }
 
 const char* builder_name(BvhBuildMethod builder)
@@ -70,8 +79,10 @@ std::optional<BvhTraversal> parse_traversal(const std::string& name)
 BVH::Builder bvh_builder(const BvhConfig& config)
 {
     check_bvh_config(config);
+#if CGLIB_INSTRUCTOR_EDITION
     if (config.builder == BvhBuildMethod::SAH)
         return sah_builder(config.max_triangles_in_leaf);
+#endif
     return [](BVH& bvh) { bvh.build_bvh(0, 0); };
 }
 
@@ -86,6 +97,7 @@ bool intersect_by_recursion(const BVH& bvh, const Ray& ray, Intersection* isect)
     return true;
 }
 
+#if CGLIB_INSTRUCTOR_EDITION
 namespace {
 
 bool nearest_by_iteration(const BVH& bvh, const Ray& ray, Intersection* isect)
@@ -94,12 +106,18 @@ bool nearest_by_iteration(const BVH& bvh, const Ray& ray, Intersection* isect)
 }
 
 } // namespace
+#endif
 
 BvhQueries bvh_queries(const BvhConfig& config)
 {
+    check_bvh_config(config);
     BvhQueries queries;
-    queries.nearest = config.traversal == BvhTraversal::Recursive ? intersect_by_recursion : nearest_by_iteration;
+    queries.nearest = intersect_by_recursion; // the students' package: shadow rays by it too
+#if CGLIB_INSTRUCTOR_EDITION
+    if (config.traversal == BvhTraversal::Iterative)
+        queries.nearest = nearest_by_iteration;
     queries.any = intersect_any;
+#endif
     return queries;
 }
 

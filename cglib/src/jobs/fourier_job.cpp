@@ -3,7 +3,9 @@
 
 #include <cglib/core/asset_paths.h>
 #include <cglib/core/discrete_fourier_2d.h>
+#if CGLIB_INSTRUCTOR_EDITION
 #include <cglib/core/fft.h>
+#endif
 #include <cglib/core/image.h>
 #include <cglib/core/parallel.h>
 #include <cglib/core/spectrum_images.h>
@@ -30,6 +32,8 @@ std::optional<FourierMethod> parse_fourier_method(const std::string& name)
 
 void check_fourier_options(const FourierOptions& options)
 {
+    if (!framework_methods && options.method == FourierMethod::FFT)
+        throw std::invalid_argument("the FFT is not part of the students' package");
     if (!(options.amplitude_decades > 0.0) || !std::isfinite(options.amplitude_decades))
         throw std::invalid_argument("the amplitude decades must be a number > 0, got " +
                                     std::to_string(options.amplitude_decades));
@@ -47,8 +51,13 @@ ComplexImage load_spectrum(const std::string& path)
 
 ComplexImage reconstruct(const ComplexImage& spectrum, FourierMethod method)
 {
-    return method == FourierMethod::FFT ? cglib::fft_2d(spectrum, DiscreteFourier2D::INVERSE)
-                                        : DiscreteFourier2D::transform(spectrum, DiscreteFourier2D::INVERSE);
+#if CGLIB_INSTRUCTOR_EDITION
+    if (method == FourierMethod::FFT)
+        return cglib::fft_2d(spectrum, DiscreteFourier2D::INVERSE);
+#else
+    check_fourier_options({"", method});
+#endif
+    return DiscreteFourier2D::transform(spectrum, DiscreteFourier2D::INVERSE);
 }
 
 double imaginary_ratio(const ComplexImage& reconstruction)
