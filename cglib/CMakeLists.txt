@@ -15,6 +15,7 @@ add_library(cglib STATIC
   src/huge_pages.cpp
   src/image.cpp
   src/image_io.cpp
+  src/input_file.cpp
   src/kernel_arguments.cpp
   src/parallel.cpp
   src/pfm.cpp

@@ -1,9 +1,12 @@
 // Image::load and Image::save: OpenImageIO for most formats, through the module
 // libcglib_image_io.so that is loaded on first use (image_io_module.h); cglib's own PFM
 // code for .pfm.
+//
+// Sections: the module · formats read · PNG structure · Image::load · Image::save
 #include <cglib/core/image.h>
 
 #include <cglib/core/atomic_file.h>
+#include <cglib/core/input_file.h>
 #include <cglib/core/pfm.h>
 #include <cglib/core/srgb8.h>
 
@@ -16,8 +19,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -27,6 +33,10 @@ namespace {
 
 // Images larger than this are refused before any pixel memory is allocated.
 constexpr long long max_pixels = 1LL << 28;
+
+// =========================================================================================
+// The module
+// =========================================================================================
 
 [[noreturn]] void fail(const std::string& path, const std::string& problem)
 {
@@ -121,23 +131,165 @@ private:
     int m_saved = -1;
 };
 
+// =========================================================================================
+// Formats read
+// =========================================================================================
+//
+// Files are handed to OpenImageIO's reader of the format their first bytes name, and only
+// for the formats below, which cglib's tests and fuzzing cover; OpenImageIO's readers of
+// other formats (Cineon, DPX, PSD, ...) never see a file. TGA has no signature: a file
+// ending in .tga that no signature claims is read as TGA.
+
+enum class Format { Png, Jpeg, OpenExr, Hdr, Tga, Pfm, Unknown };
+
+Format format_of(const std::string& path)
+{
+    unsigned char head[16] = {};
+    std::ifstream file(path, std::ios::binary);
+    if (!file)
+        fail(path, "cannot open the file");
+    file.read(reinterpret_cast<char*>(head), sizeof head);
+    const auto n = static_cast<std::size_t>(file.gcount());
+    auto starts_with = [&](const char* magic, std::size_t length) {
+        return n >= length && std::memcmp(head, magic, length) == 0;
+    };
+    if (starts_with("\x89PNG\r\n\x1a\n", 8))
+        return Format::Png;
+    if (starts_with("\xff\xd8\xff", 3))
+        return Format::Jpeg;
+    if (starts_with("v/1\x01", 4))
+        return Format::OpenExr;
+    if (starts_with("#?RADIANCE", 10) || starts_with("#?RGBE", 6))
+        return Format::Hdr;
+    if (n >= 3 && head[0] == 'P' && (head[1] == 'F' || head[1] == 'f') && std::strchr(" \t\n\r\v\f", head[2]) && head[2])
+        return Format::Pfm;
+    if (lower_extension(path) == ".tga")
+        return Format::Tga;
+    return Format::Unknown;
+}
+
+const char* oiio_format_name(Format format)
+{
+    switch (format) {
+    case Format::Png: return "png";
+    case Format::Jpeg: return "jpeg";
+    case Format::OpenExr: return "openexr";
+    case Format::Hdr: return "hdr";
+    default: return "targa";
+    }
+}
+
+// =========================================================================================
+// PNG structure
+// =========================================================================================
+//
+// OpenImageIO 2.4's PNG reader leaks when the file ends early: its libpng read callback
+// reports a short read with png_chunk_error(png, geterror().c_str()), and libpng's longjmp
+// out of the callback skips the destructor of that temporary std::string (reported and
+// fixed upstream: OpenImageIO pull request 5289, "avoid leaking error string across
+// png_chunk_error longjmp"). A PNG is therefore handed over only if its chunks, from the
+// signature to IEND, lie wholly inside the file: libpng then never reads past its end.
+// libpng checks the rest (CRCs, IHDR's fields, the compressed data) and reports those
+// errors from its own code, where a longjmp skips no C++ destructor.
+
+std::uint32_t big_endian_u32(const unsigned char* p)
+{
+    return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | std::uint32_t(p[3]);
+}
+
+std::string chunk_type_text(const unsigned char* type)
+{
+    std::string text;
+    for (int i = 0; i < 4; ++i)
+        text += std::isalpha(type[i]) ? static_cast<char>(type[i]) : '?';
+    return text;
+}
+
+/// Why the PNG file `path` of `size` bytes is cut or malformed in its chunk structure, or "".
+std::string png_structure_problem(const std::string& path, std::uint64_t size)
+{
+    std::ifstream file(path, std::ios::binary);
+    if (!file)
+        return "cannot open the file";
+    constexpr std::uint64_t max_chunk_length = 0x7fffffff; // PNG's own limit
+    std::uint64_t offset = 8;                              // after the signature
+    for (bool first = true;; first = false) {
+        if (offset == size)
+            return "truncated PNG: the file ends after " + std::to_string(size) + " bytes without an IEND chunk";
+        if (size - offset < 12)
+            return "truncated PNG: the file ends after " + std::to_string(size) + " bytes, inside the chunk header at byte " +
+                   std::to_string(offset);
+        unsigned char header[16];
+        file.seekg(static_cast<std::streamoff>(offset));
+        file.read(reinterpret_cast<char*>(header), first ? 16 : 8);
+        if (!file)
+            return "read error at byte " + std::to_string(offset);
+        const std::uint64_t length = big_endian_u32(header);
+        const std::string type = chunk_type_text(header + 4);
+        if (type.find('?') != std::string::npos)
+            return "malformed PNG: the chunk at byte " + std::to_string(offset) + " has no valid type";
+        if (length > max_chunk_length)
+            return "malformed PNG: chunk " + type + " at byte " + std::to_string(offset) + " declares " +
+                   std::to_string(length) + " bytes, more than PNG allows";
+        if (length > size - offset - 12)
+            return "truncated PNG: chunk " + type + " at byte " + std::to_string(offset) + " needs " +
+                   std::to_string(12 + length) + " bytes, the file ends after " + std::to_string(size);
+        if (first) {
+            if (type != "IHDR" || length != 13)
+                return "malformed PNG: the first chunk is " + type + " of " + std::to_string(length) +
+                       " bytes, not IHDR of 13";
+            const std::uint32_t width = big_endian_u32(header + 8), height = big_endian_u32(header + 12);
+            if (width == 0 || height == 0 || width > max_chunk_length || height > max_chunk_length)
+                return "malformed PNG: IHDR gives the size " + std::to_string(width) + "x" + std::to_string(height);
+        }
+        if (type == "IEND")
+            return "";
+        offset += 12 + length;
+    }
+}
+
+// =========================================================================================
+// Image::load
+// =========================================================================================
+
+// The module asks this with an image's size before it sets memory aside for the pixels:
+// OpenImageIO's buffer of floats and the Image live at the same time.
+std::string size_problem(long long width, long long height, long long channels)
+{
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
+    const auto pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
+    const std::uint64_t bytes_per_pixel = static_cast<std::uint64_t>(channels) * sizeof(float) + sizeof(glm::vec4);
+    const std::uint64_t bytes =
+        pixels > UINT64_MAX / bytes_per_pixel ? UINT64_MAX : pixels * bytes_per_pixel;
+    if (std::string problem = cglib::image_memory_problem(
+            "this " + size + " image of " + std::to_string(channels) + " channels", bytes);
+        !problem.empty())
+        return problem;
+    if (static_cast<long long>(pixels) > max_pixels)
+        return "image of " + size + " pixels exceeds the limit of 2^28 pixels";
+    return "";
+}
+
 } // namespace
 
 Image Image::load(const std::string& path)
 {
-    std::error_code error;
-    if (!std::filesystem::exists(path, error))
-        fail(path, "no such file");
-    if (std::filesystem::is_directory(path, error))
-        fail(path, "is a folder, not an image file");
-    if (lower_extension(path) == ".pfm")
+    cglib::require_regular_file(path); // before it is opened: a named pipe would block
+    const Format format = lower_extension(path) == ".pfm" ? Format::Pfm : format_of(path);
+    if (format == Format::Pfm)
         return cglib::read_pfm(path);
+    if (format == Format::Unknown)
+        fail(path, "not an image file cglib reads: its first bytes are those of no PNG, JPEG, OpenEXR, Radiance HDR "
+                   "or PFM file, and its name does not end in .tga");
+    if (format == Format::Png)
+        if (const std::string problem = png_structure_problem(path, cglib::regular_file_size(path)); !problem.empty())
+            fail(path, problem);
 
     const cglib::image_io_module::Functions& io = image_io(path, "cannot read image");
     cglib::image_io_module::Pixels spec;
     {
         const SilencedStderr silenced;
-        if (const std::string problem = io.read(path, max_pixels, spec); !problem.empty())
+        if (const std::string problem = io.read(path, oiio_format_name(format), &size_problem, spec); !problem.empty())
             fail(path, problem);
     }
     const std::vector<float>& data = spec.data;
@@ -162,6 +314,10 @@ Image Image::load(const std::string& path)
     }
     return image;
 }
+
+// =========================================================================================
+// Image::save
+// =========================================================================================
 
 void Image::save(const std::string& path) const
 {

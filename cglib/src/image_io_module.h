@@ -18,11 +18,17 @@ struct Pixels {
     std::vector<float> data;
 };
 
+/// Asked with an image's size before any of its pixels are read or memory is set aside for
+/// them: the problem in words if cglib will not take it, or an empty string.
+using SizeCheck = std::string (*)(long long width, long long height, long long channels);
+
 /// The module's functions. Each returns the problem in words (without the path), or an
 /// empty string on success; none throws.
 struct Functions {
-    /// Reads the file; refuses images of more than `max_pixels` pixels before reading them.
-    std::string (*read)(const std::string& path, long long max_pixels, Pixels& out);
+    /// Reads the file with OpenImageIO's reader for `format` ("png", "jpeg", ...) and no
+    /// other: cglib has checked what it can of the file for that format. `check` is asked
+    /// before the pixels are read.
+    std::string (*read)(const std::string& path, const char* format, SizeCheck check, Pixels& out);
     /// Empty if `path`'s extension names a format OpenImageIO writes.
     std::string (*check_writable)(const std::string& path);
     /// Writes `pixels` (8-bit codes or floats, `channels` per pixel, alpha the last one if
@@ -33,5 +39,5 @@ struct Functions {
 
 } // namespace cglib::image_io_module
 
-#define CGLIB_IMAGE_IO_ENTRY "cglib_image_io_module_1"
+#define CGLIB_IMAGE_IO_ENTRY "cglib_image_io_module_2"
 #define CGLIB_IMAGE_IO_FILE "libcglib_image_io.so"

@@ -33,21 +33,30 @@ std::string oiio_error(const std::string& fallback)
     return text.empty() ? fallback : text;
 }
 
-std::string read(const std::string& path, long long max_pixels, Pixels& out)
+std::string read(const std::string& path, const char* format, cglib::image_io_module::SizeCheck check, Pixels& out)
 try {
+    // The reader of `format` alone: ImageInput::open(path) would try every reader OpenImageIO
+    // has on a file that its extension's reader refuses, among them readers of formats
+    // cglib never checks (the Cineon reader leaks memory on a short file, for one).
+    auto input = OIIO::ImageInput::create(format);
+    if (!input)
+        return std::string("cannot read image: OpenImageIO has no ") + format + " reader: " + oiio_error("unknown format");
     // PNG and TGA store colour unassociated with alpha; without this OpenImageIO would
     // multiply colour by alpha while reading, so a save and a load would not meet.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    auto input = OIIO::ImageInput::open(path, &config);
-    if (!input)
-        return "cannot read image: " + oiio_error("unknown format");
-    const OIIO::ImageSpec spec = input->spec();
+    OIIO::ImageSpec spec;
+    if (!input->open(path, spec, config)) {
+        const std::string problem = one_line(input->geterror());
+        return "cannot read image: " + (problem.empty() ? oiio_error("unknown error") : problem);
+    }
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         return "image has no pixels (" + std::to_string(spec.width) + "x" + std::to_string(spec.height) + ")";
-    if (static_cast<long long>(spec.width) * spec.height > max_pixels)
-        return "image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-               " pixels exceeds the limit of 2^28 pixels";
+    // read_image reads all `depth` slices of a volume image into the buffer, which holds one.
+    if (spec.depth != 1)
+        return "image is a volume of depth " + std::to_string(spec.depth) + "; only flat images are read";
+    if (const std::string problem = check(spec.width, spec.height, spec.nchannels); !problem.empty())
+        return problem;
 
     out.width = spec.width;
     out.height = spec.height;
@@ -101,7 +110,7 @@ const cglib::image_io_module::Functions functions = {&read, &check_writable, &wr
 
 } // namespace
 
-extern "C" __attribute__((visibility("default"))) const cglib::image_io_module::Functions* cglib_image_io_module_1()
+extern "C" __attribute__((visibility("default"))) const cglib::image_io_module::Functions* cglib_image_io_module_2()
 {
     return &functions;
 }

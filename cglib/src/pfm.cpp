@@ -1,6 +1,7 @@
 #include <cglib/core/pfm.h>
 
 #include <cglib/core/atomic_file.h>
+#include <cglib/core/input_file.h>
 
 #include <algorithm>
 #include <cmath>
@@ -97,6 +98,7 @@ void append_float(std::string& out, float value, bool swap)
 
 Image read_pfm(const std::string& path)
 {
+    require_regular_file(path); // before it is opened: a named pipe would block
     std::ifstream file(path, std::ios::binary);
     if (!file)
         fail(path, "cannot open file");
@@ -148,6 +150,13 @@ Image read_pfm(const std::string& path)
     if (file_size < 0 || available < expected)
         fail(path, "truncated PFM data: expected " + std::to_string(expected) + " bytes of pixels, found " +
                        std::to_string(std::max(available, 0LL)));
+    // The file's bytes and the image live at the same time.
+    const auto memory = static_cast<std::uint64_t>(expected) + static_cast<std::uint64_t>(width * height) * sizeof(glm::vec4);
+    if (const std::string problem = image_memory_problem("this " + std::to_string(width) + "x" + std::to_string(height) +
+                                                             " PFM image",
+                                                         memory);
+        !problem.empty())
+        fail(path, problem);
     std::vector<unsigned char> bytes(static_cast<size_t>(expected));
     file.seekg(static_cast<std::streamoff>(pos));
     file.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(expected));

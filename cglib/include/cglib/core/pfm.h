@@ -24,9 +24,11 @@ enum class PfmChannels {
 };
 
 /// Reads a PFM file. Grey files fill red, green and blue; alpha is 1. Extra bytes after the
-/// pixel data are ignored. Throws `std::runtime_error` naming the file and the problem:
-/// wrong magic, malformed or non-positive sizes, a scale of 0 or not finite, a size above
-/// 2^28 pixels (also sizes whose product would overflow), truncated pixel data.
+/// pixel data are ignored. Throws `std::runtime_error` naming the file and the problem,
+/// before anything is allocated for the pixels: not a regular file (a named pipe, a device
+/// or a folder is refused without opening it), wrong magic, malformed or non-positive
+/// sizes, a scale of 0 or not finite, a size above 2^28 pixels (also sizes whose product
+/// would overflow), truncated pixel data, more memory than `image_memory_limit()` allows.
 Image read_pfm(const std::string& path);
 
 /// Writes `image` as a colour ("PF") or grey ("Pf") PFM in the given byte order, through
