@@ -219,9 +219,9 @@ std::string png_structure_problem(const std::string& path, std::uint64_t size)
         if (size - offset < 12)
             return "truncated PNG: the file ends after " + std::to_string(size) + " bytes, inside the chunk header at byte " +
                    std::to_string(offset);
-        unsigned char header[16];
+        unsigned char header[8];
         file.seekg(static_cast<std::streamoff>(offset));
-        file.read(reinterpret_cast<char*>(header), first ? 16 : 8);
+        file.read(reinterpret_cast<char*>(header), 8);
         if (!file)
             return "read error at byte " + std::to_string(offset);
         const std::uint64_t length = big_endian_u32(header);
@@ -238,7 +238,10 @@ std::string png_structure_problem(const std::string& path, std::uint64_t size)
             if (type != "IHDR" || length != 13)
                 return "malformed PNG: the first chunk is " + type + " of " + std::to_string(length) +
                        " bytes, not IHDR of 13";
-            const std::uint32_t width = big_endian_u32(header + 8), height = big_endian_u32(header + 12);
+            unsigned char size_bytes[8];
+            if (!file.read(reinterpret_cast<char*>(size_bytes), 8))
+                return "read error at byte " + std::to_string(offset + 8);
+            const std::uint32_t width = big_endian_u32(size_bytes), height = big_endian_u32(size_bytes + 4);
             if (width == 0 || height == 0 || width > max_chunk_length || height > max_chunk_length)
                 return "malformed PNG: IHDR gives the size " + std::to_string(width) + "x" + std::to_string(height);
         }

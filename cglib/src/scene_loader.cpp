@@ -1,13 +1,14 @@
 // load_scene: a glTF 2.0 file through tinygltf into a world-space triangle soup.
 //
-// Sections: errors and warnings · reading the file · external URIs · accessors ·
-//           node graph · primitives · camera · load_scene
+// Sections: errors and warnings · reading the file · buffers the JSON declares ·
+//           external URIs · accessors · node graph · primitives · camera · load_scene
 //
 // tinygltf parses the JSON and loads the buffers; it checks little of what the accessors
 // say about them. Everything here therefore checks each offset, stride and count against
 // its buffer before reading a byte, in 64-bit arithmetic that cannot overflow.
 #include "finite.h"
 
+#include <cglib/core/input_file.h>
 #include <cglib/rt/scene.h>
 
 #include <tiny_gltf.h>
@@ -29,8 +30,11 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <cstdlib>
 #include <fstream>
+#include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -104,25 +108,43 @@ glm::vec3 to_float(const glm::dvec3& v)
 // Reading the file
 // =========================================================================================
 
-std::vector<unsigned char> read_file(const std::string& path)
+/// How much a scene may make the loader read, and how much it has read.
+struct ReadBudget {
+    std::uint64_t max_bytes = default_max_scene_bytes;
+    std::uint64_t bytes_read = 0;
+};
+
+/// The sentence that ends every refusal for the budget: what the limit is and how to lift it.
+std::string over_the_limit(const ReadBudget& budget)
 {
+    return "more than the limit of " + describe_bytes(budget.max_bytes) + " (" + std::to_string(budget.max_bytes) +
+           " bytes) of what a scene may make cglib read; raise it with SceneLoadOptions::max_bytes or the "
+           "environment variable CGLIB_MAX_SCENE_BYTES";
+}
+
+/// The whole file, after checking, without opening it, that it is a regular file (a named
+/// pipe would block the read, a device never end) whose size fits in the budget.
+std::vector<unsigned char> read_file(const std::string& path, ReadBudget& budget)
+{
+    if (const std::string problem = regular_file_problem(path); !problem.empty())
+        fail(problem);
     std::error_code error;
-    if (!std::filesystem::is_regular_file(path, error))
-        fail(std::filesystem::exists(path, error) ? "not a regular file" : "no such file");
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    if (error)
+        fail("cannot read the file: " + error.message());
+    // tinygltf takes sizes as unsigned int, and a GLB header cannot describe more.
+    if (size > UINT_MAX)
+        fail("the file is larger than 4 GiB, the limit of glTF");
+    if (size > budget.max_bytes - budget.bytes_read)
+        fail("the file is " + describe_bytes(size) + ", " + over_the_limit(budget));
     std::ifstream in(path, std::ios::binary);
     if (!in)
         fail("cannot open the file");
-    in.seekg(0, std::ios::end);
-    const std::streamoff size = in.tellg();
-    if (size < 0)
-        fail("cannot read the file");
-    // tinygltf takes sizes as unsigned int, and a GLB header cannot describe more.
-    if (static_cast<unsigned long long>(size) > UINT_MAX)
-        fail("the file is larger than 4 GiB, the limit of glTF");
     std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
-    in.seekg(0, std::ios::beg);
-    if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size))
+    if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size)))
         fail("cannot read the file");
+    // A file that grew after its size was taken is read no further than that size.
+    budget.bytes_read += size;
     return bytes;
 }
 
@@ -170,6 +192,278 @@ std::pair<const unsigned char*, const unsigned char*> json_part(const std::vecto
 constexpr std::size_t max_json_nesting = 256;
 
 // =========================================================================================
+// Buffers the JSON declares
+// =========================================================================================
+//
+// tinygltf reads every external file a URI names, textures too, before it hands anything
+// back. The JSON is therefore read here first, far enough to know which files are buffers
+// and how long each says it is: only those files are opened, the sum of their lengths is
+// checked against the budget before any is read, and texture images are never read at
+// all. cglib has no JSON parser of its own (tinygltf's is hidden inside its library), so a
+// small scanner reads the top-level "buffers" array and skips everything else. On JSON it
+// cannot follow it stops with what it has found; tinygltf then reports the syntax error.
+
+/// An external buffer as the JSON declares it: its URI as tinygltf looks the file up (JSON
+/// escapes and percent-encoding decoded) and its byteLength, if that is a plain integer.
+struct DeclaredBuffer {
+    std::string uri;
+    std::optional<std::uint64_t> byte_length;
+};
+
+/// tinygltf's own percent-decoding of a URI (dlib::urldecode in tiny_gltf.h): "+" is a
+/// space, "%" and two more characters are one byte, whatever those characters are.
+std::string url_decode(const std::string& text)
+{
+    auto hex = [](unsigned char c) -> unsigned {
+        if (c >= '0' && c <= '9')
+            return c - '0';
+        if (c >= 'a' && c <= 'f')
+            return c - 'a' + 10;
+        if (c >= 'A' && c <= 'F')
+            return c - 'A' + 10;
+        return 0;
+    };
+    std::string out;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] == '+') {
+            out += ' ';
+        } else if (text[i] == '%' && text.size() > i + 2) {
+            out += static_cast<char>((hex(static_cast<unsigned char>(text[i + 1])) << 4) |
+                                     hex(static_cast<unsigned char>(text[i + 2])));
+            i += 2;
+        } else {
+            out += text[i];
+        }
+    }
+    return out;
+}
+
+class BufferScan
+{
+public:
+    BufferScan(const unsigned char* begin, const unsigned char* end) : m_p(begin), m_end(end) {}
+
+    /// The external buffers of the top-level "buffers" array (of every such array, should
+    /// the key repeat), in file order.
+    std::vector<DeclaredBuffer> external_buffers()
+    {
+        std::vector<DeclaredBuffer> found;
+        if (!next_is('{'))
+            return found;
+        ++m_p;
+        while (next_is('"')) {
+            std::string key;
+            if (!string(&key) || !next_is(':'))
+                break;
+            ++m_p;
+            const bool ok = key == "buffers" && next_is('[') ? buffers(found) : skip_value();
+            if (!ok || !next_is(','))
+                break;
+            ++m_p;
+        }
+        return found;
+    }
+
+private:
+    /// Skips white space; true if the next character is `c`.
+    bool next_is(char c)
+    {
+        while (m_p < m_end && (*m_p == ' ' || *m_p == '\t' || *m_p == '\n' || *m_p == '\r'))
+            ++m_p;
+        return m_p < m_end && *m_p == c;
+    }
+
+    static void append_utf8(std::string& out, std::uint32_t code)
+    {
+        if (code < 0x80) {
+            out += static_cast<char>(code);
+        } else if (code < 0x800) {
+            out += static_cast<char>(0xc0 | (code >> 6));
+            out += static_cast<char>(0x80 | (code & 0x3f));
+        } else if (code < 0x10000) {
+            out += static_cast<char>(0xe0 | (code >> 12));
+            out += static_cast<char>(0x80 | ((code >> 6) & 0x3f));
+            out += static_cast<char>(0x80 | (code & 0x3f));
+        } else {
+            out += static_cast<char>(0xf0 | (code >> 18));
+            out += static_cast<char>(0x80 | ((code >> 12) & 0x3f));
+            out += static_cast<char>(0x80 | ((code >> 6) & 0x3f));
+            out += static_cast<char>(0x80 | (code & 0x3f));
+        }
+    }
+
+    bool hex4(std::uint32_t& code)
+    {
+        if (m_end - m_p < 4)
+            return false;
+        code = 0;
+        for (int i = 0; i < 4; ++i, ++m_p) {
+            const unsigned char c = *m_p;
+            code <<= 4;
+            if (c >= '0' && c <= '9')
+                code |= c - '0';
+            else if (c >= 'a' && c <= 'f')
+                code |= c - 'a' + 10;
+            else if (c >= 'A' && c <= 'F')
+                code |= c - 'A' + 10;
+            else
+                return false;
+        }
+        return true;
+    }
+
+    /// A string starting at the opening quote; its decoded text into `out` unless null.
+    bool string(std::string* out)
+    {
+        ++m_p;
+        while (m_p < m_end) {
+            const unsigned char c = *m_p++;
+            if (c == '"')
+                return true;
+            if (c != '\\') {
+                if (out)
+                    *out += static_cast<char>(c);
+                continue;
+            }
+            if (m_p == m_end)
+                return false;
+            const unsigned char escaped = *m_p++;
+            std::uint32_t code = escaped;
+            switch (escaped) {
+            case 'b': code = '\b'; break;
+            case 'f': code = '\f'; break;
+            case 'n': code = '\n'; break;
+            case 'r': code = '\r'; break;
+            case 't': code = '\t'; break;
+            case 'u': {
+                if (!hex4(code))
+                    return false;
+                std::uint32_t low = 0;
+                if (code >= 0xd800 && code < 0xdc00 && m_end - m_p >= 6 && m_p[0] == '\\' && m_p[1] == 'u') {
+                    m_p += 2;
+                    if (!hex4(low))
+                        return false;
+                    code = 0x10000 + ((code - 0xd800) << 10) + (low - 0xdc00);
+                }
+                break;
+            }
+            default: break; // '"', '\\', '/' stand for themselves
+            }
+            if (out)
+                append_utf8(*out, code);
+        }
+        return false;
+    }
+
+    /// Skips one value of any kind: strings and brackets are followed, without recursion.
+    bool skip_value()
+    {
+        if (next_is('"'))
+            return string(nullptr);
+        if (m_p < m_end && (*m_p == '{' || *m_p == '[')) {
+            std::size_t depth = 0;
+            while (m_p < m_end) {
+                if (*m_p == '"') {
+                    if (!string(nullptr))
+                        return false;
+                    continue;
+                }
+                if (*m_p == '{' || *m_p == '[') {
+                    ++depth;
+                } else if (*m_p == '}' || *m_p == ']') {
+                    if (--depth == 0) {
+                        ++m_p;
+                        return true;
+                    }
+                }
+                ++m_p;
+            }
+            return false;
+        }
+        const unsigned char* start = m_p;
+        while (m_p < m_end && *m_p != ',' && *m_p != '}' && *m_p != ']' && *m_p != ' ' && *m_p != '\t' &&
+               *m_p != '\n' && *m_p != '\r')
+            ++m_p;
+        return m_p > start;
+    }
+
+    /// A plain unsigned integer, or nothing (for a fraction, exponent, sign or overflow),
+    /// skipping the value either way.
+    bool length(std::optional<std::uint64_t>& value)
+    {
+        next_is('0');
+        const unsigned char* start = m_p;
+        if (!skip_value())
+            return false;
+        std::uint64_t number = 0;
+        for (const unsigned char* q = start; q < m_p; ++q) {
+            if (*q < '0' || *q > '9' || number > (UINT64_MAX - 9) / 10) {
+                value.reset();
+                return true;
+            }
+            number = number * 10 + (*q - '0');
+        }
+        value = number;
+        return true;
+    }
+
+    /// The array at '[': each object's "uri" and "byteLength".
+    bool buffers(std::vector<DeclaredBuffer>& found)
+    {
+        ++m_p;
+        if (next_is(']')) {
+            ++m_p;
+            return true;
+        }
+        while (true) {
+            if (next_is('{')) {
+                ++m_p;
+                std::vector<std::string> uris;
+                std::optional<std::uint64_t> byte_length;
+                while (next_is('"')) {
+                    std::string key;
+                    if (!string(&key) || !next_is(':'))
+                        return false;
+                    ++m_p;
+                    bool ok = true;
+                    if (key == "uri" && next_is('"')) {
+                        uris.emplace_back();
+                        ok = string(&uris.back());
+                    } else if (key == "byteLength") {
+                        ok = length(byte_length);
+                    } else {
+                        ok = skip_value();
+                    }
+                    if (!ok)
+                        return false;
+                    if (!next_is(','))
+                        break;
+                    ++m_p;
+                }
+                if (!next_is('}'))
+                    return false;
+                ++m_p;
+                for (const std::string& uri : uris)
+                    if (!tinygltf::IsDataURI(uri))
+                        found.push_back({url_decode(uri), byte_length});
+            } else if (!skip_value()) {
+                return false;
+            }
+            if (next_is(']')) {
+                ++m_p;
+                return true;
+            }
+            if (!next_is(','))
+                return false;
+            ++m_p;
+        }
+    }
+
+    const unsigned char* m_p;
+    const unsigned char* m_end;
+};
+
+// =========================================================================================
 // External URIs
 // =========================================================================================
 //
@@ -182,8 +476,21 @@ constexpr std::size_t max_json_nesting = 256;
 struct UriPolicy {
     std::string base_dir;           ///< the glTF file's folder, absolute, ending in '/'
     std::string canonical_base_dir; ///< the same with symbolic links resolved, ending in '/'
-    std::string refused_uri;        ///< the first URI refused, if any
-    std::string refusal;            ///< why it was refused
+    /// The external buffers' URIs (decoded) with the byteLengths declared for them; no
+    /// other file is opened.
+    std::map<std::string, std::set<std::uint64_t>> buffer_lengths;
+    std::set<std::string> skipped_images; ///< URIs of other files (textures), never opened
+    ReadBudget* budget = nullptr;
+    std::string refused_uri; ///< the first URI refused, if any
+    std::string refusal;     ///< why it was refused
+
+    void refuse(const std::string& uri, const std::string& reason)
+    {
+        if (refused_uri.empty()) {
+            refused_uri = uri;
+            refusal = reason;
+        }
+    }
 };
 
 /// Why a URI (already percent-decoded) must not be opened, or "" if it may.
@@ -230,13 +537,28 @@ std::string why_refused(const std::string& uri)
     return "";
 }
 
+/// The URI of a path tinygltf joined to the base folder, or nothing for any other path
+/// (its search in the working folder).
+std::optional<std::string> uri_of(const std::string& joined, const UriPolicy& policy)
+{
+    if (joined.empty() || joined.compare(0, policy.base_dir.size(), policy.base_dir) != 0)
+        return std::nullopt;
+    return joined.substr(policy.base_dir.size());
+}
+
 std::string expand_file_path(const std::string& joined, void* user_data)
 {
     auto* policy = static_cast<UriPolicy*>(user_data);
-    if (joined.compare(0, policy->base_dir.size(), policy->base_dir) != 0)
+    const std::optional<std::string> uri = uri_of(joined, *policy);
+    if (!uri)
         return ""; // the search in the working folder
-    const std::string uri = joined.substr(policy->base_dir.size());
-    std::string reason = why_refused(uri);
+    if (policy->buffer_lengths.count(*uri) == 0) {
+        // Not a buffer: a texture image, which is never needed. An empty path makes
+        // tinygltf skip it with a warning, which load() drops.
+        policy->skipped_images.insert(*uri);
+        return "";
+    }
+    std::string reason = why_refused(*uri);
     if (reason.empty()) {
         // A symbolic link inside the folder may still lead out of it; resolving links reads
         // only directory entries, never the file.
@@ -248,34 +570,48 @@ std::string expand_file_path(const std::string& joined, void* user_data)
             return joined;
         reason = "a symbolic link leads out of the file's folder";
     }
-    if (policy->refused_uri.empty()) {
-        policy->refused_uri = uri;
-        policy->refusal = reason;
-    }
+    policy->refuse(*uri, reason);
     return "";
 }
 
-bool file_exists(const std::string& path, void*)
+bool file_exists(const std::string& path, void* user_data)
 {
-    std::error_code error;
-    return !path.empty() && std::filesystem::is_regular_file(path, error);
+    auto* policy = static_cast<UriPolicy*>(user_data);
+    if (path.empty())
+        return false;
+    const std::string problem = regular_file_problem(path);
+    // A named pipe, device or folder is refused here by name, before anything opens it.
+    if (!problem.empty() && problem != "no such file")
+        policy->refuse(uri_of(path, *policy).value_or(path), "it " + problem);
+    return problem.empty();
 }
 
 bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user_data)
 {
     auto* policy = static_cast<UriPolicy*>(user_data);
-    if (path.empty() || path.compare(0, policy->base_dir.size(), policy->base_dir) != 0 ||
-        !why_refused(path.substr(policy->base_dir.size())).empty()) {
+    const std::optional<std::string> uri = uri_of(path, *policy);
+    auto refuse = [&](const std::string& reason) {
+        policy->refuse(uri.value_or(path), reason);
         if (err)
-            *err += "refused to open '" + path + "'";
+            *err += reason;
         return false;
-    }
+    };
+    if (!uri || !why_refused(*uri).empty() || policy->buffer_lengths.count(*uri) == 0)
+        return refuse("refused to open '" + path + "'");
+    // Sizes are checked before a byte is read: tinygltf would read the whole file first and
+    // only then compare its size with the buffer's byteLength.
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    if (error)
+        return refuse("cannot read the file: " + error.message());
+    const std::set<std::uint64_t>& lengths = policy->buffer_lengths.at(*uri);
+    if (!lengths.empty() && lengths.count(size) == 0)
+        return refuse("size mismatch: the file is " + std::to_string(size) + " bytes, but the buffer's byteLength is " +
+                      std::to_string(*lengths.begin()));
     try {
-        *out = read_file(path);
+        *out = read_file(path, *policy->budget);
     } catch (const BadFile& e) {
-        if (err)
-            *err += e.what();
-        return false;
+        return refuse(e.what());
     }
     return true;
 }
@@ -910,11 +1246,58 @@ void add_count_warning(std::vector<std::string>& warnings, std::size_t count, co
         warnings.push_back(std::to_string(count) + " " + text);
 }
 
-Scene load(const std::string& path)
+/// tinygltf's warnings less those about the texture images `skipped` on purpose.
+std::string without_skipped_images(const std::string& warn, const std::set<std::string>& skipped)
 {
-    const std::vector<unsigned char> bytes = read_file(path);
+    std::string kept;
+    std::istringstream lines(warn);
+    std::string line;
+    while (std::getline(lines, line)) {
+        const std::string not_found = "File not found : ";
+        const bool skipped_image =
+            line.rfind("Failed to load external 'uri' for image[", 0) == 0 ||
+            (line.rfind(not_found, 0) == 0 && skipped.count(line.substr(not_found.size())) > 0);
+        if (!skipped_image)
+            kept += line + "\n";
+    }
+    return kept;
+}
+
+/// The budget's limit: the option if given, else CGLIB_MAX_SCENE_BYTES if set, else the default.
+std::uint64_t max_scene_bytes(const SceneLoadOptions& options)
+{
+    if (options.max_bytes)
+        return *options.max_bytes;
+    if (const char* text = std::getenv("CGLIB_MAX_SCENE_BYTES"); text && *text)
+        return parse_byte_count("CGLIB_MAX_SCENE_BYTES", text);
+    return default_max_scene_bytes;
+}
+
+/// Fails if the file and the external buffers it declares come to more than the budget.
+void check_declared_bytes(const std::vector<DeclaredBuffer>& buffers, const ReadBudget& budget)
+{
+    std::uint64_t total = budget.bytes_read;
+    const DeclaredBuffer* largest = nullptr;
+    for (const DeclaredBuffer& buffer : buffers) {
+        const std::uint64_t length = buffer.byte_length.value_or(0);
+        total = length > UINT64_MAX - total ? UINT64_MAX : total + length;
+        if (!largest || length > largest->byte_length.value_or(0))
+            largest = &buffer;
+    }
+    if (total > budget.max_bytes)
+        fail("the file and the " + std::to_string(buffers.size()) + " external buffers it declares come to " +
+             describe_bytes(total) + " (the largest, '" + largest->uri + "', " +
+             describe_bytes(largest->byte_length.value_or(0)) + "), " + over_the_limit(budget));
+}
+
+Scene load(const std::string& path, const SceneLoadOptions& options)
+{
+    ReadBudget read_budget;
+    read_budget.max_bytes = max_scene_bytes(options);
+    const std::vector<unsigned char> bytes = read_file(path, read_budget);
 
     UriPolicy policy;
+    policy.budget = &read_budget;
     std::error_code error;
     std::filesystem::path folder = std::filesystem::absolute(std::filesystem::path(path), error).parent_path();
     policy.base_dir = folder.lexically_normal().string();
@@ -924,6 +1307,18 @@ Scene load(const std::string& path)
     if (policy.canonical_base_dir.empty() || policy.canonical_base_dir.back() != '/')
         policy.canonical_base_dir += '/';
 
+    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    const auto [json_begin, json_end] = json_part(bytes, binary);
+    if (json_nesting_depth(json_begin, json_end) > max_json_nesting)
+        fail("the JSON nests arrays and objects more than " + std::to_string(max_json_nesting) + " levels deep");
+    const std::vector<DeclaredBuffer> declared = BufferScan(json_begin, json_end).external_buffers();
+    check_declared_bytes(declared, read_budget);
+    for (const DeclaredBuffer& buffer : declared) {
+        std::set<std::uint64_t>& lengths = policy.buffer_lengths[buffer.uri];
+        if (buffer.byte_length)
+            lengths.insert(*buffer.byte_length);
+    }
+
     tinygltf::TinyGLTF gltf;
     gltf.SetImageLoader(&skip_image, nullptr);
     gltf.SetFsCallbacks({&file_exists, &expand_file_path, &read_whole_file, &refuse_writing, &policy});
@@ -931,10 +1326,6 @@ Scene load(const std::string& path)
     tinygltf::Model model;
     std::string err;
     std::string warn;
-    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
-    const auto [json_begin, json_end] = json_part(bytes, binary);
-    if (json_nesting_depth(json_begin, json_end) > max_json_nesting)
-        fail("the JSON nests arrays and objects more than " + std::to_string(max_json_nesting) + " levels deep");
     bool loaded = false;
     if (binary) {
         loaded = gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
@@ -959,6 +1350,7 @@ Scene load(const std::string& path)
         warnings.push_back("refused the external URI '" + policy.refused_uri + "': " + policy.refusal);
     if (!err.empty())
         warnings.push_back("tinygltf: " + one_line(err));
+    warn = without_skipped_images(warn, policy.skipped_images);
     if (!warn.empty())
         warnings.push_back("tinygltf: " + one_line(warn));
 
@@ -1041,10 +1433,10 @@ Scene load(const std::string& path)
 
 } // namespace
 
-Scene load_scene(const std::string& path)
+Scene load_scene(const std::string& path, const SceneLoadOptions& options)
 {
     try {
-        return load(path);
+        return load(path, options);
     } catch (const BadFile& e) {
         throw std::runtime_error(path + ": " + e.what());
     } catch (const std::bad_alloc&) {

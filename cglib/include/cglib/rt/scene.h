@@ -6,6 +6,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,20 @@ namespace cglib {
 /// instances a mesh very often cannot exhaust the memory.
 constexpr std::size_t max_scene_triangles = 50'000'000;
 
+/// The default of `SceneLoadOptions::max_bytes`: 2 GiB, far above the shipped scenes
+/// (2 MB) and real ones, far below what would exhaust a machine's memory.
+constexpr std::uint64_t default_max_scene_bytes = std::uint64_t(2) << 30;
+
+/// How `load_scene` may load a file.
+struct SceneLoadOptions {
+    /// The most bytes a scene may make the loader read: the file itself and every external
+    /// buffer it names (texture images are never read). Checked before reading, from the
+    /// files' sizes and the buffers' declared byteLength. Unset: the environment variable
+    /// CGLIB_MAX_SCENE_BYTES (a byte count such as 4294967296 or 4G) if set, otherwise
+    /// `default_max_scene_bytes`.
+    std::optional<std::uint64_t> max_bytes;
+};
+
 /// Loads a glTF 2.0 file (text `.gltf` or binary `.glb`, recognised by its content) with
 /// tinygltf and flattens the default scene (scene 0 if the file names none; all root nodes
 /// if it has no scenes) into world-space triangles:
@@ -56,17 +71,21 @@ constexpr std::size_t max_scene_triangles = 50'000'000;
 /// External files may only be named by relative URIs that stay inside the file's folder;
 /// absolute paths, `file:` and other schemes, `..` above the folder and symbolic links
 /// out of it are refused before any file is opened, and the working folder is never
-/// searched. Every offset, stride and count is checked against its buffer before a byte is
-/// read.
+/// searched. Only regular files are opened: the file itself or a buffer that is a named
+/// pipe, a device or a folder is refused by name. Texture images are never opened. What
+/// the file and its buffers come to is checked against `SceneLoadOptions::max_bytes`
+/// before they are read. Every offset, stride and count is checked against its buffer
+/// before a byte is read.
 ///
 /// Throws `std::runtime_error` with the message "PATH: problem" (tinygltf's own error text
-/// passed on) if the file cannot be read, is not valid glTF, nests its JSON more than 256
+/// passed on) if the file cannot be read, is not a regular file, would make the loader
+/// read more than `max_bytes`, is not valid glTF, nests its JSON more than 256
 /// levels deep, requires an extension that changes geometry (Draco, meshopt, GPU
 /// instancing), refers to missing or too short buffers, has accessors, buffer views,
 /// meshes, nodes or scenes out of range, an unknown primitive mode, indices that are not
 /// unsigned, a node graph with a cycle or a node with two parents, or would hold more than
 /// `max_scene_triangles` triangles.
-Scene load_scene(const std::string& path);
+Scene load_scene(const std::string& path, const SceneLoadOptions& options = {});
 
 } // namespace cglib
 
