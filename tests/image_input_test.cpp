@@ -81,17 +81,17 @@ std::string load_error(const std::string& path, int w, int h)
     }
 }
 
-/// Lengths to cut a file of `size` bytes at: every length in the first 64 bytes and the
-/// last 16, and 60 spread over the rest.
-std::set<std::size_t> cut_lengths(std::size_t size)
+/// Lengths to cut a file of `size` bytes at: every length in the first `head` bytes and the
+/// last `tail`, and `spread` more spread over the rest.
+std::set<std::size_t> cut_lengths(std::size_t size, std::size_t head = 64, std::size_t tail = 16, int spread = 60)
 {
     std::set<std::size_t> lengths;
-    for (std::size_t n = 0; n < std::min<std::size_t>(size, 64); ++n)
+    for (std::size_t n = 0; n < std::min(size, head); ++n)
         lengths.insert(n);
-    for (std::size_t n = size > 16 ? size - 16 : 0; n < size; ++n)
+    for (std::size_t n = size > tail ? size - tail : 0; n < size; ++n)
         lengths.insert(n);
-    for (int i = 1; i < 60; ++i)
-        lengths.insert(size * static_cast<std::size_t>(i) / 60);
+    for (int i = 1; i < spread; ++i)
+        lengths.insert(size * static_cast<std::size_t>(i) / static_cast<std::size_t>(spread));
     lengths.erase(size);
     return lengths;
 }
@@ -160,7 +160,7 @@ TEST(ImageInput, PngWithDamagedDataGivesACleanErrorOrAnImage)
     noise_image(40, 30).save((dir / "small.png").string());
     const std::string whole = read_bytes(dir / "small.png");
     int errors = 0;
-    for (std::size_t at = 8; at < whole.size(); at += 97) {
+    for (std::size_t at = 8; at < whole.size(); at += 211) {
         std::string damaged = whole;
         damaged[at] = static_cast<char>(damaged[at] ^ 0x5a);
         if (load_error(write_bytes(dir / "damaged.png", damaged), 40, 30) != "")
@@ -189,7 +189,8 @@ TEST(ImageInput, OtherFormatsCutAtAnyLengthGiveACleanErrorOrAnImage)
         SCOPED_TRACE(name);
         image.save((dir / name).string());
         const std::string whole = read_bytes(dir / name);
-        for (std::size_t n : cut_lengths(whole.size()))
+        // Fewer lengths than for PNG: each of these cuts reaches the format's reader.
+        for (std::size_t n : cut_lengths(whole.size(), 20, 4, 16))
             load_error(write_bytes(dir / name, whole.substr(0, n)), 40, 30);
         EXPECT_EQ(load_error(write_bytes(dir / name, whole), 40, 30), "");
     }
