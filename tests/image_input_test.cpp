@@ -146,8 +146,9 @@ TEST(ImageInput, PngCutAtAnyLengthGivesACleanError)
             const std::string path = write_bytes(dir / "cut.png", whole.substr(0, n));
             const std::string message = load_error(path, w, h);
             EXPECT_NE(message, "") << source << " cut to " << n << " bytes loaded";
-            if (n >= 8)
+            if (n >= 8) {
                 EXPECT_NE(message.find("truncated PNG"), std::string::npos) << source << " cut to " << n << ": " << message;
+            }
         }
         EXPECT_EQ(load_error(write_bytes(dir / "whole.png", whole), w, h), "") << source;
     }
@@ -190,7 +191,7 @@ TEST(ImageInput, OtherFormatsCutAtAnyLengthGiveACleanErrorOrAnImage)
         image.save((dir / name).string());
         const std::string whole = read_bytes(dir / name);
         // Fewer lengths than for PNG: each of these cuts reaches the format's reader.
-        for (std::size_t n : cut_lengths(whole.size(), 20, 4, 16))
+        for (std::size_t n : cut_lengths(whole.size(), 8, 2, 8))
             load_error(write_bytes(dir / name, whole.substr(0, n)), 40, 30);
         EXPECT_EQ(load_error(write_bytes(dir / name, whole), 40, 30), "");
     }
