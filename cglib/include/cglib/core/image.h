@@ -62,11 +62,14 @@ public:
 
     // ---- file I/O ------------------------------------------------------------------------
 
-    /// Reads an image through OpenImageIO (PNG, JPEG, TGA, EXR, HDR, PFM and more).
+    /// Reads a PNG, JPEG, OpenEXR, Radiance HDR or TGA file (TGA by its `.tga` name, the
+    /// others by their first bytes) through OpenImageIO, or a PFM file by cglib's own reader.
     /// Integer files (8 and 16 bit) are taken as sRGB and decoded to linear light; float
     /// files are taken as they are. Grey images fill red, green and blue; a missing alpha
     /// channel becomes 1. Throws `std::runtime_error` whose message names the file and the
-    /// problem (missing, unreadable, zero-sized).
+    /// problem: missing, not a regular file (a pipe, device or folder is refused before it
+    /// is opened), another format, damaged or cut short, zero-sized, or larger than the
+    /// memory allows (see input_file.h).
     static Image load(const std::string& path);
 
     /// Writes the image; the format follows the extension. PNG, JPEG and TGA get 8-bit sRGB
