@@ -72,18 +72,17 @@ void define_options(CLI::App& app, CommandLine& c)
     app.formatter(std::make_shared<UsageLine>());
     app.set_help_flag("--help", "show this text");
     app.get_formatter()->column_width(34);
-    const std::string g1 = "Task 1, Gauss", g2 = "Task 2, BVH", g3 = "Task 3, Fourier", gv = "Viewer (without a job)";
-    app.add_flag("--gauss", c.gauss, "task 1: the 2D and separable filters for the sheet's settings (sigma 5 with 9x9, sigma 10 with 49x49)")->group("Jobs (several may be combined; results go to assignment_images/)");
-    app.add_flag("--bvh", c.bvh, "task 2: build the BVH of a scene, print its statistics, render every mode to bvh_<mode>.png")->group("Jobs (several may be combined; results go to assignment_images/)");
-    app.add_flag("--fourier", c.fourier, "task 3: reconstruction.png, amplitude.png and phase.png from a spectrum")->group("Jobs (several may be combined; results go to assignment_images/)");
+    const std::string gj = "Jobs (several may be combined; results go to assignment_images/)", g1 = "Task 1, Gauss",
+                      g2 = "Task 2, BVH", g3 = "Task 3, Fourier", gv = "Viewer (without a job)";
+    app.add_flag("--gauss", c.gauss, "task 1: the 2D and separable filters for the sheet's settings (sigma 5 with 9x9, sigma 10 with 49x49)")->group(gj);
+    app.add_flag("--bvh", c.bvh, "task 2: build the BVH of a scene, print its statistics, render every mode to bvh_<mode>.png")->group(gj);
+    app.add_flag("--fourier", c.fourier, "task 3: reconstruction.png, amplitude.png and phase.png from a spectrum")->group(gj);
     app.add_option("--output-dir", c.output_dir, "write results into DIR instead of assignment_images/")->type_name("DIR");
     app.add_option("--threads", c.threads, "worker threads (default: all hardware threads)")->check(CLI::PositiveNumber.description(""))->type_name("N");
-
     app.add_option("--image-file", c.gauss_options.image_file, "the image to filter (default: assets/astronaut.png)")->type_name("FILE")->group(g1);
     app.add_option("--sigma", c.gauss_options.sigma, "one custom setting with standard deviation S (pixels)")->type_name("S")->group(g1);
     app.add_option("--kernel-size", c.gauss_options.kernel_size, "its kernel size, odd (default: 2*ceil(3S)+1)")->type_name("K")->group(g1);
     add_choice(app, "--wrap", c.gauss_options.wrap, {{"zero", Image::ZERO}, {"clamp", Image::CLAMP}, {"repeat", Image::REPEAT}}, "zero, clamp or repeat (default: clamp)")->type_name("MODE")->group(g1);
-
     app.add_option("--scene-file", c.bvh_options.scene_file, "the .glb/.gltf scene (default: assets/scenes/hall.glb)")->type_name("FILE")->group(g2);
     add_choice(app, "--builder", c.bvh_options.config.builder, {{"median", jobs::BvhBuildMethod::Median}, {"sah", jobs::BvhBuildMethod::SAH}}, jobs::framework_methods ? "median (the sheet's, default) or sah" : "median (the sheet's)")->type_name("KIND")->group(g2);
     app.add_option("--leaf-size", c.bvh_options.config.max_triangles_in_leaf, "at most N triangles per leaf, 1 to 255, with --builder sah (default and the median builder's: 8)")->type_name("N")->group(g2);
@@ -93,16 +92,13 @@ void define_options(CLI::App& app, CommandLine& c)
     app.add_option("--camera", c.camera, "eye, target and vertical field of view in degrees, +y up (default: the scene's camera, else one that frames the scene)")->delimiter(',')->expected(7)->type_name("EX,EY,EZ,TX,TY,TZ,FOV")->group(g2);
     app.add_option("--mode", c.mode, "with --bvh, render one mode: shaded, normals, intersection_time or aabb_intersection_count (default: all four)")->check(CLI::IsMember({"shaded", "normals", "intersection_time", "aabb_intersection_count"}).description(""))->type_name("NAME")->group(g2);
     app.add_option("--exposure", c.bvh_options.exposure, "heatmap exposure, > 0 (default: 1)")->type_name("X")->group(g2);
-
     app.add_option("--spectrum", c.fourier_options.spectrum_file, "the spectrum, R real and G imaginary part (default: assets/mystery.pfm)")->type_name("FILE")->group(g3);
     add_choice(app, "--method", c.fourier_options.method, {{"dft", jobs::FourierMethod::DFT}, {"fft", jobs::FourierMethod::FFT}}, jobs::framework_methods ? "dft (the exercise's DiscreteFourier2D::transform, default) or fft (the framework's)" : "dft (the exercise's DiscreteFourier2D::transform)")->type_name("M")->group(g3);
     app.add_option("--decades", c.fourier_options.amplitude_decades, "amplitude picture: decades from white to black (default 5)")->type_name("D")->group(g3);
-
     app.add_option("--viewer-scene", c.viewer_scene, "show scene NAME: Gauss, BVH or Fourier")->type_name("NAME")->group(gv);
     app.add_option("--viewer-image", c.viewer_image, "show image NAME of the scene, as the batch job names its file: Gauss original, sigma5_9x9_2d, ..., custom_separable; BVH shaded, normals, intersection_time, aabb_intersection_count; Fourier reconstruction, amplitude, phase")->type_name("NAME")->group(gv);
     app.add_option("--screenshot", c.screenshot, "render until the picture is complete, save the window as PNG FILE and exit; needs a scene")->type_name("FILE")->group(gv);
     app.add_option("--frames", c.frames, "close the viewer after N frames (start-up benchmarks)")->check(CLI::PositiveNumber.description(""))->type_name("N")->group(gv);
-
     const std::string old = "Old spellings (accepted for one more release)";
     app.add_option("--scene", c.old_scene, "with a job: --scene-file FILE; without: --viewer-scene NAME")->type_name("FILE|NAME")->group(old);
     app.add_option("--image", c.old_image, "with a job: --image-file FILE; without: --viewer-image NAME")->type_name("FILE|NAME")->group(old);
