@@ -86,3 +86,24 @@ TEST(Camera, BadParametersAreRejected)
     EXPECT_THROW(cglib::Camera(o, z, y, 45, 0, 10), std::invalid_argument);
     EXPECT_THROW(cglib::Camera(o, z, y, 45, 10, -1), std::invalid_argument);
 }
+
+// project is the inverse of ray: the ray through a point's projection passes through the
+// point, and the depth is the distance along the viewing direction (checked in double).
+TEST(Camera, ProjectIsTheInverseOfRay)
+{
+    const cglib::Camera camera({1.5f, 2.0f, 7.0f}, {-0.5f, 1.0f, 0.25f}, {0.1f, 1.0f, 0.0f}, 55.0f, 333, 217);
+    const glm::dvec3 eye(camera.eye());
+    const glm::dvec3 forward = glm::normalize(glm::dvec3(camera.target()) - eye);
+    for (int i = 0; i < 200; ++i) {
+        // Points spread over the image and beyond its edges, at depths from 0.1 to 100.
+        const float x = -100.0f + 533.0f * float(i % 20) / 19.0f, y = -50.0f + 317.0f * float(i / 20) / 9.0f;
+        const float t = 0.1f * std::pow(1000.0f, float((i * 7) % 200) / 199.0f);
+        const Ray ray = camera.ray(x, y);
+        const glm::vec3 point = ray.origin + t * ray.direction;
+        const glm::vec3 p = camera.project(point);
+        EXPECT_NEAR(p.x, x, 2e-3 * (1.0f + std::abs(x))) << "point " << i;
+        EXPECT_NEAR(p.y, y, 2e-3 * (1.0f + std::abs(y))) << "point " << i;
+        EXPECT_NEAR(p.z, glm::dot(glm::dvec3(point) - eye, forward), 1e-4 * t) << "point " << i;
+    }
+    EXPECT_LT(camera.project(camera.eye() - (camera.target() - camera.eye())).z, 0.0f) << "a point behind the eye";
+}

@@ -96,4 +96,18 @@ Ray Camera::ray(float x, float y) const
     return ray;
 }
 
+glm::vec3 Camera::project(const glm::vec3& point) const
+{
+    // `ray` points along forward + sx right + sy down, whose three parts are orthogonal, so
+    // the point's offset from the eye splits into them by dot products. In double, so that
+    // points far off the image's centre keep their precision.
+    const glm::dvec3 d = glm::dvec3(point) - glm::dvec3(m_eye);
+    const glm::dvec3 forward(m_forward), right(m_right), down(m_down);
+    const double z = glm::dot(d, forward);
+    const double sx = glm::dot(d, right) / (z * glm::dot(right, right));
+    const double sy = glm::dot(d, down) / (z * glm::dot(down, down));
+    return glm::vec3(static_cast<float>((sx + 1.0) * 0.5 * m_width), static_cast<float>((sy + 1.0) * 0.5 * m_height),
+                     static_cast<float>(z));
+}
+
 } // namespace cglib

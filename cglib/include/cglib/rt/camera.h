@@ -51,6 +51,12 @@ public:
     /// centre of pixel (i, j). Its origin is the eye, its direction has unit length.
     Ray ray(float x, float y) const;
 
+    /// The inverse of `ray`: the image point (x, y) in pixel units whose ray passes through
+    /// `point`, and in z the point's depth along the viewing direction (the distance from
+    /// the eye's plane). A point with z <= 0 lies beside or behind the eye; its x and y are
+    /// then meaningless.
+    glm::vec3 project(const glm::vec3& point) const;
+
     const glm::vec3& eye() const { return m_eye; }
     const glm::vec3& target() const { return m_target; }
     const glm::vec3& up() const { return m_up; }
