@@ -7,6 +7,8 @@ add_library(cglib STATIC
   src/bitmap_font.cpp
   src/bvh.cpp
   src/bvh_statistics.cpp
+  src/bvh_topology.cpp
+  src/bvh_trace.cpp
   src/camera.cpp
   src/colormap.cpp
   src/complex_image.cpp

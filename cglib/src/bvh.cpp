@@ -4,6 +4,7 @@
 #include "finite.h"
 
 #include <cglib/rt/bvh.h>
+#include <cglib/rt/bvh_trace.h>
 #include <cglib/rt/triangle_intersection.h>
 
 #include <climits>
@@ -153,5 +154,8 @@ bool BVH::intersect_leaf(const Node& leaf, const Ray& ray, Intersection* isect) 
             *isect = {hit.t, triangle_indices[static_cast<std::size_t>(i)], hit.u, hit.v};
         }
     }
+    // The ray inspector records the sheet's traversal here and in AABB::intersect.
+    if (cglib::TraversalRecorder* recorder = cglib::active_traversal_recorder(); CGLIB_UNLIKELY(recorder))
+        cglib::detail::record_leaf_test(*recorder, leaf, found, *isect);
     return found;
 }

@@ -1,5 +1,6 @@
 // The framework's BVH queries (see bvh_traversal.h): the iterative nearest-hit traversal
 // with an explicit stack and the any-hit query for shadow rays.
+#include <cglib/rt/bvh_trace.h>
 #include <cglib/rt/bvh_traversal.h>
 #include <cglib/rt/triangle_intersection.h>
 
@@ -29,10 +30,11 @@ struct StackEntry {
 // `test_leaf(leaf, t_max)` tests a leaf against [ray.tmin, t_max] and returns whether it
 // hit and the new nearest distance (by value, so that t_best stays in a register).
 // `Counting` is a template parameter so that the queries without counters carry no
-// counting code in their innermost loop.
-template <bool Counting, class LeafTest>
+// counting code in their innermost loop; `Recording` likewise for the ray inspector's
+// recorder, which is told every box test (its leaf tests are told by `test_leaf`).
+template <bool Counting, bool Recording, class LeafTest>
 bool traverse(const BVH& bvh, const Ray& ray, const LeafTest& test_leaf, TraversalCounters* counters, ChildOrder order,
-              bool any_hit)
+              bool any_hit, TraversalRecorder* recorder = nullptr)
 {
     const std::vector<Node>& nodes = bvh.nodes;
     if (nodes.empty() || !is_valid_query(ray))
@@ -42,7 +44,10 @@ bool traverse(const BVH& bvh, const Ray& ray, const LeafTest& test_leaf, Travers
     float t_entry = 0.0f;
     if (Counting)
         ++counters->box_tests;
-    if (!nodes[0].aabb.intersect(slabs, ray.tmin, t_best, &t_entry))
+    const bool hit_root = nodes[0].aabb.intersect(slabs, ray.tmin, t_best, &t_entry);
+    if (Recording)
+        recorder->box_test(nodes[0].aabb, ray.tmin, t_best, hit_root, t_entry);
+    if (!hit_root)
         return false;
 
     StackEntry stack[BVH::max_depth];
@@ -71,6 +76,10 @@ bool traverse(const BVH& bvh, const Ray& ray, const LeafTest& test_leaf, Travers
                 nodes[static_cast<size_t>(node.right)].aabb.intersect(slabs, ray.tmin, t_best, &t_right);
             if (Counting)
                 counters->box_tests += 2;
+            if (Recording) {
+                recorder->box_test(nodes[static_cast<size_t>(node.left)].aabb, ray.tmin, t_best, hit_left, t_left);
+                recorder->box_test(nodes[static_cast<size_t>(node.right)].aabb, ray.tmin, t_best, hit_right, t_right);
+            }
             // Branches, not selects, choose the next node: the processor then predicts the
             // choice and starts loading that node while the box tests are still being
             // decided. Written with `a ? b : c`, which the compiler turned into conditional
@@ -130,7 +139,7 @@ struct MollerTrumboreTest {
 
 template <class TriangleTest>
 bool nearest_hit(const BVH& bvh, const Ray& ray, const TriangleTest& test, Intersection* nearest,
-                 TraversalCounters* counters, ChildOrder order)
+                 TraversalCounters* counters, ChildOrder order, TraversalRecorder* recorder = nullptr)
 {
     const std::vector<LeafTriangle>& triangles = bvh.leaf_triangles();
     // The leaf loop records the position in triangle_indices; it is mapped to the soup's
@@ -148,8 +157,18 @@ bool nearest_hit(const BVH& bvh, const Ray& ray, const TriangleTest& test, Inter
         }
         return LeafResult{hit_any, t_max};
     };
-    const bool found = counters ? traverse<true>(bvh, ray, test_leaf, counters, order, false)
-                                : traverse<false>(bvh, ray, test_leaf, nullptr, order, false);
+    // The recorder is told each leaf's result with the triangle as the soup numbers it.
+    const auto recorded_leaf = [&](const Node& leaf, float t_max) {
+        const LeafResult result = test_leaf(leaf, t_max);
+        Intersection best = *nearest;
+        if (best.triangle >= 0)
+            best.triangle = bvh.triangle_indices[static_cast<size_t>(best.triangle)];
+        recorder->leaf_test(leaf, result.hit, best);
+        return result;
+    };
+    const bool found = recorder   ? traverse<false, true>(bvh, ray, recorded_leaf, nullptr, order, false, recorder)
+                       : counters ? traverse<true, false>(bvh, ray, test_leaf, counters, order, false)
+                                  : traverse<false, false>(bvh, ray, test_leaf, nullptr, order, false);
     if (found)
         nearest->triangle = bvh.triangle_indices[static_cast<size_t>(nearest->triangle)];
     return found;
@@ -168,7 +187,7 @@ bool any_hit(const BVH& bvh, const Ray& ray, const TriangleTest& test)
         }
         return LeafResult{false, t_max};
     };
-    return traverse<false>(bvh, ray, test_leaf, nullptr, ChildOrder::NearerFirst, true);
+    return traverse<false, false>(bvh, ray, test_leaf, nullptr, ChildOrder::NearerFirst, true);
 }
 
 } // namespace
@@ -186,6 +205,19 @@ bool intersect_nearest(const BVH& bvh, const Ray& ray, Intersection* isect, Trav
         bvh.intersector() == TriangleIntersector::Watertight
             ? nearest_hit(bvh, ray, WatertightTest{WatertightRay(ray), ray.tmin}, &nearest, counters, order)
             : nearest_hit(bvh, ray, MollerTrumboreTest{ray}, &nearest, counters, order);
+    if (found)
+        *isect = nearest;
+    return found;
+}
+
+bool intersect_nearest(const BVH& bvh, const Ray& ray, Intersection* isect, TraversalRecorder& recorder,
+                       ChildOrder order)
+{
+    Intersection nearest;
+    const bool found = bvh.intersector() == TriangleIntersector::Watertight
+                           ? nearest_hit(bvh, ray, WatertightTest{WatertightRay(ray), ray.tmin}, &nearest, nullptr,
+                                         order, &recorder)
+                           : nearest_hit(bvh, ray, MollerTrumboreTest{ray}, &nearest, nullptr, order, &recorder);
     if (found)
         *isect = nearest;
     return found;

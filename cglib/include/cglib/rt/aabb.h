@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cglib/rt/ray.h>
+#include <cglib/rt/traversal_hook.h>
 
 #include <glm/common.hpp>
 #include <glm/vec3.hpp>
@@ -130,10 +131,15 @@ struct AABB {
         return t_near <= t_far;
     }
 
-    /// The slab test for a single ray (see the overload with `RaySlabs`).
+    /// The slab test for a single ray (see the overload with `RaySlabs`). This is the call
+    /// the sheet's traversal makes; the framework's ray inspector records it (see
+    /// traversal_hook.h): without a recorder, that costs a thread-local load and a branch.
     bool intersect(const Ray& ray, float tmin, float tmax, float* t_entry) const
     {
-        return intersect(RaySlabs(ray), tmin, tmax, t_entry);
+        const bool hit = intersect(RaySlabs(ray), tmin, tmax, t_entry);
+        if (cglib::TraversalRecorder* recorder = cglib::active_traversal_recorder(); CGLIB_UNLIKELY(recorder))
+            cglib::detail::record_box_test(*recorder, *this, tmin, tmax, hit, *t_entry);
+        return hit;
     }
 
     /// The relative margin by which `intersect` rounds the entry distance down.

@@ -9,6 +9,8 @@
 
 namespace cglib {
 
+class TraversalRecorder;
+
 /// What one traversal did.
 struct TraversalCounters {
     int nodes_visited = 0;  ///< nodes taken from the stack
@@ -30,6 +32,10 @@ bool intersect_nearest(const BVH& bvh, const Ray& ray, Intersection* isect);
 /// `intersect_nearest` with a chosen child order, counting its work into `*counters`
 /// (added to what is there).
 bool intersect_nearest(const BVH& bvh, const Ray& ray, Intersection* isect, TraversalCounters* counters,
+                       ChildOrder order = ChildOrder::NearerFirst);
+/// `intersect_nearest` that tells `recorder` (the ray inspector's, bvh_trace.h) every box
+/// test and leaf test it makes, in order; the same nodes are visited as without it.
+bool intersect_nearest(const BVH& bvh, const Ray& ray, Intersection* isect, TraversalRecorder& recorder,
                        ChildOrder order = ChildOrder::NearerFirst);
 /// True if anything is hit in [ray.tmin, ray.tmax] (any hit, for shadow rays).
 bool intersect_any(const BVH& bvh, const Ray& ray);
