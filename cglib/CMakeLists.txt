@@ -6,6 +6,7 @@ add_library(cglib STATIC
   src/atomic_file.cpp
   src/bitmap_font.cpp
   src/bvh.cpp
+  src/bvh_overlay.cpp
   src/bvh_statistics.cpp
   src/bvh_topology.cpp
   src/bvh_trace.cpp
