@@ -45,7 +45,7 @@ struct CommandLine {
     jobs::GaussOptions gauss_options;
     jobs::BvhOptions bvh_options;
     jobs::FourierOptions fourier_options;
-    std::vector<int> resolution; // width, height
+    std::vector<int> resolution, inspect; // width, height; x, y
     std::vector<float> camera;   // eye, target, field of view
     std::string mode, viewer_scene, viewer_image, screenshot;
     long frames = 0;
@@ -92,6 +92,7 @@ void define_options(CLI::App& app, CommandLine& c)
     app.add_option("--camera", c.camera, "eye, target and vertical field of view in degrees, +y up (default: the scene's camera, else one that frames the scene)")->delimiter(',')->expected(7)->type_name("EX,EY,EZ,TX,TY,TZ,FOV")->group(g2);
     app.add_option("--mode", c.mode, "with --bvh, render one mode: shaded, normals, intersection_time or aabb_intersection_count (default: all four)")->check(CLI::IsMember({"shaded", "normals", "intersection_time", "aabb_intersection_count"}).description(""))->type_name("NAME")->group(g2);
     app.add_option("--exposure", c.bvh_options.exposure, "heatmap exposure, > 0 (default: 1)")->type_name("X")->group(g2);
+    app.add_option("--inspect", c.inspect, "trace the ray of pixel X,Y step by step: with --bvh write inspect_X_Y.png and .txt (over --mode, default shaded); in the viewer open the inspector on it")->delimiter(',')->expected(2)->type_name("X,Y")->group(g2);
     app.add_option("--spectrum", c.fourier_options.spectrum_file, "the spectrum, R real and G imaginary part (default: assets/mystery.pfm)")->type_name("FILE")->group(g3);
     add_choice(app, "--method", c.fourier_options.method, {{"dft", jobs::FourierMethod::DFT}, {"fft", jobs::FourierMethod::FFT}}, jobs::framework_methods ? "dft (the exercise's DiscreteFourier2D::transform, default) or fft (the framework's)" : "dft (the exercise's DiscreteFourier2D::transform)")->type_name("M")->group(g3);
     app.add_option("--decades", c.fourier_options.amplitude_decades, "amplitude picture: decades from white to black (default 5)")->type_name("D")->group(g3);
@@ -129,12 +130,13 @@ void finish(CommandLine& c)
               : (note("--image NAME", "--viewer-image NAME"), c.viewer_image = c.old_image);
     if (batch && (!c.screenshot.empty() || !c.old_input.empty() || c.frames || !c.viewer_scene.empty() || !c.viewer_image.empty()))
         throw UsageError("--viewer-scene, --viewer-image, --screenshot, --input and --frames are for the viewer, which runs without a job");
-    if (!c.mode.empty() && !c.bvh)
-        throw UsageError("--mode is for --bvh");
+    if ((!c.mode.empty() && !c.bvh) || (batch && !c.bvh && !c.inspect.empty()))
+        throw UsageError(!c.mode.empty() && !c.bvh ? "--mode is for --bvh" : "--inspect is for --bvh or the viewer");
     if (!c.resolution.empty()) {
         c.bvh_options.width = c.resolution[0];
         c.bvh_options.height = c.resolution[1];
     }
+    c.bvh_options.inspect = c.inspect.empty() ? std::nullopt : std::optional<glm::ivec2>(glm::ivec2(c.inspect[0], c.inspect[1]));
     const std::vector<float>& v = c.camera;
     if (!v.empty())
         c.bvh_options.camera = cglib::CameraView{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, {0.0f, 1.0f, 0.0f}, v[6]};

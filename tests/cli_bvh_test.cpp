@@ -138,6 +138,8 @@ TEST(CliBvh, UsageErrorsExitTwoAndWriteNothing)
         {"--leaf-size 0 --builder sah", "--leaf-size"},
         {"--leaf-size 4", "--leaf-size"},
         {"--exposure 0", "--exposure"},
+        {"--inspect 5", "--inspect"},
+        {"--inspect a,b", "--inspect"},
     };
     for (const auto& [arguments, flag] : cases) {
         const auto result = cglib_test::run_cg(std::string("--bvh --scene-file ") + small_room + " " + arguments + in(dir));
@@ -152,6 +154,44 @@ TEST(CliBvh, HelpListsTheBvhOptions)
     const auto result = cglib_test::run_cg("--help");
     ASSERT_EQ(result.exit_code, 0);
     for (const char* flag : {"--bvh", "--scene-file", "--builder", "--leaf-size", "--intersector", "--resolution", "--camera",
-                             "--mode", "--exposure", "--threads"})
+                             "--mode", "--exposure", "--threads", "--inspect"})
         EXPECT_NE(result.output.find(flag), std::string::npos) << flag;
+}
+
+TEST(CliBvh, InspectWritesThePictureAndTheStepsOnly)
+{
+    const auto dir = cglib_test::scratch_dir();
+    const auto result =
+        cglib_test::run_cg("--bvh --scene-file " + small_room + " --resolution 64x48 --inspect 30,20" + in(dir));
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    EXPECT_EQ(cglib_test::files_in(dir), (std::vector<std::string>{"inspect_30_20.png", "inspect_30_20.txt"}));
+    const Image image = Image::load((dir / "inspect_30_20.png").string());
+    EXPECT_EQ(image.width(), 64);
+    EXPECT_EQ(image.height(), 48);
+    std::ifstream file(dir / "inspect_30_20.txt");
+    const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    for (const char* expected : {"pixel (30, 20) of the 64x48 Shaded render", "recursive traversal", "hit: triangle",
+                                 "AABB Intersection Count:", "steps:", "    1  enter node 0 (depth 0)", "leaf "})
+        EXPECT_NE(text.find(expected), std::string::npos) << "no '" << expected << "' in\n" << text;
+    EXPECT_NE(result.output.find("inspected pixel (30, 20)"), std::string::npos) << result.output;
+}
+
+TEST(CliBvh, InspectOutsideThePictureExitsOneAndWritesNothing)
+{
+    const auto dir = cglib_test::scratch_dir();
+    const auto result =
+        cglib_test::run_cg("--bvh --scene-file " + small_room + " --resolution 64x48 --inspect 64,10" + in(dir));
+    EXPECT_EQ(result.exit_code, 1) << result.output;
+    EXPECT_NE(result.output.find("--inspect: pixel (64, 10) is outside the 64x48 picture"), std::string::npos)
+        << result.output;
+    EXPECT_TRUE(cglib_test::files_in(dir).empty());
+}
+
+TEST(CliBvh, InspectWithoutTheBvhJobIsAUsageError)
+{
+    const auto dir = cglib_test::scratch_dir();
+    const auto result = cglib_test::run_cg("--gauss --inspect 1,2" + in(dir));
+    EXPECT_EQ(result.exit_code, 2) << result.output;
+    EXPECT_NE(result.output.find("--inspect is for --bvh or the viewer"), std::string::npos) << result.output;
+    EXPECT_TRUE(cglib_test::files_in(dir).empty());
 }

@@ -6,6 +6,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -28,8 +29,18 @@ void write_outputs(const std::string& folder_name, const std::vector<Output>& ou
         fs::create_directories(staging, error);
         if (error)
             throw std::runtime_error(folder.string() + ": cannot write into the output folder: " + error.message());
-        for (const Output& output : outputs)
-            output.image.save((staging / output.file_name).string());
+        for (const Output& output : outputs) {
+            const fs::path path = staging / output.file_name;
+            if (!output.text) {
+                output.image.save(path.string());
+                continue;
+            }
+            std::ofstream file(path, std::ios::binary);
+            file << *output.text;
+            file.close();
+            if (!file)
+                throw std::runtime_error((folder / output.file_name).string() + ": cannot write the text file");
+        }
         for (const Output& output : outputs)
             if (fs::is_directory(folder / output.file_name, ignored))
                 throw std::runtime_error((folder / output.file_name).string() +

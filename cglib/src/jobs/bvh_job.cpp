@@ -2,6 +2,7 @@
 #include <cglib/jobs/bvh_job.h>
 
 #include <cglib/core/asset_paths.h>
+#include <cglib/jobs/inspect_job.h>
 #include <cglib/rt/bvh_statistics.h>
 #if CGLIB_INSTRUCTOR_EDITION
 #include <cglib/rt/bvh_sah_builder.h>
@@ -154,6 +155,9 @@ void check_bvh_options(const BvhOptions& options)
     check_exposure(options.exposure);
     if (options.threads < 0)
         throw std::invalid_argument("the thread count must not be negative");
+    if (options.inspect && (options.inspect->x < 0 || options.inspect->y < 0))
+        throw std::invalid_argument(format("the pixel to inspect must not be negative, got %d,%d", options.inspect->x,
+                                           options.inspect->y));
 }
 
 std::string bvh_scene_file(const BvhOptions& options)
@@ -239,6 +243,8 @@ std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode>
                        config.max_triangles_in_leaf, intersector_name(config.intersector),
                        traversal_name(config.traversal), seconds_since(start)));
     report_statistics(bvh_statistics(*bvh), report);
+    if (options.inspect)
+        return run_inspection(*bvh, options, camera, only_mode.value_or(RenderMode::Shaded), path, report);
 
     std::vector<Output> outputs;
     for (RenderMode mode : all_render_modes) {

@@ -11,7 +11,9 @@
 #include <cglib/core/image.h>
 #include <cglib/core/progress.h>
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #ifndef CGLIB_INSTRUCTOR_EDITION
@@ -25,10 +27,23 @@ namespace cglib::jobs {
 /// three answer tasks 2a, 2b and 3 in another form.
 constexpr bool framework_methods = CGLIB_INSTRUCTOR_EDITION != 0;
 
-/// An image a batch job made, to be written as `file_name` into the output folder.
+/// An image a batch job made, to be written as `file_name` into the output folder; or, if
+/// `text` is set, a text file (then `image` is not used).
 struct Output {
     std::string file_name;
     Image image;
+    std::optional<std::string> text;
+
+    Output() = default;
+    Output(std::string name, Image picture) : file_name(std::move(name)), image(std::move(picture)) {}
+    /// A text file `name` holding `contents`.
+    static Output text_file(std::string name, std::string contents)
+    {
+        Output output;
+        output.file_name = std::move(name);
+        output.text = std::move(contents);
+        return output;
+    }
 };
 
 /// Where a batch job reports. The job layer never prints; `cg` shows these lines on stdout

@@ -10,6 +10,8 @@
 #include <cglib/rt/renderer.h>
 #include <cglib/rt/scene_file.h>
 
+#include <glm/vec2.hpp>
+
 #include <memory>
 #include <optional>
 #include <string>
@@ -89,6 +91,9 @@ struct BvhOptions {
     std::optional<CameraView> camera;
     float exposure = 1.0f; ///< heatmap exposure, > 0
     int threads = 0;       ///< render threads; 0: all
+    /// A pixel (x to the right, y down) whose ray the inspector traces (jobs/inspect_job.h):
+    /// `cg --bvh` then writes only the inspection; the viewer opens with it shown.
+    std::optional<glm::ivec2> inspect;
 };
 
 /// Throws `std::invalid_argument` naming the setting for a configuration, resolution,
@@ -112,7 +117,8 @@ void soup_bounds(const TriangleSoup& soup, glm::vec3* lo, glm::vec3* hi);
 CameraView choose_camera(const std::optional<CameraView>& given, const SceneFile& scene, int width, int height);
 
 /// `cg --bvh`: loads the scene, builds its BVH (reporting its statistics) and renders every
-/// mode, or only `only_mode`, into `bvh_<mode>.png`.
+/// mode, or only `only_mode`, into `bvh_<mode>.png`; with `options.inspect`, only the
+/// inspection of that pixel over `only_mode` (default Shaded), as `run_inspection` makes it.
 std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode> only_mode, Report& report);
 
 } // namespace cglib::jobs
