@@ -165,7 +165,7 @@ TEST(BvhTrace, StepsOfHandMadeTreeFollowTheNearerChildAndSkipBehindTheHit)
     EXPECT_EQ(trace.aabb_count.entered, 3);
     EXPECT_EQ(trace.aabb_count.passed, 2);
     EXPECT_EQ(trace.aabb_count.untested, 2);
-    EXPECT_EQ(cglib::active_traversal_recorder(), nullptr) << "the recorder is removed after the trace";
+    EXPECT_FALSE(cglib::traversal_recording_active()) << "the recorder is removed after the trace";
 }
 
 TEST(BvhTrace, IterativeTraversalTestsTheRootAndOtherwiseTakesTheSameSteps)
@@ -265,7 +265,7 @@ TEST(BvhTrace, OneLeafTreeAndUnimplementedTraversalAreTracedWithoutCrashing)
     });
     EXPECT_EQ(thrown.error, "task 2b: BVH::intersect_recursive is not implemented yet");
     EXPECT_TRUE(thrown.steps.empty());
-    EXPECT_EQ(cglib::active_traversal_recorder(), nullptr) << "the recorder is removed after a throw too";
+    EXPECT_FALSE(cglib::traversal_recording_active()) << "the recorder is removed after a throw too";
     const std::vector<std::string> lines = cglib::describe_trace(thrown);
     EXPECT_NE(lines.front().find("not implemented"), std::string::npos) << lines.front();
 }

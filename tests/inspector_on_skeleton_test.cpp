@@ -68,7 +68,7 @@ TEST(InspectorOnSkeleton, TraceOfTheUnimplementedTraversalSaysTask2bIsMissing)
     const cglib::BvhTrace trace = cglib::jobs::trace_query(bvh, topology, cglib::jobs::BvhConfig{}, towards_the_soup());
     EXPECT_EQ(trace.error, "task 2b: BVH::intersect_recursive is not implemented yet");
     EXPECT_EQ(cglib::describe_trace(trace).front(), "the traversal threw: " + trace.error);
-    EXPECT_EQ(cglib::active_traversal_recorder(), nullptr);
+    EXPECT_FALSE(cglib::traversal_recording_active());
 }
 
 TEST(InspectorOnSkeleton, OneLeafTreeIsTracedByTheGivenLeafCode)
@@ -95,5 +95,5 @@ TEST(InspectorOnSkeleton, FrameCountsRethrowWhatIsMissing)
     } catch (const cglib::NotImplemented& error) {
         EXPECT_EQ(error.task(), "2b");
     }
-    EXPECT_EQ(cglib::active_traversal_recorder(), nullptr);
+    EXPECT_FALSE(cglib::traversal_recording_active());
 }

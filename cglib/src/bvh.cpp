@@ -155,7 +155,7 @@ bool BVH::intersect_leaf(const Node& leaf, const Ray& ray, Intersection* isect) 
         }
     }
     // The ray inspector records the sheet's traversal here and in AABB::intersect.
-    if (cglib::TraversalRecorder* recorder = cglib::active_traversal_recorder(); CGLIB_UNLIKELY(recorder))
-        cglib::detail::record_leaf_test(*recorder, leaf, found, *isect);
+    if (cglib::detail::TraversalRecord* record = cglib::detail::thread_record; CGLIB_UNLIKELY(record))
+        cglib::detail::record_leaf_test(*record, leaf, found, *isect);
     return found;
 }

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <cstring>
 #include <cstddef>
 #include <algorithm>
 #include <cstdint>
 #include <exception>
+#include <type_traits>
 #include <utility>
 
 namespace cglib {
@@ -49,8 +51,12 @@ void NodeCounts::add(const NodeCounts& other)
     rays += other.rays;
 }
 
-TraversalRecorder::TraversalRecorder(const BVH& bvh, Mode mode) : m_bvh(bvh), m_mode(mode)
+TraversalRecorder::TraversalRecorder(const BVH& bvh, Mode mode, std::size_t capacity)
+    : m_bvh(bvh), m_mode(mode), m_words(new std::uint64_t[detail::entry_words * std::max<std::size_t>(capacity, 1)])
 {
+    // The words are left uninitialised: a trace touches only the few pages it writes.
+    m_record.words = m_words.get();
+    m_record.capacity = std::max<std::size_t>(capacity, 1);
     if (mode == Mode::NodeCounts) {
         m_counts.box_tests.assign(bvh.nodes.size(), 0);
         m_counts.triangle_tests.assign(bvh.nodes.size(), 0);
@@ -60,77 +66,129 @@ TraversalRecorder::TraversalRecorder(const BVH& bvh, Mode mode) : m_bvh(bvh), m_
 // The index of the node at `address` (a node, or its box: the box is the node's first
 // member), or -1 if the address lies outside `nodes`. By integer arithmetic, as pointers
 // into different objects must not be subtracted.
-int TraversalRecorder::node_of(const void* address) const
+int TraversalRecorder::node_of(std::uint64_t address) const
 {
     static_assert(offsetof(BVH::Node, aabb) == 0, "a node's box is its first member");
-    const auto a = reinterpret_cast<std::uintptr_t>(address);
-    const auto begin = reinterpret_cast<std::uintptr_t>(m_bvh.nodes.data());
-    const std::uintptr_t bytes = m_bvh.nodes.size() * sizeof(BVH::Node);
-    if (a < begin || a - begin >= bytes || (a - begin) % sizeof(BVH::Node) != 0)
+    const auto begin = static_cast<std::uint64_t>(reinterpret_cast<std::uintptr_t>(m_bvh.nodes.data()));
+    const std::uint64_t bytes = m_bvh.nodes.size() * sizeof(BVH::Node);
+    if (address < begin || address - begin >= bytes || (address - begin) % sizeof(BVH::Node) != 0)
         return -1;
-    return static_cast<int>((a - begin) / sizeof(BVH::Node));
+    return static_cast<int>((address - begin) / sizeof(BVH::Node));
 }
 
 void TraversalRecorder::box_test(const AABB& box, float tmin, float tmax, bool hit, float t_entry)
 {
-    const int node = node_of(&box);
-    if (m_mode == Mode::NodeCounts) {
-        ++m_counts.total_box_tests;
-        if (node >= 0)
-            ++m_counts.box_tests[static_cast<std::size_t>(node)];
-        return;
-    }
-    TraceEvent event;
-    event.kind = TraceEvent::Kind::BoxTest;
-    event.node = node;
-    event.box = box;
-    event.tmin = tmin;
-    event.tmax = tmax;
-    event.hit = hit;
-    event.t_entry = t_entry;
-    m_events.push_back(event);
+    detail::record_box_test(m_record, &box, tmin, tmax, hit, t_entry);
 }
 
 void TraversalRecorder::leaf_test(const BVH::Node& leaf, bool found, const Intersection& best)
 {
-    int node = node_of(&leaf);
-    if (m_mode == Mode::NodeCounts) {
-        const auto tests = static_cast<std::uint64_t>(leaf.num_triangles > 0 ? leaf.num_triangles : 0);
-        m_counts.total_triangle_tests += tests;
-        if (node >= 0)
-            m_counts.triangle_tests[static_cast<std::size_t>(node)] += tests;
-        return;
-    }
-    TraceEvent event;
-    event.kind = TraceEvent::Kind::LeafTest;
-    event.node = node;
-    event.hit = found;
-    event.triangle_idx = leaf.triangle_idx;
-    event.num_triangles = leaf.num_triangles;
-    event.best = best;
-    m_events.push_back(event);
+    detail::record_leaf_test(m_record, leaf, found, best);
 }
 
-RecorderScope::RecorderScope(TraversalRecorder& recorder) : m_previous(detail::thread_recorder)
+namespace {
+
+float bits_float(std::uint64_t bits)
 {
-    detail::thread_recorder = &recorder;
+    const auto b = static_cast<std::uint32_t>(bits);
+    float value = 0.0f;
+    std::memcpy(&value, &b, sizeof value);
+    return value;
+}
+
+} // namespace
+
+// An entry: [0] the address of the box or the leaf; a box test: [1] tmin | tmax << 32,
+// [2] t_entry | (hit | kind << 1) << 32, [3..5] the box's bytes; a
+// leaf test: [1] triangle_idx | num_triangles << 32, [2] (found | kind << 1) << 32,
+// [3] best t | best triangle << 32.
+TraceEvent TraversalRecorder::decode(const std::uint64_t* entry) const
+{
+    TraceEvent event;
+    const std::uint64_t flags = entry[2] >> 32;
+    event.node = node_of(entry[0]);
+    event.hit = (flags & 1) != 0;
+    if ((flags >> 1) == detail::leaf_entry) {
+        event.kind = TraceEvent::Kind::LeafTest;
+        event.triangle_idx = static_cast<int>(static_cast<std::uint32_t>(entry[1]));
+        event.num_triangles = static_cast<int>(static_cast<std::uint32_t>(entry[1] >> 32));
+        event.best.t = bits_float(entry[3]);
+        event.best.triangle = static_cast<int>(static_cast<std::uint32_t>(entry[3] >> 32));
+        return event;
+    }
+    event.kind = TraceEvent::Kind::BoxTest;
+    event.tmin = bits_float(entry[1]);
+    event.tmax = bits_float(entry[1] >> 32);
+    event.t_entry = bits_float(entry[2]);
+    // The box as tested, to match a copy (whose address is none of the nodes'): its bytes.
+    static_assert(sizeof(AABB) == 3 * sizeof(std::uint64_t) && std::is_trivially_copyable_v<AABB>,
+                  "the hook copies a box as 24 bytes");
+    std::memcpy(static_cast<void*>(&event.box), entry + 3, sizeof(AABB));
+    return event;
+}
+
+std::vector<TraceEvent> TraversalRecorder::events() const
+{
+    const std::uint64_t kept = std::min(m_record.count, m_record.capacity);
+    std::vector<TraceEvent> events;
+    events.reserve(static_cast<std::size_t>(kept));
+    for (std::uint64_t i = 0; i < kept; ++i)
+        events.push_back(decode(m_record.words + detail::entry_words * i));
+    return events;
+}
+
+std::uint64_t TraversalRecorder::dropped() const
+{
+    return m_record.count > m_record.capacity ? m_record.count - m_record.capacity : 0;
+}
+
+void TraversalRecorder::finish_ray()
+{
+    if (m_mode != Mode::NodeCounts)
+        return;
+    ++m_counts.rays;
+    const std::uint64_t kept = std::min(m_record.count, m_record.capacity);
+    for (std::uint64_t i = 0; i < kept; ++i) {
+        const std::uint64_t* entry = m_record.words + detail::entry_words * i;
+        const int node = node_of(entry[0]);
+        if (((entry[2] >> 33) & 1) == detail::leaf_entry) {
+            const auto tests = static_cast<std::uint64_t>(entry[1] >> 32);
+            m_counts.total_triangle_tests += tests;
+            if (node >= 0)
+                m_counts.triangle_tests[static_cast<std::size_t>(node)] += tests;
+        } else {
+            ++m_counts.total_box_tests;
+            if (node >= 0)
+                ++m_counts.box_tests[static_cast<std::size_t>(node)];
+        }
+    }
+    m_record.count = 0;
+}
+
+RecorderScope::RecorderScope(TraversalRecorder& recorder) : m_previous(detail::thread_record)
+{
+    detail::thread_record = &recorder.record();
 }
 
 RecorderScope::~RecorderScope()
 {
-    detail::thread_recorder = m_previous;
+    detail::thread_record = m_previous;
 }
 
 namespace detail {
 
-void record_box_test(TraversalRecorder& recorder, const AABB& box, float tmin, float tmax, bool hit, float t_entry)
+void record_leaf_test(TraversalRecord& record, const BVH::Node& leaf, bool found, const Intersection& best)
 {
-    recorder.box_test(box, tmin, tmax, hit, t_entry);
-}
-
-void record_leaf_test(TraversalRecorder& recorder, const BVH::Node& leaf, bool found, const Intersection& best)
-{
-    recorder.leaf_test(leaf, found, best);
+    const std::uint64_t n = record.count;
+    if (n < record.capacity) {
+        std::uint64_t* w = record.words + entry_words * n;
+        w[0] = reinterpret_cast<std::uintptr_t>(&leaf);
+        w[1] = static_cast<std::uint32_t>(leaf.triangle_idx) |
+               std::uint64_t(static_cast<std::uint32_t>(std::max(leaf.num_triangles, 0))) << 32;
+        w[2] = (std::uint64_t(found) | leaf_entry << 1) << 32;
+        w[3] = float_bits(best.t) | std::uint64_t(static_cast<std::uint32_t>(best.triangle)) << 32;
+    }
+    record.count = n + 1;
 }
 
 } // namespace detail
@@ -505,8 +563,12 @@ BvhTrace trace_ray(const BVH& bvh, const BvhTopology& topology, const Ray& ray, 
         trace.error = error.what();
     }
     trace.events = recorder.events();
+    trace.dropped = recorder.dropped();
     infer_steps(bvh, topology, trace);
 
+    if (trace.dropped > 0)
+        trace.notes.push_back(format("the traversal made %llu tests more than the %zu recorded",
+                                     static_cast<unsigned long long>(trace.dropped), trace.events.size()));
     if (!trace.error.empty())
         return trace;
     if (trace.counts.box_tests == 0 && trace.counts.leaves > 0 && bvh.nodes.size() > 1)

@@ -103,14 +103,16 @@ NodeCounts frame_node_counts(const BVH& bvh, const BvhConfig& config, const Came
             for (int x = 0; x < camera.width(); x += stride) {
                 const Ray ray = pixel_ray(camera, {x, y});
                 Intersection isect;
-                recorder.next_ray();
+                bool traced = false;
 #if CGLIB_INSTRUCTOR_EDITION
                 if (iterative) {
                     intersect_nearest(bvh, ray, &isect, recorder);
-                    continue;
+                    traced = true;
                 }
 #endif
-                intersect_by_recursion(bvh, ray, &isect);
+                if (!traced)
+                    intersect_by_recursion(bvh, ray, &isect);
+                recorder.finish_ray();
             }
             if (progress)
                 progress->add(1);

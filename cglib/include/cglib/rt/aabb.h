@@ -133,12 +133,12 @@ struct AABB {
 
     /// The slab test for a single ray (see the overload with `RaySlabs`). This is the call
     /// the sheet's traversal makes; the framework's ray inspector records it (see
-    /// traversal_hook.h): without a recorder, that costs a thread-local load and a branch.
+    /// traversal_hook.h): without a record, that costs a thread-local load and a branch.
     bool intersect(const Ray& ray, float tmin, float tmax, float* t_entry) const
     {
         const bool hit = intersect(RaySlabs(ray), tmin, tmax, t_entry);
-        if (cglib::TraversalRecorder* recorder = cglib::active_traversal_recorder(); CGLIB_UNLIKELY(recorder))
-            cglib::detail::record_box_test(*recorder, *this, tmin, tmax, hit, *t_entry);
+        if (cglib::detail::TraversalRecord* record = cglib::detail::thread_record; CGLIB_UNLIKELY(record))
+            cglib::detail::record_box_test(*record, this, tmin, tmax, hit, *t_entry);
         return hit;
     }
 

@@ -17,9 +17,11 @@
 #include <cglib/rt/ray.h>
 #include <cglib/rt/traversal_hook.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -59,16 +61,20 @@ struct NodeCounts {
     void add(const NodeCounts& other);
 };
 
-/// Receives the box tests and leaf tests of traversals of one BVH, on one thread: as a list
-/// of events (one ray) or as per-node counts (many rays).
+/// Receives the box tests and leaf tests of traversals of one BVH, on one thread, in the
+/// order made: as a list of events (one ray) or as per-node counts (many rays). The hook
+/// (traversal_hook.h) and the iterative traversal's recording variant write to it.
 class TraversalRecorder
 {
 public:
     enum class Mode {
         Events,     ///< keep every event (`events()`)
-        NodeCounts, ///< only count per node (`counts()`)
+        NodeCounts, ///< count per node (`finish_ray()` after each ray, then `counts()`)
     };
-    TraversalRecorder(const BVH& bvh, Mode mode);
+    /// Room for `capacity` tests per ray; a traversal that makes more has the rest dropped
+    /// (`dropped()` says how many).
+    TraversalRecorder(const BVH& bvh, Mode mode, std::size_t capacity = std::size_t(1) << 18);
+    TraversalRecorder(TraversalRecorder&&) = default;
 
     /// A test of `box`, which the recorder finds in `bvh.nodes` by its address.
     void box_test(const AABB& box, float tmin, float tmax, bool hit, float t_entry);
@@ -76,23 +82,30 @@ public:
     /// left `best` as the nearest hit; `found` if it found a nearer one.
     void leaf_test(const BVH::Node& leaf, bool found, const Intersection& best);
 
-    const std::vector<TraceEvent>& events() const { return m_events; }
+    /// The events of the ray recorded (Events mode).
+    std::vector<TraceEvent> events() const;
+    /// Tests made beyond the capacity, which are not in `events()` or the counts.
+    std::uint64_t dropped() const;
+    /// Ends a ray: in NodeCounts mode adds its tests to `counts()` and makes room again.
+    void finish_ray();
     const NodeCounts& counts() const { return m_counts; }
-    /// Counts the start of another ray (NodeCounts mode).
-    void next_ray() { ++m_counts.rays; }
     const BVH& bvh() const { return m_bvh; }
+    /// What the hook writes to while this recorder is installed.
+    detail::TraversalRecord& record() { return m_record; }
 
 private:
-    int node_of(const void* address) const;
+    int node_of(std::uint64_t address) const;
+    TraceEvent decode(const std::uint64_t* entry) const;
 
     const BVH& m_bvh;
     Mode m_mode;
-    std::vector<TraceEvent> m_events;
+    std::unique_ptr<std::uint64_t[]> m_words;
+    detail::TraversalRecord m_record;
     NodeCounts m_counts;
 };
 
-/// Installs `recorder` as the calling thread's recorder (traversal_hook.h) for its scope,
-/// and restores the previous one after.
+/// Installs `recorder` as the calling thread's (the hook of traversal_hook.h writes to
+/// it) for its scope, and restores the previous one after.
 class RecorderScope
 {
 public:
@@ -102,12 +115,18 @@ public:
     RecorderScope& operator=(const RecorderScope&) = delete;
 
 private:
-    TraversalRecorder* m_previous;
+    detail::TraversalRecord* m_previous;
 };
 
+/// True while a recorder is installed on the calling thread.
+inline bool traversal_recording_active()
+{
+    return detail::thread_record != nullptr;
+}
+
 namespace detail {
-/// Reports a leaf test to `recorder` (the hook in `BVH::intersect_leaf`).
-void record_leaf_test(TraversalRecorder& recorder, const BVH::Node& leaf, bool found, const Intersection& best);
+/// Appends a leaf test to `record` (the hook in `BVH::intersect_leaf`).
+void record_leaf_test(TraversalRecord& record, const BVH::Node& leaf, bool found, const Intersection& best);
 } // namespace detail
 
 // ---- steps -------------------------------------------------------------------------------------
@@ -185,6 +204,8 @@ struct BvhTrace {
     /// What the query threw (e.g. "task 2b: BVH::intersect_recursive is not implemented
     /// yet"); the events before the throw are kept.
     std::string error;
+    /// Tests beyond the recorder's capacity, not in the events.
+    std::uint64_t dropped = 0;
     /// Notes on what the steps cannot show, e.g. that no box test was recorded.
     std::vector<std::string> notes;
 };

@@ -1,43 +1,78 @@
 /// \file
 /// The hook through which the framework records a traversal that is not its own: the
 /// sheet's `BVH::intersect_recursive` calls `AABB::intersect(const Ray&, ...)` and
-/// `BVH::intersect_leaf`, and both report to the calling thread's recorder when one is
-/// installed. The ray inspector (bvh_trace.h) installs one while it traces a single ray, so
-/// it sees every step of the students' code without any change to its interface. Without a
-/// recorder, each of the two calls costs one thread-local load and a branch more.
+/// `BVH::intersect_leaf`, and both append to the calling thread's record when one is
+/// installed. The ray inspector (bvh_trace.h) installs one while it traces a ray, so it
+/// sees every step of the students' code without any change to its interface.
+///
+/// The box test's part runs inline in the students' loop, so it is built to cost almost
+/// nothing there: without a record it is one thread-local load and a branch; with one it
+/// writes integers only (the floats' bits). A call, or stores of floats, would tell the
+/// compiler that the ray, the boxes and the nodes may have changed, and it would load and
+/// divide them again at every node (measured: 15 % more instructions in the sheet's
+/// recursion); integer stores cannot alias those floats, ints and pointers, so the
+/// compiled traversal keeps them in registers as it does without the hook.
 #pragma once
 
-struct AABB;
+#include <cstdint>
+#include <cstring>
 
-namespace cglib {
+namespace cglib::detail {
 
-class TraversalRecorder;
+/// Where a thread's box and leaf tests are written, `entry_words` 64-bit words each (see
+/// bvh_trace.cpp, which owns and decodes them).
+struct TraversalRecord {
+    std::uint64_t* words = nullptr; ///< room for `capacity` entries
+    std::uint64_t capacity = 0;     ///< entries
+    std::uint64_t count = 0;        ///< entries made; beyond `capacity` they were dropped
+};
 
-namespace detail {
-
-// The initial-exec model makes the load two instructions. The default model of
-// position-independent code (cglib is built with -fPIC) would call __tls_get_addr at every
-// box test. cglib is a static library linked into programs, whose thread-local block is
-// set up at start, which is what initial-exec needs (a shared library made from it and
-// loaded with dlopen might be refused, with "cannot allocate memory in static TLS block").
+// The local-exec model makes the test one load at a fixed offset from the thread pointer.
+// The default model of position-independent code (cglib is built with -fPIC) would call
+// __tls_get_addr at every box test, initial-exec costs a register and a load more. It
+// needs the variable in the program's own thread-local block: cglib and the exercise are
+// static libraries linked into programs, which is that case; a shared library made of
+// them would fail to link, saying so ("relocation R_X86_64_TPOFF32 ... cannot be used
+// when making a shared object").
 #if defined(__GNUC__)
-inline thread_local TraversalRecorder* thread_recorder __attribute__((tls_model("initial-exec"))) = nullptr;
+inline thread_local TraversalRecord* thread_record __attribute__((tls_model("local-exec"))) = nullptr;
 #define CGLIB_UNLIKELY(condition) __builtin_expect(static_cast<bool>(condition), 0)
 #else
-inline thread_local TraversalRecorder* thread_recorder = nullptr;
+inline thread_local TraversalRecord* thread_record = nullptr;
 #define CGLIB_UNLIKELY(condition) (condition)
 #endif
 
-/// Reports a box test to `recorder` (defined in bvh_trace.cpp, out of line: the hot path
-/// keeps only the test for null).
-void record_box_test(TraversalRecorder& recorder, const AABB& box, float tmin, float tmax, bool hit, float t_entry);
+/// The words of an entry, and its kinds (bit 1 of its third word's upper half).
+constexpr std::uint64_t entry_words = 6;
+constexpr std::uint64_t box_entry = 0, leaf_entry = 1;
 
-} // namespace detail
-
-/// The recorder of the calling thread, null unless the framework is tracing a ray on it.
-inline TraversalRecorder* active_traversal_recorder() noexcept
+inline std::uint64_t float_bits(float value)
 {
-    return detail::thread_recorder;
+    std::uint32_t bits = 0;
+    std::memcpy(&bits, &value, sizeof bits);
+    return bits;
 }
 
-} // namespace cglib
+/// Appends a box test to `record`: the box's address and its 24 bytes (a copy of a node's
+/// box is matched by them), the interval and the result. The box is read as bytes here,
+/// not as the floats the test loaded, so that the compiler need not keep those floats
+/// alive for this rarely taken branch.
+inline void record_box_test(TraversalRecord& record, const void* box, float tmin, float tmax, bool hit,
+                            float t_entry)
+{
+    const std::uint64_t n = record.count;
+    if (n < record.capacity) {
+        std::uint64_t* w = record.words + entry_words * n;
+        w[0] = reinterpret_cast<std::uintptr_t>(box);
+        w[1] = float_bits(tmin) | float_bits(tmax) << 32;
+        w[2] = float_bits(t_entry) | (std::uint64_t(hit) | box_entry << 1) << 32;
+        std::uint64_t bytes[3];
+        std::memcpy(bytes, box, sizeof bytes);
+        w[3] = bytes[0];
+        w[4] = bytes[1];
+        w[5] = bytes[2];
+    }
+    record.count = n + 1;
+}
+
+} // namespace cglib::detail
