@@ -65,6 +65,7 @@ if(CGLIB_BUILD_VIEWER)
   cglib_add_viewer_test(background_worker_test SOURCES background_worker_test.cpp)
   cglib_add_viewer_test(viewer_test SOURCES viewer_test.cpp)
   cglib_add_viewer_test(fourier_scene_test SOURCES fourier_scene_test.cpp)
+  cglib_add_viewer_test(bvh_inspector_test SOURCES bvh_inspector_test.cpp)
   find_program(CGLIB_XVFB_RUN xvfb-run)
   if(CGLIB_XVFB_RUN)
     # Under ASan, LeakSanitizer reports blocks that GLFW, Xlib and Mesa leave at exit (a bare

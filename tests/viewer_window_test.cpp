@@ -230,3 +230,44 @@ TEST(ViewerWindow, BadSceneFileExitsOneAndWritesNoScreenshot)
     EXPECT_NE(result.output.find("/nonexistent/hall.glb"), std::string::npos) << result.output;
     EXPECT_TRUE(cglib_test::files_in(dir).empty());
 }
+
+// The ray inspector: the viewer started on a pixel shows, at 100%, exactly the pixels of
+// the batch job's inspect_X_Y.png for the same settings (the trace's boxes, triangles and
+// hit drawn over the render), and those differ from the plain render.
+namespace {
+
+void expect_inspection_shows_batch(const std::string& mode, const std::string& arguments, const std::string& pixel)
+{
+    const fs::path dir = cglib_test::scratch_dir();
+    const std::string scene = "--scene-file " + quoted(fs::path(CGLIB_ASSETS_DIR) / "scenes" / "small_room.glb");
+    const std::string name = "inspect_" + pixel.substr(0, pixel.find(',')) + "_" + pixel.substr(pixel.find(',') + 1);
+    const cglib_test::CommandResult batch = cglib_test::run_cg("--bvh " + scene + " --mode " + mode + " " + arguments +
+                                                               " --inspect " + pixel + " --output-dir " + quoted(dir / "batch"));
+    ASSERT_EQ(batch.exit_code, 0) << batch.output;
+    EXPECT_EQ(cglib_test::files_in(dir / "batch"), (std::vector<std::string>{name + ".png", name + ".txt"}));
+    const cglib_test::CommandResult plain = cglib_test::run_cg("--bvh " + scene + " --mode " + mode + " " + arguments +
+                                                               " --output-dir " + quoted(dir / "plain"));
+    ASSERT_EQ(plain.exit_code, 0) << plain.output;
+    const cglib::Srgb8Image inspected = png_bytes(dir / "batch" / (name + ".png"));
+    const cglib::Srgb8Image render = png_bytes(dir / "plain" / ("bvh_" + mode + ".png"));
+    ASSERT_EQ(inspected.rgba.size(), render.rgba.size());
+    size_t drawn = 0;
+    for (size_t i = 0; i < inspected.rgba.size(); i += 4)
+        drawn += !rgb_equal(&inspected.rgba[i], &render.rgba[i]);
+    EXPECT_GT(drawn, 1000u) << "the inspection draws over the render";
+    expect_shows(dir, "--viewer-scene BVH " + scene + " --viewer-image " + mode + " " + arguments + " --inspect " + pixel,
+                 dir / "batch" / (name + ".png"));
+}
+
+} // namespace
+
+TEST(InspectorScreenshot, ShadedInspectionEqualsBatch)
+{
+    expect_inspection_shows_batch("shaded", "--resolution 400x300", "123,171");
+}
+
+TEST(InspectorScreenshot, IterativeTraversalOverHeatmapEqualsBatch)
+{
+    expect_inspection_shows_batch("aabb_intersection_count", "--resolution 360x250 --traversal iterative --builder sah",
+                                  "300,40");
+}

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
 #include <utility>
 
 namespace cglib {
@@ -30,6 +31,20 @@ void Overlay::clear()
                   glm::vec4(0.0f));
     }
     m_first_row = m_end_row = 0;
+}
+
+void Overlay::copy_from(const Overlay& other)
+{
+    if (other.width() != width() || other.height() != height())
+        throw std::invalid_argument("Overlay::copy_from: the layers differ in size");
+    clear();
+    const std::size_t w = static_cast<std::size_t>(width());
+    const auto from = other.m_layer.pixels().begin();
+    std::copy(from + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(other.m_first_row) * w),
+              from + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(other.m_end_row) * w),
+              m_layer.pixels().begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(other.m_first_row) * w));
+    m_first_row = other.m_first_row;
+    m_end_row = other.m_end_row;
 }
 
 void Overlay::paint(int x, int y, const glm::vec3& colour, float alpha)

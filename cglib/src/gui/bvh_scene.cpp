@@ -139,11 +139,13 @@ void BvhScene::update()
             m_shown_change.reset();
         }
         m_shown = m_live_shown;
+        m_shown_key = m_active_key;
         ++m_shown_version;
         m_live_dirty = false;
     }
     if (m_latest_version != m_taken_version) {
         m_shown = m_latest;
+        m_shown_key = m_latest_key;
         ++m_shown_version;
         m_shown_change.reset();
         m_taken_version = m_latest_version;
@@ -302,12 +304,31 @@ BvhScene::PassResult BvhScene::render_pass(const RenderKey& key, int pixel_block
     if (!statistics.completed)
         return PassResult::Stopped;
     m_latest = std::make_shared<const Image>(std::move(display));
+    m_latest_key = key;
     ++m_latest_version;
     m_latest_final = pixel_block == 1;
     m_live_dirty = false;
     m_last_render = statistics;
     m_context.wake();
     return PassResult::Done;
+}
+
+BvhScene::ShownRender BvhScene::shown_render() const
+{
+    std::lock_guard<std::mutex> lock(m_mutex);
+    ShownRender render;
+    render.bvh = m_bvh;
+    render.config = m_bvh_config;
+    render.shown = m_shown != nullptr;
+    render.current = render.shown && m_bvh && m_shown_key.bvh_generation == m_bvh_generation;
+    const RenderKey& key = render.shown ? m_shown_key : m_wanted;
+    if (render.shown || m_camera_set)
+        render.camera = key.camera;
+    render.width = key.width;
+    render.height = key.height;
+    render.mode = key.mode;
+    render.error = m_error;
+    return render;
 }
 
 SceneStatus BvhScene::status() const

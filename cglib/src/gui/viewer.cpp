@@ -17,6 +17,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -53,7 +54,7 @@ const std::vector<SceneKind>& scene_kinds()
          }},
         {"BVH", &BvhScene::image_ids,
          [](const ViewerOptions& o, const SceneContext& c) -> std::unique_ptr<Scene> {
-             return std::make_unique<BvhScene>(o.bvh, c);
+             return std::make_unique<BvhInspector>(o.bvh, c, o.play_inspection);
          }},
         {"Fourier", &FourierScene::image_ids,
          [](const ViewerOptions& o, const SceneContext& c) -> std::unique_ptr<Scene> {
@@ -359,6 +360,7 @@ private:
         PictureInput input;
         input.cursor = cursor;
         input.cursor_delta = delta;
+        input.pixel = m_cursor_pixel;
         input.wheel = mouse_for_picture ? io.MouseWheel : 0.0f;
         input.left_down = mouse_for_picture && left;
         input.right_down = mouse_for_picture && right;
@@ -528,17 +530,19 @@ ViewerReport run_viewer(const ViewerOptions& options)
     const bool screenshot = !options.screenshot.empty();
     int complete_frames = 0;
     Clock::time_point last = Clock::now();
+    std::clock_t cpu_last = std::clock();
     std::exception_ptr failure;
     try {
         while (!glfwWindowShouldClose(window)) {
             Scene* s = viewer->scene();
             const SceneStatus before = s ? s->status() : SceneStatus{};
             const bool busy = before.busy;
-            // Busy: about 60 frames per second without spinning a core that the workers
-            // need; their wake-ups (a render's come with every finished tile) do not make
-            // more frames. Idle: sleep until input or a wake-up. A screenshot waits only
+            const bool animating = before.animating && !busy;
+            // Busy or animating: about 60 frames per second without spinning a core that
+            // the workers need; their wake-ups (a render's come with every finished tile)
+            // do not make more frames. Idle: sleep until input or a wake-up. A screenshot waits only
             // while work runs, as the user's window does.
-            if (busy) {
+            if (busy || animating) {
                 const Clock::time_point next = last + std::chrono::microseconds(1000000 / 60);
                 for (Clock::time_point now = Clock::now(); now < next; now = Clock::now())
                     glfwWaitEventsTimeout(seconds_between(now, next));
@@ -552,6 +556,9 @@ ViewerReport run_viewer(const ViewerOptions& options)
             const Clock::time_point now = Clock::now();
             const double frame_seconds = seconds_between(last, now);
             last = now;
+            const std::clock_t cpu_now = std::clock();
+            const double frame_cpu_seconds = double(cpu_now - cpu_last) / CLOCKS_PER_SEC;
+            cpu_last = cpu_now;
             viewer->frame(*view, frame_seconds);
             ++report.frames;
             if (busy) {
@@ -561,6 +568,11 @@ ViewerReport run_viewer(const ViewerOptions& options)
             if (busy && before.progress >= 0.0f) {
                 ++report.progress_frames;
                 report.progress_seconds += frame_seconds;
+            }
+            if (animating) {
+                ++report.animation_frames;
+                report.animation_seconds += frame_seconds;
+                report.animation_cpu_seconds += frame_cpu_seconds;
             }
 
             if (screenshot) {

@@ -55,6 +55,21 @@ public:
     void set_picture_area(int width, int height) override;
     bool handle_picture_input(const PictureInput& input) override;
 
+    /// What the shown picture was rendered from, for drawings over it (bvh_inspector.h);
+    /// before a picture is shown, what the next one will be rendered from.
+    struct ShownRender {
+        std::shared_ptr<const BVH> bvh; ///< the current BVH; null while none is built
+        jobs::BvhConfig config;         ///< the BVH's configuration
+        bool shown = false;             ///< a picture is shown
+        bool current = false;           ///< ... and it was rendered with `bvh`
+        std::optional<CameraView> camera; ///< none before the scene is loaded
+        int width = 0, height = 0;      ///< of the render (a heatmap's legend lies below)
+        RenderMode mode = RenderMode::Shaded;
+        std::string error;              ///< the scene's failure, as `status()` tells it
+    };
+    /// Called on the UI thread after `update()`.
+    ShownRender shown_render() const;
+
 private:
     /// Everything a finished picture depends on.
     struct RenderKey {
@@ -108,6 +123,7 @@ private:
     std::uint64_t m_bvh_generation = 0;
     std::optional<RenderKey> m_done_key; // the key of the finished (fine) picture
     std::shared_ptr<const Image> m_latest; // the newest picture to show
+    RenderKey m_latest_key;                // ... and what it was rendered from
     std::uint64_t m_latest_version = 0;
     bool m_latest_final = false;
     RenderControl* m_active_control = nullptr;
@@ -131,6 +147,7 @@ private:
     // The UI thread's own: the picture shown, and the UI's copy of m_live, brought up to
     // date row by row while it is shown.
     std::shared_ptr<const Image> m_shown;
+    RenderKey m_shown_key; // what m_shown was rendered from
     std::uint64_t m_shown_version = 0;
     std::optional<PictureChange> m_shown_change;
     std::uint64_t m_taken_version = 0;

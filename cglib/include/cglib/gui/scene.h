@@ -29,6 +29,8 @@ struct ImageChoice {
 struct PictureInput {
     glm::vec2 cursor{0.0f};
     glm::vec2 cursor_delta{0.0f}; ///< movement since the last frame
+    /// The pixel of the shown picture under the cursor (the view may be zoomed and panned).
+    std::optional<glm::ivec2> pixel;
     float wheel = 0.0f;           ///< wheel steps this frame, positive away from the user
     bool left_down = false, right_down = false, middle_down = false;
     /// Is the key with this GLFW key code held down (only while the picture has the focus)?
@@ -42,6 +44,9 @@ struct SceneStatus {
     float progress = -1.f; ///< in [0, 1], or negative when unknown
     std::string activity;  ///< what runs now, e.g. "filtering 2D, sigma 10, 49x49"
     std::string error;     ///< the last failure the user should see (a file and its problem)
+    /// The picture changes from frame to frame without background work (a playback): the
+    /// viewer draws continuously, at about 60 frames per second, while this is true.
+    bool animating = false;
 };
 
 /// How a picture differs from an earlier version of it: only in rows [first_row, end_row).

@@ -4,6 +4,7 @@
 /// (GLFW, OpenGL 3.3 core). `cg` without a batch job calls `run_viewer`.
 #pragma once
 
+#include <cglib/gui/bvh_inspector.h>
 #include <cglib/gui/bvh_scene.h>
 #include <cglib/gui/fourier_scene.h>
 #include <cglib/gui/gauss_scene.h>
@@ -33,6 +34,9 @@ struct ViewerOptions {
     jobs::FourierOptions fourier; ///< the Fourier scene's, as for `cg --fourier`
     int window_width = 1400, window_height = 920; ///< shrunk to the monitor's work area
     long frame_limit = 0; ///< > 0: close after this many frames (benchmarks); 0: no limit
+    /// With `bvh.inspect`: play the inspection's steps in a loop, one per frame, from the
+    /// start (the benchmark of the inspector's frame rate).
+    bool play_inspection = false;
 };
 
 /// What a viewer run measured, for benchmarks and the screenshot tests.
@@ -43,6 +47,11 @@ struct ViewerReport {
     double busy_seconds = 0.0;           ///< time spent in those
     long progress_frames = 0;            ///< ... of which while that work reported progress (a render)
     double progress_seconds = 0.0;       ///< time spent in those
+    long animation_frames = 0;           ///< frames while a scene animated (`SceneStatus::animating`)
+    double animation_seconds = 0.0;      ///< time spent in those
+    /// Processor time the process used for those frames (no background work runs then), a
+    /// measure of their cost that other programs on the machine do not change.
+    double animation_cpu_seconds = 0.0;
     int framebuffer_width = 0, framebuffer_height = 0;
     int picture_width = 0;                        ///< the picture area: the framebuffer's left part
     std::map<std::string, std::size_t> scene_memory; ///< bytes each scene held at the end

@@ -40,6 +40,9 @@ public:
     int height() const { return m_layer.height(); }
     /// Makes every pixel transparent again.
     void clear();
+    /// Makes this layer equal to `other`, which must have the same size (copying only the
+    /// rows either has drawn in).
+    void copy_from(const Overlay& other);
     /// Paints pixel (x, y) with `colour` (linear RGB) at coverage `alpha` in [0, 1] over what
     /// is there; pixels outside the layer are ignored.
     void paint(int x, int y, const glm::vec3& colour, float alpha = 1.0f);
