@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <vector>
@@ -182,4 +183,28 @@ TEST(Srgb8, WrongByteCountIsRejected)
     bad.height = 2;
     bad.rgba.resize(15);
     EXPECT_THROW(cglib::from_srgb8(bad), std::invalid_argument);
+}
+
+// The image conversion encodes every channel exactly as linear_to_srgb8 and unit_to_8bit
+// do, for values all over the float range and the special ones.
+TEST(Srgb8, ImageConversionEqualsTheEncodingOfEachValue)
+{
+    const float inf = std::numeric_limits<float>::infinity();
+    const float special[] = {0.0f, -0.0f, 1.0f, 0.5f, -1.0f, inf, -inf, std::nanf(""), 1e-30f, 0.9999999f, 1.0000001f};
+    Image image(97, 13);
+    std::mt19937 random(5);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::uniform_int_distribution<int> pick(0, int(std::size(special)) - 1);
+    for (size_t i = 0; i < image.pixels().size(); ++i) {
+        glm::vec4& p = image.pixels()[i];
+        for (int c = 0; c < 4; ++c)
+            p[c] = i % 7 == 0 ? special[pick(random)] : std::pow(unit(random), 3.0f) * 1.1f;
+    }
+    const cglib::Srgb8Image bytes = cglib::to_srgb8(image);
+    for (size_t i = 0; i < image.pixels().size(); ++i) {
+        const glm::vec4& p = image.pixels()[i];
+        for (int c = 0; c < 3; ++c)
+            ASSERT_EQ(bytes.rgba[4 * i + size_t(c)], cglib::linear_to_srgb8(p[c])) << "pixel " << i << " channel " << c;
+        ASSERT_EQ(bytes.rgba[4 * i + 3], cglib::unit_to_8bit(p.a)) << "pixel " << i << " alpha " << p.a;
+    }
 }

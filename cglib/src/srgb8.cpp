@@ -69,21 +69,32 @@ const std::vector<std::uint8_t>& bucket_codes()
     return codes;
 }
 
+// The encoding with both tables at hand: an image's conversion looks them up once, not
+// (through the guards of their static initialisation) twice per channel.
+struct Encoder {
+    const std::array<float, 255>& thresholds = code_thresholds();
+    const std::uint8_t* buckets = bucket_codes().data();
+
+    std::uint8_t operator()(float value) const
+    {
+        if (!(value > 0.0f)) // also NaN
+            return 0;
+        if (value >= 1.0f)
+            return 255;
+        std::uint32_t bits = 0;
+        std::memcpy(&bits, &value, sizeof bits);
+        unsigned code = buckets[bits >> bucket_shift];
+        while (code < thresholds.size() && thresholds[code] <= value)
+            ++code;
+        return static_cast<std::uint8_t>(code);
+    }
+};
+
 } // namespace
 
 std::uint8_t linear_to_srgb8(float value)
 {
-    if (!(value > 0.0f)) // also NaN
-        return 0;
-    if (value >= 1.0f)
-        return 255;
-    std::uint32_t bits = 0;
-    std::memcpy(&bits, &value, sizeof bits);
-    const auto& t = code_thresholds();
-    unsigned code = bucket_codes()[bits >> bucket_shift];
-    while (code < t.size() && t[code] <= value)
-        ++code;
-    return static_cast<std::uint8_t>(code);
+    return Encoder()(value);
 }
 
 float srgb_to_linear(double value)
@@ -115,13 +126,14 @@ void to_srgb8_rows(const Image& image, int first_row, int end_row, Srgb8Image& o
     end_row = std::clamp(end_row, first_row, image.height());
     const size_t begin = static_cast<size_t>(first_row) * image.width();
     const size_t end = static_cast<size_t>(end_row) * image.width();
+    const Encoder encode;
     for (size_t i = begin; i < end; ++i) {
         const glm::vec4& p = image.pixels()[i];
         std::uint8_t* o = &out.rgba[i * 4];
-        o[0] = linear_to_srgb8(p.r);
-        o[1] = linear_to_srgb8(p.g);
-        o[2] = linear_to_srgb8(p.b);
-        o[3] = unit_to_8bit(p.a);
+        o[0] = encode(p.r);
+        o[1] = encode(p.g);
+        o[2] = encode(p.b);
+        o[3] = p.a == 1.0f ? 255 : unit_to_8bit(p.a); // opaque, as nearly every picture is
     }
 }
 
