@@ -1,5 +1,6 @@
 // The viewer's numbers: time from launching cg to its first frame, frames per second of the
-// UI while the BVH scene renders, and the memory each scene holds once its picture is shown.
+// UI while the BVH scene renders and while its ray inspector steps, and the memory each
+// scene holds once its picture is shown.
 // Needs a display: run it under  xvfb-run -a -s "-screen 0 1600x1000x24" build/bench/viewer_bench
 // Times are manual (one viewer run per iteration); the counters carry the other numbers.
 #include <cglib/gui/viewer.h>
@@ -9,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include <spawn.h>
@@ -60,12 +62,14 @@ BENCHMARK(BM_TimeToFirstFrame)->UseManualTime()->Unit(benchmark::kMillisecond)->
 
 // A scene shown until its picture is complete (screenshot mode); the time is the whole
 // run, the counters the UI's frame rate while work ran and the scene's memory.
-void show_scene(benchmark::State& state, const char* scene, const char* image)
+void show_scene(benchmark::State& state, const char* scene, const char* image,
+                std::optional<glm::ivec2> inspect = std::nullopt)
 {
     for (auto _ : state) {
         cglib::gui::ViewerOptions options;
         options.scene = scene;
         options.image = image;
+        options.bvh.inspect = inspect;
         options.screenshot = scratch_png(scene);
         const auto start = std::chrono::steady_clock::now();
         const cglib::gui::ViewerReport report = cglib::gui::run_viewer(options);
@@ -98,6 +102,43 @@ void BM_BvhHallShaded(benchmark::State& state)
     show_scene(state, "BVH", "shaded");
 }
 BENCHMARK(BM_BvhHallShaded)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The same with the ray inspector open on a pixel: the trace is drawn over every frame of
+// the progressive render (each frame composes the rows that the finished tiles changed).
+void BM_BvhHallInspectedShaded(benchmark::State& state)
+{
+    show_scene(state, "BVH", "shaded", glm::ivec2(500, 400));
+}
+BENCHMARK(BM_BvhHallInspectedShaded)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The ray inspector stepping on the hall, at the default window (a 1000 x 920 render): once
+// the picture is complete, the trace's steps play in a loop, one per frame, each frame
+// drawing the overlay and composing, converting and uploading the rows that changed (the
+// costliest way of stepping through). ui_fps_while_stepping is the frame rate (the viewer
+// paces frames to 60 per second at most), cpu_ms_per_step the processor time a frame took:
+// its cost, which other work on the machine does not change (nothing runs in the
+// background then).
+void BM_BvhHallInspectorStepping(benchmark::State& state)
+{
+    for (auto _ : state) {
+        cglib::gui::ViewerOptions options;
+        options.scene = "BVH";
+        options.image = "shaded";
+        options.bvh.inspect = glm::ivec2(500, 400);
+        options.play_inspection = true;
+        options.frame_limit = 1500;
+        const auto start = std::chrono::steady_clock::now();
+        const cglib::gui::ViewerReport report = cglib::gui::run_viewer(options);
+        state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        state.counters["ui_fps_while_stepping"] =
+            report.animation_seconds > 0.0 ? report.animation_frames / report.animation_seconds : 0.0;
+        state.counters["cpu_ms_per_step"] =
+            report.animation_frames > 0 ? 1e3 * report.animation_cpu_seconds / report.animation_frames : 0.0;
+        state.counters["stepping_frames"] = double(report.animation_frames);
+        state.counters["scene_MB"] = double(report.scene_memory.at("BVH")) / 1e6;
+    }
+}
+BENCHMARK(BM_BvhHallInspectorStepping)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 
 } // namespace
 
