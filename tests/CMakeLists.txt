@@ -66,6 +66,13 @@ if(CGLIB_BUILD_VIEWER)
   cglib_add_viewer_test(viewer_test SOURCES viewer_test.cpp)
   cglib_add_viewer_test(fourier_scene_test SOURCES fourier_scene_test.cpp)
   cglib_add_viewer_test(bvh_inspector_test SOURCES bvh_inspector_test.cpp)
+  if(cglib_solution_markers)
+    # The inspector in the viewer on the students' skeleton: these pass there.
+    add_executable(bvh_inspector_on_skeleton_test bvh_inspector_on_skeleton_test.cpp)
+    target_link_libraries(bvh_inspector_on_skeleton_test PRIVATE cglib_test_support cglib_viewer cglib_jobs
+                          cglib_exercise_skeleton)
+    gtest_discover_tests(bvh_inspector_on_skeleton_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS viewer)
+  endif()
   find_program(CGLIB_XVFB_RUN xvfb-run)
   if(CGLIB_XVFB_RUN)
     # Under ASan, LeakSanitizer reports blocks that GLFW, Xlib and Mesa leave at exit (a bare

@@ -120,7 +120,10 @@ void BvhInspector::take_render()
 
 std::optional<BvhInspector::ViewKey> BvhInspector::view_key() const
 {
-    if (!m_bvh || !m_render.camera || !m_render.current || m_render.width < 1 || m_render.height < 1)
+    // A picture shown must be of this BVH; without one (the render has not begun, or it
+    // failed: a traversal that is not implemented yet) the drawing goes on a dark ground.
+    if (!m_bvh || m_bvh->nodes.empty() || !m_render.camera || (m_render.shown && !m_render.current) ||
+        m_render.width < 1 || m_render.height < 1)
         return std::nullopt;
     return ViewKey{m_bvh.get(), m_render.config, *m_render.camera, m_render.width, m_render.height};
 }
@@ -681,7 +684,7 @@ void BvhInspector::draw_panel()
     ImGui::RadioButton("inspects its ray", &m_click_mode, 0);
     ImGui::SameLine();
     ImGui::RadioButton("selects a node", &m_click_mode, 1);
-    if (!m_bvh) {
+    if (!m_bvh || m_bvh->nodes.empty()) {
         ImGui::TextWrapped("%s", m_render.error.empty() ? "The inspector and the explorer start once the BVH is built."
                                                         : "No BVH to inspect (see the error above).");
         return;
@@ -712,7 +715,7 @@ void BvhInspector::draw_inspector_panel()
         ImGui::TextColored(error_colour, "%s", m_message.c_str());
     if (!m_pixel || !m_trace) {
         if (m_message.empty())
-            ImGui::TextUnformatted(m_render.current ? "tracing ..." : "waiting for the picture of this BVH ...");
+            ImGui::TextUnformatted("waiting for the picture of this BVH ...");
         return;
     }
     const BvhTrace& trace = *m_trace;
