@@ -104,6 +104,7 @@ void BvhInspector::take_render()
         return;
     // Another BVH (a new build): node numbers mean other nodes now.
     m_bvh = m_render.bvh;
+    ++m_bvh_generation;
     m_topology = m_bvh ? BvhTopology(*m_bvh) : BvhTopology();
     m_selected = -1;
     m_depth = std::clamp(m_depth, 0, std::max(0, m_topology.max_depth()));
@@ -112,6 +113,9 @@ void BvhInspector::take_render()
     ++m_trace_generation;
     m_subtree_box_tests.clear();
     std::lock_guard<std::mutex> lock(m_counts_mutex);
+    m_counter.cancel();
+    m_counting = false;
+    m_new_counts.reset();
     m_counts.reset();
     m_counts_key.reset();
     m_counts_error.clear();
@@ -125,7 +129,7 @@ std::optional<BvhInspector::ViewKey> BvhInspector::view_key() const
     if (!m_bvh || m_bvh->nodes.empty() || !m_render.camera || (m_render.shown && !m_render.current) ||
         m_render.width < 1 || m_render.height < 1)
         return std::nullopt;
-    return ViewKey{m_bvh.get(), m_render.config, *m_render.camera, m_render.width, m_render.height};
+    return ViewKey{m_bvh_generation, m_render.config, *m_render.camera, m_render.width, m_render.height};
 }
 
 SceneStatus BvhInspector::status() const
@@ -159,7 +163,7 @@ void BvhInspector::retrace()
 {
     const std::optional<ViewKey> key = view_key();
     // A trace belongs to the BVH it was made with; without a pixel there is none.
-    if (!m_pixel || (m_trace_key && m_trace_key->bvh != m_bvh.get())) {
+    if (!m_pixel || (m_trace_key && m_trace_key->bvh != m_bvh_generation)) {
         if (m_trace || m_trace_key) {
             m_trace.reset();
             m_trace_key.reset();
@@ -263,6 +267,9 @@ void BvhInspector::update_counts()
 {
     const std::optional<ViewKey> key = view_key();
     std::lock_guard<std::mutex> lock(m_counts_mutex);
+    // A count of an earlier BVH is dropped (its nodes are not this tree's).
+    if (m_new_counts && m_new_counts_key.bvh != m_bvh_generation)
+        m_new_counts.reset();
     if (m_new_counts) {
         m_counts = std::move(m_new_counts);
         m_new_counts.reset();

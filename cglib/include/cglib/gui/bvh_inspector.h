@@ -84,7 +84,7 @@ public:
 private:
     // Everything the overlay is drawn from; it is redrawn when this changes.
     struct OverlayKey {
-        const BVH* bvh = nullptr;
+        std::uint64_t bvh = 0; // m_bvh_generation; 0: nothing to draw
         CameraView camera;
         int width = 0, height = 0;
         std::uint64_t trace = 0; // m_trace_generation
@@ -95,7 +95,7 @@ private:
     };
     // What a trace or a frame count was made for.
     struct ViewKey {
-        const BVH* bvh = nullptr;
+        std::uint64_t bvh = 0; // m_bvh_generation
         jobs::BvhConfig config;
         CameraView camera;
         int width = 0, height = 0;
@@ -123,6 +123,7 @@ private:
     SceneContext m_context;
     BvhScene::ShownRender m_render; // as of the last update()
     std::shared_ptr<const BVH> m_bvh; // the BVH m_topology describes
+    std::uint64_t m_bvh_generation = 0; // counts the BVHs seen, so that keys never mix them up
     BvhTopology m_topology;
 
     // The inspector.
