@@ -9,9 +9,12 @@
 /// nothing there: without a record it is one thread-local load and a branch; with one it
 /// writes integers only (the floats' bits). A call, or stores of floats, would tell the
 /// compiler that the ray, the boxes and the nodes may have changed, and it would load and
-/// divide them again at every node (measured: 15 % more instructions in the sheet's
-/// recursion); integer stores cannot alias those floats, ints and pointers, so the
-/// compiled traversal keeps them in registers as it does without the hook.
+/// divide them again at every node; integer stores cannot alias those floats, ints and
+/// pointers, so the compiled traversal keeps them in registers as it does without the
+/// hook. Measured with callgrind on the hall's primary rays (median build, g++ 12 -O2):
+/// the sheet's recursion runs 4.8 % more instructions than without the hook (a call
+/// instead: 15.5 %), the whole query 2.7 %; the box test of the RaySlabs overload, which
+/// the framework's own traversals use, has no hook.
 #pragma once
 
 #include <cstdint>
@@ -34,11 +37,15 @@ struct TraversalRecord {
 // static libraries linked into programs, which is that case; a shared library made of
 // them would fail to link, saying so ("relocation R_X86_64_TPOFF32 ... cannot be used
 // when making a shared object").
-#if defined(__GNUC__)
+// (ELF only: the attribute names an ELF model; elsewhere the compiler's default stays.)
+#if defined(__GNUC__) && defined(__ELF__)
 inline thread_local TraversalRecord* thread_record __attribute__((tls_model("local-exec"))) = nullptr;
-#define CGLIB_UNLIKELY(condition) __builtin_expect(static_cast<bool>(condition), 0)
 #else
 inline thread_local TraversalRecord* thread_record = nullptr;
+#endif
+#if defined(__GNUC__)
+#define CGLIB_UNLIKELY(condition) __builtin_expect(static_cast<bool>(condition), 0)
+#else
 #define CGLIB_UNLIKELY(condition) (condition)
 #endif
 
