@@ -140,6 +140,8 @@ cglib_add_skeleton_check(bvh_invariants_test)
 cglib_add_exercise_test(bvh_trace_test bvh_trace_test.cpp)
 cglib_add_skeleton_check(bvh_trace_test)
 cglib_add_test(bvh_overlay_test bvh_overlay_test.cpp)
+cglib_add_exercise_test(bvh_topology_test bvh_topology_test.cpp)
+cglib_add_skeleton_check(bvh_topology_test)
 # The inspector on the students' skeleton: these tests pass there (it says what is missing).
 if(cglib_solution_markers)
   add_executable(inspector_on_skeleton_test inspector_on_skeleton_test.cpp)
