@@ -17,6 +17,12 @@ option(CGLIB_BUILD_TESTS      "Build the GoogleTest suites"         ${CGLIB_TOP_
 option(CGLIB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${CGLIB_TOP_LEVEL})
 option(CGLIB_INSTALL          "Generate install and export rules"   ${CGLIB_TOP_LEVEL})
 option(CGLIB_BUILD_VIEWER     "Build the interactive viewer (GLFW, OpenGL, Dear ImGui)" ON)
+set(cglib_module_default OFF)
+if(UNIX)
+  set(cglib_module_default ON)
+endif()
+option(CGLIB_IMAGE_IO_MODULE  "Read and write image files through a module loaded on first use (cglib/CMakeLists.txt)"
+       ${cglib_module_default})
 option(CGLIB_BUILD_FUZZERS    "Build the libFuzzer targets of fuzz/ (clang; see fuzz/run.sh)" OFF)
 set(CGLIB_EXERCISE_SOURCE "${PROJECT_SOURCE_DIR}/04_bvh/exercise_04.cpp" CACHE FILEPATH
     "The exercise file to build cg and the tests with (a student's submission when grading)")

@@ -37,26 +37,36 @@ target_include_directories(cglib PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cglib
   PUBLIC glm::glm Threads::Threads
-  PRIVATE ${CGLIB_TINYGLTF_TARGET} ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:cglib_warnings>)
+  PRIVATE ${CGLIB_TINYGLTF_TARGET} $<BUILD_INTERFACE:cglib_warnings>)
 target_compile_features(cglib PUBLIC cxx_std_17)
 # Programs link only the shared libraries they use.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
   target_link_options(cglib INTERFACE "LINKER:--as-needed")
 endif()
 
-# OpenImageIO brings some 260 shared libraries, and loading them costs about half a second.
-# Image files are read and written by this module, which cglib loads on the first image
-# file (src/image_io.cpp): a program starts without it, the viewer shows its window first.
-# It lies beside libcglib.a, in the build tree and installed.
-add_library(cglib_image_io MODULE src/image_io_oiio.cpp)
-target_link_libraries(cglib_image_io PRIVATE ${CGLIB_OIIO_TARGET} cglib_warnings)
-set_target_properties(cglib_image_io PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-add_dependencies(cglib cglib_image_io)
-file(RELATIVE_PATH cglib_lib_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
-set_property(SOURCE src/image_io.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-  CGLIB_IMAGE_IO_BUILD_PATH="$<TARGET_FILE:cglib_image_io>" CGLIB_IMAGE_IO_FROM_BINDIR="${cglib_lib_from_bin}")
-# Programs built against the installed package find the module by their run path.
-target_link_options(cglib INTERFACE "$<INSTALL_INTERFACE:LINKER:-rpath,$<INSTALL_PREFIX>/${CMAKE_INSTALL_LIBDIR}>")
+# OpenImageIO brings some 260 shared libraries, and loading them costs about 0.4 s on the
+# course's virtual machines (about 20,000 page faults at 17 us each; a few tens of
+# milliseconds on a bare machine). Where the system can load libraries at run time, image
+# files are read and written by this module, which cglib loads on the first image file
+# (src/image_io.cpp): a program starts without it, the viewer shows its window first. It
+# lies beside libcglib.a, in the build tree and installed. Elsewhere (CGLIB_IMAGE_IO_MODULE
+# off) the same code is linked into cglib.
+if(CGLIB_IMAGE_IO_MODULE)
+  add_library(cglib_image_io MODULE src/image_io_oiio.cpp)
+  target_link_libraries(cglib_image_io PRIVATE ${CGLIB_OIIO_TARGET} cglib_warnings)
+  set_target_properties(cglib_image_io PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  add_dependencies(cglib cglib_image_io)
+  target_link_libraries(cglib PRIVATE ${CMAKE_DL_LIBS})
+  file(RELATIVE_PATH cglib_lib_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+  set_property(SOURCE src/image_io.cpp APPEND PROPERTY COMPILE_DEFINITIONS CGLIB_IMAGE_IO_MODULE=1
+    CGLIB_IMAGE_IO_BUILD_PATH="$<TARGET_FILE:cglib_image_io>" CGLIB_IMAGE_IO_FILE="$<TARGET_FILE_NAME:cglib_image_io>"
+    CGLIB_IMAGE_IO_FROM_BINDIR="${cglib_lib_from_bin}")
+  # Programs built against the installed package find the module by their run path.
+  target_link_options(cglib INTERFACE "$<INSTALL_INTERFACE:LINKER:-rpath,$<INSTALL_PREFIX>/${CMAKE_INSTALL_LIBDIR}>")
+else()
+  target_sources(cglib PRIVATE src/image_io_oiio.cpp)
+  target_link_libraries(cglib PRIVATE ${CGLIB_OIIO_TARGET})
+endif()
 # The source tree is the last place asset_paths.cpp looks for assets/.
 set_source_files_properties(src/asset_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS CGLIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -96,7 +106,9 @@ if(CGLIB_INSTALL)
   include(CMakePackageConfigHelpers)
   install(TARGETS cglib cglib_jobs EXPORT cglibTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(TARGETS cglib_image_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  if(CGLIB_IMAGE_IO_MODULE)
+    install(TARGETS cglib_image_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  endif()
   install(DIRECTORY include/cglib DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(EXPORT cglibTargets NAMESPACE cglib:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cglib)
   configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/cglibConfig.cmake.in

@@ -1,6 +1,7 @@
 // Image::load and Image::save: OpenImageIO for most formats, through the module
-// libcglib_image_io.so that is loaded on first use (image_io_module.h); cglib's own PFM
-// code for .pfm.
+// libcglib_image_io.so that is loaded on first use where the build makes one
+// (CGLIB_IMAGE_IO_MODULE, image_io_module.h), linked in otherwise; cglib's own PFM code for
+// .pfm.
 //
 // Sections: the module · formats read · PNG structure · Image::load · Image::save
 #include <cglib/core/image.h>
@@ -12,9 +13,7 @@
 
 #include "image_io_module.h"
 
-#include <dlfcn.h>
-#include <fcntl.h>
-#include <unistd.h>
+#include <cglib/core/platform.h>
 
 #include <algorithm>
 #include <cctype>
@@ -50,6 +49,7 @@ std::string lower_extension(const std::string& path)
     return ext;
 }
 
+#if CGLIB_IMAGE_IO_MODULE
 // The module, loaded once. It is looked for beside the running program as installed
 // (bin/ and lib/), where this build made it, and then by the dynamic linker (the library
 // path, and the run path the installed package gives the programs that link cglib).
@@ -61,23 +61,25 @@ struct LoadedModule {
 LoadedModule load_module()
 {
     std::vector<std::string> candidates;
-    std::error_code error;
-    const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", error);
-    if (!error)
-        candidates.push_back((program.parent_path() / CGLIB_IMAGE_IO_FROM_BINDIR / CGLIB_IMAGE_IO_FILE).string());
+    const std::string program = cglib::platform::executable_path();
+    if (!program.empty())
+        candidates.push_back(
+            (std::filesystem::path(program).parent_path() / CGLIB_IMAGE_IO_FROM_BINDIR / CGLIB_IMAGE_IO_FILE).string());
     candidates.push_back(CGLIB_IMAGE_IO_BUILD_PATH);
     candidates.push_back(CGLIB_IMAGE_IO_FILE);
     std::string problem;
     for (const std::string& candidate : candidates) {
         const bool bare_name = candidate.find('/') == std::string::npos;
+        std::error_code error;
         if (!bare_name && !std::filesystem::exists(candidate, error))
             continue;
-        void* module = ::dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
-        void* entry = module ? ::dlsym(module, CGLIB_IMAGE_IO_ENTRY) : nullptr;
+        std::string why;
+        void* module = cglib::platform::load_library(candidate, &why);
+        void* entry = module ? cglib::platform::library_symbol(module, CGLIB_IMAGE_IO_ENTRY) : nullptr;
         if (entry)
             return {reinterpret_cast<const cglib::image_io_module::Functions* (*)()>(entry)(), {}};
         if (module || !bare_name) // a file that is there but does not load says why
-            problem = ::dlerror();
+            problem = module ? candidate + " has no " CGLIB_IMAGE_IO_ENTRY : why;
     }
     return {nullptr, problem};
 }
@@ -93,43 +95,19 @@ const cglib::image_io_module::Functions& image_io(const std::string& path, const
                                         : module.problem));
     return *module.functions;
 }
+#else
+// The build links OpenImageIO into cglib: the module's functions are there already.
+const cglib::image_io_module::Functions& image_io(const std::string&, const std::string&)
+{
+    return *cglib_image_io_module_2();
+}
+#endif
 
 // libpng, inside OpenImageIO's PNG reader, prints its error text straight to stderr and
-// also hands it to OpenImageIO, whose message reaches the caller in the exception. While
-// this guard lives, stderr goes to /dev/null, so a broken file yields one message, not two.
-class SilencedStderr
-{
-public:
-    SilencedStderr() : m_lock(mutex())
-    {
-        std::fflush(stderr);
-        m_saved = ::dup(STDERR_FILENO);
-        const int null_device = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-        if (m_saved >= 0 && null_device >= 0)
-            ::dup2(null_device, STDERR_FILENO);
-        if (null_device >= 0)
-            ::close(null_device);
-    }
-    ~SilencedStderr()
-    {
-        std::fflush(stderr);
-        if (m_saved >= 0) {
-            ::dup2(m_saved, STDERR_FILENO);
-            ::close(m_saved);
-        }
-    }
-    SilencedStderr(const SilencedStderr&) = delete;
-    SilencedStderr& operator=(const SilencedStderr&) = delete;
-
-private:
-    static std::mutex& mutex()
-    {
-        static std::mutex m;
-        return m;
-    }
-    std::lock_guard<std::mutex> m_lock;
-    int m_saved = -1;
-};
+// also hands it to OpenImageIO, whose message reaches the caller in the exception. While a
+// cglib::platform::SilencedStderr lives, stderr goes nowhere, so a broken file yields one
+// message, not two.
+using cglib::platform::SilencedStderr;
 
 // =========================================================================================
 // Formats read

@@ -39,5 +39,16 @@ struct Functions {
 
 } // namespace cglib::image_io_module
 
+#if defined(_WIN32)
+#define CGLIB_IMAGE_IO_EXPORT __declspec(dllexport)
+#elif defined(__GNUC__)
+#define CGLIB_IMAGE_IO_EXPORT __attribute__((visibility("default")))
+#else
+#define CGLIB_IMAGE_IO_EXPORT
+#endif
+
+/// The module's entry point: its functions. The version in the name keeps another build's
+/// module out. Where the build links OpenImageIO into cglib (CGLIB_IMAGE_IO_MODULE off),
+/// image_io.cpp calls it directly.
+extern "C" CGLIB_IMAGE_IO_EXPORT const cglib::image_io_module::Functions* cglib_image_io_module_2();
 #define CGLIB_IMAGE_IO_ENTRY "cglib_image_io_module_2"
-#define CGLIB_IMAGE_IO_FILE "libcglib_image_io.so"

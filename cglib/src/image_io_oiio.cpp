@@ -110,7 +110,7 @@ const cglib::image_io_module::Functions functions = {&read, &check_writable, &wr
 
 } // namespace
 
-extern "C" __attribute__((visibility("default"))) const cglib::image_io_module::Functions* cglib_image_io_module_2()
+const cglib::image_io_module::Functions* cglib_image_io_module_2()
 {
     return &functions;
 }

@@ -4,14 +4,18 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
 #include <system_error>
 
 #if defined(_WIN32)
 #define NOMINMAX
+#include <fcntl.h>
 #include <io.h>
 #include <process.h>
 #include <windows.h>
 #elif defined(__unix__) || defined(__APPLE__)
+#include <dlfcn.h>
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <unistd.h>
 #if defined(__linux__)
@@ -74,6 +78,87 @@ void lower_this_threads_priority()
 #else
     (void)steps;
 #endif
+}
+
+void* load_library(const std::string& path, std::string* problem)
+{
+#if defined(_WIN32)
+    HMODULE library = LoadLibraryA(path.c_str());
+    if (!library)
+        *problem = "cannot load " + path + " (error " + std::to_string(GetLastError()) + ")";
+    return reinterpret_cast<void*>(library);
+#elif defined(__unix__) || defined(__APPLE__)
+    void* library = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!library) {
+        const char* reason = ::dlerror();
+        *problem = reason ? reason : "cannot load " + path;
+    }
+    return library;
+#else
+    *problem = "this system cannot load " + path + " at run time";
+    return nullptr;
+#endif
+}
+
+void* library_symbol(void* library, const char* name)
+{
+#if defined(_WIN32)
+    return reinterpret_cast<void*>(GetProcAddress(reinterpret_cast<HMODULE>(library), name));
+#elif defined(__unix__) || defined(__APPLE__)
+    return ::dlsym(library, name);
+#else
+    (void)library;
+    (void)name;
+    return nullptr;
+#endif
+}
+
+namespace {
+
+std::mutex& stderr_mutex()
+{
+    static std::mutex mutex;
+    return mutex;
+}
+
+} // namespace
+
+SilencedStderr::SilencedStderr()
+{
+    stderr_mutex().lock();
+    std::fflush(stderr);
+#if defined(_WIN32)
+    m_saved = _dup(_fileno(stderr));
+    const int null_device = _open("NUL", _O_WRONLY);
+    if (m_saved >= 0 && null_device >= 0)
+        _dup2(null_device, _fileno(stderr));
+    if (null_device >= 0)
+        _close(null_device);
+#elif defined(__unix__) || defined(__APPLE__)
+    m_saved = ::dup(STDERR_FILENO);
+    const int null_device = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (m_saved >= 0 && null_device >= 0)
+        ::dup2(null_device, STDERR_FILENO);
+    if (null_device >= 0)
+        ::close(null_device);
+#endif
+}
+
+SilencedStderr::~SilencedStderr()
+{
+    std::fflush(stderr);
+#if defined(_WIN32)
+    if (m_saved >= 0) {
+        _dup2(m_saved, _fileno(stderr));
+        _close(m_saved);
+    }
+#elif defined(__unix__) || defined(__APPLE__)
+    if (m_saved >= 0) {
+        ::dup2(m_saved, STDERR_FILENO);
+        ::close(m_saved);
+    }
+#endif
+    stderr_mutex().unlock();
 }
 
 } // namespace cglib::platform
