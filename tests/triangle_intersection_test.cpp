@@ -1,14 +1,21 @@
 // Ray-triangle tests: analytic hits and barycentrics, interval limits, degenerate and NaN
 // triangles, and watertightness: rays from inside a closed mesh aimed exactly at its
 // shared edges and vertices never miss with the watertight test (the number of
-// Moller-Trumbore misses is reported).
+// Moller-Trumbore misses is reported). The watertight test's t and barycentrics against a
+// long double reference on 1000:1 slivers at grazing angles.
 #include "bvh_meshes.h"
 
 #include <cglib/rt/bvh.h>
 #include <cglib/rt/triangle_intersection.h>
 
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <limits>
 #include <random>
@@ -206,4 +213,269 @@ TEST(TriangleIntersection, WatertightNeverMissesAGridOfSharedEdges)
     std::cout << "[ report   ] " << rays << " rays at grid edges and vertices: watertight 0 misses, Moller-Trumbore "
               << mt_misses << " misses\n";
     ::testing::Test::RecordProperty("moller_trumbore_misses", mt_misses);
+}
+
+// -----------------------------------------------------------------------------------------
+// Accuracy of t and (u, v) against a long double reference
+// -----------------------------------------------------------------------------------------
+
+namespace {
+
+using LongVec = std::array<long double, 3>;
+
+LongVec long_vec(glm::vec3 p) { return {p.x, p.y, p.z}; }
+LongVec operator-(const LongVec& a, const LongVec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+long double dot(const LongVec& a, const LongVec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+LongVec cross(const LongVec& a, const LongVec& b)
+{
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// The reference hit: the ray's parameter at the triangle's plane, t = n.(v0 - o) / n.d with
+// n = (v1 - v0) x (v2 - v0), and the barycentrics of o + t d, all in long double from the
+// float inputs. Differences and products of floats are exact in long double, so the only
+// roundings are long double ones, some 2^11 times finer than double's.
+struct ReferenceHit {
+    long double t = 0, u = 0, v = 0;
+};
+
+ReferenceHit reference_hit(const Ray& ray, glm::vec3 a, glm::vec3 b, glm::vec3 c)
+{
+    const LongVec o = long_vec(ray.origin), d = long_vec(ray.direction), p0 = long_vec(a);
+    const LongVec e1 = long_vec(b) - p0, e2 = long_vec(c) - p0;
+    const LongVec n = cross(e1, e2);
+    ReferenceHit r;
+    r.t = dot(n, p0 - o) / dot(n, d);
+    // The hit point relative to v0 is q = u e1 + v e2; q x e2 = u n and e1 x q = v n.
+    const LongVec q = {o[0] + r.t * d[0] - p0[0], o[1] + r.t * d[1] - p0[1], o[2] + r.t * d[2] - p0[2]};
+    r.u = dot(cross(q, e2), n) / dot(n, n);
+    r.v = dot(cross(e1, q), n) / dot(n, n);
+    return r;
+}
+
+// The barycentrics clamped to the triangle as intersect_watertight documents it: negative
+// ones to 0, then both divided by their sum if that exceeds 1.
+ReferenceHit clamped_to_triangle(ReferenceHit r)
+{
+    r.u = std::max(r.u, 0.0L);
+    r.v = std::max(r.v, 0.0L);
+    if (r.u + r.v > 1.0L) {
+        const long double sum = r.u + r.v;
+        r.u /= sum;
+        r.v /= sum;
+    }
+    return r;
+}
+
+std::string describe(const Ray& ray)
+{
+    char text[200];
+    std::snprintf(text, sizeof text, "ray (%.9g, %.9g, %.9g) + t (%.9g, %.9g, %.9g), t in [%.9g, %.9g]",
+                  ray.origin.x, ray.origin.y, ray.origin.z, ray.direction.x, ray.direction.y, ray.direction.z,
+                  ray.tmin, ray.tmax);
+    return text;
+}
+
+std::string describe(glm::vec3 a, glm::vec3 b, glm::vec3 c)
+{
+    char text[240];
+    std::snprintf(text, sizeof text, "triangle (%.9g, %.9g, %.9g) (%.9g, %.9g, %.9g) (%.9g, %.9g, %.9g)", a.x, a.y, a.z,
+                  b.x, b.y, b.z, c.x, c.y, c.z);
+    return text;
+}
+
+std::string describe(const cglib::TriangleHit& hit, const ReferenceHit& want)
+{
+    char text[200];
+    std::snprintf(text, sizeof text, "got t = %.9g, (u, v) = (%.9g, %.9g); reference t = %.12Lg, (u, v) = (%.12Lg, %.12Lg)",
+                  hit.t, hit.u, hit.v, want.t, want.u, want.v);
+    return text;
+}
+
+// How far a hit is from the reference: t relative, (u, v) absolute (they are at most 1).
+struct HitError {
+    long double t = 0, barycentric = 0;
+};
+
+HitError hit_error(const cglib::TriangleHit& hit, const ReferenceHit& want)
+{
+    HitError e;
+    e.t = std::fabs(static_cast<long double>(hit.t) - want.t) / std::fabs(want.t);
+    e.barycentric = std::max(std::fabs(hit.u - want.u), std::fabs(hit.v - want.v));
+    return e;
+}
+
+// t and (u, v) are double results rounded once to float: within an ulp (2^-23 relative for
+// t, 2^-23 absolute for barycentrics of at most 1). The issue that brought the double
+// computation in asked for 1e-6; this is 8 times tighter.
+constexpr long double float_ulp = std::numeric_limits<float>::epsilon();
+
+struct Triangle {
+    glm::vec3 a, b, c;
+};
+
+// Long thin triangles, 1000:1, in random orientations and of sizes 0.5 to 2: fans of
+// needles that meet at a sharp tip, strips of right triangles with legs L and L / 1000, and
+// caps (one angle near 180 degrees). The vertex order is rotated from triangle to triangle,
+// so that the sharp corner is sometimes v0 and sometimes not. Vertices are computed in
+// double and rounded once.
+std::vector<Triangle> sliver_mesh(unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    using DVec = glm::dvec3;
+    std::vector<Triangle> mesh;
+    auto add = [&](DVec p, DVec q, DVec r) {
+        const glm::vec3 v[3] = {glm::vec3(p), glm::vec3(q), glm::vec3(r)};
+        const size_t k = mesh.size() % 3;
+        mesh.push_back({v[k], v[(k + 1) % 3], v[(k + 2) % 3]});
+    };
+    for (int group = 0; group < 30; ++group) {
+        // A random orthonormal frame (x, y) of the group's plane.
+        const DVec x = glm::normalize(DVec(normal(rng), normal(rng), normal(rng)));
+        const DVec y = glm::normalize(glm::cross(x, DVec(normal(rng), normal(rng), normal(rng))));
+        const DVec centre(unit(rng), unit(rng), unit(rng));
+        const double length = std::pow(2.0, unit(rng)), width = length / 1000.0;
+        switch (group % 3) {
+        case 0: // a fan of 16 needles around `centre`, each 1 mrad wide
+            for (int k = 0; k < 16; ++k) {
+                auto rim = [&](int i) { return centre + length * (std::cos(1e-3 * i) * x + std::sin(1e-3 * i) * y); };
+                add(centre, rim(k), rim(k + 1));
+            }
+            break;
+        case 1: // a strip of 8 quads, L long and L / 1000 wide, two right triangles each
+            for (int k = 0; k < 8; ++k) {
+                const DVec p = centre + k * length * x, q = p + length * x;
+                add(p, q, p + width * y);
+                add(q, q + width * y, p + width * y);
+            }
+            break;
+        default: // caps: a long base and the third vertex L / 1000 off its midpoint
+            for (int k = 0; k < 8; ++k) {
+                const DVec p = centre + k * length * x, q = p + length * x;
+                add(p, q, 0.5 * (p + q) + width * y);
+            }
+            break;
+        }
+    }
+    return mesh;
+}
+
+// The largest error seen so far and where it was.
+struct Worst {
+    long double error = 0;
+    std::string where;
+    void update(long double e, const std::string& description)
+    {
+        if (!(e <= error)) { // NaN counts as worst
+            error = e;
+            where = description;
+        }
+    }
+};
+
+} // namespace
+
+TEST(TriangleIntersection, WatertightDistanceIsAccurateOnSliverTriangles)
+{
+    // Rays aimed at random points of random slivers, half of them from random directions,
+    // half at grazing angles of 0.0001 to 0.1 radians to the triangle's plane, from 0.5 to 20
+    // units away. Every watertight hit on every triangle (brute force) must have t and
+    // (u, v) within an ulp of the reference. Some hits are rays that the float edge test
+    // lets through although they pass just outside the triangle (seen along such a ray, a
+    // sliver is thinner than the rounding of its coordinates): their reference barycentrics
+    // are clamped to the triangle, as the test documents; they are counted and reported.
+    const std::vector<Triangle> mesh = sliver_mesh(41);
+    std::mt19937 rng(43);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    Worst worst_t, worst_barycentric;
+    long double worst_mt_t = 0;
+    int hits = 0, outside = 0;
+    for (int i = 0; i < 10000; ++i) {
+        const Triangle& aim = mesh[rng() % mesh.size()];
+        const glm::dvec3 a(aim.a), b(aim.b), c(aim.c);
+        double s = unit(rng), r = unit(rng);
+        if (s + r > 1.0) {
+            s = 1.0 - s;
+            r = 1.0 - r;
+        }
+        const glm::dvec3 target = a + s * (b - a) + r * (c - a);
+        glm::dvec3 towards_origin;
+        if (i % 2 == 0) {
+            towards_origin = glm::normalize(glm::dvec3(normal(rng), normal(rng), normal(rng)));
+        } else {
+            const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
+            const glm::dvec3 in_plane = glm::normalize(glm::cross(n, glm::dvec3(normal(rng), normal(rng), normal(rng))));
+            const double angle = std::pow(10.0, -4.0 + 3.0 * unit(rng));
+            towards_origin = std::cos(angle) * in_plane + (rng() % 2 ? 1.0 : -1.0) * std::sin(angle) * n;
+        }
+        Ray ray;
+        ray.origin = glm::vec3(target + (0.5 + 19.5 * unit(rng)) * towards_origin);
+        ray.direction = glm::vec3(target) - ray.origin;
+        const cglib::WatertightRay prepared(ray);
+        for (size_t k = 0; k < mesh.size(); ++k) {
+            const Triangle& tri = mesh[k];
+            cglib::TriangleHit hit;
+            if (cglib::intersect_moller_trumbore(ray, tri.a, tri.b, tri.c, ray.tmin, ray.tmax, &hit))
+                worst_mt_t = std::max(worst_mt_t, hit_error(hit, reference_hit(ray, tri.a, tri.b, tri.c)).t);
+            if (!cglib::intersect_watertight(prepared, tri.a, tri.b, tri.c, ray.tmin, ray.tmax, &hit))
+                continue;
+            ++hits;
+            const ReferenceHit exact = reference_hit(ray, tri.a, tri.b, tri.c);
+            const ReferenceHit want = clamped_to_triangle(exact);
+            outside += want.u != exact.u || want.v != exact.v;
+            const HitError e = hit_error(hit, want);
+            const std::string where = "ray " + std::to_string(i) + ", " + describe(ray) + ", triangle " +
+                                      std::to_string(k) + " " + describe(tri.a, tri.b, tri.c) + ": " +
+                                      describe(hit, want);
+            worst_t.update(e.t, where);
+            worst_barycentric.update(e.barycentric, where);
+        }
+    }
+    std::cout << "[ report   ] " << hits << " watertight hits on " << mesh.size() << " slivers (" << outside
+              << " just outside the triangle): worst relative t error " << double(worst_t.error)
+              << ", worst barycentric error " << double(worst_barycentric.error) << "; Moller-Trumbore's worst t error "
+              << double(worst_mt_t) << "\n";
+    EXPECT_GT(hits, 9000) << "most rays should hit the sliver they aim at";
+    EXPECT_LE(worst_t.error, float_ulp) << "worst relative t error at " << worst_t.where;
+    EXPECT_LE(worst_barycentric.error, float_ulp) << "worst barycentric error at " << worst_barycentric.where;
+}
+
+namespace {
+
+// A needle 1.4 long and 0.001 wide in the plane x = z, and a ray 16 units away that meets
+// it at 0.00046 radians, at (u, v) = (0.4, 0.35). The paper's t = (u az + v bz + w cz) /
+// (u + v + w) comes out 4.8e-5 too small here, and v as 0.3505.
+const Triangle needle = {glm::vec3(0.0f, 0.0f, 0.0f), glm::vec3(1.0f, 0.001f, 1.0f), glm::vec3(1.0f, 0.0f, 1.0f)};
+
+Ray needle_ray()
+{
+    Ray ray;
+    ray.origin = glm::vec3(11.5f, 0.00015f, 11.51f);
+    ray.direction = glm::vec3(0.75f, 0.0004f, 0.75f) - ray.origin;
+    return ray;
+}
+
+} // namespace
+
+TEST(TriangleIntersection, WatertightDistanceIsAccurateOnAGrazingNeedle)
+{
+    const Ray ray = needle_ray();
+    cglib::TriangleHit hit;
+    ASSERT_TRUE(cglib::intersect_watertight(cglib::WatertightRay(ray), needle.a, needle.b, needle.c, ray.tmin,
+                                            ray.tmax, &hit))
+        << describe(ray) << " missed the " << describe(needle.a, needle.b, needle.c);
+    const ReferenceHit want = reference_hit(ray, needle.a, needle.b, needle.c);
+    // The reference itself, against the construction: target - origin is exact in float,
+    // so the ray passes through the aim point at t = 1.
+    ASSERT_EQ(want.t, 1.0L);
+    ASSERT_NEAR(double(want.u), 0.4, 1e-6);
+    ASSERT_NEAR(double(want.v), 0.35, 1e-6);
+    const HitError e = hit_error(hit, want);
+    EXPECT_LE(e.t, float_ulp) << describe(ray) << ", " << describe(needle.a, needle.b, needle.c) << ": "
+                              << describe(hit, want);
+    EXPECT_LE(e.barycentric, float_ulp) << describe(ray) << ", " << describe(needle.a, needle.b, needle.c) << ": "
+                                        << describe(hit, want);
 }
