@@ -2,13 +2,15 @@
 // triangles, and watertightness: rays from inside a closed mesh aimed exactly at its
 // shared edges and vertices never miss with the watertight test (the number of
 // Moller-Trumbore misses is reported). The watertight test's t and barycentrics against a
-// long double reference on 1000:1 slivers at grazing angles.
+// long double reference on 1000:1 slivers at grazing angles, and extreme inputs: tiny and
+// huge triangles, axis-parallel rays with signed zeros, rays that start on the surface.
 #include "bvh_meshes.h"
 
 #include <cglib/rt/bvh.h>
 #include <cglib/rt/triangle_intersection.h>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <gtest/gtest.h>
 
@@ -216,7 +218,7 @@ TEST(TriangleIntersection, WatertightNeverMissesAGridOfSharedEdges)
 }
 
 // -----------------------------------------------------------------------------------------
-// Accuracy of t and (u, v) against a long double reference
+// Accuracy of t and (u, v) against a long double reference, and extreme inputs
 // -----------------------------------------------------------------------------------------
 
 namespace {
@@ -478,4 +480,237 @@ TEST(TriangleIntersection, WatertightDistanceIsAccurateOnAGrazingNeedle)
                               << describe(hit, want);
     EXPECT_LE(e.barycentric, float_ulp) << describe(ray) << ", " << describe(needle.a, needle.b, needle.c) << ": "
                                         << describe(hit, want);
+}
+
+namespace {
+
+// One ray and one triangle, for the extreme-input tests.
+struct Case {
+    std::string name;
+    Ray ray;
+    Triangle tri;
+    bool check_moller_trumbore; // not on the grazing needle, where its t is off by 1e-5
+};
+
+std::string describe(const Case& c) { return c.name + ": " + describe(c.ray) + ", " + describe(c.tri.a, c.tri.b, c.tri.c); }
+
+const Triangle tilted = {glm::vec3(0.3f, -0.2f, 0.9f), glm::vec3(1.7f, 0.4f, -0.3f), glm::vec3(-0.6f, 1.3f, 0.2f)};
+
+// Rays that hit well inside the triangle: the unit triangle from straight above, a tilted
+// triangle from an oblique direction, and the grazing needle.
+std::vector<Case> inside_cases()
+{
+    std::vector<Case> cases;
+    Ray down;
+    down.origin = glm::vec3(0.25f, 0.5f, 2.0f);
+    down.direction = glm::vec3(0.0f, 0.0f, -1.0f);
+    cases.push_back({"unit triangle from above", down, {v0, v1, v2}, true});
+    cases.push_back({"tilted triangle, oblique ray",
+                     ray_to(glm::vec3(2.5f, 3.1f, 4.2f), 0.2f * tilted.a + 0.3f * tilted.b + 0.5f * tilted.c), tilted,
+                     true});
+    cases.push_back({"grazing needle", needle_ray(), needle, false});
+    return cases;
+}
+
+// The case with every coordinate (origin, direction, vertices) multiplied by `scale`: the
+// same t, the same barycentrics, up to the rounding of the products.
+Case scaled(const Case& c, float scale)
+{
+    Case s = c;
+    char factor[32];
+    std::snprintf(factor, sizeof factor, " scaled by %g", scale);
+    s.name = c.name + factor;
+    s.ray.origin *= scale;
+    s.ray.direction *= scale;
+    s.tri = {c.tri.a * scale, c.tri.b * scale, c.tri.c * scale};
+    return s;
+}
+
+// The watertight test must hit within an ulp of the reference; Moller-Trumbore, where
+// checked, within 1e-6.
+void expect_accurate_hits(const Case& c)
+{
+    const ReferenceHit want = clamped_to_triangle(reference_hit(c.ray, c.tri.a, c.tri.b, c.tri.c));
+    cglib::TriangleHit hit;
+    if (cglib::intersect_watertight(cglib::WatertightRay(c.ray), c.tri.a, c.tri.b, c.tri.c, c.ray.tmin, c.ray.tmax,
+                                    &hit)) {
+        const HitError e = hit_error(hit, want);
+        EXPECT_LE(e.t, float_ulp) << "watertight t, " << describe(c) << ": " << describe(hit, want);
+        EXPECT_LE(e.barycentric, float_ulp) << "watertight (u, v), " << describe(c) << ": " << describe(hit, want);
+    } else {
+        ADD_FAILURE() << "the watertight test missed, " << describe(c);
+    }
+    if (!c.check_moller_trumbore)
+        return;
+    if (cglib::intersect_moller_trumbore(c.ray, c.tri.a, c.tri.b, c.tri.c, c.ray.tmin, c.ray.tmax, &hit)) {
+        const HitError e = hit_error(hit, want);
+        EXPECT_LE(e.t, 1e-6L) << "Moller-Trumbore t, " << describe(c) << ": " << describe(hit, want);
+        EXPECT_LE(e.barycentric, 1e-6L) << "Moller-Trumbore (u, v), " << describe(c) << ": " << describe(hit, want);
+    } else {
+        ADD_FAILURE() << "Moller-Trumbore missed, " << describe(c);
+    }
+}
+
+} // namespace
+
+TEST(TriangleIntersection, TinyAndHugeTrianglesHitAccurately)
+{
+    // The inside cases with all coordinates multiplied by 1e-6 and 1e6 (rounded, so each is
+    // compared with its own reference).
+    for (const Case& c : inside_cases())
+        for (float scale : {1e-6f, 1e6f})
+            expect_accurate_hits(scaled(c, scale));
+}
+
+TEST(TriangleIntersection, ScalingByAPowerOfTwoChangesNothing)
+{
+    // Multiplying every coordinate by 2^k is exact in float, and both tests compute with
+    // ratios of products of the same degree in numerator and denominator: the results
+    // are the same bits.
+    for (const Case& c : inside_cases())
+        for (float scale : {0x1p-20f, 0x1p20f}) {
+            const Case s = scaled(c, scale);
+            cglib::TriangleHit want, got;
+            ASSERT_TRUE(cglib::intersect_watertight(cglib::WatertightRay(c.ray), c.tri.a, c.tri.b, c.tri.c, 0.0f,
+                                                    c.ray.tmax, &want))
+                << describe(c);
+            ASSERT_TRUE(cglib::intersect_watertight(cglib::WatertightRay(s.ray), s.tri.a, s.tri.b, s.tri.c, 0.0f,
+                                                    s.ray.tmax, &got))
+                << describe(s);
+            EXPECT_EQ(got.t, want.t) << "watertight, " << describe(s);
+            EXPECT_EQ(got.u, want.u) << "watertight, " << describe(s);
+            EXPECT_EQ(got.v, want.v) << "watertight, " << describe(s);
+            ASSERT_TRUE(cglib::intersect_moller_trumbore(c.ray, c.tri.a, c.tri.b, c.tri.c, 0.0f, c.ray.tmax, &want))
+                << describe(c);
+            ASSERT_TRUE(cglib::intersect_moller_trumbore(s.ray, s.tri.a, s.tri.b, s.tri.c, 0.0f, s.ray.tmax, &got))
+                << describe(s);
+            EXPECT_EQ(got.t, want.t) << "Moller-Trumbore, " << describe(s);
+            EXPECT_EQ(got.u, want.u) << "Moller-Trumbore, " << describe(s);
+            EXPECT_EQ(got.v, want.v) << "Moller-Trumbore, " << describe(s);
+        }
+}
+
+namespace {
+
+// The point with coordinate `h` along `axis` and (p, q) along the next two axes in cyclic
+// order, so that the unit triangle embedded(0, 0, 0), (1, 0, 0), (0, 1, 0) faces `axis`.
+glm::vec3 embedded(int axis, float p, float q, float h)
+{
+    glm::vec3 point;
+    point[axis] = h;
+    point[(axis + 1) % 3] = p;
+    point[(axis + 2) % 3] = q;
+    return point;
+}
+
+// A direction along +-axis whose other two components are +0 or -0 (the bits of `zeros`).
+glm::vec3 axis_direction(int axis, float sign, int zeros)
+{
+    return embedded(axis, zeros & 1 ? -0.0f : 0.0f, zeros & 2 ? -0.0f : 0.0f, sign);
+}
+
+} // namespace
+
+TEST(TriangleIntersection, AxisParallelRaysWithSignedZeros)
+{
+    // Rays along each axis, both ways, with the two zero components +0 or -0 in all four
+    // combinations. The unit triangle facing the axis, hit at (u, v) = (0.25, 0.5) from a
+    // distance of 2: every number involved is exact, so both tests must give t = 2 and the
+    // barycentrics exactly. On its edges (u = 0, and u + v = 1) the watertight test hits;
+    // outside, both miss. The tilted triangle at its point (0.3, 0.5) against the reference.
+    for (int axis = 0; axis < 3; ++axis)
+        for (float sign : {1.0f, -1.0f})
+            for (int zeros = 0; zeros < 4; ++zeros) {
+                const glm::vec3 a = embedded(axis, 0, 0, 0), b = embedded(axis, 1, 0, 0), c = embedded(axis, 0, 1, 0);
+                Ray ray;
+                ray.direction = axis_direction(axis, sign, zeros);
+                ray.origin = embedded(axis, 0.25f, 0.5f, -2.0f * sign);
+                const std::string where = describe(ray) + ", " + describe(a, b, c);
+                const BothHits h = both(ray, a, b, c);
+                ASSERT_TRUE(h.mt) << where;
+                ASSERT_TRUE(h.watertight) << where;
+                for (const cglib::TriangleHit& hit : {h.mt_hit, h.watertight_hit}) {
+                    EXPECT_EQ(hit.t, 2.0f) << where;
+                    EXPECT_EQ(hit.u, 0.25f) << where;
+                    EXPECT_EQ(hit.v, 0.5f) << where;
+                }
+                for (const glm::vec2 edge : {glm::vec2(0.0f, 0.5f), glm::vec2(0.5f, 0.5f)}) {
+                    ray.origin = embedded(axis, edge.x, edge.y, -2.0f * sign);
+                    const BothHits e = both(ray, a, b, c);
+                    ASSERT_TRUE(e.watertight) << "on the edge, " << describe(ray) << ", " << describe(a, b, c);
+                    EXPECT_EQ(e.watertight_hit.t, 2.0f) << describe(ray);
+                    EXPECT_EQ(e.watertight_hit.u, edge.x) << describe(ray);
+                    EXPECT_EQ(e.watertight_hit.v, edge.y) << describe(ray);
+                }
+                ray.origin = embedded(axis, 0.75f, 0.5f, -2.0f * sign);
+                const BothHits outside = both(ray, a, b, c);
+                EXPECT_FALSE(outside.mt) << describe(ray) << ", " << describe(a, b, c);
+                EXPECT_FALSE(outside.watertight) << describe(ray) << ", " << describe(a, b, c);
+
+                Case oblique;
+                oblique.name = "axis-parallel ray at the tilted triangle";
+                oblique.tri = tilted;
+                oblique.ray.direction = ray.direction;
+                oblique.ray.origin =
+                    0.2f * tilted.a + 0.3f * tilted.b + 0.5f * tilted.c - 3.0f * ray.direction;
+                oblique.check_moller_trumbore = true;
+                expect_accurate_hits(oblique);
+            }
+}
+
+TEST(TriangleIntersection, RayStartingOnTheSurfaceHitsItAtZeroUnlessTminIsPositive)
+{
+    // What happens, as documented: a ray whose origin lies exactly on the triangle's plane
+    // (exactly in the float coordinates) hits the triangle at t = 0 when tmin = 0, whichever
+    // side it leaves to, and misses it with any tmin > 0. Two such planes: z = 0 and
+    // x + y + z = 1 (the origin (0.25, 0.25, 0.5) is exactly on it).
+    const Triangle flat = {v0, v1, v2}, slanted = {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)};
+    const std::pair<Triangle, glm::vec3> on_plane[] = {{flat, glm::vec3(0.25f, 0.25f, 0.0f)},
+                                                       {slanted, glm::vec3(0.25f, 0.25f, 0.5f)}};
+    const glm::vec3 directions[] = {glm::vec3(0, 0, 1), glm::vec3(0, 0, -1), glm::vec3(1, 2, 3), glm::vec3(-1, 2, -3)};
+    for (const auto& [tri, origin] : on_plane)
+        for (const glm::vec3& direction : directions) {
+            Ray ray;
+            ray.origin = origin;
+            ray.direction = direction;
+            const std::string where = describe(ray) + ", " + describe(tri.a, tri.b, tri.c);
+            const BothHits h = both(ray, tri.a, tri.b, tri.c);
+            ASSERT_TRUE(h.watertight) << where;
+            EXPECT_EQ(h.watertight_hit.t, 0.0f) << where;
+            ASSERT_TRUE(h.mt) << where;
+            EXPECT_EQ(h.mt_hit.t, 0.0f) << where;
+            ray.tmin = std::numeric_limits<float>::denorm_min();
+            const BothHits later = both(ray, tri.a, tri.b, tri.c);
+            EXPECT_FALSE(later.watertight) << where << ", tmin " << ray.tmin;
+            EXPECT_FALSE(later.mt) << where << ", tmin " << ray.tmin;
+        }
+
+    // A hit point computed in float is off the plane by its rounding, to either side: a ray
+    // leaving it with tmin = 0 hits its own triangle again at a tiny t or misses it; a tmin
+    // of 1e-4 (for this triangle of size 1) keeps it off.
+    std::mt19937 rng(47);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    int again = 0;
+    const int rays = 1000;
+    for (int i = 0; i < rays; ++i) {
+        float s = unit(rng), r = unit(rng);
+        if (s + r > 1.0f) {
+            s = 1.0f - s;
+            r = 1.0f - r;
+        }
+        Ray ray;
+        ray.origin = (1.0f - s - r) * tilted.a + s * tilted.b + r * tilted.c;
+        ray.direction = glm::vec3(unit(rng), unit(rng), unit(rng)) - 0.5f;
+        const std::string where = describe(ray) + ", " + describe(tilted.a, tilted.b, tilted.c);
+        cglib::TriangleHit hit;
+        if (cglib::intersect_watertight(cglib::WatertightRay(ray), tilted.a, tilted.b, tilted.c, 0.0f, ray.tmax, &hit)) {
+            ++again;
+            EXPECT_LE(hit.t, 1e-5f) << where;
+        }
+        EXPECT_FALSE(
+            cglib::intersect_watertight(cglib::WatertightRay(ray), tilted.a, tilted.b, tilted.c, 1e-4f, ray.tmax, &hit))
+            << where << ", t " << hit.t;
+    }
+    std::cout << "[ report   ] " << again << " of " << rays
+              << " rays leaving a float hit point hit their own triangle again with tmin = 0\n";
 }
