@@ -714,3 +714,49 @@ TEST(TriangleIntersection, RayStartingOnTheSurfaceHitsItAtZeroUnlessTminIsPositi
     std::cout << "[ report   ] " << again << " of " << rays
               << " rays leaving a float hit point hit their own triangle again with tmin = 0\n";
 }
+
+TEST(TriangleIntersection, WatertightHitsTrianglesWithHugeAndTinyCoordinates)
+{
+    // Coordinates of 1e30, where the products in the edge functions overflow float, and of
+    // 1e-30, where they fall below it: the watertight test decides in double and still
+    // hits, with t and (u, v) within an ulp of the reference (before, it missed). Moller-
+    // Trumbore's determinant overflows or underflows likewise; its hits are only reported.
+    int mt_hits = 0, cases = 0;
+    for (const Case& c : inside_cases())
+        for (float scale : {1e30f, 1e-30f}) {
+            Case s = scaled(c, scale);
+            s.check_moller_trumbore = false;
+            expect_accurate_hits(s);
+            cglib::TriangleHit hit;
+            mt_hits += cglib::intersect_moller_trumbore(s.ray, s.tri.a, s.tri.b, s.tri.c, 0.0f, s.ray.tmax, &hit);
+            ++cases;
+        }
+    std::cout << "[ report   ] Moller-Trumbore hits " << mt_hits << " of " << cases
+              << " rays at triangles scaled by 1e30 and 1e-30\n";
+
+    // And the grid of shared edges at both scales: no ray slips through.
+    for (float scale : {1e30f, 1e-30f}) {
+        const TriangleSoup soup = transformed(grid(8), scale, glm::vec3(0.0f));
+        std::mt19937 rng(53);
+        std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+        for (int i = 0; i < 3000; ++i) {
+            glm::vec3 target(float(1 + rng() % 7), float(1 + rng() % 7), 0.0f);
+            if (i % 3 == 1)
+                target.x += 0.5f;
+            else if (i % 3 == 2)
+                target += glm::vec3(0.5f, 0.5f, 0.0f);
+            const float side = i % 2 ? 1.0f : -1.0f;
+            const glm::vec3 origin(8.0f * unit(rng), 8.0f * unit(rng), side * (0.5f + 10.0f * unit(rng)));
+            const Ray ray = ray_to(origin * scale, target * scale);
+            const cglib::WatertightRay prepared(ray);
+            bool hit_any = false;
+            for (size_t t = 0; t < soup.num_triangles() && !hit_any; ++t) {
+                const glm::vec3* v = &soup.vertices[3 * t];
+                cglib::TriangleHit hit;
+                hit_any = cglib::intersect_watertight(prepared, v[0], v[1], v[2], ray.tmin, ray.tmax, &hit);
+            }
+            ASSERT_TRUE(hit_any) << "ray " << i << ", " << describe(ray) << " slipped through the grid scaled by "
+                                 << scale;
+        }
+    }
+}

@@ -59,10 +59,11 @@ struct WatertightRay {
 };
 
 /// Woop, Benthin and Wald, "Watertight Ray/Triangle Intersection", JCGT 2013. True if the ray
-/// hits the triangle (either side) at some t in [tmin, tmax]. Where the three edge functions
-/// come out exactly 0 in float they are recomputed in double, as the paper does, so that a
-/// ray through a shared edge or vertex hits at least one of the triangles that share it.
-/// Degenerate triangles and NaN never hit.
+/// hits the triangle (either side) at some t in [tmin, tmax]. Where one of the three edge
+/// functions comes out exactly 0 (or NaN, from overflow) in float, they are recomputed in
+/// double, as the paper does, so that a ray through a shared edge or vertex hits at least
+/// one of the triangles that share it, also where products of coordinates overflow or
+/// underflow float (tested at 1e30 and 1e-30). Degenerate triangles and NaN never hit.
 ///
 /// Unlike the paper, t and (u, v) of a hit are computed in double from the triangle's plane:
 /// t is within an ulp of the ray's parameter at the plane, even on 1000:1 slivers at
@@ -108,6 +109,19 @@ inline bool intersect_moller_trumbore(const Ray& ray, const glm::vec3& v0, const
     return true;
 }
 
+namespace detail {
+
+// True if the ray is inside by the edge functions u, v, w: all of one sign (either
+// winding), and not all 0 (a ray in the triangle's plane, or a degenerate triangle). NaN
+// fails.
+template <class T>
+bool edge_functions_inside(T u, T v, T w)
+{
+    return ((u >= 0 && v >= 0 && w >= 0) || (u <= 0 && v <= 0 && w <= 0)) && u + v + w != 0;
+}
+
+} // namespace detail
+
 inline bool intersect_watertight(const WatertightRay& ray, const glm::vec3& v0, const glm::vec3& v1,
                                  const glm::vec3& v2, float tmin, float tmax, TriangleHit* hit)
 {
@@ -126,20 +140,22 @@ inline bool intersect_watertight(const WatertightRay& ray, const glm::vec3& v0, 
     const float cx = (p2[kx] - o[kx]) - ray.sx * cz;
     const float cy = (p2[ky] - o[ky]) - ray.sy * cz;
 
-    // Scaled barycentrics: the 2D edge functions of the sheared triangle at the origin.
-    float u = cx * by - cy * bx;
-    float v = ax * cy - ay * cx;
-    float w = bx * ay - by * ax;
-    if (u == 0.0f || v == 0.0f || w == 0.0f) {
-        // The ray passes (nearly) through an edge: decide the sign exactly enough in double.
-        u = static_cast<float>(double(cx) * double(by) - double(cy) * double(bx));
-        v = static_cast<float>(double(ax) * double(cy) - double(ay) * double(cx));
-        w = static_cast<float>(double(bx) * double(ay) - double(by) * double(ax));
-    }
-    // Inside if all three agree in sign (either winding); NaN fails both.
-    if (!((u >= 0.0f && v >= 0.0f && w >= 0.0f) || (u <= 0.0f && v <= 0.0f && w <= 0.0f)))
-        return false;
-    if (!(u + v + w != 0.0f)) // the ray lies in the triangle's plane, or the triangle is degenerate
+    // Scaled barycentrics: the 2D edge functions of the sheared triangle at the origin. One
+    // that comes out 0 may have lost its sign to rounding, so then all three are recomputed
+    // in double, where the products of floats are exact and the sign of their difference is
+    // right (as the paper does). Also where one is NaN: inf - inf where products overflowed,
+    // for coordinates beyond about 1e19 from the origin, which would be a miss on every
+    // triangle around the ray. The decision stays in double, so that products below float
+    // range (coordinates below about 1e-23) do not turn into zeros.
+    const float u = cx * by - cy * bx;
+    const float v = ax * cy - ay * cx;
+    const float w = bx * ay - by * ax;
+    const bool inside = std::abs(u) > 0.0f && std::abs(v) > 0.0f && std::abs(w) > 0.0f
+                            ? detail::edge_functions_inside(u, v, w)
+                            : detail::edge_functions_inside(double(cx) * double(by) - double(cy) * double(bx),
+                                                            double(ax) * double(cy) - double(ay) * double(cx),
+                                                            double(bx) * double(ay) - double(by) * double(ax));
+    if (!inside)
         return false;
 
     // The paper takes t from the sheared depths weighed by the edge functions,
