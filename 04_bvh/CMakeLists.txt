@@ -18,6 +18,8 @@ set_target_properties(cg PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
 
 # The students' file, made from the exercise file by tools/make_skeleton, and built as a
 # library of its own: the tests link it to show that they fail on an unsolved exercise.
+# Instructors only: in the students' package the exercise file is the skeleton.
+if(CGLIB_INSTRUCTOR_EDITION)
 set(CGLIB_SKELETON_SOURCE "${CMAKE_BINARY_DIR}/skeleton/exercise_04.cpp" CACHE INTERNAL "")
 add_custom_command(OUTPUT ${CGLIB_SKELETON_SOURCE}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/skeleton
@@ -26,6 +28,7 @@ add_custom_command(OUTPUT ${CGLIB_SKELETON_SOURCE}
   COMMENT "Making the students' skeleton of ${CGLIB_EXERCISE_SOURCE}")
 add_library(cglib_exercise_skeleton STATIC EXCLUDE_FROM_ALL ${CGLIB_SKELETON_SOURCE})
 target_link_libraries(cglib_exercise_skeleton PUBLIC cglib::cglib)
+endif()
 
 if(CGLIB_INSTALL)
   install(TARGETS cglib_exercise EXPORT cglibTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

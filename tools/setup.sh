@@ -1,18 +1,27 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages cglib builds, tests and benchmarks with.
+# Installs the Debian 12 packages cglib builds and tests with; in the instructors' tree also
+# those of its benchmarks, the second compiler, the grader and the viewer's window tests.
 # Idempotent: when everything is installed it returns at once without touching apt.
 set -euo pipefail
+cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake pkg-config
-  clang-14 libclang-rt-14-dev                            # the second compiler, its sanitizers
   libglm-dev libopenimageio-dev libtinygltf-dev          # the library
   libcli11-dev                                           # cg's command line
-  libglfw3-dev libimgui-dev libgl-dev                    # the viewer
-  libgtest-dev libgmock-dev libbenchmark-dev             # tests and benchmarks
-  libembree-dev libopencv-dev libfftw3-dev               # peers in the benchmarks
-  xvfb xauth libgl1-mesa-dri                             # the viewer's tests in a real window
+  libglfw3-dev libimgui-dev libgl-dev libgl1-mesa-dri    # the viewer
+  libgtest-dev libgmock-dev                              # the tests
 )
+if grep -q "CGLIB_INSTRUCTOR_EDITION ON" cmake/CglibEdition.cmake; then
+  packages+=(
+    clang-14 libclang-rt-14-dev                          # the second compiler, its sanitizers, libFuzzer
+    libbenchmark-dev                                     # benchmarks
+    libembree-dev libopencv-dev libfftw3-dev             # peers in the benchmarks
+    xvfb xauth                                           # the viewer's tests in a real window
+    bubblewrap similarity-tester                         # the grader's sandbox and plagiarism check
+    python3-matplotlib                                   # the plots of cg --tradeoffs
+  )
+fi
 
 missing=()
 for package in "${packages[@]}"; do

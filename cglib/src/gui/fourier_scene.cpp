@@ -16,7 +16,7 @@ namespace cglib::gui {
 namespace {
 
 constexpr int reconstruction_image = 0, amplitude_image_index = 1, phase_image_index = 2;
-const char* const method_labels[2] = {"DFT (DiscreteFourier2D::transform)", "FFT (cglib::fft_2d)"};
+const char* const method_labels[2] = {"DFT (DiscreteFourier2D::transform)", "FFT (the framework's)"};
 constexpr jobs::FourierMethod methods[2] = {jobs::FourierMethod::DFT, jobs::FourierMethod::FFT};
 constexpr double pi = 3.14159265358979323846;
 

@@ -82,7 +82,7 @@ std::vector<Output> run_fourier(const FourierOptions& options, Report& report)
     report.line(format("Fourier: %s (%dx%d), %d thread(s)", path.c_str(), spectrum.width, spectrum.height,
                        cglib::thread_count()));
     report.line(format("inverse transform (%s): %.2f ms, largest |imaginary part| / largest |real part| = %.3g",
-                       options.method == FourierMethod::FFT ? "fft, cglib::fft_2d" : "dft, DiscreteFourier2D::transform",
+                       options.method == FourierMethod::FFT ? "fft, the framework's" : "dft, DiscreteFourier2D::transform",
                        seconds * 1e3, imaginary_ratio(reconstruction)));
 
     std::vector<Output> outputs;

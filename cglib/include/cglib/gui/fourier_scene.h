@@ -1,7 +1,7 @@
 /// \file
 /// The viewer's *Fourier* scene (sheet task 3, bonus): the secret image reconstructed from
-/// its spectrum by the exercise's `DiscreteFourier2D::transform` (or the framework's
-/// `cglib::fft_2d`), and the spectrum's amplitude (log scale, adjustable) and phase (a
+/// its spectrum by the exercise's `DiscreteFourier2D::transform` (in the instructors' tree
+/// also by a fast transform), and the spectrum's amplitude (log scale, adjustable) and phase (a
 /// cyclic colour map). It never loads a mesh or filters an image.
 #pragma once
 
@@ -61,7 +61,7 @@ private:
     std::string m_spectrum_path;
     int m_selected = 0;
     double m_decades;
-    int m_method; // 0 the exercise's DFT, 1 cglib::fft_2d (jobs::FourierMethod's order)
+    int m_method; // 0 the exercise's DFT, 1 the fast transform (jobs::FourierMethod's order)
 
     // Shared with the background thread, under m_mutex.
     mutable std::mutex m_mutex;

@@ -20,13 +20,13 @@ namespace cglib::jobs {
 /// How the hierarchy is built.
 enum class BvhBuildMethod {
     Median, ///< the sheet's object median split, `BVH::build_bvh` (task 2a)
-    SAH,    ///< the framework's binned surface area heuristic, `cglib::build_sah`
+    SAH,    ///< the framework's binned surface area heuristic (instructors' tree only)
 };
 
 /// Which traversal answers the nearest-hit queries.
 enum class BvhTraversal {
     Recursive, ///< the sheet's `BVH::intersect_recursive` (task 2b)
-    Iterative, ///< the framework's, with an explicit stack (`cglib::intersect_nearest`)
+    Iterative, ///< the framework's, with an explicit stack (instructors' tree only)
 };
 
 /// How a BVH is built and queried, with the defaults of `cg --bvh` and the viewer: the

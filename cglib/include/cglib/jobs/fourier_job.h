@@ -18,7 +18,7 @@ namespace cglib::jobs {
 /// Which transform reconstructs the image.
 enum class FourierMethod {
     DFT, ///< the sheet's separable DFT, `DiscreteFourier2D::transform` (task 3)
-    FFT, ///< the framework's fast transform, `cglib::fft_2d`
+    FFT, ///< the framework's fast transform (instructors' tree only)
 };
 /// "dft" or "fft", as the command line takes them; and the method of such a name.
 const char* method_name(FourierMethod method);

@@ -4,10 +4,9 @@
 /// The tree is plain data: two arrays, `nodes` and `triangle_indices`, that a builder fills
 /// and every query reads. Builders and queries stand beside it:
 ///  - builders: the sheet's object median split `BVH::build_bvh` (task 2a, in the students'
-///    04_bvh/exercise_04.cpp) and the binned SAH builder `cglib::build_sah`
-///    (bvh_sah_builder.h);
-///  - queries: the sheet's `BVH::intersect_recursive` (task 2b) and the framework's
-///    iterative and any-hit traversals (bvh_traversal.h);
+///    04_bvh/exercise_04.cpp); the instructors' tree adds a binned SAH builder;
+///  - queries: the sheet's `BVH::intersect_recursive` (task 2b); the instructors' tree adds
+///    iterative and any-hit traversals;
 ///  - counts and costs of a built tree: bvh_statistics.h.
 #pragma once
 
