@@ -154,6 +154,8 @@ void finish(CommandLine& c)
 
 int run_batch(const CommandLine& c)
 {
+    const std::string folder = c.output_dir.empty() ? cglib::default_output_dir() : c.output_dir;
+    jobs::check_output_folder(folder); // before hours of work, not after
     ConsoleReport report(cglib::platform::stderr_is_terminal());
     std::vector<jobs::Output> outputs;
     auto add = [&](std::vector<jobs::Output> more) {
@@ -166,7 +168,6 @@ int run_batch(const CommandLine& c)
         add(jobs::run_bvh(c.bvh_options, cglib::parse_render_mode(c.mode), report));
     if (c.fourier)
         add(jobs::run_fourier(c.fourier_options, report));
-    const std::string folder = c.output_dir.empty() ? cglib::default_output_dir() : c.output_dir;
     jobs::write_outputs(folder, outputs);
     std::printf("wrote %zu file(s) to %s\n", outputs.size(), folder.c_str());
     return 0;

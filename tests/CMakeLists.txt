@@ -160,3 +160,4 @@ set_tests_properties(Layout.LibraryLinksNothingOfTheExerciseAndNoCycle PROPERTIE
 cglib_add_test(input_file_test input_file_test.cpp)
 cglib_add_test(image_input_test image_input_test.cpp)
 cglib_add_test(scene_budget_test scene_budget_test.cpp)
+cglib_add_test(cli_error_messages_test cli_error_messages_test.cpp)

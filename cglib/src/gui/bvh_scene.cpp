@@ -167,7 +167,7 @@ void BvhScene::pump(const std::atomic<bool>& cancelled)
             const auto start = Clock::now();
             try {
                 SceneFile scene = jobs::load_bvh_scene(m_scene_path);
-                camera = jobs::choose_camera(m_start_camera, scene, width, height);
+                camera = jobs::choose_camera(m_start_camera, scene, m_scene_path, width, height);
                 glm::vec3 lo, hi;
                 jobs::soup_bounds(scene.soup, &lo, &hi);
                 size = std::max(1e-3f, glm::length(hi - lo));

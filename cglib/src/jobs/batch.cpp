@@ -49,6 +49,35 @@ void write_outputs(const std::string& folder_name, const std::vector<Output>& ou
     fs::remove_all(staging, ignored);
 }
 
+void check_output_folder(const std::string& folder_name)
+{
+    namespace fs = std::filesystem;
+    const fs::path folder = folder_name;
+    std::error_code error;
+    // The folder, or the part of its path where write_outputs would start creating folders.
+    fs::path existing = folder;
+    while (!existing.empty() && !fs::exists(existing, error))
+        existing = existing.parent_path();
+    if (existing.empty())
+        existing = ".";
+    if (!fs::is_directory(existing, error)) {
+        if (existing == folder)
+            throw std::runtime_error(folder.string() + ": cannot write the results there: it is a file, not a folder");
+        throw std::runtime_error(folder.string() + ": cannot create the output folder: " + existing.string() +
+                                 " is a file, not a folder");
+    }
+    // Permissions alone do not tell (read-only file systems, access control lists): try it.
+    const fs::path probe = existing / (".cg-probe-" + std::to_string(cglib::platform::process_id()));
+    const bool made = fs::create_directory(probe, error);
+    if (error)
+        throw std::runtime_error(folder.string() + ": cannot " +
+                                 (existing == folder ? std::string("write into the output folder")
+                                                     : "create the output folder in " + existing.string()) +
+                                 ": " + error.message());
+    if (made)
+        fs::remove(probe, error);
+}
+
 std::string format(const char* pattern, ...)
 {
     std::va_list arguments;

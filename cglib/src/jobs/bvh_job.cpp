@@ -180,15 +180,40 @@ void soup_bounds(const TriangleSoup& soup, glm::vec3* lo, glm::vec3* hi)
     }
 }
 
-CameraView choose_camera(const std::optional<CameraView>& given, const SceneFile& scene, int width, int height)
+namespace {
+
+// Camera's messages begin with "camera: ", which the scene file's message says already.
+std::string camera_problem(const std::exception& error)
+{
+    const std::string message = error.what();
+    const std::string prefix = "camera: ";
+    return message.compare(0, prefix.size(), prefix) == 0 ? message.substr(prefix.size()) : message;
+}
+
+} // namespace
+
+CameraView choose_camera(const std::optional<CameraView>& given, const SceneFile& scene, const std::string& scene_path,
+                         int width, int height)
 {
     if (given)
         return *given;
-    if (scene.camera)
+    if (scene.camera) {
+        try {
+            Camera(*scene.camera, width, height);
+        } catch (const std::invalid_argument& error) {
+            throw std::runtime_error(scene_path + ": the scene's camera cannot be used: " + camera_problem(error) +
+                                     "; choose one with --camera");
+        }
         return *scene.camera;
+    }
     glm::vec3 lo, hi;
     soup_bounds(scene.soup, &lo, &hi);
-    return Camera::framing(lo, hi, width, height).view();
+    try {
+        return Camera::framing(lo, hi, width, height).view();
+    } catch (const std::invalid_argument& error) {
+        throw std::runtime_error(scene_path + ": no camera can frame the scene: " + camera_problem(error) +
+                                 "; choose one with --camera");
+    }
 }
 
 namespace {
@@ -224,7 +249,7 @@ std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode>
 
     const int width = options.width > 0 ? options.width : batch_width;
     const int height = options.height > 0 ? options.height : batch_height;
-    const Camera camera(choose_camera(options.camera, scene, width, height), width, height);
+    const Camera camera(choose_camera(options.camera, scene, path, width, height), width, height);
     const auto soup = std::make_shared<const TriangleSoup>(std::move(scene.soup));
 
     start = std::chrono::steady_clock::now();

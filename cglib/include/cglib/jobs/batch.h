@@ -67,6 +67,12 @@ public:
 /// Throws `std::runtime_error` naming the folder or file and the problem.
 void write_outputs(const std::string& folder, const std::vector<Output>& outputs);
 
+/// Throws `std::runtime_error`, one line naming `folder`, if `write_outputs` could not
+/// write there: it, or the nearest part of its path that exists, is not a folder, or no
+/// folder can be made in it. Leaves nothing behind, so that a batch run can check its
+/// output folder before any work.
+void check_output_folder(const std::string& folder);
+
 /// "%.2f"-style formatting for report lines: `format("%d triangles", n)`.
 std::string format(const char* pattern, ...)
 #if defined(__GNUC__)

@@ -107,9 +107,13 @@ std::string bvh_scene_file(const BvhOptions& options);
 SceneFile load_bvh_scene(const std::string& path);
 /// The bounds of every vertex of `soup` (min > max for no vertex).
 void soup_bounds(const TriangleSoup& soup, glm::vec3* lo, glm::vec3* hi);
-/// The camera to render with: `given`, else the scene file's, else one that frames the
-/// scene at the aspect of `width x height`.
-CameraView choose_camera(const std::optional<CameraView>& given, const SceneFile& scene, int width, int height);
+/// The camera to render with: `given` (checked by `check_camera`), else the scene file's,
+/// else one that frames the scene at the aspect of `width x height`. Throws
+/// `std::runtime_error` naming `scene_path` if the scene's camera, or the one that frames
+/// it, is one `Camera` refuses (e.g. a field of view of 180 degrees in float, or a scene so
+/// large that the framing camera's position is not finite).
+CameraView choose_camera(const std::optional<CameraView>& given, const SceneFile& scene, const std::string& scene_path,
+                         int width, int height);
 
 /// `cg --bvh`: loads the scene, builds its BVH (reporting its statistics) and renders every
 /// mode, or only `only_mode`, into `bvh_<mode>.png`.
