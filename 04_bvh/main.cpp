@@ -79,6 +79,7 @@ void define_options(CLI::App& app, CommandLine& c)
     app.add_flag("--fourier", c.fourier, "task 3: reconstruction.png, amplitude.png and phase.png from a spectrum")->group(gj);
     app.add_option("--output-dir", c.output_dir, "write results into DIR instead of assignment_images/")->type_name("DIR");
     app.add_option("--threads", c.threads, "worker threads (default: all hardware threads)")->check(CLI::PositiveNumber.description(""))->type_name("N");
+    app.add_option_function<double>("--max-work", jobs::set_max_work, "refuse a job estimated above N work units (default " + jobs::describe_work(jobs::default_max_work) + ", about a minute here; or CGLIB_MAX_WORK=N)")->check(CLI::Validator([](std::string& text) { return jobs::work_limit_problem(text); }, ""))->type_name("N");
     app.add_option("--image-file", c.gauss_options.image_file, "the image to filter (default: assets/astronaut.png)")->type_name("FILE")->group(g1);
     app.add_option("--sigma", c.gauss_options.sigma, "one custom setting with standard deviation S (pixels)")->type_name("S")->group(g1);
     app.add_option("--kernel-size", c.gauss_options.kernel_size, "its kernel size, odd (default: 2*ceil(3S)+1)")->type_name("K")->group(g1);

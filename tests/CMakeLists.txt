@@ -160,4 +160,6 @@ set_tests_properties(Layout.LibraryLinksNothingOfTheExerciseAndNoCycle PROPERTIE
 cglib_add_test(input_file_test input_file_test.cpp)
 cglib_add_test(image_input_test image_input_test.cpp)
 cglib_add_test(scene_budget_test scene_budget_test.cpp)
+cglib_add_exercise_test(work_limit_test work_limit_test.cpp)
+cglib_add_test(cli_limits_test cli_limits_test.cpp)
 cglib_add_test(cli_error_messages_test cli_error_messages_test.cpp)

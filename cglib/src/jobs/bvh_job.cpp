@@ -2,12 +2,15 @@
 #include <cglib/jobs/bvh_job.h>
 
 #include <cglib/core/asset_paths.h>
+#include <cglib/core/heatmap.h>
+#include <cglib/core/parallel.h>
 #include <cglib/rt/bvh_statistics.h>
 #if CGLIB_INSTRUCTOR_EDITION
 #include <cglib/rt/bvh_sah_builder.h>
 #include <cglib/rt/bvh_traversal.h>
 #endif
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -216,6 +219,37 @@ CameraView choose_camera(const std::optional<CameraView>& given, const SceneFile
     }
 }
 
+double render_work(int width, int height, RenderMode mode, int tree_depth, int pixel_block)
+{
+    const int block = std::max(1, pixel_block);
+    const double rays_per_pixel = mode == RenderMode::Shaded ? 2.0 : 1.0; // a shadow ray per hit
+    const double primary = std::ceil(double(width) / block) * std::ceil(double(height) / block);
+    return primary * rays_per_pixel * (std::max(0, tree_depth) + 1.0) * ray_level_units;
+}
+
+namespace {
+
+// A picture as run_bvh keeps it: heatmaps with their legend strip below.
+double picture_bytes(int width, int height)
+{
+    return image_bytes(width, height + heatmap_legend_height(width));
+}
+
+int render_threads(int threads)
+{
+    return threads > 0 ? threads : cglib::thread_count();
+}
+
+} // namespace
+
+void check_render(int width, int height, RenderMode mode, int tree_depth, int pixel_block, int threads)
+{
+    const std::string what = format("rendering %s at %dx%d (tree depth %d)", render_mode_name(mode), width, height,
+                                    tree_depth);
+    check_work(what, render_work(width, height, mode, tree_depth, pixel_block), render_threads(threads));
+    check_memory(what, 2.0 * picture_bytes(width, height)); // the frame and the picture made from it
+}
+
 namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point start)
@@ -240,6 +274,14 @@ std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode>
 {
     check_bvh_options(options);
     const std::string path = bvh_scene_file(options);
+    const int width = options.width > 0 ? options.width : batch_width;
+    const int height = options.height > 0 ? options.height : batch_height;
+    const int threads = render_threads(options.threads);
+    std::vector<RenderMode> modes;
+    for (RenderMode mode : all_render_modes)
+        if (!only_mode || *only_mode == mode)
+            modes.push_back(mode);
+
     auto start = std::chrono::steady_clock::now();
     SceneFile scene = load_bvh_scene(path);
     report.line(format("BVH: %s: %zu triangles, %zu materials, loaded in %.2f s", path.c_str(),
@@ -247,8 +289,6 @@ std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode>
     for (const std::string& warning : scene.warnings)
         report.line("  warning: " + warning);
 
-    const int width = options.width > 0 ? options.width : batch_width;
-    const int height = options.height > 0 ? options.height : batch_height;
     const Camera camera(choose_camera(options.camera, scene, path, width, height), width, height);
     const auto soup = std::make_shared<const TriangleSoup>(std::move(scene.soup));
 
@@ -259,16 +299,26 @@ std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode>
     } catch (const std::exception& error) { // also a broken build_bvh's std::logic_error
         throw std::runtime_error(path + ": cannot build a BVH: " + error.what());
     }
+
     const BvhConfig& config = options.config;
     report.line(format("  built (%s, leaf size %d, %s, %s traversal) in %.2f s", builder_name(config.builder),
                        config.max_triangles_in_leaf, intersector_name(config.intersector),
                        traversal_name(config.traversal), seconds_since(start)));
-    report_statistics(bvh_statistics(*bvh), report);
+    const BvhStatistics statistics = bvh_statistics(*bvh);
+    report_statistics(statistics, report);
+
+    double work = 0.0;
+    for (RenderMode mode : modes)
+        work += render_work(width, height, mode, statistics.depth);
+    const std::string what = format("%s: rendering %zu mode(s) at %dx%d", path.c_str(), modes.size(), width, height);
+    check_work(what + format(" (tree depth %d)", statistics.depth), work, threads);
+    // Every picture is kept for writing, and one frame is rendered at a time.
+    check_memory(what, (static_cast<double>(modes.size()) + 1.0) * picture_bytes(width, height));
+    if (estimated_seconds(work, threads) >= 1.0)
+        report.line("  rendering: " + describe_estimate(work, threads));
 
     std::vector<Output> outputs;
-    for (RenderMode mode : all_render_modes) {
-        if (only_mode && *only_mode != mode)
-            continue;
+    for (RenderMode mode : modes) {
         RenderSettings settings;
         settings.mode = mode;
         settings.threads = options.threads;
@@ -276,12 +326,12 @@ std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode>
         const Renderer renderer(*bvh, bvh_queries(config), settings);
         Frame frame;
         RenderControl control;
-        const std::string what = render_mode_name(mode);
-        control.on_tile_done = [&](const Tile&) { report.progress(what, control.progress); };
-        const RenderStatistics statistics = renderer.render(camera, frame, &control);
-        report.step_done(what, control.progress);
-        report.line(format("  %-24s %dx%d, %d thread(s), %.3f s, %.2f Mrays/s", what.c_str(), camera.width(),
-                           camera.height(), statistics.threads, statistics.seconds, statistics.mrays_per_second()));
+        const std::string name = render_mode_name(mode);
+        control.on_tile_done = [&](const Tile&) { report.progress(name, control.progress); };
+        const RenderStatistics rendered = renderer.render(camera, frame, &control);
+        report.step_done(name, control.progress);
+        report.line(format("  %-24s %dx%d, %d thread(s), %.3f s, %.2f Mrays/s", name.c_str(), camera.width(),
+                           camera.height(), rendered.threads, rendered.seconds, rendered.mrays_per_second()));
         outputs.push_back({std::string("bvh_") + render_mode_file_name(mode) + ".png", renderer.display_image(frame)});
     }
     return outputs;

@@ -49,8 +49,41 @@ ComplexImage load_spectrum(const std::string& path)
     return Image::image_to_complex(Image::load(path), Image::SPECTRUM);
 }
 
+double fourier_work(int width, int height, FourierMethod method)
+{
+    const double m = height, n = width;
+    if (method == FourierMethod::DFT)
+        return m * n * (m + n) * dft_term_units;
+    // Each line of n values: at most three transforms of 4n values, log2(4n) passes each.
+    return m * n * 3.0 * (std::log2(4.0 * m) + std::log2(4.0 * n)) * dft_term_units;
+}
+
+namespace {
+
+// What the transform holds besides the spectrum: the sums in double and the result, and
+// for the job the reconstruction's copy and three pictures of four floats.
+constexpr double transform_bytes_per_value = 16.0 + 8.0;
+constexpr double job_bytes_per_value = transform_bytes_per_value + 8.0 + 3.0 * 16.0;
+
+std::string transform_name(const ComplexImage& spectrum, FourierMethod method)
+{
+    return std::string("the inverse ") + (method == FourierMethod::FFT ? "FFT" : "DFT") + " of " +
+           std::to_string(spectrum.width) + "x" + std::to_string(spectrum.height) + " values";
+}
+
+double values(const ComplexImage& spectrum)
+{
+    return static_cast<double>(spectrum.width) * static_cast<double>(spectrum.height);
+}
+
+} // namespace
+
 ComplexImage reconstruct(const ComplexImage& spectrum, FourierMethod method)
 {
+    const std::string what = transform_name(spectrum, method);
+    check_work(what, fourier_work(spectrum.width, spectrum.height, method),
+               method == FourierMethod::FFT ? cglib::thread_count() : 1);
+    check_memory(what, transform_bytes_per_value * values(spectrum));
 #if CGLIB_INSTRUCTOR_EDITION
     if (method == FourierMethod::FFT)
         return cglib::fft_2d(spectrum, DiscreteFourier2D::INVERSE);
@@ -75,12 +108,19 @@ std::vector<Output> run_fourier(const FourierOptions& options, Report& report)
     check_fourier_options(options);
     const std::string path = spectrum_file(options);
     const ComplexImage spectrum = load_spectrum(path);
+    const std::string what = path + ": " + transform_name(spectrum, options.method);
+    const double work = fourier_work(spectrum.width, spectrum.height, options.method);
+    const int threads = options.method == FourierMethod::FFT ? cglib::thread_count() : 1;
+    check_work(what, work, threads);
+    check_memory(what, job_bytes_per_value * values(spectrum));
 
+    report.line(format("Fourier: %s (%dx%d), %d thread(s)", path.c_str(), spectrum.width, spectrum.height,
+                       cglib::thread_count()));
+    if (estimated_seconds(work, threads) >= 1.0)
+        report.line("  " + describe_estimate(work, threads));
     const auto start = std::chrono::steady_clock::now();
     const ComplexImage reconstruction = reconstruct(spectrum, options.method);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    report.line(format("Fourier: %s (%dx%d), %d thread(s)", path.c_str(), spectrum.width, spectrum.height,
-                       cglib::thread_count()));
     report.line(format("inverse transform (%s): %.2f ms, largest |imaginary part| / largest |real part| = %.3g",
                        options.method == FourierMethod::FFT ? "fft, cglib::fft_2d" : "dft, DiscreteFourier2D::transform",
                        seconds * 1e3, imaginary_ratio(reconstruction)));

@@ -65,8 +65,28 @@ std::string gauss_image_file(const GaussOptions& options)
     return options.image_file.empty() ? cglib::asset_path("astronaut.png") : options.image_file;
 }
 
+double gauss_work(int width, int height, const GaussSetting& setting, GaussMethod method)
+{
+    const double k = setting.kernel_size;
+    const double taps = method == GaussMethod::Filter2D ? k * k : 2.0 * k;
+    return static_cast<double>(width) * static_cast<double>(height) * taps * filter_tap_units;
+}
+
+namespace {
+
+std::string size_text(const Image& image)
+{
+    return std::to_string(image.width()) + "x" + std::to_string(image.height());
+}
+
+} // namespace
+
 Image gauss_filter(const Image& image, const GaussSetting& setting, Image::WrapMode wrap, GaussMethod method)
 {
+    const std::string what = std::string("the ") + method_label(method) + " filter (" + setting_label(setting) +
+                             ") of " + size_text(image) + " pixels";
+    check_work(what, gauss_work(image.width(), image.height(), setting, method));
+    check_memory(what, 2.0 * image_bytes(image.width(), image.height())); // the result, and the separable's rows
     const int k = setting.kernel_size;
     Image result = method == GaussMethod::Filter2D
                        ? image.filter(Image::create_gaussian_kernel_2d(k, setting.sigma), k, wrap)
@@ -110,10 +130,24 @@ std::vector<Output> run_gauss(const GaussOptions& options, Report& report)
         options.sigma ? std::vector<GaussSetting>{custom_gauss_setting(*options.sigma, options.kernel_size)}
                       : sheet_gauss_settings();
 
+    // Everything the job will do and hold, before it starts: both filters for every setting,
+    // the original, the results kept for writing, and the separable filter's rows.
+    const std::string what = path + ": filtering " + size_text(original) + " pixels for " +
+                             (options.sigma ? setting_label(settings.front()) : std::string("the sheet's settings"));
+    double work = 0.0;
+    for (const GaussSetting& setting : settings)
+        for (GaussMethod method : gauss_methods)
+            work += gauss_work(original.width(), original.height(), setting, method);
+    check_work(what, work);
+    const double images = 2.0 + 2.0 * static_cast<double>(settings.size());
+    check_memory(what, images * image_bytes(original.width(), original.height()));
+
     std::vector<Output> outputs;
     outputs.push_back({"gauss_original.png", original});
     report.line(format("Gauss: %s (%dx%d), %d thread(s)", path.c_str(), original.width(), original.height(),
                        cglib::thread_count()));
+    if (estimated_seconds(work) >= 1.0)
+        report.line("  " + describe_estimate(work));
     report.line(format("%-18s %-10s %10s %16s", "setting", "method", "time [ms]", "max |2D - sep|"));
     for (const GaussSetting& setting : settings) {
         Image filtered[2];

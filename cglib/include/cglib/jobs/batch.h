@@ -3,13 +3,15 @@
 /// report through which they tell the user what they did.
 ///
 /// The job layer (`cglib/jobs/`) holds each task's settings, defaults, inputs and checks,
-/// used alike by `cg`'s batch mode and the viewer's scenes. It calls the sheet's functions
+/// and each job's budget (work_limit.h), used alike by
+/// `cg`'s batch mode and the viewer's scenes. It calls the sheet's functions
 /// (04_bvh/exercise_04.cpp), so a program links it together with one exercise library: the
 /// reference solution, the students' skeleton or a submission.
 #pragma once
 
 #include <cglib/core/image.h>
 #include <cglib/core/progress.h>
+#include <cglib/jobs/work_limit.h>
 
 #include <string>
 #include <vector>

@@ -115,8 +115,20 @@ void soup_bounds(const TriangleSoup& soup, glm::vec3* lo, glm::vec3* hi);
 CameraView choose_camera(const std::optional<CameraView>& given, const SceneFile& scene, const std::string& scene_path,
                          int width, int height);
 
+/// The work of rendering `mode` at `width x height`, one primary ray per `pixel_block` x
+/// `pixel_block` pixels, with a BVH of depth `tree_depth`, in work units (work_limit.h):
+/// rays x (tree depth + 1), a shadow ray per primary ray in Shaded.
+double render_work(int width, int height, RenderMode mode, int tree_depth, int pixel_block = 1);
+/// Checks one render of `mode` before it starts: throws `WorkLimitError` for work above
+/// `max_work()`, and `std::runtime_error` if its frame and picture would not fit in memory
+/// (work_limit.h). `threads`: the render's threads, 0 for all.
+void check_render(int width, int height, RenderMode mode, int tree_depth, int pixel_block = 1, int threads = 0);
+
 /// `cg --bvh`: loads the scene, builds its BVH (reporting its statistics) and renders every
-/// mode, or only `only_mode`, into `bvh_<mode>.png`.
+/// mode, or only `only_mode`, into `bvh_<mode>.png`. Checks the work of every render and
+/// the memory of every picture after building the BVH, before the first render (throwing as
+/// `check_render` does, naming the scene file), and reports the estimate if it is a second
+/// or more.
 std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode> only_mode, Report& report);
 
 } // namespace cglib::jobs

@@ -38,7 +38,14 @@ std::string spectrum_file(const FourierOptions& options);
 /// The spectrum in a file: red as the real, green as the imaginary part.
 ComplexImage load_spectrum(const std::string& path);
 
-/// The inverse transform (2) of `spectrum` by `method`.
+/// The work of transforming `width x height` values by `method`, in work units
+/// (work_limit.h): M N (M + N) DFT terms for the sheet's DFT; for the FFT a bound on its
+/// three transforms of up to 4n values per line of n (Bluestein).
+double fourier_work(int width, int height, FourierMethod method);
+
+/// The inverse transform (2) of `spectrum` by `method`. Throws `WorkLimitError` before it
+/// starts for work above `max_work()`, and `std::runtime_error` if its values would not fit
+/// in memory (work_limit.h).
 ComplexImage reconstruct(const ComplexImage& spectrum, FourierMethod method);
 /// Largest |imaginary part| over largest |real part| of a reconstruction (0 for all zeros).
 /// The spectrum of a real image inverts to a real image, so what is left is rounding; a
@@ -46,6 +53,8 @@ ComplexImage reconstruct(const ComplexImage& spectrum, FourierMethod method);
 double imaginary_ratio(const ComplexImage& reconstruction);
 
 /// `cg --fourier`: reconstruction.png (grey), amplitude.png and phase.png of the spectrum.
+/// Checks the work and memory first (as `reconstruct` does, naming the spectrum file) and
+/// reports the estimate if it is a second or more.
 std::vector<Output> run_fourier(const FourierOptions& options, Report& report);
 
 } // namespace cglib::jobs

@@ -61,9 +61,15 @@ std::string gauss_image_file(const GaussOptions& options);
 /// `check_gauss_options` checks it.
 GaussSetting custom_gauss_setting(float sigma, std::optional<int> kernel_size);
 
+/// The work of filtering `width x height` pixels with `setting` by `method`, in work units
+/// (work_limit.h): pixels x taps, k^2 taps for the 2D kernel, 2k for the separable one.
+double gauss_work(int width, int height, const GaussSetting& setting, GaussMethod method);
+
 /// `image` filtered with the students' functions: the kernel of task 1a for `setting`, then
-/// `Image::filter` (1b) or `Image::filter_separable` (1c). Throws what they throw, and
-/// `std::runtime_error` if a result is not of the image's size.
+/// `Image::filter` (1b) or `Image::filter_separable` (1c). Throws `WorkLimitError` before
+/// it starts for work above `max_work()`, `std::runtime_error` if its images would not fit
+/// in memory (work_limit.h), what the students' functions throw, and `std::runtime_error`
+/// if a result is not of the image's size.
 Image gauss_filter(const Image& image, const GaussSetting& setting, Image::WrapMode wrap, GaussMethod method);
 
 /// The largest difference of any channel of two filtered images; throws
@@ -72,7 +78,9 @@ float max_abs_difference(const Image& filtered_2d, const Image& separable);
 
 /// `cg --gauss`: the original and, for every setting (the sheet's two, or the custom one),
 /// both filters, with their times and their largest difference in the report. Outputs
-/// `gauss_original.png` and `gauss_<setting>_<method>.png`.
+/// `gauss_original.png` and `gauss_<setting>_<method>.png`. Checks the work of all filters
+/// and the memory of all images first (throwing as `gauss_filter` does, naming the image
+/// file), and reports the estimate if it is a second or more.
 std::vector<Output> run_gauss(const GaussOptions& options, Report& report);
 
 } // namespace cglib::jobs

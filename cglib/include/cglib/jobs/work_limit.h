@@ -1,0 +1,91 @@
+/// \file
+/// A job's budget, checked before it starts: its work against a limit, and its images
+/// against the machine's memory. Without it, a 1,000,000 x 1 spectrum keeps the sheet's
+/// O(MN (M + N)) DFT busy for hours, and a 16384 x 16384 render runs out of memory midway.
+///
+/// Work is counted in units of about one multiply-add of the sheet's filters (a pixel times
+/// a kernel weight, read through getPixel). The other jobs' steps are weighted by what they
+/// cost here against it:
+///
+///   step                                        units   measured, one core
+///   filter tap: pixels x taps (k^2 or 2k)         1       3.7 ns
+///   DFT term: complex multiply-add, M N (M + N)   3       9.8 ns
+///   ray level: rays x (tree depth + 1)           40       96 to 151 ns
+///
+/// Measured with the reference solution on a 2-core Debian 12 VM (g++ 12, Release), from
+/// the CPU time of `cg --gauss --sigma 10 --kernel-size 49`, `cg --fourier` and
+/// `cg --bvh --threads 1 --mode normals` (the hall at 1024x768, tree depth 15) less that of
+/// runs without the step's work (kernel size 1, the FFT, 8x8 pixels); two or three runs
+/// each, the render varied most. A render's rays are one per pixel, two in Shaded (its
+/// shadow ray is cheaper: counting it in full errs on the safe side); the filters and the
+/// DFT run on one core, renders on every thread. The estimates the jobs report hold for an
+/// idle machine: on the VM, shared with other work, the sheet's jobs took 1.3 to 2 times
+/// as long.
+///
+/// The default limit, 2e10 units, is about 75 s of one core here. The sheet's jobs stay far
+/// below it: `cg --gauss` 6.8e8, `cg --fourier` 3.0e8, `cg --bvh` (the hall's four modes at
+/// 1024x768) 2.5e9. It refuses what used to run for hours: the sheet's filters on 8192 x 8192
+/// pixels (1.7e11), the DFT of 1,000,000 x 1 values (3.0e12) and the hall's four modes at
+/// 16384 x 16384 (8.6e11). `--max-work N` or the environment variable CGLIB_MAX_WORK=N
+/// lifts (or lowers) it.
+///
+/// The filters and the DFT are the students' functions: they cannot be stopped from inside,
+/// so the limit is what bounds them. The
+/// viewer's scenes check each filter, transform and render the same way, and show a refused
+/// one's message in their panel instead of running it.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace cglib::jobs {
+
+/// Work units per step (see the table above).
+constexpr double filter_tap_units = 1.0;
+constexpr double dft_term_units = 3.0;
+constexpr double ray_level_units = 40.0;
+/// What one unit costs on one core here, for the estimates the jobs report.
+constexpr double seconds_per_unit = 3.7e-9;
+/// The limit unless `--max-work` or CGLIB_MAX_WORK says otherwise.
+constexpr double default_max_work = 2e10;
+
+/// "" if `text` is a limit `--max-work` and CGLIB_MAX_WORK take: a number > 0 ("5e10";
+/// "inf": no limit); otherwise the problem in words.
+std::string work_limit_problem(const std::string& text);
+/// What `--max-work` sets for the rest of the process (> 0, infinity for no limit; it wins
+/// over CGLIB_MAX_WORK). Throws `std::invalid_argument` for a value that is not > 0.
+void set_max_work(double units);
+/// The limit in force: `set_max_work`'s, else CGLIB_MAX_WORK's, else `default_max_work`.
+/// Throws `std::runtime_error` naming CGLIB_MAX_WORK if `work_limit_problem` refuses it.
+double max_work();
+
+/// A job above the limit. Its message is one line: what, the estimate, the limit, and the
+/// option and variable that lift it.
+struct WorkLimitError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// Throws `WorkLimitError` if `units` exceed `max_work()`, e.g. "spectrum.pfm: the inverse
+/// DFT of 1000000x1 values needs about 3.0e12 work units (3.1 h on one core), more than
+/// the limit of 2.0e10; lift it with --max-work 3.0e12 or CGLIB_MAX_WORK=3.0e12".
+/// `threads`: the threads the work is spread over (1 for the students' functions).
+void check_work(const std::string& what, double units, int threads = 1);
+
+/// The time `units` take here on `threads` threads, in seconds.
+double estimated_seconds(double units, int threads = 1);
+/// A report line's estimate: "estimated 2.5 s on one core (6.8e8 work units, limit 2.0e10)".
+std::string describe_estimate(double units, int threads = 1);
+/// Work units or a limit as a message writes them: "2.0e10", "750".
+std::string describe_work(double units);
+/// A duration as a message writes it: "0.4 s", "12 s", "3.5 min", "3.1 h", "12 days".
+std::string describe_seconds(double seconds);
+
+/// The bytes of a `width x height` `Image` (four floats per pixel).
+double image_bytes(int width, int height);
+/// Throws `std::runtime_error` if `what` (e.g. "hall.glb: rendering 4 modes at 16384x16384"),
+/// which needs about `bytes` of memory, needs more than `cglib::image_memory_limit()`
+/// allows: the machine's physical memory, or less if CGLIB_MAX_IMAGE_BYTES says so. Jobs
+/// call it before they allocate their images, so that std::bad_alloc never ends one.
+void check_memory(const std::string& what, double bytes);
+
+} // namespace cglib::jobs

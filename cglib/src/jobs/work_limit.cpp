@@ -1,0 +1,154 @@
+// A job's work limit and memory check (see jobs/work_limit.h).
+#include <cglib/jobs/work_limit.h>
+
+#include <cglib/core/input_file.h>
+#include <cglib/jobs/batch.h>
+
+#include <glm/vec4.hpp>
+
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+namespace cglib::jobs {
+namespace {
+
+std::atomic<double> option_limit{0.0}; // 0: --max-work not given
+
+const char* const environment_name = "CGLIB_MAX_WORK";
+
+// The limit `text` gives, or 0 if it gives none.
+double parse_limit(const std::string& text)
+{
+    char* end = nullptr;
+    errno = 0;
+    const double units = std::strtod(text.c_str(), &end);
+    const bool whole = !text.empty() && end == text.c_str() + text.size();
+    return whole && errno != ERANGE && units > 0.0 ? units : 0.0; // not NaN; infinity: no limit
+}
+
+// The limit CGLIB_MAX_WORK sets, or 0 if it is not set.
+double environment_limit()
+{
+    const char* text = std::getenv(environment_name);
+    if (!text || !*text)
+        return 0.0;
+    if (const std::string problem = work_limit_problem(text); !problem.empty())
+        throw std::runtime_error(std::string(environment_name) + ": " + problem);
+    return parse_limit(text);
+}
+
+// `units` rounded up to two significant digits, so that the limit it suggests lets the job run.
+double rounded_up(double units)
+{
+    if (!(units > 0.0) || !std::isfinite(units))
+        return units;
+    const double step = std::pow(10.0, std::floor(std::log10(units)) - 1.0);
+    return std::ceil(units / step * (1.0 - 1e-12)) * step;
+}
+
+} // namespace
+
+std::string work_limit_problem(const std::string& text)
+{
+    if (parse_limit(text) > 0.0)
+        return "";
+    return "'" + text + "' is not a number of work units > 0 (e.g. 5e10, or inf for no limit)";
+}
+
+void set_max_work(double units)
+{
+    if (!(units > 0.0))
+        throw std::invalid_argument("the work limit must be a number > 0, got " + std::to_string(units));
+    option_limit = units;
+}
+
+double max_work()
+{
+    if (const double option = option_limit; option > 0.0)
+        return option;
+    const double environment = environment_limit();
+    return environment > 0.0 ? environment : default_max_work;
+}
+
+void check_work(const std::string& what, double units, int threads)
+{
+    const double limit = max_work();
+    if (units <= limit)
+        return;
+    const char* source = option_limit > 0.0 ? " that --max-work sets"
+                         : environment_limit() > 0.0 ? " that CGLIB_MAX_WORK sets" : "";
+    // The suggestion must parse to at least `units` wherever it is typed in again.
+    double suggestion = rounded_up(units);
+    while (std::strtod(describe_work(suggestion).c_str(), nullptr) < units)
+        suggestion = rounded_up(suggestion * 1.01);
+    const std::string lifted = describe_work(suggestion);
+    throw WorkLimitError(what + " needs about " + describe_work(units) + " work units (" +
+                         describe_seconds(estimated_seconds(units, threads)) +
+                         (threads > 1 ? format(" on %d threads", threads) : std::string(" on one core")) +
+                         "), more than the limit of " + describe_work(limit) + source + "; lift it with --max-work " +
+                         lifted + " or " + environment_name + "=" + lifted);
+}
+
+double estimated_seconds(double units, int threads)
+{
+    return units * seconds_per_unit / (threads > 1 ? threads : 1);
+}
+
+std::string describe_estimate(double units, int threads)
+{
+    return "estimated " + describe_seconds(estimated_seconds(units, threads)) +
+           (threads > 1 ? format(" on %d threads", threads) : std::string(" on one core")) + " (" +
+           describe_work(units) + " work units, " +
+           (std::isinf(max_work()) ? std::string("no limit") : "limit " + describe_work(max_work())) + ")";
+}
+
+std::string describe_work(double units)
+{
+    if (!std::isfinite(units))
+        return units > 0.0 ? "infinitely many" : "?";
+    if (units < 1e6)
+        return format("%.0f", units);
+    int exponent = static_cast<int>(std::floor(std::log10(units)));
+    double mantissa = std::round(units / std::pow(10.0, exponent) * 10.0) / 10.0;
+    if (mantissa >= 10.0) {
+        mantissa /= 10.0;
+        ++exponent;
+    }
+    return format("%.1fe%d", mantissa, exponent);
+}
+
+std::string describe_seconds(double seconds)
+{
+    if (seconds < 10.0)
+        return format("%.1f s", seconds);
+    if (seconds < 60.0)
+        return format("%.0f s", seconds);
+    if (seconds < 3600.0)
+        return format("%.1f min", seconds / 60.0);
+    if (seconds < 2.0 * 86400.0)
+        return format("%.1f h", seconds / 3600.0);
+    return format("%.0f days", seconds / 86400.0);
+}
+
+double image_bytes(int width, int height)
+{
+    return static_cast<double>(width) * static_cast<double>(height) * static_cast<double>(sizeof(glm::vec4));
+}
+
+void check_memory(const std::string& what, double bytes)
+{
+    const std::uint64_t limit = image_memory_limit();
+    if (limit == 0 || bytes <= static_cast<double>(limit))
+        return;
+    const bool lowered = limit != physical_memory_bytes();
+    const std::uint64_t needed =
+        bytes < 1.8e19 ? static_cast<std::uint64_t>(bytes) : std::numeric_limits<std::uint64_t>::max();
+    throw std::runtime_error(what + " needs about " + describe_bytes(needed) + " of memory, more than the " +
+                             describe_bytes(limit) +
+                             (lowered ? " that CGLIB_MAX_IMAGE_BYTES allows" : " this machine has"));
+}
+
+} // namespace cglib::jobs
