@@ -1,6 +1,22 @@
 #include "console_report.h"
 
 #include <cstdio>
+#include <new>
+
+int report_failure(const std::exception& error)
+{
+    if (dynamic_cast<const cglib::jobs::Interrupted*>(&error)) {
+        std::fprintf(stderr, "cg: interrupted\n");
+        return cglib::jobs::interrupted_exit_status;
+    }
+    // The jobs check their memory before they allocate; this is for what they cannot foresee.
+    if (dynamic_cast<const std::bad_alloc*>(&error)) {
+        std::fprintf(stderr, "cg: error: out of memory; try a smaller input or --resolution\n");
+        return 1;
+    }
+    std::fprintf(stderr, "cg: error: %s\n", error.what());
+    return 1;
+}
 
 void ConsoleReport::line(const std::string& text)
 {

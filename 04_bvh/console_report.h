@@ -4,8 +4,14 @@
 
 #include <cglib/jobs/batch.h>
 
+#include <exception>
 #include <mutex>
 #include <string>
+
+/// Tells the user on stderr, in one line, why a run failed, and returns cg's exit status:
+/// "cg: interrupted" and 130 for Ctrl-C (`cglib::jobs::Interrupted`), otherwise
+/// "cg: error: ..." and 1.
+int report_failure(const std::exception& error);
 
 /// Report lines go to stdout. A render's progress goes to stderr: on a terminal a bar
 /// redrawn in place (at most ten times a second), otherwise one summary line when it ends.

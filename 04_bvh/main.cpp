@@ -4,7 +4,7 @@
 //
 // Sections: command line · running the jobs or the viewer · main
 //
-// Exit status: 0 success, 1 bad input (one line naming the file and the problem), 2 usage.
+// Exit status: 0 success, 1 bad input (one line naming the file and the problem), 2 usage, 130 Ctrl-C.
 #include <cglib/core/asset_paths.h>
 #include <cglib/core/parallel.h>
 #include <cglib/core/platform.h>
@@ -157,6 +157,7 @@ int run_batch(const CommandLine& c)
 {
     const std::string folder = c.output_dir.empty() ? cglib::default_output_dir() : c.output_dir;
     jobs::check_output_folder(folder); // before hours of work, not after
+    jobs::stop_on_interrupt();
     ConsoleReport report(cglib::platform::stderr_is_terminal());
     std::vector<jobs::Output> outputs;
     auto add = [&](std::vector<jobs::Output> more) {
@@ -241,7 +242,6 @@ int main(int argc, char** argv)
     } catch (const UsageError& error) {
         return usage_error(error.what());
     } catch (const std::exception& error) {
-        std::fprintf(stderr, "cg: error: %s\n", error.what());
-        return 1;
+        return report_failure(error);
     }
 }

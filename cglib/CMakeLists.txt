@@ -70,6 +70,7 @@ add_library(cglib_jobs STATIC
   src/jobs/bvh_job.cpp
   src/jobs/fourier_job.cpp
   src/jobs/gauss_job.cpp
+  src/jobs/interrupt.cpp
   src/jobs/work_limit.cpp
 )
 add_library(cglib::jobs ALIAS cglib_jobs)

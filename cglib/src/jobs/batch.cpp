@@ -25,11 +25,14 @@ void write_outputs(const std::string& folder_name, const std::vector<Output>& ou
     std::error_code ignored;
     std::vector<fs::path> placed;
     try {
+        throw_if_interrupted();
         fs::create_directories(staging, error);
         if (error)
             throw std::runtime_error(folder.string() + ": cannot write into the output folder: " + error.message());
-        for (const Output& output : outputs)
+        for (const Output& output : outputs) {
             output.image.save((staging / output.file_name).string());
+            throw_if_interrupted();
+        }
         for (const Output& output : outputs)
             if (fs::is_directory(folder / output.file_name, ignored))
                 throw std::runtime_error((folder / output.file_name).string() +

@@ -319,6 +319,7 @@ std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode>
 
     std::vector<Output> outputs;
     for (RenderMode mode : modes) {
+        throw_if_interrupted();
         RenderSettings settings;
         settings.mode = mode;
         settings.threads = options.threads;
@@ -327,9 +328,15 @@ std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode>
         Frame frame;
         RenderControl control;
         const std::string name = render_mode_name(mode);
-        control.on_tile_done = [&](const Tile&) { report.progress(name, control.progress); };
+        control.on_tile_done = [&](const Tile&) {
+            if (interrupted())
+                control.stop = true;
+            report.progress(name, control.progress);
+        };
         const RenderStatistics rendered = renderer.render(camera, frame, &control);
         report.step_done(name, control.progress);
+        if (!rendered.completed)
+            throw Interrupted(); // the only reason to stop
         report.line(format("  %-24s %dx%d, %d thread(s), %.3f s, %.2f Mrays/s", name.c_str(), camera.width(),
                            camera.height(), rendered.threads, rendered.seconds, rendered.mrays_per_second()));
         outputs.push_back({std::string("bvh_") + render_mode_file_name(mode) + ".png", renderer.display_image(frame)});

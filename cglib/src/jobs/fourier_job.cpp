@@ -121,6 +121,7 @@ std::vector<Output> run_fourier(const FourierOptions& options, Report& report)
     const auto start = std::chrono::steady_clock::now();
     const ComplexImage reconstruction = reconstruct(spectrum, options.method);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    throw_if_interrupted();
     report.line(format("inverse transform (%s): %.2f ms, largest |imaginary part| / largest |real part| = %.3g",
                        options.method == FourierMethod::FFT ? "fft, cglib::fft_2d" : "dft, DiscreteFourier2D::transform",
                        seconds * 1e3, imaginary_ratio(reconstruction)));

@@ -153,6 +153,7 @@ std::vector<Output> run_gauss(const GaussOptions& options, Report& report)
         Image filtered[2];
         double seconds[2];
         for (int m = 0; m < 2; ++m) {
+            throw_if_interrupted();
             const auto start = std::chrono::steady_clock::now();
             filtered[m] = gauss_filter(original, setting, options.wrap, gauss_methods[m]);
             seconds[m] = seconds_since(start);
@@ -164,6 +165,7 @@ std::vector<Output> run_gauss(const GaussOptions& options, Report& report)
         for (int m = 0; m < 2; ++m)
             outputs.push_back({"gauss_" + name + "_" + method_id(gauss_methods[m]) + ".png", std::move(filtered[m])});
     }
+    throw_if_interrupted();
     return outputs;
 }
 

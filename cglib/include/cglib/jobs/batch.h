@@ -3,7 +3,7 @@
 /// report through which they tell the user what they did.
 ///
 /// The job layer (`cglib/jobs/`) holds each task's settings, defaults, inputs and checks,
-/// and each job's budget (work_limit.h), used alike by
+/// and each job's budget (work_limit.h) and stop on Ctrl-C (interrupt.h), used alike by
 /// `cg`'s batch mode and the viewer's scenes. It calls the sheet's functions
 /// (04_bvh/exercise_04.cpp), so a program links it together with one exercise library: the
 /// reference solution, the students' skeleton or a submission.
@@ -11,6 +11,7 @@
 
 #include <cglib/core/image.h>
 #include <cglib/core/progress.h>
+#include <cglib/jobs/interrupt.h>
 #include <cglib/jobs/work_limit.h>
 
 #include <string>
@@ -66,7 +67,8 @@ public:
 /// Writes every output into `folder` (created if missing) or none: all are first saved into
 /// a staging folder inside it, and only when each has been written are they renamed into
 /// place; if a rename fails, the files already placed by this call are removed again.
-/// Throws `std::runtime_error` naming the folder or file and the problem.
+/// Throws `std::runtime_error` naming the folder or file and the problem, and `Interrupted`
+/// (writing nothing) once SIGINT has arrived (see interrupt.h).
 void write_outputs(const std::string& folder, const std::vector<Output>& outputs);
 
 /// Throws `std::runtime_error`, one line naming `folder`, if `write_outputs` could not

@@ -128,7 +128,9 @@ void check_render(int width, int height, RenderMode mode, int tree_depth, int pi
 /// mode, or only `only_mode`, into `bvh_<mode>.png`. Checks the work of every render and
 /// the memory of every picture after building the BVH, before the first render (throwing as
 /// `check_render` does, naming the scene file), and reports the estimate if it is a second
-/// or more.
+/// or more. Once
+/// SIGINT has arrived, a render stops after its tiles in flight and the job throws
+/// `Interrupted` (interrupt.h).
 std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode> only_mode, Report& report);
 
 } // namespace cglib::jobs

@@ -54,7 +54,8 @@ double imaginary_ratio(const ComplexImage& reconstruction);
 
 /// `cg --fourier`: reconstruction.png (grey), amplitude.png and phase.png of the spectrum.
 /// Checks the work and memory first (as `reconstruct` does, naming the spectrum file) and
-/// reports the estimate if it is a second or more.
+/// reports the estimate if it is a second or more; throws `Interrupted` after the
+/// transform once SIGINT has arrived (interrupt.h).
 std::vector<Output> run_fourier(const FourierOptions& options, Report& report);
 
 } // namespace cglib::jobs

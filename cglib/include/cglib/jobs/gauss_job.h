@@ -80,7 +80,8 @@ float max_abs_difference(const Image& filtered_2d, const Image& separable);
 /// both filters, with their times and their largest difference in the report. Outputs
 /// `gauss_original.png` and `gauss_<setting>_<method>.png`. Checks the work of all filters
 /// and the memory of all images first (throwing as `gauss_filter` does, naming the image
-/// file), and reports the estimate if it is a second or more.
+/// file), and reports the estimate if it is a second or more; throws `Interrupted` after
+/// the current filter once SIGINT has arrived (interrupt.h).
 std::vector<Output> run_gauss(const GaussOptions& options, Report& report);
 
 } // namespace cglib::jobs

@@ -30,7 +30,7 @@
 /// lifts (or lowers) it.
 ///
 /// The filters and the DFT are the students' functions: they cannot be stopped from inside,
-/// so the limit is what bounds them. The
+/// so the limit is what bounds them. Renders also stop between tiles (interrupt.h). The
 /// viewer's scenes check each filter, transform and render the same way, and show a refused
 /// one's message in their panel instead of running it.
 #pragma once
