@@ -132,8 +132,15 @@ TEST(Interrupt, SigintDuringARenderExits130AndWritesNothing)
 TEST(Interrupt, SigintDuringAFilterExits130AfterItAndWritesNothing)
 {
     // The students' filter cannot be stopped from inside: cg stops when it returns. SIGINT
-    // comes as the job starts its first filter, the 2D one of 49 x 49 taps (seconds long).
+    // comes as the job starts its first filter, the 2D one of 49 x 49 taps on 256 x 256
+    // pixels (about a second, against milliseconds for the signal to arrive).
     const fs::path dir = scratch_dir();
-    expect_interrupted_cleanly("--gauss --sigma 10 --kernel-size 49", "Gauss: ", std::chrono::milliseconds(0),
-                               dir / "out", dir / "cg.log");
+    Image image(256, 256);
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+            image.setPixel(x, y, glm::vec4((x ^ y) % 7 / 6.0f, 0.5f, 0.25f, 1.0f));
+    const fs::path file = dir / "input.png";
+    image.save(file.string());
+    expect_interrupted_cleanly("--gauss --sigma 10 --kernel-size 49 --image-file " + quoted(file), "Gauss: ",
+                               std::chrono::milliseconds(0), dir / "out", dir / "cg.log");
 }

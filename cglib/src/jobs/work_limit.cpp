@@ -122,6 +122,8 @@ std::string describe_work(double units)
 
 std::string describe_seconds(double seconds)
 {
+    if (seconds < 0.1)
+        return "under 0.1 s";
     if (seconds < 10.0)
         return format("%.1f s", seconds);
     if (seconds < 60.0)

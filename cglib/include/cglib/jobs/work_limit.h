@@ -77,7 +77,8 @@ double estimated_seconds(double units, int threads = 1);
 std::string describe_estimate(double units, int threads = 1);
 /// Work units or a limit as a message writes them: "2.0e10", "750".
 std::string describe_work(double units);
-/// A duration as a message writes it: "0.4 s", "12 s", "3.5 min", "3.1 h", "12 days".
+/// A duration as a message writes it: "under 0.1 s", "0.4 s", "12 s", "3.5 min", "3.1 h",
+/// "12 days".
 std::string describe_seconds(double seconds);
 
 /// The bytes of a `width x height` `Image` (four floats per pixel).
