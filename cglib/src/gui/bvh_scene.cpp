@@ -255,7 +255,7 @@ BvhScene::PassResult BvhScene::render_pass(const RenderKey& key, int pixel_block
     try {
         renderer.emplace(*bvh, queries, settings);
         camera.emplace(key.camera, key.width, key.height);
-        jobs::check_render(key.width, key.height, key.mode, m_bvh_statistics.depth, pixel_block, m_wanted_threads);
+        jobs::check_render(key.width, key.height, key.mode, m_bvh_statistics.depth, 1, m_wanted_threads); // fine pass
     } catch (const std::exception& e) {
         m_error = std::string("cannot render: ") + e.what();
         return PassResult::Failed;
