@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 1b
 // LOSES: all
-// CHECK: GaussFilter.TwoDimensionalMatchesDoubleReference (Release: wrong values, no crash; ASan: heap-buffer-overflow; cg --gauss: SIGSEGV)
+// CHECK: GaussFilter.TwoDimensionalMatchesDoubleReference (Release: wrong values, no crash; asan flags: UBSan pointer overflow; cg --gauss: SIGSEGV)
 // WHAT: Image::filter reads the neighbours with pixel(x + i - r, y + j - r), which is outside the image at the border
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.
