@@ -21,12 +21,13 @@ namespace cglib_test {
 /// right), so `glm::vec3(draw(), draw(), draw())` would give other meshes and rays with
 /// another compiler. z, y, x: the order in which g++ made the sets the tests were written with.
 template <class Draw>
-glm::vec3 draw_vec3(Draw&& draw)
+auto draw_vec3(Draw&& draw)
 {
-    const float z = draw();
-    const float y = draw();
-    const float x = draw();
-    return glm::vec3(x, y, z);
+    using Scalar = decltype(draw());
+    const Scalar z = draw();
+    const Scalar y = draw();
+    const Scalar x = draw();
+    return glm::vec<3, Scalar>(x, y, z);
 }
 
 inline void add_triangle(TriangleSoup& soup, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c)

@@ -349,9 +349,9 @@ std::vector<Triangle> sliver_mesh(unsigned seed)
     };
     for (int group = 0; group < 30; ++group) {
         // A random orthonormal frame (x, y) of the group's plane.
-        const DVec x = glm::normalize(DVec(normal(rng), normal(rng), normal(rng)));
-        const DVec y = glm::normalize(glm::cross(x, DVec(normal(rng), normal(rng), normal(rng))));
-        const DVec centre(unit(rng), unit(rng), unit(rng));
+        const DVec x = glm::normalize(draw_vec3([&] { return normal(rng); }));
+        const DVec y = glm::normalize(glm::cross(x, draw_vec3([&] { return normal(rng); })));
+        const DVec centre = draw_vec3([&] { return unit(rng); });
         const double length = std::pow(2.0, unit(rng)), width = length / 1000.0;
         switch (group % 3) {
         case 0: // a fan of 16 needles around `centre`, each 1 mrad wide
@@ -420,10 +420,10 @@ TEST(TriangleIntersection, WatertightDistanceIsAccurateOnSliverTriangles)
         const glm::dvec3 target = a + s * (b - a) + r * (c - a);
         glm::dvec3 towards_origin;
         if (i % 2 == 0) {
-            towards_origin = glm::normalize(glm::dvec3(normal(rng), normal(rng), normal(rng)));
+            towards_origin = glm::normalize(draw_vec3([&] { return normal(rng); }));
         } else {
             const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
-            const glm::dvec3 in_plane = glm::normalize(glm::cross(n, glm::dvec3(normal(rng), normal(rng), normal(rng))));
+            const glm::dvec3 in_plane = glm::normalize(glm::cross(n, draw_vec3([&] { return normal(rng); })));
             const double angle = std::pow(10.0, -4.0 + 3.0 * unit(rng));
             towards_origin = std::cos(angle) * in_plane + (rng() % 2 ? 1.0 : -1.0) * std::sin(angle) * n;
         }
@@ -700,8 +700,16 @@ TEST(TriangleIntersection, RayStartingOnTheSurfaceHitsItAtZeroUnlessTminIsPositi
         }
 
     // A hit point computed in float is off the plane by its rounding, to either side: a ray
-    // leaving it with tmin = 0 hits its own triangle again at a tiny t or misses it; a tmin
-    // of 1e-4 (for this triangle of size 1) keeps it off.
+    // leaving it with tmin = 0 misses its own triangle or hits it again, at a t whose step
+    // along the normal, t * |d.n|, is within that rounding; for a grazing ray this t can be
+    // large, so no fixed tmin keeps every ray off. An origin pushed off the plane along the
+    // normal, to the side the ray leaves to, by more than the rounding does.
+    const glm::dvec3 tilted_a(tilted.a), tilted_b(tilted.b), tilted_c(tilted.c);
+    const glm::dvec3 normal = glm::normalize(glm::cross(tilted_b - tilted_a, tilted_c - tilted_a));
+    // Rounding of (1 - s - r) a + s b + r c in float, per coordinate: a few ulps of the
+    // largest coordinate (1.7); 8 ulps of 2 bound it generously.
+    const double rounding = 8.0 * 2.0 * std::numeric_limits<float>::epsilon();
+    const float push = 1e-5f; // > rounding (about 1.9e-6) and still tiny for a triangle of size 1
     std::mt19937 rng(47);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     int again = 0;
@@ -714,16 +722,23 @@ TEST(TriangleIntersection, RayStartingOnTheSurfaceHitsItAtZeroUnlessTminIsPositi
         }
         Ray ray;
         ray.origin = (1.0f - s - r) * tilted.a + s * tilted.b + r * tilted.c;
-        ray.direction = glm::vec3(unit(rng), unit(rng), unit(rng)) - 0.5f;
+        ray.direction = draw_vec3([&] { return unit(rng); }) - 0.5f;
         const std::string where = describe(ray) + ", " + describe(tilted.a, tilted.b, tilted.c);
+        const double off_plane = glm::dot(glm::dvec3(ray.origin) - tilted_a, normal);
+        ASSERT_LE(std::abs(off_plane), rounding) << where << ": the origin is off the plane by " << off_plane;
+        const double along_normal = glm::dot(glm::dvec3(ray.direction), normal);
         cglib::TriangleHit hit;
         if (cglib::intersect_watertight(cglib::WatertightRay(ray), tilted.a, tilted.b, tilted.c, 0.0f, ray.tmax, &hit)) {
             ++again;
-            EXPECT_LE(hit.t, 1e-5f) << where;
+            EXPECT_LE(hit.t * std::abs(along_normal), rounding)
+                << where << ": hit again at t " << hit.t << ", a step along the normal of "
+                << hit.t * std::abs(along_normal) << ", more than the origin's rounding";
         }
-        EXPECT_FALSE(
-            cglib::intersect_watertight(cglib::WatertightRay(ray), tilted.a, tilted.b, tilted.c, 1e-4f, ray.tmax, &hit))
-            << where << ", t " << hit.t;
+        Ray pushed = ray;
+        pushed.origin += float(along_normal > 0 ? push : -push) * glm::vec3(normal);
+        EXPECT_FALSE(cglib::intersect_watertight(cglib::WatertightRay(pushed), tilted.a, tilted.b, tilted.c, 0.0f,
+                                                 pushed.tmax, &hit))
+            << where << ": an origin pushed off by " << push << " along the normal still hits, at t " << hit.t;
     }
     std::cout << "[ report   ] " << again << " of " << rays
               << " rays leaving a float hit point hit their own triangle again with tmin = 0\n";
@@ -754,13 +769,19 @@ TEST(TriangleIntersection, WatertightHitsTrianglesWithHugeAndTinyCoordinates)
         std::mt19937 rng(53);
         std::uniform_real_distribution<float> unit(0.0f, 1.0f);
         for (int i = 0; i < 3000; ++i) {
-            glm::vec3 target(float(1 + rng() % 7), float(1 + rng() % 7), 0.0f);
+            // One draw per statement, y before x: the order g++ gave the test's rays.
+            const float target_y = float(1 + rng() % 7);
+            const float target_x = float(1 + rng() % 7);
+            glm::vec3 target(target_x, target_y, 0.0f);
             if (i % 3 == 1)
                 target.x += 0.5f;
             else if (i % 3 == 2)
                 target += glm::vec3(0.5f, 0.5f, 0.0f);
             const float side = i % 2 ? 1.0f : -1.0f;
-            const glm::vec3 origin(8.0f * unit(rng), 8.0f * unit(rng), side * (0.5f + 10.0f * unit(rng)));
+            const float origin_z = side * (0.5f + 10.0f * unit(rng));
+            const float origin_y = 8.0f * unit(rng);
+            const float origin_x = 8.0f * unit(rng);
+            const glm::vec3 origin(origin_x, origin_y, origin_z);
             const Ray ray = ray_to(origin * scale, target * scale);
             const cglib::WatertightRay prepared(ray);
             bool hit_any = false;
