@@ -4,7 +4,7 @@
 //
 // Sections: command line · running the jobs or the viewer · main
 //
-// Exit status: 0 success, 1 bad input (one line naming the file and the problem), 2 usage.
+// Exit status: 0 success, 1 bad input (one line naming the file and the problem), 2 usage, 130 Ctrl-C.
 #include <cglib/core/asset_paths.h>
 #include <cglib/core/parallel.h>
 #include <cglib/core/platform.h>
@@ -79,6 +79,7 @@ void define_options(CLI::App& app, CommandLine& c)
     app.add_flag("--fourier", c.fourier, "task 3: reconstruction.png, amplitude.png and phase.png from a spectrum")->group(gj);
     app.add_option("--output-dir", c.output_dir, "write results into DIR instead of assignment_images/")->type_name("DIR");
     app.add_option("--threads", c.threads, "worker threads (default: all hardware threads)")->check(CLI::PositiveNumber.description(""))->type_name("N");
+    app.add_option_function<double>("--max-work", jobs::set_max_work, "refuse a job estimated above N work units (default " + jobs::describe_work(jobs::default_max_work) + ", about a minute here; or CGLIB_MAX_WORK=N)")->check(CLI::Validator([](std::string& text) { return jobs::work_limit_problem(text); }, ""))->type_name("N");
     app.add_option("--image-file", c.gauss_options.image_file, "the image to filter (default: assets/astronaut.png)")->type_name("FILE")->group(g1);
     app.add_option("--sigma", c.gauss_options.sigma, "one custom setting with standard deviation S (pixels)")->type_name("S")->group(g1);
     app.add_option("--kernel-size", c.gauss_options.kernel_size, "its kernel size, odd (default: 2*ceil(3S)+1)")->type_name("K")->group(g1);
@@ -156,6 +157,9 @@ void finish(CommandLine& c)
 
 int run_batch(const CommandLine& c)
 {
+    const std::string folder = c.output_dir.empty() ? cglib::default_output_dir() : c.output_dir;
+    jobs::check_output_folder(folder); // before hours of work, not after
+    jobs::stop_on_interrupt();
     ConsoleReport report(cglib::platform::stderr_is_terminal());
     std::vector<jobs::Output> outputs;
     auto add = [&](std::vector<jobs::Output> more) {
@@ -168,7 +172,6 @@ int run_batch(const CommandLine& c)
         add(jobs::run_bvh(c.bvh_options, cglib::parse_render_mode(c.mode), report));
     if (c.fourier)
         add(jobs::run_fourier(c.fourier_options, report));
-    const std::string folder = c.output_dir.empty() ? cglib::default_output_dir() : c.output_dir;
     jobs::write_outputs(folder, outputs);
     std::printf("wrote %zu file(s) to %s\n", outputs.size(), folder.c_str());
     return 0;
@@ -241,7 +244,6 @@ int main(int argc, char** argv)
     } catch (const UsageError& error) {
         return usage_error(error.what());
     } catch (const std::exception& error) {
-        std::fprintf(stderr, "cg: error: %s\n", error.what());
-        return 1;
+        return report_failure(error);
     }
 }

@@ -86,7 +86,7 @@ struct Batch {
 Batch batch_render(const cglib::jobs::BvhOptions& options)
 {
     cglib::SceneFile scene = cglib::jobs::load_bvh_scene(options.scene_file);
-    const cglib::Camera camera(cglib::jobs::choose_camera(options.camera, scene, width, height), width, height);
+    const cglib::Camera camera(cglib::jobs::choose_camera(options.camera, scene, options.scene_file, width, height), width, height);
     auto bvh = cglib::jobs::build_bvh(std::make_shared<const TriangleSoup>(std::move(scene.soup)), options.config);
     cglib::RenderSettings settings;
     const cglib::Renderer renderer(*bvh, cglib::jobs::bvh_queries(options.config), settings);

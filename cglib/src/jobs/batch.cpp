@@ -26,20 +26,22 @@ void write_outputs(const std::string& folder_name, const std::vector<Output>& ou
     std::error_code ignored;
     std::vector<fs::path> placed;
     try {
+        throw_if_interrupted();
         fs::create_directories(staging, error);
         if (error)
             throw std::runtime_error(folder.string() + ": cannot write into the output folder: " + error.message());
         for (const Output& output : outputs) {
             const fs::path path = staging / output.file_name;
-            if (!output.text) {
+            if (output.text) {
+                std::ofstream file(path, std::ios::binary);
+                file << *output.text;
+                file.close();
+                if (!file)
+                    throw std::runtime_error((folder / output.file_name).string() + ": cannot write the text file");
+            } else {
                 output.image.save(path.string());
-                continue;
             }
-            std::ofstream file(path, std::ios::binary);
-            file << *output.text;
-            file.close();
-            if (!file)
-                throw std::runtime_error((folder / output.file_name).string() + ": cannot write the text file");
+            throw_if_interrupted();
         }
         for (const Output& output : outputs)
             if (fs::is_directory(folder / output.file_name, ignored))
@@ -58,6 +60,35 @@ void write_outputs(const std::string& folder_name, const std::vector<Output>& ou
         throw;
     }
     fs::remove_all(staging, ignored);
+}
+
+void check_output_folder(const std::string& folder_name)
+{
+    namespace fs = std::filesystem;
+    const fs::path folder = folder_name;
+    std::error_code error;
+    // The folder, or the part of its path where write_outputs would start creating folders.
+    fs::path existing = folder;
+    while (!existing.empty() && !fs::exists(existing, error))
+        existing = existing.parent_path();
+    if (existing.empty())
+        existing = ".";
+    if (!fs::is_directory(existing, error)) {
+        if (existing == folder)
+            throw std::runtime_error(folder.string() + ": cannot write the results there: it is a file, not a folder");
+        throw std::runtime_error(folder.string() + ": cannot create the output folder: " + existing.string() +
+                                 " is a file, not a folder");
+    }
+    // Permissions alone do not tell (read-only file systems, access control lists): try it.
+    const fs::path probe = existing / (".cg-probe-" + std::to_string(cglib::platform::process_id()));
+    const bool made = fs::create_directory(probe, error);
+    if (error)
+        throw std::runtime_error(folder.string() + ": cannot " +
+                                 (existing == folder ? std::string("write into the output folder")
+                                                     : "create the output folder in " + existing.string()) +
+                                 ": " + error.message());
+    if (made)
+        fs::remove(probe, error);
 }
 
 std::string format(const char* pattern, ...)

@@ -2,6 +2,7 @@
 #include <cglib/jobs/inspect_job.h>
 
 #include <cglib/core/parallel.h>
+#include <cglib/jobs/interrupt.h>
 #include <cglib/rt/bvh_overlay.h>
 #if CGLIB_INSTRUCTOR_EDITION
 #include <cglib/rt/bvh_traversal.h>
@@ -178,11 +179,19 @@ std::vector<Output> run_inspection(const BVH& bvh, const BvhOptions& options, co
     settings.exposure = options.exposure;
     const Renderer renderer(bvh, bvh_queries(config), settings);
     Frame frame;
+    RenderControl control;
+    control.on_tile_done = [&control](const Tile&) {
+        if (interrupted())
+            control.stop = true;
+    };
+    RenderStatistics rendered;
     try {
-        renderer.render(camera, frame);
+        rendered = renderer.render(camera, frame, &control);
     } catch (const std::exception& error) {
         throw std::runtime_error(std::string("--inspect: the render failed: ") + error.what());
     }
+    if (!rendered.completed)
+        throw Interrupted(); // the only reason to stop
     Image picture = renderer.display_image(frame);
     Overlay overlay(camera.width(), camera.height());
     draw_trace(overlay, camera, bvh, trace, static_cast<int>(trace.steps.size()) - 1);

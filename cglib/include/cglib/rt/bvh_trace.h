@@ -5,8 +5,8 @@
 ///
 /// A query is recorded through a `TraversalRecorder`. The sheet's `intersect_recursive`
 /// reaches it through the hook of traversal_hook.h (its box and leaf calls report to the
-/// calling thread's recorder); the framework's iterative traversal has a recording variant
-/// of its own (bvh_traversal.h). Both produce the same events, from which `trace_ray`
+/// calling thread's recorder); the iterative traversal of the instructors' tree has a
+/// recording variant of its own. Both produce the same events, from which `trace_ray`
 /// infers the same kind of step list.
 ///
 /// Sections: events and the recorder · steps · the trace
@@ -63,7 +63,8 @@ struct NodeCounts {
 
 /// Receives the box tests and leaf tests of traversals of one BVH, on one thread, in the
 /// order made: as a list of events (one ray) or as per-node counts (many rays). The hook
-/// (traversal_hook.h) and the iterative traversal's recording variant write to it.
+/// (traversal_hook.h) and, in the instructors' tree, the iterative traversal's recording
+/// variant write to it.
 class TraversalRecorder
 {
 public:
