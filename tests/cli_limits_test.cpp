@@ -125,6 +125,21 @@ TEST(CliLimits, HugeRenderIsRefusedBeforeItStarts)
     EXPECT_TRUE(files_in(dir).empty());
 }
 
+// An inspection renders one mode under the trace: that render is checked like the others.
+TEST(CliLimits, HugeInspectionIsRefusedBeforeItStarts)
+{
+    const fs::path dir = scratch_dir();
+    const auto result = run_cg_within("--bvh --inspect 0,0 --mode normals --scene-file " + small_room +
+                                          " --resolution 16384x16384 --output-dir " + quoted(dir),
+                                      deadline);
+    EXPECT_EQ(result.exit_code, 1) << result.output;
+    const std::string error = error_line(result);
+    expect_contains(error, "small_room.glb: rendering 1 mode(s) at 16384x16384");
+    expect_contains(error, "--max-work ");
+    EXPECT_EQ(result.output.find("inspected pixel"), std::string::npos) << "no trace was made:\n" << result.output;
+    EXPECT_TRUE(files_in(dir).empty());
+}
+
 TEST(CliLimits, LoweredLimitNamesWhereItComesFromAndItsSuggestionRuns)
 {
     const fs::path dir = scratch_dir();
