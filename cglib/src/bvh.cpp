@@ -16,6 +16,20 @@
 
 using cglib::is_finite;
 
+namespace {
+
+// Where intersect_leaf counts, per thread; null unless a test counts.
+thread_local cglib::LeafTestCounts* leaf_test_counts = nullptr;
+
+} // namespace
+
+cglib::LeafTestCounts* cglib::count_leaf_tests(LeafTestCounts* counts)
+{
+    LeafTestCounts* previous = leaf_test_counts;
+    leaf_test_counts = counts;
+    return previous;
+}
+
 BVH::BVH(std::shared_ptr<const TriangleSoup> soup, const Builder& build, cglib::TriangleIntersector intersector)
     : m_soup(std::move(soup)), m_intersector(intersector)
 {
@@ -137,6 +151,10 @@ void BVH::check_tree() const
 
 bool BVH::intersect_leaf(const Node& leaf, const Ray& ray, Intersection* isect) const
 {
+    if (leaf_test_counts) {
+        ++leaf_test_counts->leaves;
+        leaf_test_counts->triangles += leaf.num_triangles;
+    }
     const float t_max = std::fmin(ray.tmax, isect->t);
     bool found = false;
     cglib::TriangleHit hit;

@@ -30,6 +30,19 @@ enum class TriangleIntersector {
     Watertight,     ///< Woop, Benthin and Wald 2013: no ray slips between neighbours
 };
 
+/// What `BVH::intersect_leaf` did while `count_leaf_tests` pointed it here: the leaves the
+/// sheet's traversal tested, and their triangles. The tests of task 2b count them to check
+/// that `BVH::intersect_recursive` descends into the nearer child first.
+struct LeafTestCounts {
+    long long leaves = 0;
+    long long triangles = 0;
+};
+
+/// Makes `BVH::intersect_leaf` on the calling thread add to `*counts` from now on, or stop
+/// counting for nullptr (the default); returns the previous target. Off, it costs a
+/// thread-local load and a branch per leaf.
+LeafTestCounts* count_leaf_tests(LeafTestCounts* counts);
+
 } // namespace cglib
 
 /// A bounding volume hierarchy over the triangles of a soup, which it shares.
@@ -102,6 +115,7 @@ public:
 
     /// The leaf part of the sheet's traversal: tests the leaf's triangles and keeps the
     /// nearest hit in [ray.tmin, min(ray.tmax, isect->t)] in `*isect`; true if it found one.
+    /// Counted by `cglib::count_leaf_tests`.
     bool intersect_leaf(const Node& leaf, const Ray& ray, Intersection* isect) const;
 
     /// The three vertices of a triangle.
