@@ -39,10 +39,13 @@
 // Task 1a: the normalised 1D Gaussian of `kernel_size` taps, centred on tap kernel_size / 2:
 // weight i is proportional to exp(-x^2 / (2 sigma^2)) with x = i - kernel_size / 2.
 //  - The weights sum to 1 and are symmetric; for size 3 and sigma 1 they read
-//    0.274 0.452 0.274.
+//    0.274 0.452 0.274. They decrease away from the centre.
 //  - sigma = 0 is allowed: it is the limit of ever narrower Gaussians, the unit impulse
-//    (1 at the centre, 0 elsewhere). Tiny sigma (1e-30) must give the impulse too, and huge
-//    sigma (1e30) equal weights, never NaN: mind that sigma^2 underflows in float.
+//    (1 at the centre, 0 elsewhere). Tiny sigma (1e-30, down to the smallest float) must
+//    give exactly the impulse too, and huge sigma (1e30, up to the largest float) exactly
+//    equal weights, never NaN: mind that sigma^2 underflows in float.
+//  - Float arithmetic is accurate enough: the tests compare with the reference solution's
+//    weights (tests/sheet/data/) and with these rules within bounds of float rounding.
 //  - The arguments are checked for you (odd size > 0, finite sigma >= 0).
 // Test: ctest -L task1a
 std::vector<float> Image::create_gaussian_kernel_1d(int kernel_size, float sigma)
@@ -74,7 +77,8 @@ std::vector<float> Image::create_gaussian_kernel_1d(int kernel_size, float sigma
 
 // Task 1a: the normalised 2D Gaussian, kernel_size x kernel_size weights row by row:
 // weight (i, j) is proportional to exp(-(x^2 + y^2) / (2 sigma^2)), x = i - r, y = j - r,
-// r = kernel_size / 2. The same rules as in 1D hold; for size 3 and sigma 1 it reads
+// r = kernel_size / 2. The same rules as in 1D hold, and the weights are symmetric in x, in
+// y and under swapping x and y; for size 3 and sigma 1 it reads
 //   0.075 0.124 0.075
 //   0.124 0.204 0.124
 //   0.075 0.124 0.075
@@ -102,7 +106,11 @@ std::vector<float> Image::create_gaussian_kernel_2d(int kernel_size, float sigma
 //  - The result has the image's size; an empty image gives an empty result.
 //  - A constant image stays constant under CLAMP and REPEAT; under ZERO a pixel near the
 //    border keeps exactly the kernel weight that falls inside the image.
-//  - Kernels wider than the image must work (REPEAT wraps around several times).
+//  - Kernels wider than the image must work (REPEAT wraps around several times), and under
+//    REPEAT a cyclically shifted image gives the shifted result.
+//  - An image that is 1 in a single pixel gives the kernel mirrored about that pixel (the
+//    formula reads in(x + i - r, ..)); a kernel that is 1 at its centre and 0 elsewhere
+//    returns the image unchanged. All four channels (r, g, b, a) are filtered alike.
 // Helpers: getPixel, pixel(x, y) (or setPixel) of the result, width(), height().
 // Test: ctest -L task1b
 Image Image::filter(const std::vector<float>& kernel, int kernel_size, WrapMode wrap_mode) const
@@ -128,7 +136,9 @@ Image Image::filter(const std::vector<float>& kernel, int kernel_size, WrapMode 
 // Task 1c: the image filtered with the 1D kernel, first along every row, then along every
 // column of that result (both passes read through getPixel with the wrap mode). For the
 // Gaussian this equals `filter` with the 2D kernel up to float rounding, at 2k instead of
-// k^2 multiplications per pixel for a kernel of k taps. The same rules as for 1b hold.
+// k^2 multiplications per pixel for a kernel of k taps. The same rules as for 1b hold; an
+// image that is 1 in a single pixel gives the outer product of the kernel with itself,
+// mirrored about that pixel.
 // Test: ctest -L task1c
 Image Image::filter_separable(const std::vector<float>& kernel, WrapMode wrap_mode) const
 {
@@ -221,7 +231,9 @@ void BVH::build_bvh(int node_idx, int depth)
 // of the second part along `split_axis` (0 X, 1 Y, 2 Z), and returns the size of the first
 // part, num_triangles / 2 (the parts differ by at most one). The order is that of the
 // centres of the triangles' boxes (triangle_center(t)[split_axis]); within a part it does
-// not matter. std::nth_element does this in linear time; a full std::sort works too.
+// not matter. A triangle with a NaN or infinite vertex has the centre +inf, so it goes
+// last. The entries outside the range stay as they are. std::nth_element does this in
+// linear time; a full std::sort works too.
 // Test: ctest -L task2a
 int BVH::reorder_triangles_median(int first_triangle_idx, int num_triangles, int split_axis)
 {
@@ -240,7 +252,9 @@ int BVH::reorder_triangles_median(int first_triangle_idx, int num_triangles, int
 }
 
 // Task 2b: looks in the subtree of nodes[node_idx] for the nearest hit that is nearer than
-// isect->t, within [ray.tmin, ray.tmax]; on success stores it in *isect and returns true.
+// isect->t, within [ray.tmin, ray.tmax]; on success stores it in *isect and returns true,
+// otherwise returns false and leaves *isect as it is. From an inner node or a leaf other
+// than the root it searches only that node's triangles.
 // Leaves are given (intersect_leaf). At an inner node, test the ray against both children's
 // boxes (node.aabb.intersect(ray, t_min, t_max, &t_entry) gives the distance t_entry at
 // which the ray enters a box). These must hold:
@@ -248,7 +262,8 @@ int BVH::reorder_triangles_median(int first_triangle_idx, int num_triangles, int
 //  - if the ray meets both boxes, descend into the nearer child first (the smaller entry
 //    distance), as the sheet demands, and into the other only if its box begins before the
 //    nearest hit found so far: children may overlap, so a hit in the nearer child does not
-//    rule out a nearer hit in the other. The tests count the boxes entered to check this.
+//    rule out a nearer hit in the other. The tests count the leaves tested
+//    (intersect_leaf) to check this.
 // Test: ctest -L task2b
 bool BVH::intersect_recursive(const Ray& ray, Intersection* isect, int node_idx) const
 {
@@ -367,9 +382,15 @@ ComplexImage separable_dft(const ComplexImage& input, DiscreteFourier2D::Directi
 // assets/mystery.pfm needs). Use the sheet's tip: the 2D sum is separable, a 1D transform
 // along every row followed by a 1D transform along every column of that result, which
 // costs O(MN (M + N)) instead of O(M^2 N^2). These must hold:
-//  - any M and N work (not only powers of two or squares), also 1 x N and N x 1;
+//  - any M and N work (not only powers of two or squares), also 1 x N and N x 1; an empty
+//    input gives an empty result;
 //  - transform(transform(x, FORWARD), INVERSE) == x, and sum |X|^2 == sum |x|^2 (Parseval);
-//  - `accumulation` says in which type the sums are kept: FLOAT or DOUBLE.
+//  - `accumulation` says in which type the sums are kept: FLOAT or DOUBLE;
+//  - the result is accurate to float rounding also for long rows and columns (8191
+//    samples, where the phase m k reaches 6.7e7): compute the phases in double (std::polar
+//    with doubles), or count m k modulo the length, not as a float angle.
+// The tests compare with the reference solution's transforms (tests/sheet/data/) and with
+// these rules within bounds of float rounding.
 // Helpers: ComplexImage::at(x, y) or values[y * width + x], std::complex, std::polar.
 // Test: ctest -L bonus
 ComplexImage DiscreteFourier2D::transform(const ComplexImage& input, Direction direction, Accumulation accumulation)

@@ -31,9 +31,10 @@ function(cglib_add_exercise_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-# cglib_add_skeleton_check(NAME) links the objects of exercise test program NAME with the
-# students' skeleton instead of the solution, and registers one test that passes when that
-# program runs to its end and reports failures: the tests can fail, and fail without crashing.
+# cglib_add_skeleton_check(NAME [OBJECTS]) links the objects of exercise test program NAME
+# (the OBJECT library OBJECTS, by default NAME_objects) with the students' skeleton instead
+# of the solution, and registers one test that passes when that program runs to its end and
+# reports failures: the tests can fail, and fail without crashing.
 # A student's file or a submission has no solution markers: its "skeleton" is itself, and
 # there is nothing to check.
 file(STRINGS "${CGLIB_EXERCISE_SOURCE}" cglib_solution_markers REGEX "^[ \t]*// BEGIN SOLUTION")
@@ -41,8 +42,12 @@ function(cglib_add_skeleton_check name)
   if(NOT cglib_solution_markers)
     return()
   endif()
-  add_executable(${name}_on_skeleton $<TARGET_OBJECTS:${name}_objects>)
-  target_link_libraries(${name}_on_skeleton PRIVATE ${name}_objects cglib_jobs cglib_exercise_skeleton)
+  set(objects ${name}_objects)
+  if(ARGC GREATER 1)
+    set(objects ${ARGV1})
+  endif()
+  add_executable(${name}_on_skeleton $<TARGET_OBJECTS:${objects}>)
+  target_link_libraries(${name}_on_skeleton PRIVATE ${objects} GTest::gtest_main cglib_jobs cglib_exercise_skeleton)
   add_test(NAME Skeleton.${name}FailsOnTheSkeleton
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${name}_on_skeleton>
       -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_test_failures.cmake)
@@ -101,15 +106,9 @@ cglib_add_test(cli_bvh_test cli_bvh_test.cpp)
 cglib_add_test(scene_file_test scene_file_test.cpp)
 add_dependencies(scene_file_test make_scenes)
 target_compile_definitions(scene_file_test PRIVATE CGLIB_MAKE_SCENES_PATH="$<TARGET_FILE:make_scenes>")
-cglib_add_exercise_test(fourier_test fourier_test.cpp)
-cglib_add_skeleton_check(fourier_test)
 cglib_add_test(pfm_test pfm_test.cpp)
 cglib_add_test(complex_image_test complex_image_test.cpp)
 cglib_add_exercise_test(cli_fourier_test cli_fourier_test.cpp)
-cglib_add_exercise_test(gauss_kernel_test gauss_kernel_test.cpp)
-cglib_add_exercise_test(gauss_filter_test gauss_filter_test.cpp)
-cglib_add_skeleton_check(gauss_kernel_test)
-cglib_add_skeleton_check(gauss_filter_test)
 cglib_add_test(cli_gauss_test cli_gauss_test.cpp)
 
 # The installed package works for another CMake project: install into the build tree,
@@ -125,10 +124,39 @@ if(CGLIB_INSTALL)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
   set_tests_properties(Install.AnotherProjectFindsAndLinksCglib PROPERTIES TIMEOUT 300)
 endif()
-cglib_add_exercise_test(bvh_traversal_test bvh_traversal_test.cpp)
-cglib_add_skeleton_check(bvh_traversal_test)
-cglib_add_exercise_test(bvh_invariants_test bvh_invariants_test.cpp)
-cglib_add_skeleton_check(bvh_invariants_test)
+
+# The sheet's tests (shipped to the students, tests/sheet/) and the instructors' grading
+# checks on top of them (tests/grading/, not shipped). Each sheet program also runs on the
+# skeleton, where it must fail cleanly.
+add_subdirectory(sheet)
+foreach(task task1a task1b task1c task2a task2b bonus)
+  cglib_add_skeleton_check(${task}_test sheet_${task}_objects)
+endforeach()
+add_subdirectory(grading)
+# The committed golden values are what the reference solution writes (tools/make_sheet_data).
+# A build of another exercise file (a submission) would write other values.
+if(cglib_solution_markers)
+  cglib_add_test(sheet_data_test sheet_data_test.cpp)
+  add_dependencies(sheet_data_test make_sheet_data)
+  target_compile_definitions(sheet_data_test PRIVATE CGLIB_MAKE_SHEET_DATA_PATH="$<TARGET_FILE:make_sheet_data>"
+                             CGLIB_SHEET_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/sheet/data")
+endif()
+
+# The framework's own parts that today's tasks use, instructors only: its fast transform,
+# SAH builder, iterative and any-hit traversals, statistics, argument checks and counts.
+cglib_add_test(fft_test fft_test.cpp)
+cglib_add_test(kernel_arguments_test kernel_arguments_test.cpp)
+cglib_add_test(bvh_sah_builder_test bvh_sah_builder_test.cpp)
+cglib_add_test(bvh_traversal_test bvh_traversal_test.cpp)
+cglib_add_test(bvh_statistics_test bvh_statistics_test.cpp)
+cglib_add_test(count_aabb_intersections_test count_aabb_intersections_test.cpp)
+cglib_add_test(leaf_test_counts_test leaf_test_counts_test.cpp)
+foreach(test bvh_sah_builder_test bvh_traversal_test bvh_statistics_test count_aabb_intersections_test
+             leaf_test_counts_test)
+  target_link_libraries(${test} PRIVATE sheet_support)
+endforeach()
+cglib_add_exercise_test(bvh_job_test bvh_job_test.cpp)
+target_link_libraries(bvh_job_test_objects PUBLIC sheet_support)
 cglib_add_test(aabb_test aabb_test.cpp)
 cglib_add_test(triangle_intersection_test triangle_intersection_test.cpp)
 cglib_add_test(batch_outputs_test batch_outputs_test.cpp)

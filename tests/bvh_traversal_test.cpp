@@ -1,86 +1,49 @@
-// BVH traversal: every query against a brute-force scan over all triangles, on 100,000
-// rays per mesh (random, from inside, axis-parallel, grazing edges and vertices).
-#include "bvh_build.h"
-#include "bvh_meshes.h"
+// Instructors only: the framework's iterative and any-hit traversals (cglib::intersect_nearest
+// and cglib::intersect_any, not in the students' package) against a brute-force scan over all
+// triangles, on the SAH builder's trees and the reference's stored median trees, with rays
+// from outside and inside, along the axes, grazing edges and vertices, with intervals.
+#include "sheet_support.h"
 
 #include <cglib/rt/bvh.h>
+#include <cglib/rt/bvh_sah_builder.h>
 #include <cglib/rt/bvh_traversal.h>
 #include <cglib/rt/renderer.h>
-#include <cglib/rt/triangle_intersection.h>
 
 #include <glm/common.hpp>
-#include <glm/vec3.hpp>
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <limits>
-#include <sstream>
+#include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
+using namespace sheet;
 using namespace cglib_test;
+using cglib::TriangleIntersector;
 
 namespace {
 
-// The main comparison (iterative traversal, both intersectors) runs 100,000 rays per mesh;
-// the other queries, which share all but their traversal loop, a quarter of that, to keep
-// the suite fast.
 constexpr int rays_per_mesh = 100000;
 constexpr int rays_per_mesh_other_queries = 25000;
 
-struct NamedSoup {
-    std::string name;
-    TriangleSoup soup;
-};
-
-// Moderate sizes: the brute-force oracle costs rays x triangles tests per configuration.
-const std::vector<NamedSoup>& meshes()
+const std::vector<NamedMesh>& meshes()
 {
-    static const std::vector<NamedSoup> all = {
-        {"random 600", random_triangles(600, 1)},
-        {"sphere 12x24", sphere(12, 24)},
-        {"grid 12x12", grid(12)},
-        {"same centre 300", same_centre(300, 2)},
-        {"degenerate 200", degenerate(200, 3)},
-    };
+    static const std::vector<NamedMesh> all = [] {
+        auto shared = [](TriangleSoup soup) { return std::make_shared<const TriangleSoup>(std::move(soup)); };
+        return std::vector<NamedMesh>{
+            {"random 600", shared(random_triangles(600, 1))},     {"sphere 12x24", shared(sphere(12, 24))},
+            {"grid 12x12", shared(grid(12))},                     {"same centre 300", shared(same_centre(300, 2))},
+            {"degenerate 200", shared(degenerate(200, 3))},
+        };
+    }();
     return all;
 }
 
-// The nearest hit over all triangles with the same ray-triangle test the BVH uses.
-bool brute_force(const TriangleSoup& soup, const Ray& ray, TriangleIntersector intersector, Intersection* isect)
-{
-    const cglib::WatertightRay watertight(ray);
-    bool found = false;
-    float t_max = ray.tmax;
-    for (size_t t = 0; t < soup.num_triangles(); ++t) {
-        const glm::vec3* v = &soup.vertices[3 * t];
-        cglib::TriangleHit hit;
-        const bool hits = intersector == TriangleIntersector::Watertight
-                              ? cglib::intersect_watertight(watertight, v[0], v[1], v[2], ray.tmin, t_max, &hit)
-                              : cglib::intersect_moller_trumbore(ray, v[0], v[1], v[2], ray.tmin, t_max, &hit);
-        if (hits && (!found || hit.t < t_max)) {
-            found = true;
-            t_max = hit.t;
-            *isect = {hit.t, static_cast<int>(t), hit.u, hit.v};
-        }
-    }
-    return found;
-}
-
-std::string describe(const TestRay& test, int index)
-{
-    std::ostringstream out;
-    out.precision(9);
-    out << test.kind << " ray " << index << " origin (" << test.ray.origin.x << ", " << test.ray.origin.y << ", "
-        << test.ray.origin.z << ") direction (" << test.ray.direction.x << ", " << test.ray.direction.y << ", "
-        << test.ray.direction.z << ") t in [" << test.ray.tmin << ", " << test.ray.tmax << "]";
-    return out.str();
-}
-
-// The mesh's test rays; every 8th has a finite tmax and every 16th a positive tmin, so that
-// the interval limits are exercised.
+// The mesh's test rays; every 8th has a finite tmax and every 16th a positive tmin.
 std::vector<TestRay> rays_for(const TriangleSoup& soup, int count, unsigned seed)
 {
     std::vector<TestRay> rays = test_rays(soup, count, seed);
@@ -95,66 +58,59 @@ std::vector<TestRay> rays_for(const TriangleSoup& soup, int count, unsigned seed
     return rays;
 }
 
-using cglib::jobs::builder_name;
-using cglib::jobs::intersector_name;
+const char* intersector_name(TriangleIntersector intersector)
+{
+    return intersector == TriangleIntersector::Watertight ? "watertight" : "Moller-Trumbore";
+}
 
-// Two triangles through which a ray passes at a shared edge or vertex are hit at the same
-// distance in exact arithmetic, but each triangle test rounds its own t, a few ulps apart;
-// a BVH may then legitimately return either. Farther than this relative margin is no tie.
-constexpr float tie_margin = 0x1p-18f;
+// The trees of a mesh: SAH with leaves of at most 1 and 8 triangles.
+std::vector<std::pair<std::string, std::shared_ptr<const BVH>>> trees(const NamedMesh& mesh,
+                                                                     TriangleIntersector intersector)
+{
+    std::vector<std::pair<std::string, std::shared_ptr<const BVH>>> result;
+    for (int leaf : {1, 8})
+        result.emplace_back("SAH leaves <= " + std::to_string(leaf),
+                            std::make_shared<const BVH>(mesh.soup, cglib::sah_builder(leaf), intersector));
+    return result;
+}
 
-// Runs `query(bvh, ray, &isect)` on every mesh, both builders and the given intersectors
-// against the brute force and fails naming the first mismatching ray of each configuration.
+// Runs `query(bvh, ray, &isect)` on every mesh (SAH trees) and every stored mesh (the
+// reference's median trees) with the given intersectors against the brute force.
 template <class Query>
 void expect_equals_brute_force(int ray_count, std::vector<TriangleIntersector> intersectors, const Query& query)
 {
-    for (const NamedSoup& mesh : meshes()) {
-        const std::vector<TestRay> rays = rays_for(mesh.soup, ray_count, 17);
+    std::vector<NamedMesh> all = meshes();
+    for (const NamedMesh& mesh : data_meshes())
+        all.push_back(mesh);
+    for (const NamedMesh& mesh : all) {
+        // The stored meshes are larger: fewer rays keep the brute force's cost alike.
+        const bool stored = std::any_of(data_meshes().begin(), data_meshes().end(),
+                                        [&](const NamedMesh& m) { return m.name == mesh.name; });
+        const int count = stored ? ray_count / 4 : ray_count;
+        const std::vector<TestRay> rays = rays_for(*mesh.soup, count, 17);
         for (TriangleIntersector intersector : intersectors) {
             std::vector<Intersection> expected(rays.size());
             std::vector<char> expected_hit(rays.size());
             for (size_t i = 0; i < rays.size(); ++i)
-                expected_hit[i] = brute_force(mesh.soup, rays[i].ray, intersector, &expected[i]);
-            for (BvhBuildMethod builder : {BvhBuildMethod::Median, BvhBuildMethod::SAH}) {
-                BvhConfig config;
-                config.builder = builder;
-                config.intersector = intersector;
-                const BVH bvh = make_bvh(mesh.soup, config);
-                const std::string where =
-                    mesh.name + ", " + builder_name(builder) + ", " + intersector_name(intersector) + ": ";
+                expected_hit[i] = brute_force(*mesh.soup, rays[i].ray, intersector, &expected[i]);
+            const auto bvhs =
+                stored ? std::vector<std::pair<std::string, std::shared_ptr<const BVH>>>{{"the reference's median tree",
+                                                                                         stored_bvh(mesh, intersector)}}
+                       : trees(mesh, intersector);
+            for (const auto& [tree, bvh] : bvhs) {
+                const std::string where = mesh.name + ", " + tree + ", " + intersector_name(intersector) + ": ";
                 int hits = 0;
                 for (size_t i = 0; i < rays.size(); ++i) {
                     Intersection isect;
-                    const bool hit = query(bvh, rays[i].ray, &isect);
+                    const bool hit = query(*bvh, rays[i].ray, &isect);
                     hits += hit;
-                    ASSERT_EQ(hit, bool(expected_hit[i])) << where << describe(rays[i], int(i));
-                    if (!hit)
-                        continue;
-                    const Intersection& want = expected[i];
-                    if (isect.triangle == want.triangle) {
-                        ASSERT_EQ(isect.t, want.t) << where << describe(rays[i], int(i));
-                        ASSERT_EQ(isect.u, want.u) << where << describe(rays[i], int(i));
-                        ASSERT_EQ(isect.v, want.v) << where << describe(rays[i], int(i));
-                        continue;
-                    }
-                    // Another triangle: it must be a real hit of the ray at the reported t,
-                    // and a tie with the nearest one.
-                    ASSERT_GE(isect.triangle, 0) << where << describe(rays[i], int(i));
-                    ASSERT_LT(size_t(isect.triangle), mesh.soup.num_triangles()) << where << describe(rays[i], int(i));
-                    TriangleSoup single;
-                    single.vertices.assign(mesh.soup.vertices.begin() + 3 * isect.triangle,
-                                           mesh.soup.vertices.begin() + 3 * isect.triangle + 3);
-                    Intersection own;
-                    ASSERT_TRUE(brute_force(single, rays[i].ray, intersector, &own)) << where << describe(rays[i], int(i));
-                    ASSERT_EQ(own.t, isect.t) << where << describe(rays[i], int(i));
-                    ASSERT_LE(isect.t - want.t, tie_margin * std::abs(want.t))
-                        << where << describe(rays[i], int(i)) << ": triangle " << isect.triangle << " at t "
-                        << isect.t << " instead of triangle " << want.triangle << " at t " << want.t;
+                    ASSERT_TRUE(same_hit(*mesh.soup, intersector, rays[i].ray, expected_hit[i], expected[i], hit, isect))
+                        << where << describe(rays[i], int(i));
                 }
                 // The ray set must exercise both outcomes, or the comparison proves little.
                 if (mesh.name.rfind("degenerate", 0) != 0) {
-                    EXPECT_GT(hits, ray_count / 10) << where << "too few hits";
-                    EXPECT_LT(hits, ray_count - ray_count / 10) << where << "too few misses";
+                    EXPECT_GT(hits, count / 10) << where << "too few hits";
+                    EXPECT_LT(hits, count - count / 10) << where << "too few misses";
                 }
             }
         }
@@ -171,23 +127,6 @@ TEST(BvhTraversal, IterativeEqualsBruteForce)
     expect_equals_brute_force(rays_per_mesh, both_intersectors, [](const BVH& bvh, const Ray& ray, Intersection* isect) {
         return cglib::intersect_nearest(bvh, ray, isect);
     });
-}
-
-TEST(BvhTraversal, RecursiveEqualsBruteForce)
-{
-    // The job layer's query runs the sheet's intersect_recursive from the root; calling it
-    // directly must give the same.
-    expect_equals_brute_force(rays_per_mesh_other_queries, both_intersectors,
-                              [](const BVH& bvh, const Ray& ray, Intersection* isect) {
-                                  const bool hit = cglib::jobs::intersect_by_recursion(bvh, ray, isect);
-                                  Intersection direct;
-                                  const bool direct_hit = bvh.intersect_recursive(ray, &direct, 0);
-                                  EXPECT_EQ(direct_hit, hit);
-                                  if (hit && direct_hit) {
-                                      EXPECT_EQ(direct.triangle, isect->triangle);
-                                  }
-                                  return hit;
-                              });
 }
 
 TEST(BvhTraversal, FartherFirstFindsTheSameHits)
@@ -216,45 +155,43 @@ TEST(BvhTraversal, OccludedEqualsBruteForceAnyHit)
 
 TEST(BvhTraversal, NearerFirstVisitsFewerNodesThanFartherFirst)
 {
-    // On a closed sphere seen from outside the far child is mostly behind the first hit,
+    // On a closed surface seen from outside the far child is mostly behind the first hit,
     // so nearer-first skips it; over many rays it must visit clearly fewer nodes.
-    const TriangleSoup soup = sphere(64, 128);
-    for (BvhBuildMethod builder : {BvhBuildMethod::Median, BvhBuildMethod::SAH}) {
-        BvhConfig config;
-        config.builder = builder;
-        const BVH bvh = make_bvh(soup, config);
+    const auto sphere_soup = std::make_shared<const TriangleSoup>(sphere(64, 128));
+    std::vector<std::pair<std::string, std::shared_ptr<const BVH>>> bvhs = {
+        {"sphere 64x128, SAH leaves <= 8", std::make_shared<const BVH>(sphere_soup, cglib::sah_builder(8))},
+        {"sphere 64x128, SAH leaves <= 1", std::make_shared<const BVH>(sphere_soup, cglib::sah_builder(1))}};
+    for (const NamedMesh& mesh : data_meshes())
+        if (mesh.name == "box")
+            bvhs.emplace_back("box, the reference's median tree", stored_bvh(mesh));
+    for (const auto& [name, bvh] : bvhs) {
         cglib::TraversalCounters nearer, farther;
-        const std::vector<TestRay> rays = test_rays(soup, 20000, 5);
+        const std::vector<TestRay> rays = test_rays(bvh->soup(), 20000, 5);
         for (const TestRay& test : rays) {
             if (std::string(test.kind) != "random")
                 continue;
             Intersection a, b;
-            cglib::intersect_nearest(bvh, test.ray, &a, &nearer, cglib::ChildOrder::NearerFirst);
-            cglib::intersect_nearest(bvh, test.ray, &b, &farther, cglib::ChildOrder::FartherFirst);
+            cglib::intersect_nearest(*bvh, test.ray, &a, &nearer, cglib::ChildOrder::NearerFirst);
+            cglib::intersect_nearest(*bvh, test.ray, &b, &farther, cglib::ChildOrder::FartherFirst);
         }
         EXPECT_LT(nearer.nodes_visited, farther.nodes_visited * 0.8)
-            << builder_name(builder) << ": nearer-first " << nearer.nodes_visited << " nodes, farther-first "
-            << farther.nodes_visited;
-        EXPECT_LT(nearer.triangle_tests, farther.triangle_tests) << builder_name(builder);
+            << name << ": nearer-first " << nearer.nodes_visited << " nodes, farther-first " << farther.nodes_visited;
+        EXPECT_LT(nearer.triangle_tests, farther.triangle_tests) << name;
     }
 }
 
 TEST(BvhTraversal, EmptySoupHitsNothing)
 {
-    const TriangleSoup soup;
-    const BVH bvh = make_bvh(soup);
+    const BVH bvh(std::make_shared<const TriangleSoup>(), cglib::sah_builder(4));
     EXPECT_TRUE(bvh.nodes.empty());
     Ray ray;
     Intersection isect;
     EXPECT_FALSE(cglib::intersect_nearest(bvh, ray, &isect));
-    EXPECT_FALSE(cglib::jobs::intersect_by_recursion(bvh, ray, &isect));
     EXPECT_FALSE(cglib::intersect_any(bvh, ray));
-    EXPECT_EQ(cglib::count_aabb_intersections(bvh, ray), 0);
 }
 
 TEST(BvhTraversal, InvalidRaysHitNothingAndLeaveTheIntersection)
 {
-    const TriangleSoup soup = grid(4);
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const float inf = std::numeric_limits<float>::infinity();
     std::vector<Ray> rays(6);
@@ -269,50 +206,41 @@ TEST(BvhTraversal, InvalidRaysHitNothingAndLeaveTheIntersection)
     rays[4].tmin = 2.0f; // tmin > tmax
     rays[4].tmax = 1.5f;
     rays[5].tmax = nan;
-    for (BvhTraversal traversal : {BvhTraversal::Iterative, BvhTraversal::Recursive}) {
-        BvhConfig config;
-        config.traversal = traversal;
-        const BVH bvh = make_bvh(soup, config);
-        for (size_t i = 0; i < rays.size(); ++i) {
-            Intersection isect;
-            isect.triangle = 12345;
-            EXPECT_FALSE(nearest_hit(bvh, config, rays[i], &isect)) << "ray " << i;
-            EXPECT_EQ(isect.triangle, 12345) << "ray " << i;
-            EXPECT_FALSE(cglib::intersect_any(bvh, rays[i])) << "ray " << i;
-        }
+    const BVH bvh(std::make_shared<const TriangleSoup>(grid(4)), cglib::sah_builder(4));
+    for (size_t i = 0; i < rays.size(); ++i) {
+        Intersection isect;
+        isect.triangle = 12345;
+        EXPECT_FALSE(cglib::intersect_nearest(bvh, rays[i], &isect)) << "ray " << i;
+        EXPECT_EQ(isect.triangle, 12345) << "ray " << i;
+        EXPECT_FALSE(cglib::intersect_any(bvh, rays[i])) << "ray " << i;
     }
 }
 
-TEST(BvhTraversal, CountAabbIntersectionsEqualsDoublePrecisionSlabTest)
+TEST(BvhTraversal, NonFiniteTrianglesAreNeverHit)
 {
-    const TriangleSoup soup = random_triangles(1000, 9);
-    const BVH bvh = make_bvh(soup);
-    const std::vector<TestRay> rays = test_rays(soup, 2000, 11);
-    for (size_t r = 0; r < rays.size(); ++r) {
-        const Ray& ray = rays[r].ray;
-        int expected = 0, grazing = 0;
-        for (const BVH::Node& node : bvh.nodes) {
-            double t_near = ray.tmin, t_far = ray.tmax;
-            bool parallel_outside = false;
-            for (int a = 0; a < 3; ++a) {
-                const double o = ray.origin[a], d = ray.direction[a];
-                if (d == 0.0) {
-                    parallel_outside |= o < node.aabb.min[a] || o > node.aabb.max[a];
-                    continue;
-                }
-                double t0 = (node.aabb.min[a] - o) / d, t1 = (node.aabb.max[a] - o) / d;
-                if (t0 > t1)
-                    std::swap(t0, t1);
-                t_near = std::max(t_near, t0);
-                t_far = std::min(t_far, t1);
-            }
-            const bool hit = !parallel_outside && t_near <= t_far;
-            expected += hit;
-            // Within float rounding of touching: either answer is right.
-            grazing += !parallel_outside && std::abs(t_far - t_near) <= 1e-5 * std::max(1.0, std::abs(t_far));
+    // A triangle with a NaN vertex gets an empty box (BVH::triangle_aabb), so no ray reaches it.
+    TriangleSoup soup;
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    for (int i = 0; i < 40; ++i) {
+        const float x = float(i);
+        if (i % 2)
+            add_triangle(soup, glm::vec3(x, 0, 0), glm::vec3(x + 1, 0, 0), glm::vec3(x, 1, 0));
+        else
+            add_triangle(soup, glm::vec3(x, 0, 0), glm::vec3(nan, 0, 0), glm::vec3(x, 1, 0));
+    }
+    const BVH bvh(std::make_shared<const TriangleSoup>(soup), cglib::sah_builder(4));
+    for (int i = 0; i < 40; i += 2)
+        EXPECT_TRUE(bvh.triangle_aabb(i).empty()) << "triangle " << i;
+    for (int i = 0; i < 40; ++i) {
+        Ray ray;
+        ray.origin = glm::vec3(float(i) + 0.25f, 0.25f, 1.0f);
+        ray.direction = glm::vec3(0, 0, -1);
+        Intersection isect;
+        const bool hit = cglib::intersect_nearest(bvh, ray, &isect);
+        EXPECT_EQ(hit, i % 2 == 1) << "ray above triangle " << i;
+        if (hit) {
+            EXPECT_EQ(isect.triangle, i);
         }
-        const int count = cglib::count_aabb_intersections(bvh, ray);
-        ASSERT_LE(std::abs(count - expected), grazing) << describe(rays[r], int(r));
     }
 }
 
@@ -360,7 +288,7 @@ TEST(BvhTraversal, HitsAreInvariantUnderScalingAndTranslation)
     // does not graze an edge (all barycentric weights of the nearest hit >= 1e-4, the next
     // hit or a miss more than 1e-4 of t away) the transformed scene must give the same
     // hit or miss and the same triangle.
-    const std::vector<NamedSoup> scenes = {
+    const std::vector<std::pair<std::string, TriangleSoup>> scenes = {
         {"random 600", on_64th_grid(transformed(random_triangles(600, 21), 64.0f, glm::vec3(0.0f)))},
         {"sphere 16x32", on_64th_grid(sphere(16, 32, glm::vec3(32.0f), 20.0f))},
     };
@@ -376,7 +304,7 @@ TEST(BvhTraversal, HitsAreInvariantUnderScalingAndTranslation)
     std::mt19937 rng(23);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     std::normal_distribution<float> normal(0.0f, 1.0f);
-    for (const NamedSoup& scene : scenes) {
+    for (const auto& [scene_name, scene] : scenes) {
         std::vector<Ray> rays(20000);
         std::vector<ExactHit> expected(rays.size());
         std::vector<char> clear(rays.size(), 0);
@@ -385,13 +313,13 @@ TEST(BvhTraversal, HitsAreInvariantUnderScalingAndTranslation)
             Ray& ray = rays[r];
             ray.origin = glm::round(draw_vec3([&] { return unit(rng); }) * 128.0f * 64.0f - 32.0f * 64.0f) / 64.0f;
             // Half the rays aim at the mesh so that there are many hits.
-            const glm::vec3 target = scene.soup.vertices[rng() % scene.soup.vertices.size()];
+            const glm::vec3 target = scene.vertices[rng() % scene.vertices.size()];
             ray.direction = r % 2 ? glm::normalize(draw_vec3([&] { return normal(rng); }))
                                   : glm::normalize(target + draw_vec3([&] { return normal(rng); }) - ray.origin);
             ExactHit nearest, second;
-            for (size_t t = 0; t < scene.soup.num_triangles(); ++t) {
+            for (size_t t = 0; t < scene.num_triangles(); ++t) {
                 ExactHit hit;
-                const glm::vec3* v = &scene.soup.vertices[3 * t];
+                const glm::vec3* v = &scene.vertices[3 * t];
                 if (!exact_hit(ray.origin, ray.direction, v[0], v[1], v[2], &hit))
                     continue;
                 hit.triangle = int(t);
@@ -408,15 +336,12 @@ TEST(BvhTraversal, HitsAreInvariantUnderScalingAndTranslation)
             clear[r] = miss || (min_weight >= 1e-4 && second.t - nearest.t > 1e-4 * nearest.t && nearest.t > 1e-3);
             clear_count += clear[r];
         }
-        ASSERT_GT(clear_count, int(rays.size()) / 2) << scene.name << ": too few clear rays to prove anything";
+        ASSERT_GT(clear_count, int(rays.size()) / 2) << scene_name << ": too few clear rays to prove anything";
         for (const Transform& transform : transforms) {
-            const TriangleSoup moved = transformed(scene.soup, transform.scale, transform.offset);
-            for (BvhBuildMethod builder : {BvhBuildMethod::Median, BvhBuildMethod::SAH})
+            const auto moved = std::make_shared<const TriangleSoup>(transformed(scene, transform.scale, transform.offset));
+            for (int leaf : {1, 8})
                 for (TriangleIntersector intersector : both_intersectors) {
-                    BvhConfig config;
-                    config.builder = builder;
-                    config.intersector = intersector;
-                    const BVH bvh = make_bvh(moved, config);
+                    const BVH bvh(moved, cglib::sah_builder(leaf), intersector);
                     int hits = 0;
                     for (size_t r = 0; r < rays.size(); ++r) {
                         if (!clear[r])
@@ -426,14 +351,15 @@ TEST(BvhTraversal, HitsAreInvariantUnderScalingAndTranslation)
                         Intersection isect;
                         const bool hit = cglib::intersect_nearest(bvh, ray, &isect);
                         hits += hit;
-                        const std::string where = scene.name + " " + transform.name + ", " + builder_name(builder) +
-                                                  ", " + intersector_name(intersector) + ": ray " + std::to_string(r);
+                        const std::string where = scene_name + " " + transform.name + ", SAH leaves <= " +
+                                                  std::to_string(leaf) + ", " + intersector_name(intersector) +
+                                                  ": ray " + std::to_string(r);
                         ASSERT_EQ(hit, expected[r].triangle >= 0) << where;
                         if (hit) {
                             ASSERT_EQ(isect.triangle, expected[r].triangle) << where;
                         }
                     }
-                    EXPECT_GT(hits, clear_count / 10) << scene.name << " " << transform.name << ": too few hits";
+                    EXPECT_GT(hits, clear_count / 10) << scene_name << " " << transform.name << ": too few hits";
                 }
         }
     }

@@ -33,6 +33,17 @@ TEST(ComplexImage, NewGridIsZeroAndHasItsSize)
     EXPECT_THROW(ComplexImage(-1, 2), std::invalid_argument);
 }
 
+TEST(ComplexImage, CheckSizeRejectsAValueCountOtherThanWidthTimesHeight)
+{
+    // DiscreteFourier2D::transform and cglib::fft_2d begin with this check.
+    ComplexImage data(3, 2);
+    EXPECT_NO_THROW(data.check_size());
+    data.values.pop_back();
+    EXPECT_THROW(data.check_size(), std::invalid_argument);
+    data.values.resize(7);
+    EXPECT_THROW(data.check_size(), std::invalid_argument);
+}
+
 TEST(ComplexImage, AtIndexesRowByRow)
 {
     ComplexImage data(4, 3);

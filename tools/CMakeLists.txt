@@ -15,3 +15,11 @@ target_link_libraries(make_scenes PRIVATE ${CGLIB_TINYGLTF_TARGET} glm::glm cgli
 
 # grade: the course grader's building blocks (see grade/CMakeLists.txt).
 add_subdirectory(grade)
+
+# make_sheet_data: the golden values of the sheet's tests (tests/sheet/data/) from the
+# reference solution. Instructors only: it links the exercise file, which must be the
+# reference, and the tests' own inputs (tests/sheet/sheet_support.h).
+if(CGLIB_BUILD_TESTS)
+  add_executable(make_sheet_data make_sheet_data.cpp)
+  target_link_libraries(make_sheet_data PRIVATE sheet_support cglib_jobs cglib::exercise cglib_warnings)
+endif()

@@ -1,4 +1,5 @@
-// Internal to the tests: procedural triangle soups and ray sets for the BVH suites.
+// Internal to the tests: procedural triangle soups and ray sets for the BVH suites (the
+// sheet's and the framework's).
 #pragma once
 
 #include <cglib/rt/ray.h>

@@ -1,0 +1,89 @@
+// Instructors only, not shipped. Task 2a at the sheet's scale: the median build of the
+// shipped hall (262k triangles, the size of Sponza) within the sheet's 2 minutes, with every
+// invariant, and a build of 200,000 random triangles whose node vector reallocates many
+// times: a build_bvh that keeps a Node& across push_back writes through a dangling
+// reference, which AddressSanitizer (the grader's build) reports.
+//
+// CGLIB_GRADE_BUILD_SECONDS sets the time limit (default 120, the sheet's).
+#include "sheet_support.h"
+
+#include <cglib/rt/bvh.h>
+#include <cglib/rt/scene_file.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+using namespace sheet;
+
+namespace {
+
+double build_limit_seconds()
+{
+    const char* text = std::getenv("CGLIB_GRADE_BUILD_SECONDS");
+    if (!text || !*text)
+        return 120.0;
+    char* end = nullptr;
+    const double seconds = std::strtod(text, &end);
+    if (*end != '\0' || !(seconds > 0.0))
+        throw std::invalid_argument(std::string("CGLIB_GRADE_BUILD_SECONDS: '") + text + "' is not a positive number");
+    return seconds;
+}
+
+const BVH::Builder median = [](BVH& bvh) { bvh.build_bvh(0, 0); };
+
+std::shared_ptr<const TriangleSoup> hall()
+{
+    static const auto soup = std::make_shared<const TriangleSoup>(
+        cglib::load_scene(std::string(CGLIB_GRADING_ASSETS_DIR) + "/scenes/hall.glb").soup);
+    return soup;
+}
+
+// The hall's build, made once (by BuildsTheHallInTime when it runs first).
+const BuildResult& hall_build()
+{
+    static const BuildResult build = try_build(hall(), median);
+    return build;
+}
+
+} // namespace
+
+TEST(Grade2a, BuildsTheHallInTime)
+{
+    const double limit = build_limit_seconds();
+    const auto soup = hall();
+    const auto start = std::chrono::steady_clock::now();
+    const BuildResult& build = hall_build();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!build.bvh) {
+        FAIL() << "hall.glb (" << soup->num_triangles() << " triangles): the build threw: " << build.error;
+    }
+    EXPECT_LE(seconds, limit) << "hall.glb (" << soup->num_triangles() << " triangles) took " << seconds
+                              << " s to build, the limit is " << limit << " s";
+    std::printf("hall.glb: %zu triangles built in %.3f s (limit %.0f s)\n", soup->num_triangles(), seconds, limit);
+}
+
+TEST(Grade2a, HallTreeKeepsEveryInvariant)
+{
+    const BuildResult& build = hall_build();
+    if (!build.bvh) {
+        FAIL() << "hall.glb: the build threw: " << build.error;
+    }
+    EXPECT_TRUE(all_invariants(*build.bvh, BVH::MAX_TRIANGLES_IN_LEAF, true)) << "hall.glb";
+}
+
+TEST(Grade2a, NodeReferencesSurvivePushBack)
+{
+    // About 50,000 nodes: the vector (nothing reserved) moves some 16 times during the build.
+    const auto soup = std::make_shared<const TriangleSoup>(cglib_test::random_triangles(200000, 12));
+    const BuildResult build = try_build(soup, median);
+    if (!build.bvh) {
+        FAIL() << "200,000 random triangles: the build threw: " << build.error;
+    }
+    EXPECT_GT(build.bvh->nodes.size(), 30000u);
+    EXPECT_TRUE(all_invariants(*build.bvh, BVH::MAX_TRIANGLES_IN_LEAF, true)) << "200,000 random triangles";
+}
