@@ -25,11 +25,14 @@ void write_outputs(const std::string& folder_name, const std::vector<Output>& ou
     std::error_code ignored;
     std::vector<fs::path> placed;
     try {
+        throw_if_interrupted();
         fs::create_directories(staging, error);
         if (error)
             throw std::runtime_error(folder.string() + ": cannot write into the output folder: " + error.message());
-        for (const Output& output : outputs)
+        for (const Output& output : outputs) {
             output.image.save((staging / output.file_name).string());
+            throw_if_interrupted();
+        }
         for (const Output& output : outputs)
             if (fs::is_directory(folder / output.file_name, ignored))
                 throw std::runtime_error((folder / output.file_name).string() +
@@ -47,6 +50,35 @@ void write_outputs(const std::string& folder_name, const std::vector<Output>& ou
         throw;
     }
     fs::remove_all(staging, ignored);
+}
+
+void check_output_folder(const std::string& folder_name)
+{
+    namespace fs = std::filesystem;
+    const fs::path folder = folder_name;
+    std::error_code error;
+    // The folder, or the part of its path where write_outputs would start creating folders.
+    fs::path existing = folder;
+    while (!existing.empty() && !fs::exists(existing, error))
+        existing = existing.parent_path();
+    if (existing.empty())
+        existing = ".";
+    if (!fs::is_directory(existing, error)) {
+        if (existing == folder)
+            throw std::runtime_error(folder.string() + ": cannot write the results there: it is a file, not a folder");
+        throw std::runtime_error(folder.string() + ": cannot create the output folder: " + existing.string() +
+                                 " is a file, not a folder");
+    }
+    // Permissions alone do not tell (read-only file systems, access control lists): try it.
+    const fs::path probe = existing / (".cg-probe-" + std::to_string(cglib::platform::process_id()));
+    const bool made = fs::create_directory(probe, error);
+    if (error)
+        throw std::runtime_error(folder.string() + ": cannot " +
+                                 (existing == folder ? std::string("write into the output folder")
+                                                     : "create the output folder in " + existing.string()) +
+                                 ": " + error.message());
+    if (made)
+        fs::remove(probe, error);
 }
 
 std::string format(const char* pattern, ...)

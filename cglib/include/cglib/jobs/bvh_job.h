@@ -20,13 +20,13 @@ namespace cglib::jobs {
 /// How the hierarchy is built.
 enum class BvhBuildMethod {
     Median, ///< the sheet's object median split, `BVH::build_bvh` (task 2a)
-    SAH,    ///< the framework's binned surface area heuristic, `cglib::build_sah`
+    SAH,    ///< the framework's binned surface area heuristic (instructors' tree only)
 };
 
 /// Which traversal answers the nearest-hit queries.
 enum class BvhTraversal {
     Recursive, ///< the sheet's `BVH::intersect_recursive` (task 2b)
-    Iterative, ///< the framework's, with an explicit stack (`cglib::intersect_nearest`)
+    Iterative, ///< the framework's, with an explicit stack (instructors' tree only)
 };
 
 /// How a BVH is built and queried, with the defaults of `cg --bvh` and the viewer: the
@@ -107,12 +107,30 @@ std::string bvh_scene_file(const BvhOptions& options);
 SceneFile load_bvh_scene(const std::string& path);
 /// The bounds of every vertex of `soup` (min > max for no vertex).
 void soup_bounds(const TriangleSoup& soup, glm::vec3* lo, glm::vec3* hi);
-/// The camera to render with: `given`, else the scene file's, else one that frames the
-/// scene at the aspect of `width x height`.
-CameraView choose_camera(const std::optional<CameraView>& given, const SceneFile& scene, int width, int height);
+/// The camera to render with: `given` (checked by `check_camera`), else the scene file's,
+/// else one that frames the scene at the aspect of `width x height`. Throws
+/// `std::runtime_error` naming `scene_path` if the scene's camera, or the one that frames
+/// it, is one `Camera` refuses (e.g. a field of view of 180 degrees in float, or a scene so
+/// large that the framing camera's position is not finite).
+CameraView choose_camera(const std::optional<CameraView>& given, const SceneFile& scene, const std::string& scene_path,
+                         int width, int height);
+
+/// The work of rendering `mode` at `width x height`, one primary ray per `pixel_block` x
+/// `pixel_block` pixels, with a BVH of depth `tree_depth`, in work units (work_limit.h):
+/// rays x (tree depth + 1), a shadow ray per primary ray in Shaded.
+double render_work(int width, int height, RenderMode mode, int tree_depth, int pixel_block = 1);
+/// Checks one render of `mode` before it starts: throws `WorkLimitError` for work above
+/// `max_work()`, and `std::runtime_error` if its frame and picture would not fit in memory
+/// (work_limit.h). `threads`: the render's threads, 0 for all.
+void check_render(int width, int height, RenderMode mode, int tree_depth, int pixel_block = 1, int threads = 0);
 
 /// `cg --bvh`: loads the scene, builds its BVH (reporting its statistics) and renders every
-/// mode, or only `only_mode`, into `bvh_<mode>.png`.
+/// mode, or only `only_mode`, into `bvh_<mode>.png`. Checks the work of every render and
+/// the memory of every picture after building the BVH, before the first render (throwing as
+/// `check_render` does, naming the scene file), and reports the estimate if it is a second
+/// or more. Once
+/// SIGINT has arrived, a render stops after its tiles in flight and the job throws
+/// `Interrupted` (interrupt.h).
 std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode> only_mode, Report& report);
 
 } // namespace cglib::jobs
