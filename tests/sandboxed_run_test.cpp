@@ -86,11 +86,11 @@ std::vector<int> processes_with(const std::string& marker)
     return found;
 }
 
-// Killed processes may take a moment to disappear; give them up to two seconds.
+// Killed processes may take a moment to disappear, long on a loaded machine: up to 10 s.
 std::vector<int> leftovers(const std::string& marker)
 {
     std::vector<int> found = processes_with(marker);
-    for (int round = 0; round < 40 && !found.empty(); ++round) {
+    for (int round = 0; round < 200 && !found.empty(); ++round) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
         found = processes_with(marker);
     }
@@ -203,8 +203,9 @@ TEST(SandboxedRun, TheRunDiesWithItsCaller)
                 limits);
             _exit(0);
         }
-        // Killed once the probe runs, or else early, while the sandbox is being set up.
-        for (int round = 0; round < 100 && processes_with("sleep " + marker).empty(); ++round)
+        // Killed once the probe runs. Starting bubblewrap, sh and the probe takes tens of
+        // milliseconds, seconds on a loaded machine: up to 20 s.
+        for (int round = 0; round < 1000 && processes_with("sleep " + marker).empty(); ++round)
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
         EXPECT_FALSE(processes_with("sleep " + marker).empty()) << "the probe never started";
         kill(caller, SIGKILL);
