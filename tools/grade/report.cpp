@@ -1,0 +1,169 @@
+#include "report.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace grade {
+namespace {
+
+std::string number(double value)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+}
+
+std::string json_string(const std::string& text)
+{
+    std::string out = "\"";
+    for (const char c : text) {
+        switch (c) {
+        case '"': out += "\\\""; break;
+        case '\\': out += "\\\\"; break;
+        case '\n': out += "\\n"; break;
+        case '\t': out += "\\t"; break;
+        case '\r': out += "\\r"; break;
+        default:
+            if (static_cast<unsigned char>(c) < 0x20) {
+                char escaped[8];
+                std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned char>(c));
+                out += escaped;
+            } else {
+                out += c;
+            }
+        }
+    }
+    return out + "\"";
+}
+
+std::string csv_field(const std::string& text)
+{
+    if (text.find_first_of(",\"\n") == std::string::npos)
+        return text;
+    std::string out = "\"";
+    for (const char c : text)
+        out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return out + "\"";
+}
+
+std::string table_cell(const std::string& text)
+{
+    std::string out;
+    for (const char c : text)
+        out += c == '|' ? std::string("\\|") : c == '\n' ? std::string(" ") : std::string(1, c);
+    return out;
+}
+
+} // namespace
+
+std::string markdown_report(const std::vector<SubmissionResult>& results, const SimilarityReport* similarity)
+{
+    std::ostringstream out;
+    for (const SubmissionResult& r : results) {
+        out << "## " << r.file << "\n\n";
+        if (!r.compiled)
+            out << "Does not compile: " << table_cell(r.compile_error) << "\n\n";
+        out << "| task | points | of |\n| --- | ---: | ---: |\n";
+        for (size_t t = 0; t < r.tasks.size(); ++t)
+            out << "| " << sheet_tasks()[t].title << " | " << number(r.tasks[t].points) << " | "
+                << number(r.tasks[t].max) << " |\n";
+        out << "| **total** | **" << number(r.total) << "** | " << number(practical_points()) << " + 8 |\n";
+        out << "| **by the sheet's rules** | **" << number(r.sheet_total) << "** | "
+            << (r.passed ? "passed" : "not passed") << " |\n\n";
+        if (r.build_seconds >= 0.0)
+            out << "The BVH build of the hall took " << number(r.build_seconds) << " s.\n\n";
+        if (!r.findings.empty()) {
+            out << "Lost points:\n";
+            for (const std::string& finding : r.findings)
+                out << "- " << finding << "\n";
+            out << "\n";
+        }
+    }
+    if (results.size() > 1) {
+        int passed = 0, compiled = 0;
+        double sum = 0.0;
+        for (const SubmissionResult& r : results) {
+            passed += r.passed;
+            compiled += r.compiled;
+            sum += r.sheet_total;
+        }
+        out << "## Summary\n\n| file | " ;
+        for (const Task& task : sheet_tasks())
+            out << task.id << " | ";
+        out << "total | sheet | passed |\n| --- |";
+        for (size_t t = 0; t < sheet_tasks().size() + 3; ++t)
+            out << " ---: |";
+        out << "\n";
+        for (const SubmissionResult& r : results) {
+            out << "| " << table_cell(r.file) << " | ";
+            for (const TaskResult& task : r.tasks)
+                out << number(task.points) << " | ";
+            out << number(r.total) << " | " << number(r.sheet_total) << " | " << (r.passed ? "yes" : "no") << " |\n";
+        }
+        out << "\n" << results.size() << " submissions, " << compiled << " compile, " << passed
+            << " pass; average by the sheet's rules " << number(sum / double(results.size())) << " points.\n\n";
+    }
+    if (similarity) {
+        out << "## Similar submissions\n\n";
+        if (!similarity->checked)
+            out << "Not checked: " << similarity->note << "\n";
+        else if (similarity->pairs.empty())
+            out << "No pair shares more than the threshold beyond the skeleton.\n";
+        for (const SimilarPair& pair : similarity->pairs)
+            out << "- " << pair.percent << " %: " << pair.file_a.string() << " and " << pair.file_b.string() << " ("
+                << pair.tokens_a << " and " << pair.tokens_b << " tokens of their own)\n";
+        out << "\n";
+    }
+    if (!results.empty() && !results.front().isolation.empty())
+        out << "Runs: " << results.front().isolation << "\n";
+    return out.str();
+}
+
+std::string json_report(const std::vector<SubmissionResult>& results, const SimilarityReport* similarity)
+{
+    std::ostringstream out;
+    out << "{\n  \"submissions\": [";
+    for (size_t i = 0; i < results.size(); ++i) {
+        const SubmissionResult& r = results[i];
+        out << (i ? "," : "") << "\n    {\n      \"file\": " << json_string(r.file) << ",\n      \"points\": {";
+        for (size_t t = 0; t < r.tasks.size(); ++t)
+            out << (t ? ", " : "") << json_string(r.tasks[t].task) << ": " << number(r.tasks[t].points);
+        out << "},\n      \"total\": " << number(r.total) << ",\n      \"sheet_total\": " << number(r.sheet_total)
+            << ",\n      \"passed\": " << (r.passed ? "true" : "false") << ",\n      \"compiled\": "
+            << (r.compiled ? "true" : "false") << ",\n      \"build_seconds\": "
+            << (r.build_seconds >= 0.0 ? number(r.build_seconds) : std::string("null")) << ",\n      \"findings\": [";
+        for (size_t f = 0; f < r.findings.size(); ++f)
+            out << (f ? "," : "") << "\n        " << json_string(r.findings[f]);
+        out << (r.findings.empty() ? "" : "\n      ") << "]\n    }";
+    }
+    out << (results.empty() ? "" : "\n  ") << "]";
+    if (similarity && similarity->checked) {
+        out << ",\n  \"similar_pairs\": [";
+        for (size_t p = 0; p < similarity->pairs.size(); ++p) {
+            const SimilarPair& pair = similarity->pairs[p];
+            out << (p ? "," : "") << "\n    {\"file_a\": " << json_string(pair.file_a.string())
+                << ", \"file_b\": " << json_string(pair.file_b.string()) << ", \"percent\": " << pair.percent << "}";
+        }
+        out << (similarity->pairs.empty() ? "" : "\n  ") << "]";
+    }
+    out << "\n}\n";
+    return out.str();
+}
+
+std::string csv_report(const std::vector<SubmissionResult>& results)
+{
+    std::ostringstream out;
+    out << "file";
+    for (const Task& task : sheet_tasks())
+        out << "," << task.id;
+    out << ",total,sheet_total,passed\n";
+    for (const SubmissionResult& r : results) {
+        out << csv_field(r.file);
+        for (const TaskResult& task : r.tasks)
+            out << "," << number(task.points);
+        out << "," << number(r.total) << "," << number(r.sheet_total) << "," << (r.passed ? "yes" : "no") << "\n";
+    }
+    return out.str();
+}
+
+} // namespace grade
