@@ -192,3 +192,19 @@ cglib_add_exercise_test(work_limit_test work_limit_test.cpp)
 cglib_add_test(cli_limits_test cli_limits_test.cpp)
 cglib_add_test(cli_error_messages_test cli_error_messages_test.cpp)
 cglib_add_exercise_test(interrupt_test interrupt_test.cpp)
+
+# The students' package as a student gets it (tests/handout_test.cmake): written by the
+# `handout` target, unpacked from its zip, built with the sheet's commands, failing cleanly
+# on the skeleton and passing with the reference dropped in. Several minutes: it builds the
+# whole package once. Not in a sanitized build (the package builds with its own defaults).
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND cglib_solution_markers)
+  add_test(NAME Handout.ThePackageIsWritten
+    COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target handout)
+  set_tests_properties(Handout.ThePackageIsWritten PROPERTIES FIXTURES_SETUP handout_zip LABELS handout)
+  add_test(NAME Handout.BuildsFromItsZipFailsCleanlyOnTheSkeletonAndPassesWithTheReference
+    COMMAND ${CMAKE_COMMAND} -DHANDOUT_ZIP=${CMAKE_BINARY_DIR}/handout/uebung04.zip
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/handout-check -DREFERENCE=${CGLIB_EXERCISE_SOURCE}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/handout_test.cmake)
+  set_tests_properties(Handout.BuildsFromItsZipFailsCleanlyOnTheSkeletonAndPassesWithTheReference
+    PROPERTIES FIXTURES_REQUIRED handout_zip TIMEOUT 1800 LABELS handout)
+endif()
