@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -77,8 +78,16 @@ std::vector<int> processes_with(const std::string& marker)
         const std::string name = entry.path().filename().string();
         if (name.find_first_not_of("0123456789") != std::string::npos || std::stoi(name) == getpid())
             continue;
-        std::ifstream in(entry.path() / "cmdline", std::ios::binary);
-        std::string cmdline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        // Read with read(2): a process that exits meanwhile makes the read fail with ESRCH,
+        // which std::filebuf would throw as an exception.
+        std::string cmdline;
+        const int fd = open((entry.path() / "cmdline").c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0)
+            continue;
+        char buffer[4096];
+        for (ssize_t got; (got = read(fd, buffer, sizeof buffer)) > 0;)
+            cmdline.append(buffer, size_t(got));
+        close(fd);
         std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
         if (cmdline.find(marker) != std::string::npos)
             found.push_back(std::stoi(name));
