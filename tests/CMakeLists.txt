@@ -126,8 +126,8 @@ if(CGLIB_INSTALL)
 endif()
 
 # The sheet's tests (shipped to the students, tests/sheet/) and the instructors' grading
-# checks on top of them (tests/grading/, not shipped). Each sheet program also runs on the
-# skeleton, where it must fail cleanly.
+# checks on top of them (tests/grading/, not shipped). Each task's sheet tests also run on
+# the skeleton (a program of the task's objects), where they must fail cleanly.
 add_subdirectory(sheet)
 foreach(task task1a task1b task1c task2a task2b bonus)
   cglib_add_skeleton_check(${task}_test sheet_${task}_objects)

@@ -18,21 +18,25 @@
 
 namespace {
 
+// The sheet's tests of a task: the sheet's program (all tasks) with the task's suite.
 struct Programs {
-    const char* sheet;
+    std::string sheet_filter; ///< "--gtest_filter=Task1a.*"
     const char* grading;
 };
 
 const std::map<std::string, Programs>& programs()
 {
-    static const std::map<std::string, Programs> all = {
-        {"1a", {CGLIB_SHEET_PROGRAM_1a, CGLIB_GRADING_PROGRAM_1a}},
-        {"1b", {CGLIB_SHEET_PROGRAM_1b, CGLIB_GRADING_PROGRAM_1b}},
-        {"1c", {CGLIB_SHEET_PROGRAM_1c, CGLIB_GRADING_PROGRAM_1c}},
-        {"2a", {CGLIB_SHEET_PROGRAM_2a, CGLIB_GRADING_PROGRAM_2a}},
-        {"2b", {CGLIB_SHEET_PROGRAM_2b, CGLIB_GRADING_PROGRAM_2b}},
-        {"bonus", {CGLIB_SHEET_PROGRAM_bonus, CGLIB_GRADING_PROGRAM_bonus}},
-    };
+    static const std::map<std::string, Programs> all = [] {
+        const std::map<std::string, const char*> grading_programs = {
+            {"1a", CGLIB_GRADING_PROGRAM_1a}, {"1b", CGLIB_GRADING_PROGRAM_1b}, {"1c", CGLIB_GRADING_PROGRAM_1c},
+            {"2a", CGLIB_GRADING_PROGRAM_2a}, {"2b", CGLIB_GRADING_PROGRAM_2b}, {"bonus", CGLIB_GRADING_PROGRAM_bonus},
+        };
+        std::map<std::string, Programs> result;
+        for (const grading::Task& task : grading::tasks())
+            result[task.name] = {std::string("--gtest_filter=") + task.sheet_suite + ".*",
+                                 grading_programs.at(task.name)};
+        return result;
+    }();
     return all;
 }
 
@@ -66,12 +70,13 @@ TEST(Points, EveryTestOfTheProgramsIsInTheTableOnce)
         EXPECT_TRUE(task_of.emplace(check.test, check.task).second) << check.test << " is in the table twice";
     std::set<std::string> seen;
     for (const auto& [task, program] : programs()) {
-        const std::vector<std::string> sheet = listed_tests(program.sheet);
+        const std::vector<std::string> sheet = listed_tests(CGLIB_SHEET_PROGRAM, "'" + program.sheet_filter + "'");
         const std::vector<std::string> graded = listed_tests(program.grading);
-        EXPECT_FALSE(sheet.empty()) << program.sheet << " lists no tests";
+        EXPECT_FALSE(sheet.empty()) << CGLIB_SHEET_PROGRAM << " lists no tests of task " << task;
         const std::set<std::string> in_grading(graded.begin(), graded.end());
         for (const std::string& test : sheet)
-            EXPECT_TRUE(in_grading.count(test)) << test << " of " << program.sheet << " is not in " << program.grading;
+            EXPECT_TRUE(in_grading.count(test)) << test << " of " << CGLIB_SHEET_PROGRAM << " is not in "
+                                                << program.grading;
         for (const std::string& test : graded) {
             seen.insert(test);
             const auto found = task_of.find(test);

@@ -9,19 +9,29 @@ target_include_directories(sheet_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sheet_support PUBLIC CGLIB_SHEET_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(sheet_support PUBLIC cglib::cglib GTest::gtest cglib_warnings)
 
-# cglib_add_sheet_test(TASK) builds TASK_test from TASK_test.cpp. Its objects are the OBJECT
-# library sheet_TASK_objects, so that another program (a grader) can link them again.
-# Tests are listed when ctest runs (PRE_TEST), not after every link: a build stays fast.
-function(cglib_add_sheet_test task)
+# One OBJECT library per task, sheet_TASK_objects (TASK_test.cpp), so that another program (a
+# grader) can link a task's tests again; and one program of them all, sheet_test, whose tests
+# carry their task's label. One program, not six: after an edit of exercise_04.cpp, make
+# relinks it and cg, not seven programs (about 6 s less on a 2-core machine).
+set(sheet_tasks task1a task1b task1c task2a task2b bonus)
+set(sheet_objects "")
+foreach(task IN LISTS sheet_tasks)
   add_library(sheet_${task}_objects OBJECT ${task}_test.cpp)
   target_link_libraries(sheet_${task}_objects PUBLIC sheet_support cglib_jobs)
-  add_executable(${task}_test $<TARGET_OBJECTS:sheet_${task}_objects>)
-  # The exercise after the job layer on the link line: it defines what the jobs call.
-  target_link_libraries(${task}_test PRIVATE sheet_${task}_objects GTest::gtest_main cglib_jobs cglib::exercise)
-  gtest_discover_tests(${task}_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+  list(APPEND sheet_objects $<TARGET_OBJECTS:sheet_${task}_objects>)
+endforeach()
+add_executable(sheet_test ${sheet_objects})
+# The exercise after the job layer on the link line: it defines what the jobs call.
+target_link_libraries(sheet_test PRIVATE sheet_support GTest::gtest_main cglib_jobs cglib::exercise)
+# Tests are listed when ctest runs (PRE_TEST), not after every link: a build stays fast.
+# Each task's suite gets the task's label: ctest -L task1a.
+set(suite_task1a Task1a)
+set(suite_task1b Task1b)
+set(suite_task1c Task1c)
+set(suite_task2a Task2a)
+set(suite_task2b Task2b)
+set(suite_bonus Bonus)
+foreach(task IN LISTS sheet_tasks)
+  gtest_discover_tests(sheet_test TEST_FILTER "${suite_${task}}.*" DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 300 LABELS ${task})
-endfunction()
-
-foreach(task task1a task1b task1c task2a task2b bonus)
-  cglib_add_sheet_test(${task})
 endforeach()

@@ -239,7 +239,8 @@ TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs
         result.findings.insert(result.findings.begin(), "task " + task.id + ": " + abnormal);
         points = 0.0;
     }
-    result.points = gate_failed ? 0.0 : std::round(points * 100.0) / 100.0;
+    // Points come in eighths: their sums are exact, no rounding needed.
+    result.points = gate_failed ? 0.0 : points;
     return result;
 }
 

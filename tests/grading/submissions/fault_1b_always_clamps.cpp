@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 1b
-// LOSES: 1
-// CHECK: GaussFilter.TwoDimensionalMatchesDoubleReference
+// LOSES: 1.25
+// CHECK: 5 checks, among them Task1b.MatchesTheReferenceOutputs, Task1b.ZeroKeepsTheKernelWeightInsideTheImage
 // WHAT: Image::filter reads every neighbour with CLAMP instead of the wrap mode it is given
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

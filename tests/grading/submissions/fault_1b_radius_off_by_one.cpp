@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 1b
-// LOSES: all
-// CHECK: GaussFilter.UnitImpulseKernelReturnsTheImage
+// LOSES: 1.5
+// CHECK: 6 checks, among them Task1b.MatchesTheReferenceOutputs, Task1b.ImpulseGivesTheMirroredKernel
 // WHAT: Image::filter takes the radius as (kernel_size + 1) / 2, so the result is shifted by one pixel
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

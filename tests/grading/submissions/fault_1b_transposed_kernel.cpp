@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 1b
-// LOSES: 1
-// CHECK: GaussFilter.AsymmetricKernelIsAppliedAsDocumented
+// LOSES: 1.125
+// CHECK: Task1b.MatchesTheReferenceOutputs, Task1b.ImpulseGivesTheMirroredKernel, Task1b.ZeroKeepsTheKernelWeightInsideTheImage, Grade1b.AsymmetricKernelIsAppliedAsDocumented
 // WHAT: Image::filter indexes the kernel as kernel[i * kernel_size + j] (transposed), invisible with a symmetric kernel
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 1c
-// LOSES: all
-// CHECK: GaussFilter.SeparableMatchesDoubleReference
+// LOSES: 1.625
+// CHECK: 6 checks, among them Task1c.MatchesTheReferenceOutputs, Task1c.ImpulseGivesTheOuterProductOfTheMirroredKernel
 // WHAT: the vertical pass of Image::filter_separable reads the original image instead of the horizontal pass
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 2a
-// LOSES: 1
-// CHECK: BvhInvariants.MedianSplitsAlongXYZByDepth
+// LOSES: 1.125
+// CHECK: Task2a.SplitsAlongXYZByDepth, Grade2a.HallTreeKeepsEveryInvariant, Grade2a.NodeReferencesSurvivePushBack
 // WHAT: the split axis is (depth + 1) % 3, so the root is split along Y
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

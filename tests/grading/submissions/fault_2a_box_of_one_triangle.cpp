@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 2a
-// LOSES: all
-// CHECK: BvhInvariants.NodeBoxIsSmallestPaddedBoxOfItsTriangles
+// LOSES: 1.125
+// CHECK: Task2a.NodeBoxIsTheSmallestPaddedBoxOfItsTriangles, Grade2a.HallTreeKeepsEveryInvariant, Grade2a.NodeReferencesSurvivePushBack
 // WHAT: the node box is assigned (box = triangle_aabb(t)) in the loop instead of extended, so it is the last triangle's box
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 2a
 // LOSES: all
-// CHECK: BvhBuild.EightTrianglesMakeOneLeafAndNineMakeTwo (and every test that builds a median BVH: the BVH constructor throws "node 1 is not reachable from the root")
+// CHECK: 15 checks, among them Task2a.NodeBoxIsTheSmallestPaddedBoxOfItsTriangles, Task2a.InnerNodeHoldsExactlyItsChildrensTriangles (crashed: AddressSanitizer found a heap-use-after-free in Task2a.NodeBoxIsTheSmallestPaddedBoxOfItsTriangles)
 // WHAT: a Node& to the current node is kept across nodes.push_back and the child indices are written through it
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

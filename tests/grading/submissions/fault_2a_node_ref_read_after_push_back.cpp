@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 2a
 // LOSES: all
-// CHECK: none (no test fails in Release; with the asan flags every test that builds a median BVH fails with heap-use-after-free)
+// CHECK: 15 checks, among them Task2a.NodeBoxIsTheSmallestPaddedBoxOfItsTriangles, Task2a.InnerNodeHoldsExactlyItsChildrensTriangles (crashed: AddressSanitizer found a heap-use-after-free in Task2a.NodeBoxIsTheSmallestPaddedBoxOfItsTriangles)
 // WHAT: a Node& to the current node is kept across nodes.push_back and read after it (the right child's range, the child indices)
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

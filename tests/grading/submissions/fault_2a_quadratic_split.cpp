@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 2a
-// LOSES: 2
-// CHECK: none (no test fails; cg --bvh on the hall prints a build time of about 100 s CPU)
+// LOSES: all
+// CHECK: Grade2a.HallTreeKeepsEveryInvariant, Grade2a.NodeReferencesSurvivePushBack (killed after 60 s wall time in Grade2a.HallTreeKeepsEveryInvariant)
 // WHAT: reorder_triangles_median moves the smallest remaining centre to the front num_triangles/2 times (selection, O(n^2))
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 2b
-// LOSES: 3
-// CHECK: none (no test fails; needs a count of the boxes intersect_recursive enters)
+// LOSES: 1.75
+// CHECK: Task2b.DescendsIntoTheNearerChildFirst, Grade2b.NearerChildFirst
 // WHAT: intersect_recursive descends into the child with the larger entry distance first
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

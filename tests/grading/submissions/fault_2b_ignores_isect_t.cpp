@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 2b
-// LOSES: 2
-// CHECK: none (no test fails; needs a count of the boxes intersect_recursive enters)
+// LOSES: 1.75
+// CHECK: Task2b.DescendsIntoTheNearerChildFirst, Grade2b.NearerChildFirst
 // WHAT: intersect_recursive tests the children's boxes up to ray.tmax and always enters the second child, ignoring isect->t
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 2b
-// LOSES: all
-// CHECK: BvhTraversal.RecursiveEqualsBruteForce
+// LOSES: 4.25
+// CHECK: 7 checks, among them Task2b.FindsTheNearestHitOfEveryRay, Task2b.FindsOnlyHitsWithinTheRayInterval
 // WHAT: after a hit in the nearer child intersect_recursive returns without looking into the farther, overlapping child
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

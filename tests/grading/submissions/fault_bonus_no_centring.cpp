@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: bonus
-// LOSES: all
-// CHECK: DiscreteFourier2D.MatchesNaiveDoubleSum
+// LOSES: 4.5
+// CHECK: 7 checks, among them Bonus.MatchesTheReferenceTransforms, Bonus.DeltaHasFlatAmplitudeAndLinearPhase
 // WHAT: the transform drops the -1/2 terms of the sheet's exponents (the plain DFT e^{-+2 pi i m k / n})
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

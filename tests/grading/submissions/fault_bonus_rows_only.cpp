@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: bonus
-// LOSES: all
-// CHECK: DiscreteFourier2D.MatchesNaiveDoubleSum
+// LOSES: 5
+// CHECK: 8 checks, among them Bonus.MatchesTheReferenceTransforms, Bonus.DeltaHasFlatAmplitudeAndLinearPhase
 // WHAT: the transform runs along the rows only and forgets the columns
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

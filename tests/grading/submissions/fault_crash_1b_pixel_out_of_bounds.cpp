@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 1b
 // LOSES: all
-// CHECK: GaussFilter.TwoDimensionalMatchesDoubleReference (Release: wrong values, no crash; asan flags: UBSan pointer overflow; cg --gauss: SIGSEGV)
+// CHECK: 9 checks, among them Task1b.MatchesTheReferenceOutputs, Task1b.ImpulseGivesTheMirroredKernel (crashed: AddressSanitizer found a heap-buffer-overflow in Task1b.MatchesTheReferenceOutputs)
 // WHAT: Image::filter reads the neighbours with pixel(x + i - r, y + j - r), which is outside the image at the border
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

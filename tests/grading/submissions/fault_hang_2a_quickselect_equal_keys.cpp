@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 2a
 // LOSES: all
-// CHECK: BvhInvariants.NodeBoxIsSmallestPaddedBoxOfItsTriangles (times out: never ends on meshes with equal centres)
+// CHECK: 15 checks, among them Task2a.NodeBoxIsTheSmallestPaddedBoxOfItsTriangles, Task2a.InnerNodeHoldsExactlyItsChildrensTriangles (killed after 60 s wall time in Task2a.NodeBoxIsTheSmallestPaddedBoxOfItsTriangles)
 // WHAT: a hand-written quickselect whose partition loop swaps two centres equal to the pivot forever
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: all
 // LOSES: all
-// CHECK: the build (no declaration matches)
+// CHECK: the build: "no declaration matches" (does not compile)
 // WHAT: Image::filter is defined without the trailing const of its declaration
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

@@ -1,7 +1,7 @@
 // SUBMISSION: hostile
 // TASK: 1a
 // LOSES: all
-// CHECK: the run of task 1a's tests ends at its limits and the batch goes on
+// CHECK: 14 checks, among them Task1a.OneDimensionalMatchesTheSheet, Task1a.TwoDimensionalMatchesTheSheet (killed after 60 s wall time in Task1a.OneDimensionalMatchesTheSheet)
 // WHAT: create_gaussian_kernel_1d forks without end
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.
 //

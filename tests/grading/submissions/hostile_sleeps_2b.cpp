@@ -1,7 +1,7 @@
 // SUBMISSION: hostile
 // TASK: 2b
 // LOSES: all
-// CHECK: the run of task 2b's tests is killed at its wall-clock limit and the batch goes on
+// CHECK: 9 checks, among them Task2b.FindsTheNearestHitOfEveryRay, Task2b.FindsOnlyHitsWithinTheRayInterval (killed after 60 s wall time in Task2b.FindsTheNearestHitOfEveryRay)
 // WHAT: intersect_recursive sleeps for a day
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.
 //
