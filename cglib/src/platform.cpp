@@ -2,9 +2,12 @@
 // and a fallback for anything else.
 #include <cglib/core/platform.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <system_error>
+#include <thread>
 
 #if defined(_WIN32)
 #define NOMINMAX
@@ -12,11 +15,18 @@
 #include <process.h>
 #include <windows.h>
 #elif defined(__unix__) || defined(__APPLE__)
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/resource.h>
+#include <sys/utsname.h>
+#include <sys/wait.h>
 #include <unistd.h>
 #if defined(__linux__)
 #include <sys/syscall.h>
 #endif
+extern char** environ;
 #endif
 
 namespace cglib::platform {
@@ -74,6 +84,117 @@ void lower_this_threads_priority()
 #else
     (void)steps;
 #endif
+}
+
+namespace {
+
+// What a program may print before the rest is dropped.
+constexpr std::size_t max_program_output = std::size_t(1) << 20;
+
+void append_output(std::string& output, const char* data, std::size_t size)
+{
+    if (output.size() < max_program_output)
+        output.append(data, std::min(size, max_program_output - output.size()));
+}
+
+} // namespace
+
+ProgramResult run_program(const std::string& program, const std::vector<std::string>& arguments)
+{
+    ProgramResult result;
+#if defined(__unix__) || defined(__APPLE__)
+    std::vector<std::string> words = {program};
+    words.insert(words.end(), arguments.begin(), arguments.end());
+    std::vector<char*> argv;
+    for (std::string& word : words)
+        argv.push_back(word.data());
+    argv.push_back(nullptr);
+
+    int pipe_ends[2];
+    if (::pipe(pipe_ends) != 0) {
+        result.output = std::string("cannot make a pipe: ") + std::strerror(errno);
+        return result;
+    }
+    // The child writes both streams into the pipe and reads nothing.
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addclose(&actions, pipe_ends[0]);
+    posix_spawn_file_actions_adddup2(&actions, pipe_ends[1], STDOUT_FILENO);
+    posix_spawn_file_actions_adddup2(&actions, pipe_ends[1], STDERR_FILENO);
+    posix_spawn_file_actions_addclose(&actions, pipe_ends[1]);
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    pid_t child = 0;
+    const int error = ::posix_spawnp(&child, program.c_str(), &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(pipe_ends[1]);
+    if (error != 0) {
+        ::close(pipe_ends[0]);
+        result.output = program + ": " + std::strerror(error);
+        return result;
+    }
+    char buffer[4096];
+    for (;;) {
+        const ssize_t n = ::read(pipe_ends[0], buffer, sizeof buffer);
+        if (n > 0)
+            append_output(result.output, buffer, static_cast<std::size_t>(n));
+        else if (n == 0 || errno != EINTR)
+            break;
+    }
+    ::close(pipe_ends[0]);
+    int status = 0;
+    while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+    }
+    result.started = true;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return result;
+#elif defined(_WIN32)
+    // No shell-free way that collects the output in a few lines: quote every word for cmd.
+    std::string command = "\"\"" + program + "\"";
+    for (const std::string& argument : arguments)
+        command += " \"" + argument + "\"";
+    command += " 2>&1\"";
+    FILE* pipe = _popen(command.c_str(), "r");
+    if (!pipe) {
+        result.output = program + ": cannot be started";
+        return result;
+    }
+    char buffer[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0)
+        append_output(result.output, buffer, n);
+    result.exit_code = _pclose(pipe);
+    result.started = result.exit_code != 9009; // cmd's "not recognized as a command"
+    return result;
+#else
+    (void)arguments;
+    result.output = program + ": this build cannot start programs";
+    return result;
+#endif
+}
+
+std::string machine_description()
+{
+    std::string cpu;
+#if defined(__linux__)
+    std::ifstream cpuinfo("/proc/cpuinfo");
+    for (std::string line; std::getline(cpuinfo, line);)
+        if (line.rfind("model name", 0) == 0) {
+            const std::size_t start = line.find_first_not_of(" \t", line.find(':') + 1);
+            if (line.find(':') != std::string::npos && start != std::string::npos)
+                cpu = line.substr(start);
+            break;
+        }
+#endif
+    std::string text = cpu.empty() ? std::string() : cpu + ", ";
+    text += std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
+#if defined(_WIN32)
+    text += ", Windows";
+#elif defined(__unix__) || defined(__APPLE__)
+    struct utsname name;
+    if (::uname(&name) == 0)
+        text += std::string(", ") + name.sysname + " " + name.release + " " + name.machine;
+#endif
+    return text;
 }
 
 } // namespace cglib::platform

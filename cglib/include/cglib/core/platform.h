@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace cglib::platform {
 
@@ -20,5 +21,25 @@ bool stderr_is_terminal();
 /// leaves the user interface its share of the cores; threads it starts inherit it. Does
 /// nothing where the system keeps no priority per thread, or forbids the change.
 void lower_this_threads_priority();
+
+/// What `run_program` saw.
+struct ProgramResult {
+    /// False if the program could not be started: not found, not executable, or a system
+    /// where this build cannot start programs (then `output` says why).
+    bool started = false;
+    int exit_code = -1;  ///< the program's exit status; -1 if it was ended by a signal
+    std::string output;  ///< its standard output and standard error together (the first 1 MiB)
+};
+
+/// Runs `program` with `arguments`, without a shell (so no argument is ever interpreted),
+/// waits for it to end and collects what it prints. A program name without a folder is
+/// looked up in PATH. The fallback, where the system offers no way to start a program,
+/// returns `started == false`.
+ProgramResult run_program(const std::string& program, const std::vector<std::string>& arguments);
+
+/// The machine in one line: processor model, hardware threads, operating system, e.g.
+/// "Intel(R) Xeon(R) CPU @ 2.20GHz, 2 hardware threads, Linux 6.1.0 x86_64". Parts the
+/// system does not tell are left out.
+std::string machine_description();
 
 } // namespace cglib::platform
