@@ -80,17 +80,35 @@ std::vector<float> Image::create_gaussian_kernel_1d(int kernel_size, float sigma
 //   0.075 0.124 0.075
 // Because exp(-(x^2 + y^2) / (2 sigma^2)) = exp(-x^2 / (2 sigma^2)) exp(-y^2 / (2 sigma^2)),
 // the 2D kernel is also the outer product of the 1D kernel with itself.
+//  - The weights sum to 1 within float rounding, 1 +- 6e-8: normalise in double and round
+//    each weight to float once (products of rounded 1D weights are rounded twice).
 // Test: ctest -L task1a
 std::vector<float> Image::create_gaussian_kernel_2d(int kernel_size, float sigma)
 {
     cglib::check_gaussian_kernel_arguments(kernel_size, sigma);
     // BEGIN SOLUTION
     // SKELETON: throw cglib::NotImplemented("1a", "Image::create_gaussian_kernel_2d");
-    const std::vector<float> g = create_gaussian_kernel_1d(kernel_size, sigma);
-    std::vector<float> kernel(g.size() * g.size());
-    for (size_t y = 0; y < g.size(); ++y)
-        for (size_t x = 0; x < g.size(); ++x)
-            kernel[y * g.size() + x] = g[y] * g[x];
+    const int radius = kernel_size / 2;
+    const size_t size = static_cast<size_t>(kernel_size);
+    std::vector<float> kernel(size * size, 0.0f);
+    if (sigma == 0.0f) {
+        kernel[static_cast<size_t>(radius) * size + static_cast<size_t>(radius)] = 1.0f;
+        return kernel;
+    }
+    // In double, as in 1D, and normalised by its own sum: the outer product of the rounded
+    // 1D weights would round every weight twice, and a sigma of 1e30 (equal weights) would
+    // then sum to 1 - 1.7e-7 instead of 1 within float rounding.
+    const double s = sigma;
+    std::vector<double> weights(size * size);
+    double sum = 0.0;
+    for (int j = 0; j < kernel_size; ++j)
+        for (int i = 0; i < kernel_size; ++i) {
+            const double x = i - radius, y = j - radius;
+            weights[static_cast<size_t>(j) * size + static_cast<size_t>(i)] = std::exp(-(x * x + y * y) / (2.0 * s * s));
+            sum += weights[static_cast<size_t>(j) * size + static_cast<size_t>(i)];
+        }
+    for (size_t i = 0; i < weights.size(); ++i)
+        kernel[i] = static_cast<float>(weights[i] / sum);
     return kernel;
     // END SOLUTION
 }
