@@ -11,6 +11,7 @@
 #include <cglib/jobs/bvh_job.h>
 #include <cglib/jobs/fourier_job.h>
 #include <cglib/jobs/gauss_job.h>
+#include <cglib/jobs/tradeoffs_job.h>
 #ifdef CGLIB_HAVE_VIEWER
 #include <cglib/gui/viewer.h>
 #endif
@@ -39,7 +40,7 @@ struct UsageError : std::runtime_error {
 };
 
 struct CommandLine {
-    bool gauss = false, bvh = false, fourier = false;
+    bool gauss = false, bvh = false, fourier = false, tradeoffs = false, quick = false;
     std::string output_dir; // empty: the project's assignment_images/
     int threads = 0;        // 0: all hardware threads
     jobs::GaussOptions gauss_options;
@@ -77,6 +78,8 @@ void define_options(CLI::App& app, CommandLine& c)
     app.add_flag("--gauss", c.gauss, "task 1: the 2D and separable filters for the sheet's settings (sigma 5 with 9x9, sigma 10 with 49x49)")->group(gj);
     app.add_flag("--bvh", c.bvh, "task 2: build the BVH of a scene, print its statistics, render every mode to bvh_<mode>.png")->group(gj);
     app.add_flag("--fourier", c.fourier, "task 3: reconstruction.png, amplitude.png and phase.png from a spectrum")->group(gj);
+    app.add_flag("--tradeoffs", c.tradeoffs, "measure the speed/accuracy trade of every setting: report.md, CSVs and plots in tradeoffs/")->group(gj);
+    app.add_flag("--quick", c.quick, "with --tradeoffs: fewer sizes and repetitions (under a minute)")->needs(app.get_option("--tradeoffs"))->group(gj);
     app.add_option("--output-dir", c.output_dir, "write results into DIR instead of assignment_images/")->type_name("DIR");
     app.add_option("--threads", c.threads, "worker threads (default: all hardware threads)")->check(CLI::PositiveNumber.description(""))->type_name("N");
     app.add_option("--image-file", c.gauss_options.image_file, "the image to filter (default: assets/astronaut.png)")->type_name("FILE")->group(g1);
@@ -119,7 +122,7 @@ void check(const std::string& what, Check check)
 // and the job layer's checks, so that every setting is a usage error before any work.
 void finish(CommandLine& c)
 {
-    const bool batch = c.gauss || c.bvh || c.fourier;
+    const bool batch = c.gauss || c.bvh || c.fourier || c.tradeoffs;
     auto note = [](const char* old, const char* now) { std::fprintf(stderr, "cg: note: %s is now %s; the old spelling goes in the next release\n", old, now); };
     if (!c.old_scene.empty())
         batch ? (note("--scene FILE", "--scene-file FILE"), c.bvh_options.scene_file = c.old_scene)
@@ -167,8 +170,9 @@ int run_batch(const CommandLine& c)
     if (c.fourier)
         add(jobs::run_fourier(c.fourier_options, report));
     const std::string folder = c.output_dir.empty() ? cglib::default_output_dir() : c.output_dir;
+    if (c.tradeoffs) jobs::run_tradeoffs_job({c.quick}, folder, report);
     jobs::write_outputs(folder, outputs);
-    std::printf("wrote %zu file(s) to %s\n", outputs.size(), folder.c_str());
+    if (!outputs.empty() || !c.tradeoffs) std::printf("wrote %zu file(s) to %s\n", outputs.size(), folder.c_str());
     return 0;
 }
 
@@ -234,7 +238,7 @@ int main(int argc, char** argv)
     }
     try {
         cglib::set_thread_count(command_line.threads);
-        const bool batch = command_line.gauss || command_line.bvh || command_line.fourier;
+        const bool batch = command_line.gauss || command_line.bvh || command_line.fourier || command_line.tradeoffs;
         return batch ? run_batch(command_line) : run_viewer(command_line);
     } catch (const UsageError& error) {
         return usage_error(error.what());

@@ -68,9 +68,21 @@ set_target_properties(cglib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(cglib_jobs STATIC
   src/jobs/batch.cpp
   src/jobs/bvh_job.cpp
+  src/jobs/bvh_ray_cost.cpp
+  src/jobs/extremes.cpp
+  src/jobs/extremes_bvh.cpp
+  src/jobs/extremes_fourier.cpp
+  src/jobs/extremes_gauss.cpp
   src/jobs/fourier_job.cpp
   src/jobs/gauss_job.cpp
+  src/jobs/tradeoffs_bvh.cpp
+  src/jobs/tradeoffs_fourier.cpp
+  src/jobs/tradeoffs_gauss.cpp
+  src/jobs/tradeoffs_job.cpp
+  src/jobs/tradeoffs_report.cpp
 )
+# The trade-off report names the build type it measured.
+set_property(SOURCE src/jobs/tradeoffs_job.cpp APPEND PROPERTY COMPILE_DEFINITIONS CGLIB_BUILD_TYPE="$<CONFIG>")
 add_library(cglib::jobs ALIAS cglib_jobs)
 set_target_properties(cglib_jobs PROPERTIES EXPORT_NAME jobs)
 target_link_libraries(cglib_jobs PUBLIC cglib PRIVATE $<BUILD_INTERFACE:cglib_warnings>)

@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev             # tests and benchmarks
   libembree-dev libopencv-dev libfftw3-dev               # peers in the benchmarks
   xvfb xauth libgl1-mesa-dri                             # the viewer's tests in a real window
+  python3-matplotlib                                     # the plots of cg --tradeoffs
 )
 
 missing=()
