@@ -160,3 +160,17 @@ set_tests_properties(Layout.LibraryLinksNothingOfTheExerciseAndNoCycle PROPERTIE
 cglib_add_test(input_file_test input_file_test.cpp)
 cglib_add_test(image_input_test image_input_test.cpp)
 cglib_add_test(scene_budget_test scene_budget_test.cpp)
+cglib_add_exercise_test(extremes_test extremes_test.cpp)
+
+# cg --tradeoffs --quick runs once, as the fixture of the tests that read what it wrote.
+set(CGLIB_TRADEOFFS_DIR "${CGLIB_TEST_SCRATCH_DIR}/tradeoffs_quick")
+add_test(NAME Tradeoffs.QuickRun COMMAND cg --tradeoffs --quick --output-dir ${CGLIB_TRADEOFFS_DIR})
+set_tests_properties(Tradeoffs.QuickRun PROPERTIES FIXTURES_SETUP tradeoffs_quick TIMEOUT 600)
+add_library(tradeoffs_test_objects OBJECT tradeoffs_test.cpp)
+target_link_libraries(tradeoffs_test_objects PUBLIC cglib_test_support cglib_jobs)
+target_compile_definitions(tradeoffs_test_objects PRIVATE CGLIB_TRADEOFFS_DIR="${CGLIB_TRADEOFFS_DIR}"
+                           CGLIB_TEST_BUILD_TYPE="$<CONFIG>")
+add_executable(tradeoffs_test $<TARGET_OBJECTS:tradeoffs_test_objects>)
+target_link_libraries(tradeoffs_test PRIVATE tradeoffs_test_objects cglib_jobs cglib::exercise)
+add_dependencies(tradeoffs_test cg)
+gtest_discover_tests(tradeoffs_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED tradeoffs_quick)
