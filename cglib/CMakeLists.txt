@@ -91,6 +91,7 @@ target_link_libraries(cglib_jobs PUBLIC cglib PRIVATE $<BUILD_INTERFACE:cglib_wa
 if(CGLIB_BUILD_VIEWER)
   add_library(cglib_viewer STATIC
     src/gui/background_worker.cpp
+    src/gui/bvh_cost_panel.cpp
     src/gui/bvh_scene.cpp
     src/gui/fourier_scene.cpp
     src/gui/gauss_scene.cpp

@@ -51,7 +51,7 @@ std::vector<std::string> BvhScene::image_ids()
 BvhScene::BvhScene(const jobs::BvhOptions& options, const SceneContext& context)
     : m_context(context), m_scene_path(jobs::bvh_scene_file(options)), m_fixed_width(options.width),
       m_fixed_height(options.height), m_start_camera(options.camera), m_config(options.config),
-      m_exposure(options.exposure), m_threads(options.threads), m_worker(context.wake)
+      m_exposure(options.exposure), m_threads(options.threads), m_cost_panel(context.wake), m_worker(context.wake)
 {
     jobs::check_bvh_options(options);
 }
@@ -314,7 +314,7 @@ SceneStatus BvhScene::status() const
 {
     std::lock_guard<std::mutex> lock(m_mutex);
     SceneStatus status;
-    status.busy = m_pump_active;
+    status.busy = m_pump_active || m_cost_panel.busy();
     status.activity = m_activity;
     status.error = m_error;
     if (m_active_control)
@@ -336,7 +336,7 @@ std::size_t BvhScene::memory_bytes() const
     // The render frame, the live copy and the UI's copy of it have the picture's size; the
     // shown picture too.
     bytes += 2 * image_bytes(&m_live) + image_bytes(m_live_shown.get()) + image_bytes(m_latest.get());
-    return bytes;
+    return bytes + m_cost_panel.memory_bytes();
 }
 
 void BvhScene::reset_camera()
@@ -489,6 +489,11 @@ void BvhScene::draw_panel()
         ImGui::Text("last pass: %.3f s, %d thread(s), %.2f Mrays/s", m_last_render.seconds, m_last_render.threads,
                     m_last_render.mrays_per_second());
     ImGui::Text("render %d x %d%s", m_wanted.width, m_wanted.height, m_fixed_width > 0 ? " (fixed)" : " (window)");
+    // The trade-off of this setting, once the frame is complete (bvh_cost_panel.h).
+    const bool frame_done = m_bvh && m_done_key && *m_done_key == m_wanted;
+    m_cost_panel.draw(frame_done ? m_bvh : nullptr, m_bvh_config,
+                      frame_done ? std::optional<Camera>(Camera(m_done_key->camera, m_done_key->width, m_done_key->height))
+                                 : std::nullopt);
 }
 
 } // namespace cglib::gui

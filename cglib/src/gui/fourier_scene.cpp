@@ -174,13 +174,15 @@ void FourierScene::pump(const std::atomic<bool>& cancelled)
             lock.unlock();
             std::shared_ptr<const Image> reconstruction;
             double seconds = 0.0;
-            double ratio = 0.0;
+            double ratio = 0.0, largest_imaginary = 0.0;
             std::string error;
             try {
                 const auto start = std::chrono::steady_clock::now();
                 const ComplexImage result = jobs::reconstruct(*spectrum, methods[method]);
                 seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                 ratio = jobs::imaginary_ratio(result);
+                for (const std::complex<float>& z : result.values)
+                    largest_imaginary = std::max(largest_imaginary, double(std::abs(z.imag())));
                 reconstruction = std::make_shared<const Image>(Image::complex_to_image(result, Image::GREY));
             } catch (const std::exception& e) {
                 error = std::string("inverse transform failed: ") + e.what();
@@ -189,6 +191,7 @@ void FourierScene::pump(const std::atomic<bool>& cancelled)
             m_reconstruction[method] = reconstruction;
             m_seconds[method] = seconds;
             m_imaginary_ratio[method] = ratio;
+            m_largest_imaginary[method] = largest_imaginary;
             m_transform_error[method] = error;
         }
         m_context.wake();
@@ -254,10 +257,12 @@ void FourierScene::draw_panel()
     std::lock_guard<std::mutex> lock(m_mutex);
     if (m_spectrum)
         ImGui::Text("%s\n%d x %d coefficients", m_spectrum_path.c_str(), m_spectrum->width, m_spectrum->height);
+    // The trade of each method: its time, and the largest imaginary part it leaves (the
+    // image is real, so that is rounding error; compare it with the other method's).
     for (int m = 0; m < 2; ++m)
         if (m_reconstruction[m])
-            ImGui::Text("%s: %.2f ms,\n  largest |imaginary| / largest |real| = %.3g", method_labels[m],
-                        m_seconds[m] * 1e3, m_imaginary_ratio[m]);
+            ImGui::TextWrapped("%s: %.2f ms; largest |imaginary part| %.3g, %.3g of the largest |real part|",
+                               method_labels[m], m_seconds[m] * 1e3, m_largest_imaginary[m], m_imaginary_ratio[m]);
 }
 
 } // namespace cglib::gui

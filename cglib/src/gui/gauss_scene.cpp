@@ -195,6 +195,7 @@ void GaussScene::pump(const std::atomic<bool>& cancelled)
         stored.error = error;
         stored.filtered[method] = filtered;
         stored.seconds[method] = seconds;
+        stored.last_method = method;
         if (stored.filtered[0] && stored.filtered[1])
             stored.max_difference = jobs::max_abs_difference(*stored.filtered[0], *stored.filtered[1]);
         m_context.wake();
@@ -307,6 +308,16 @@ void GaussScene::draw_panel()
         const Key key = key_of(setting);
         ImGui::Text("Results for %s, %s", jobs::setting_label({key.sigma, key.kernel_size}).c_str(), wrap_labels[key.wrap]);
         const auto found = m_results.find(key);
+        // The trade of this setting: the last filter's time and its error against the other.
+        if (found != m_results.end() && found->second.last_method >= 0) {
+            const Result& r = found->second;
+            const int last = r.last_method;
+            ImGui::Text("  last filter: %s, %.2f ms", jobs::method_label(jobs::gauss_methods[last]), r.seconds[last] * 1e3);
+            if (r.max_difference >= 0.0f)
+                ImGui::TextWrapped("  its largest error against %s: %.3g (%.2g 8-bit levels)",
+                                   jobs::method_label(jobs::gauss_methods[1 - last]), double(r.max_difference),
+                                   double(r.max_difference) * 255.0);
+        }
         for (int m = 0; m < 2; ++m) {
             if (found != m_results.end() && found->second.filtered[m])
                 ImGui::Text("  %-10s %10.2f ms", jobs::method_label(jobs::gauss_methods[m]), found->second.seconds[m] * 1e3);

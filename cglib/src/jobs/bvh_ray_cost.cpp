@@ -70,7 +70,7 @@ RayCosts measure_ray_costs(const BVH& bvh, const BvhConfig& config, const std::v
     const double overhead = clock_overhead_ns();
     RayCosts costs;
 #if CGLIB_INSTRUCTOR_EDITION
-    costs.box_test_label = "box tests of the traversal";
+    costs.box_test_label = "box tests of the iterative traversal";
 #else
     costs.box_test_label = "boxes the ray meets";
 #endif

@@ -8,6 +8,7 @@
 
 #include <cglib/core/image.h>
 #include <cglib/gui/background_worker.h>
+#include <cglib/gui/bvh_cost_panel.h>
 #include <cglib/gui/scene.h>
 #include <cglib/jobs/bvh_job.h>
 #include <cglib/rt/bvh.h>
@@ -136,6 +137,8 @@ private:
     std::uint64_t m_taken_version = 0;
     bool m_complete = false;
     std::shared_ptr<Image> m_live_shown;
+
+    BvhCostPanel m_cost_panel; // the panel's trade-off section, measured on a worker of its own
 
     BackgroundWorker m_worker; // last: destroyed (joined) first, while the rest still exists
 };

@@ -64,6 +64,7 @@ private:
         std::shared_ptr<const Image> filtered[2];
         double seconds[2] = {0.0, 0.0};
         float max_difference = -1.0f; // < 0 until both exist
+        int last_method = -1;         // the method filtered last (its time is the panel's first line)
         std::string error;
         std::uint64_t last_used = 0;
     };

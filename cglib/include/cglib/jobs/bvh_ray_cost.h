@@ -22,7 +22,7 @@ struct RayCosts {
     /// the boxes of the whole tree the ray meets (`count_aabb_intersections`, the sheet's
     /// AABB Intersection Count) where that traversal is not part of the package.
     std::vector<float> box_tests;
-    /// Which of the two `box_tests` holds, for a label: "box tests of the traversal" or
+    /// Which of the two `box_tests` holds, for a label: "box tests of the iterative traversal" or
     /// "boxes the ray meets".
     const char* box_test_label = "";
 
