@@ -65,6 +65,7 @@ if(CGLIB_BUILD_VIEWER)
   cglib_add_viewer_test(background_worker_test SOURCES background_worker_test.cpp)
   cglib_add_viewer_test(viewer_test SOURCES viewer_test.cpp)
   cglib_add_viewer_test(fourier_scene_test SOURCES fourier_scene_test.cpp)
+  cglib_add_viewer_test(bvh_cost_panel_test SOURCES bvh_cost_panel_test.cpp)
   find_program(CGLIB_XVFB_RUN xvfb-run)
   if(CGLIB_XVFB_RUN)
     # Under ASan, LeakSanitizer reports blocks that GLFW, Xlib and Mesa leave at exit (a bare
@@ -161,6 +162,7 @@ cglib_add_test(input_file_test input_file_test.cpp)
 cglib_add_test(image_input_test image_input_test.cpp)
 cglib_add_test(scene_budget_test scene_budget_test.cpp)
 cglib_add_exercise_test(extremes_test extremes_test.cpp)
+cglib_add_exercise_test(bvh_ray_cost_test bvh_ray_cost_test.cpp)
 
 # cg --tradeoffs --quick runs once, as the fixture of the tests that read what it wrote.
 set(CGLIB_TRADEOFFS_DIR "${CGLIB_TEST_SCRATCH_DIR}/tradeoffs_quick")

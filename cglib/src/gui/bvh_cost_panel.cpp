@@ -41,7 +41,8 @@ std::vector<float> histogram(const std::vector<float>& values, int bin_count, fl
     std::vector<float> heights(size_t(std::max(1, bin_count)), 0.0f);
     for (float v : values) {
         const double position = largest > 0.0f ? double(v) / double(largest) * double(heights.size()) : 0.0;
-        const size_t bin = position >= double(heights.size()) || !(position >= 0.0) ? heights.size() - 1 : size_t(position);
+        // Below 0 counts as 0; beyond the end, and NaN, as the last bin.
+        const size_t bin = position < 0.0 ? 0 : position < double(heights.size()) ? size_t(position) : heights.size() - 1;
         heights[bin] += 1.0f;
     }
     return heights;

@@ -21,8 +21,9 @@
 
 namespace cglib::gui {
 
-/// `values` counted into `bins` (>= 1) equal bins from 0 to `largest` (> 0); larger values
-/// go into the last bin. The heights the histogram widget draws.
+/// `values` counted into `bins` equal bins from 0 to `largest` (> 0); values below 0 go into
+/// the first bin, larger ones and NaN into the last (a `bins` below 1 counts as 1). The
+/// heights the histogram widget draws.
 std::vector<float> histogram(const std::vector<float>& values, int bins, float largest);
 
 /// The other builder than `config`'s: the SAH builder for the median split and the other
