@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
@@ -169,6 +170,16 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
     (void)arguments;
     result.output = program + ": this build cannot start programs";
     return result;
+#endif
+}
+
+double load_average()
+{
+#if defined(__linux__) || defined(__APPLE__) || defined(__FreeBSD__)
+    double load[1] = {0.0};
+    return ::getloadavg(load, 1) == 1 ? load[0] : -1.0;
+#else
+    return -1.0;
 #endif
 }
 

@@ -302,13 +302,16 @@ Study intersector_study(const Hall& hall, const TradeoffOptions& options, const 
                                     "rays slip through; t off by %.2g (median) to %.2g.",
                                     number(wt[c_ns]), number(wt[c_hall]), number(wt[c_edge]), number(wt[c_vertex]),
                                     number(wt[c_med]), number(wt[c_err])));
-    const double slowdown = number(mt[c_hall]) / number(wt[c_hall]);
+    // The share of the ray rate that watertight gives up (negative: it was faster).
+    const double loss = 1.0 - number(wt[c_hall]) / number(mt[c_hall]);
+    const double watertight_misses = number(wt[c_edge]) + number(wt[c_vertex]);
     study.recommendation = format(
-        "Intersector: watertight (the default). Through the BVH it costs %s%.0f%% of the ray rate, and no ray aimed at a "
-        "shared edge or vertex slips through (Moller-Trumbore lets %g of %g through: holes in closed meshes, dark "
-        "specks in renders).",
-        slowdown >= 1.0 ? "" : "-", std::abs(slowdown - 1.0) * 100.0, number(mt[c_edge]) + number(mt[c_vertex]),
-        number(mt[c_rays]) + number(mt[c_vrays]));
+        "Intersector: %s. Through the BVH watertight %s %.0f%% of the ray rate (%.2f against %.2f ns per test); "
+        "Moller-Trumbore lets %g of %g rays aimed at shared edges and vertices slip through (holes in closed meshes, "
+        "specks in renders), watertight %g.",
+        watertight_misses == 0.0 ? "watertight (the default)" : "none is watertight here", loss >= 0.0 ? "gives up" : "gains",
+        std::abs(loss) * 100.0, number(wt[c_ns]), number(mt[c_ns]), number(mt[c_edge]) + number(mt[c_vertex]),
+        number(mt[c_rays]) + number(mt[c_vrays]), watertight_misses);
     return study;
 }
 
@@ -363,10 +366,17 @@ Study thread_study(const Hall& hall, const TradeoffOptions& options, const std::
                                     "threads: %.2fx.",
                                     hardware, number((*at_hardware)[c_speedup]), number((*at_hardware)[c_eff]) * 100.0,
                                     number(over[c_threads]), number(over[c_speedup])));
-    study.recommendation = format("Threads: all hardware threads (the default). More than the hardware has gain "
-                                  "nothing (%.2fx against %.2fx); on a machine shared with other work the speed-up "
-                                  "is less than the count.",
-                                  number(over[c_speedup]), number((*at_hardware)[c_speedup]));
+    const double at = number((*at_hardware)[c_speedup]);
+    if (hardware > 1 && at < 1.1)
+        study.recommendation = format("Threads: all hardware threads (the default), though this run cannot show it: "
+                                      "%d threads were %.2fx as fast as one, so other work held the cores (see the "
+                                      "load average above); the tiles are independent, and an idle machine scales "
+                                      "with its cores.",
+                                      hardware, at);
+    else
+        study.recommendation = format("Threads: all hardware threads (the default): %.2fx at %d; more than the "
+                                      "hardware has gain nothing (%.2fx at %g).",
+                                      at, hardware, number(over[c_speedup]), number(over[c_threads]));
     return study;
 }
 

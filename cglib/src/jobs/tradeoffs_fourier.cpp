@@ -61,7 +61,7 @@ std::vector<Study> fourier_tradeoffs(const TradeoffOptions& options, Report& rep
         t.columns.push_back(c);
 
     const std::vector<int> squares = options.quick ? std::vector<int>{16, 31, 64, 127}
-                                                   : std::vector<int>{8, 16, 31, 32, 61, 64, 127, 128, 251, 256, 509, 512};
+                                                   : std::vector<int>{8, 16, 31, 32, 61, 64, 127, 128, 251, 256};
     std::vector<std::pair<int, int>> sizes;
     for (int n : squares)
         sizes.push_back({n, n});
@@ -108,10 +108,16 @@ std::vector<Study> fourier_tradeoffs(const TradeoffOptions& options, Report& rep
     study.findings.push_back(format("Float sums lose digits with the length of the sums: at 1x%d their error is %.0f "
                                     "times that of double sums, whose error is the final rounding to float.",
                                     line, number((*f)[c_error]) / number((*d)[c_error])));
-    if (framework_methods)
-        study.recommendation = "Fourier: the FFT. It is as accurate as the DFT with double sums (its error stays near "
-                               "float rounding times log n, also for primes through Bluestein) and faster by the "
-                               "factor above; the DFT with double sums is the reference to check it against.";
+    const auto* q = find(square, square, "fft");
+    const auto* fs = find(square, square, "dft float");
+    const auto* ds = find(square, square, "dft double");
+    if (q)
+        study.recommendation = format(
+            "Fourier: the FFT, %.0fx faster than the DFT at %dx%d. Its error (%.2g) is that of float arithmetic: %.1fx "
+            "the DFT's with float sums and %.0fx the DFT's with double sums, which only the final rounding limits. "
+            "Where the last digits matter (a reference, a check of the FFT), the DFT with double sums.",
+            number((*ds)[c_time]) / number((*q)[c_time]), square, square, number((*q)[c_error]),
+            number((*q)[c_error]) / number((*fs)[c_error]), number((*q)[c_error]) / number((*ds)[c_error]));
     else
         study.recommendation = format("Fourier: double sums. They cost %.2fx the time of float sums at 1x%d and "
                                       "keep the error at float rounding, %.0f times below float sums'.",

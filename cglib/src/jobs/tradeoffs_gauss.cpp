@@ -244,10 +244,12 @@ Study methods_study(const Image& crop, const TradeoffOptions& options)
                                     number(first[c_speed]), number(first[c_size]), number(first[c_size]),
                                     number(last[c_speed]), number(last[c_size]), number(last[c_size]),
                                     largest_difference));
-    study.recommendation = format("2D or separable: separable for every size but the smallest (%.1fx faster at "
-                                  "%gx%g); the results agree to %.1g, far below an 8-bit level (%.2g).",
-                                  number(last[c_speed]), number(last[c_size]), number(last[c_size]), largest_difference,
-                                  1.0 / 255.0);
+    study.recommendation = format("2D or separable: separable, %s (%.1fx faster at %gx%g); the results agree to "
+                                  "%.1g, far below an 8-bit level (%.2g).",
+                                  number(first[c_speed]) >= 1.0 ? "for every size measured"
+                                                                : "for every size but the smallest, where they tie",
+                                  number(last[c_speed]), number(last[c_size]), number(last[c_size]),
+                                  largest_difference, 1.0 / 255.0);
     return study;
 }
 

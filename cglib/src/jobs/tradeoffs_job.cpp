@@ -85,12 +85,14 @@ TradeoffResults run_tradeoffs(const TradeoffOptions& options, Report& report)
     results.threads = thread_count();
     results.build = build_description();
     results.quick = options.quick;
+    results.load_before = platform::load_average();
     report.line(format("Trade-offs (%s run): %s, %d thread(s), %s", options.quick ? "quick" : "full",
                        results.machine.c_str(), results.threads, results.build.c_str()));
     for (auto* study : {gauss_tradeoffs, fourier_tradeoffs, bvh_tradeoffs, extreme_tradeoffs})
         for (Study& s : study(options, report))
             results.studies.push_back(std::move(s));
     results.seconds = tradeoffs::seconds_since(start);
+    results.load_after = platform::load_average();
     return results;
 }
 

@@ -6,6 +6,7 @@
 #include <cglib/core/atomic_file.h>
 #include <cglib/core/platform.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
+#include <thread>
 
 namespace cglib::jobs {
 namespace fs = std::filesystem;
@@ -175,6 +177,15 @@ std::string report_text(const TradeoffResults& results, const PlotOutcome& plots
        << "| build | " << results.build << " |\n"
        << "| run | " << (results.quick ? "quick (fewer sizes and repetitions)" : "full") << ", "
        << format("%.0f s", results.seconds) << " |\n"
+       << "| load average | "
+       << (results.load_before < 0.0
+               ? std::string("unknown")
+               : format("%.1f before, %.1f after", results.load_before, results.load_after) +
+                     (std::max(results.load_before, results.load_after) > std::thread::hardware_concurrency()
+                          ? format(" (above the %u hardware threads: other work slowed the timings)",
+                                   std::thread::hardware_concurrency())
+                          : std::string()))
+       << " |\n"
        << "| plots | " << (plots.made ? "made by " : "**missing**: ") << plots.how << " |\n\n";
 
     std::string task;

@@ -37,6 +37,11 @@ struct ProgramResult {
 /// returns `started == false`.
 ProgramResult run_program(const std::string& program, const std::vector<std::string>& arguments);
 
+/// The number of processes that ran or waited to run, averaged over the last minute (as
+/// `uptime` shows it), or a negative number where the system does not say. Timings made
+/// while it exceeds the core count are slowed by other work.
+double load_average();
+
 /// The machine in one line: processor model, hardware threads, operating system, e.g.
 /// "Intel(R) Xeon(R) CPU @ 2.20GHz, 2 hardware threads, Linux 6.1.0 x86_64". Parts the
 /// system does not tell are left out.

@@ -65,6 +65,7 @@ struct TradeoffResults {
     std::string date;       ///< UTC, ISO 8601
     int threads = 0;        ///< the worker threads of the parallel parts
     std::string build;      ///< build type, compiler, sanitizers, edition
+    double load_before = -1.0, load_after = -1.0; ///< the system's load average (negative: unknown)
     bool quick = false;
     double seconds = 0.0;   ///< the whole run's wall-clock time
     std::vector<Study> studies;
