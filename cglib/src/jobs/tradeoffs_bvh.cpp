@@ -235,15 +235,17 @@ Study intersector_study(const Hall& hall, const TradeoffOptions& options, const 
 
     const TriangleSoup sphere = tradeoffs::sphere_mesh(options.quick ? 48 : 96, options.quick ? 96 : 192);
     const EdgeRays rays = edge_rays(sphere, options.quick ? 20000 : 200000);
-    // The time of one test: every ray of a bundle against every triangle of a patch.
-    std::vector<Ray> bundle(rays.edge.begin(), rays.edge.begin() + 256);
+    // The time of one test: every ray of a bundle against every triangle of a patch, a
+    // millisecond or more per run, and more runs than elsewhere: short runs are what a
+    // busy machine's preemptions spoil.
+    std::vector<Ray> bundle(rays.edge.begin(), rays.edge.begin() + 1024);
     const size_t patch = std::min<size_t>(sphere.num_triangles(), options.quick ? 1024 : 4096);
 
     for (TriangleIntersector intersector : {TriangleIntersector::MollerTrumbore, TriangleIntersector::Watertight}) {
         const bool watertight = intersector == TriangleIntersector::Watertight;
         std::vector<Cell> row = {std::string(intersector_name(intersector))};
         int hits = 0;
-        const Timing tests = time_runs(repeats(options), [&] {
+        const Timing tests = time_runs(3 * repeats(options), [&] {
             for (const Ray& ray : bundle) {
                 const WatertightRay prepared(ray);
                 for (size_t i = 0; i < patch; ++i) {
