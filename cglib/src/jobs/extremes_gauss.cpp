@@ -173,7 +173,7 @@ std::vector<ExtremeCase> gauss_extreme_cases()
                                      }
                                  worst.add(da / (double(size) * size * unit_roundoff), format("%dx%d, 2D", size, size));
                                  worst.add(db / (2.0 * size * unit_roundoff), format("%dx%d, separable", size, size));
-                                 detail += format("%s%dx%d: 2D 1 %+.2g, separable 1 %+.2g", detail.empty() ? "" : "; ",
+                                 detail += format("%s%dx%d: 2D gives 1%+.2g, separable 1%+.2g", detail.empty() ? "" : "; ",
                                                   size, size, double(a.pixel(32, 32).r) - 1.0,
                                                   double(b.pixel(32, 32).r) - 1.0);
                              }

@@ -76,6 +76,9 @@ int cast(const BVH& bvh, const BvhQueries& queries, const std::vector<Ray>& rays
     return hits;
 }
 
+// Where timed loops of inline functions leave their result.
+volatile int hit_sink = 0;
+
 // Million rays per second of a timing of `rays` rays: median, and the spread's ends (the
 // slowest run gives the smallest rate).
 void add_mrays(std::vector<Cell>& row, const Timing& t, size_t rays)
@@ -156,7 +159,7 @@ Study builder_study(const Hall& hall, const TradeoffOptions& options, std::share
         }
     }
 
-    const size_t c_builder = t.column("builder"), c_leaf = t.column("leaf_size"), c_build = t.column("build_ms"),
+    const size_t c_leaf = t.column("leaf_size"), c_build = t.column("build_ms"),
                  c_primary = t.column("primary_mrays"), c_incoherent = t.column("incoherent_mrays"),
                  c_cost = t.column("sah_cost"), c_bytes = t.column("bytes_per_triangle");
     const auto& m = t.rows.front();
@@ -186,7 +189,6 @@ Study builder_study(const Hall& hall, const TradeoffOptions& options, std::share
         number(b[c_leaf]), number(b[c_incoherent]) / number(m[c_incoherent]),
         number(b[c_primary]) / number(m[c_primary]), number(b[c_cost]), number(m[c_cost]),
         number(b[c_build]) / number(m[c_build]), number(b[c_build]));
-    (void)c_builder;
     return study;
 }
 
@@ -244,8 +246,8 @@ Study intersector_study(const Hall& hall, const TradeoffOptions& options, const 
     for (TriangleIntersector intersector : {TriangleIntersector::MollerTrumbore, TriangleIntersector::Watertight}) {
         const bool watertight = intersector == TriangleIntersector::Watertight;
         std::vector<Cell> row = {std::string(intersector_name(intersector))};
-        int hits = 0;
         const Timing tests = time_runs(3 * repeats(options), [&] {
+            int hits = 0;
             for (const Ray& ray : bundle) {
                 const WatertightRay prepared(ray);
                 for (size_t i = 0; i < patch; ++i) {
@@ -255,6 +257,7 @@ Study intersector_study(const Hall& hall, const TradeoffOptions& options, const 
                                        : intersect_moller_trumbore(ray, v[0], v[1], v[2], 0.0f, 1e30f, &hit);
                 }
             }
+            hit_sink = hits; // the tests are inline: without a use of their result they could vanish
         });
         const double per_test = 1e9 / double(bundle.size() * patch);
         row.insert(row.end(), {tests.median * per_test, tests.min * per_test, tests.max * per_test});
@@ -288,7 +291,6 @@ Study intersector_study(const Hall& hall, const TradeoffOptions& options, const 
         row.insert(row.end(), {double(rays.edge.size()), double(edge_misses), double(rays.vertex.size()),
                                double(vertex_misses), q.median, q.p99, q.max});
         t.add(std::move(row));
-        (void)hits;
     }
     const auto& mt = t.rows[0];
     const auto& wt = t.rows[1];
