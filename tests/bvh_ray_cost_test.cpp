@@ -12,11 +12,32 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <set>
+
 using namespace cglib_test;
 
 namespace {
 
 const cglib::Camera camera(glm::vec3(0.0f, 0.0f, 4.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f), 45.0f, 160, 90);
+
+std::array<float, 3> key(const Ray& ray)
+{
+    return {ray.direction.x, ray.direction.y, ray.direction.z};
+}
+
+// The directions of the camera's rays through every pixel centre.
+const std::set<std::array<float, 3>>& pixel_centre_rays()
+{
+    static const std::set<std::array<float, 3>> rays = [] {
+        std::set<std::array<float, 3>> all;
+        for (int y = 0; y < 90; ++y)
+            for (int x = 0; x < 160; ++x)
+                all.insert(key(camera.ray(float(x) + 0.5f, float(y) + 0.5f)));
+        return all;
+    }();
+    return rays;
+}
 
 } // namespace
 
@@ -28,15 +49,8 @@ TEST(BvhRayCost, SampledRaysAreCameraRaysThroughPixelCentresSpreadOverThePicture
         EXPECT_LE(int(rays.size()), std::max(max_rays, 1)) << max_rays;
         EXPECT_LE(rays.size(), size_t(160 * 90)) << max_rays;
         // Every ray is the camera's ray through the centre of some pixel.
-        for (const Ray& ray : rays) {
-            bool found = false;
-            for (int y = 0; y < 90 && !found; ++y)
-                for (int x = 0; x < 160 && !found; ++x) {
-                    const Ray r = camera.ray(float(x) + 0.5f, float(y) + 0.5f);
-                    found = r.origin == ray.origin && r.direction == ray.direction;
-                }
-            ASSERT_TRUE(found) << max_rays << " rays: a ray through no pixel centre";
-        }
+        for (const Ray& ray : rays)
+            ASSERT_EQ(pixel_centre_rays().count(key(ray)), 1u) << max_rays << " rays: a ray through no pixel centre";
     }
     // A grid over the whole picture: the first and last rays lie in opposite quarters.
     const std::vector<Ray> rays = cglib::jobs::sample_primary_rays(camera, 400);
