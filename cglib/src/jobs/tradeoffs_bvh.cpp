@@ -377,6 +377,12 @@ Study thread_study(const Hall& hall, const TradeoffOptions& options, const std::
                                       "load average above); the tiles are independent, and an idle machine scales "
                                       "with its cores.",
                                       hardware, at);
+    else if (number(over[c_speedup]) > 1.05 * at)
+        study.recommendation = format("Threads: all hardware threads (the default): %.2fx at %d. %g threads measured "
+                                      "%.2fx: on a machine shared with other work (see the load average) more "
+                                      "threads win a larger share of the cores; on an idle one they only add "
+                                      "switching.",
+                                      at, hardware, number(over[c_threads]), number(over[c_speedup]));
     else
         study.recommendation = format("Threads: all hardware threads (the default): %.2fx at %d; more than the "
                                       "hardware has gain nothing (%.2fx at %g).",

@@ -198,10 +198,16 @@ Study kernel_size_study(const Image& crop, const TradeoffOptions& options)
             "most) where %.1f sigma does not (%.1f levels), and 4 sigma would cost %.2fx the time for errors no 8-bit "
             "image shows. The sheet's small kernels are a different, narrower blur than their sigma says.",
             worst_automatic * 255.0, below, worst_below * 255.0, four_over_three);
+    else if (enough > 0.0)
+        study.recommendation = format(
+            "Kernel size: a radius of %.1f sigma, 2 ceil(%.1f sigma) + 1 taps, for images saved with 8 bits: the "
+            "automatic 3 sigma is off by up to %.2f levels here, enough to change a saved pixel by one level; where "
+            "that does not matter, 3 sigma will do (4 sigma took %.2fx its time).",
+            enough, enough, worst_automatic * 255.0, four_over_three);
     else
-        study.recommendation = format("Kernel size: a radius of %.1f sigma (0: none measured is enough); the "
-                                      "automatic 3 sigma is off by %.2f 8-bit levels here.",
-                                      enough, worst_automatic * 255.0);
+        study.recommendation = format("Kernel size: wider than %.1f sigma; every radius measured is off by more than "
+                                      "half an 8-bit level (3 sigma: %.2f levels).",
+                                      multiples.back(), worst_automatic * 255.0);
     return study;
 }
 

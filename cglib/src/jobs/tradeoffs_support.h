@@ -48,15 +48,19 @@ inline Timing summarise(std::vector<double> seconds)
 
 /// Times `work()` `repeats` times (>= 1) after one run that warms the caches; a first run
 /// longer than a tenth of a second warms nothing a second would reuse and counts as the
-/// first of the repeats.
+/// first of the repeats, and one longer than a second is repeated at most 3 times (the
+/// median of 3 still shows a spread, and the full run stays within minutes).
 template <class Work>
 Timing time_runs(int repeats, Work&& work)
 {
     std::vector<double> seconds;
     const auto first = std::chrono::steady_clock::now();
     work();
-    if (seconds_since(first) > 0.1)
-        seconds.push_back(seconds_since(first));
+    const double first_seconds = seconds_since(first);
+    if (first_seconds > 0.1)
+        seconds.push_back(first_seconds);
+    if (first_seconds > 1.0)
+        repeats = std::min(repeats, 3);
     while (int(seconds.size()) < repeats) {
         const auto start = std::chrono::steady_clock::now();
         work();
