@@ -4,14 +4,16 @@
 //
 // Sections: command line · running the jobs or the viewer · main
 //
-// Exit status: 0 success, 1 bad input (one line naming the file and the problem), 2 usage.
+// Exit status: 0 success, 1 bad input (one line naming the file and the problem), 2 usage, 130 Ctrl-C.
 #include <cglib/core/asset_paths.h>
 #include <cglib/core/parallel.h>
 #include <cglib/core/platform.h>
 #include <cglib/jobs/bvh_job.h>
 #include <cglib/jobs/fourier_job.h>
 #include <cglib/jobs/gauss_job.h>
+#if CGLIB_INSTRUCTOR_EDITION
 #include <cglib/jobs/tradeoffs_job.h>
+#endif
 #ifdef CGLIB_HAVE_VIEWER
 #include <cglib/gui/viewer.h>
 #endif
@@ -31,13 +33,9 @@ namespace {
 
 namespace jobs = cglib::jobs;
 
-// =========================================================================================
-// Command line
-// =========================================================================================
+// ==== Command line =======================================================================
 
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+struct UsageError : std::runtime_error { using std::runtime_error::runtime_error; };
 
 struct CommandLine {
     bool gauss = false, bvh = false, fourier = false, tradeoffs = false, quick = false;
@@ -78,10 +76,13 @@ void define_options(CLI::App& app, CommandLine& c)
     app.add_flag("--gauss", c.gauss, "task 1: the 2D and separable filters for the sheet's settings (sigma 5 with 9x9, sigma 10 with 49x49)")->group(gj);
     app.add_flag("--bvh", c.bvh, "task 2: build the BVH of a scene, print its statistics, render every mode to bvh_<mode>.png")->group(gj);
     app.add_flag("--fourier", c.fourier, "task 3: reconstruction.png, amplitude.png and phase.png from a spectrum")->group(gj);
+#if CGLIB_INSTRUCTOR_EDITION
     app.add_flag("--tradeoffs", c.tradeoffs, "measure the speed/accuracy trade of every setting: report.md, CSVs and plots in tradeoffs/")->group(gj);
     app.add_flag("--quick", c.quick, "with --tradeoffs: fewer sizes and repetitions (under a minute)")->needs(app.get_option("--tradeoffs"))->group(gj);
+#endif
     app.add_option("--output-dir", c.output_dir, "write results into DIR instead of assignment_images/")->type_name("DIR");
     app.add_option("--threads", c.threads, "worker threads (default: all hardware threads)")->check(CLI::PositiveNumber.description(""))->type_name("N");
+    app.add_option_function<double>("--max-work", jobs::set_max_work, "refuse a job estimated above N work units (default " + jobs::describe_work(jobs::default_max_work) + ", about a minute here; or CGLIB_MAX_WORK=N)")->check(CLI::Validator([](std::string& text) { return jobs::work_limit_problem(text); }, ""))->type_name("N");
     app.add_option("--image-file", c.gauss_options.image_file, "the image to filter (default: assets/astronaut.png)")->type_name("FILE")->group(g1);
     app.add_option("--sigma", c.gauss_options.sigma, "one custom setting with standard deviation S (pixels)")->type_name("S")->group(g1);
     app.add_option("--kernel-size", c.gauss_options.kernel_size, "its kernel size, odd (default: 2*ceil(3S)+1)")->type_name("K")->group(g1);
@@ -151,26 +152,25 @@ void finish(CommandLine& c)
     check("--decades", [&] { jobs::check_fourier_options(c.fourier_options); });
 }
 
-// =========================================================================================
-// Running the jobs or the viewer
-// =========================================================================================
+// ==== Running the jobs or the viewer =====================================================
 
 int run_batch(const CommandLine& c)
 {
+    const std::string folder = c.output_dir.empty() ? cglib::default_output_dir() : c.output_dir;
+    jobs::check_output_folder(folder); // before hours of work, not after
+    jobs::stop_on_interrupt();
     ConsoleReport report(cglib::platform::stderr_is_terminal());
     std::vector<jobs::Output> outputs;
-    auto add = [&](std::vector<jobs::Output> more) {
-        for (jobs::Output& output : more)
-            outputs.push_back(std::move(output));
-    };
+    auto add = [&](std::vector<jobs::Output> more) { for (jobs::Output& output : more) outputs.push_back(std::move(output)); };
     if (c.gauss)
         add(jobs::run_gauss(c.gauss_options, report));
     if (c.bvh)
         add(jobs::run_bvh(c.bvh_options, cglib::parse_render_mode(c.mode), report));
     if (c.fourier)
         add(jobs::run_fourier(c.fourier_options, report));
-    const std::string folder = c.output_dir.empty() ? cglib::default_output_dir() : c.output_dir;
+#if CGLIB_INSTRUCTOR_EDITION
     if (c.tradeoffs) jobs::run_tradeoffs_job({c.quick}, folder, report);
+#endif
     jobs::write_outputs(folder, outputs);
     if (!outputs.empty() || !c.tradeoffs) std::printf("wrote %zu file(s) to %s\n", outputs.size(), folder.c_str());
     return 0;
@@ -243,7 +243,6 @@ int main(int argc, char** argv)
     } catch (const UsageError& error) {
         return usage_error(error.what());
     } catch (const std::exception& error) {
-        std::fprintf(stderr, "cg: error: %s\n", error.what());
-        return 1;
+        return report_failure(error);
     }
 }

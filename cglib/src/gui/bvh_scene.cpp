@@ -167,7 +167,7 @@ void BvhScene::pump(const std::atomic<bool>& cancelled)
             const auto start = Clock::now();
             try {
                 SceneFile scene = jobs::load_bvh_scene(m_scene_path);
-                camera = jobs::choose_camera(m_start_camera, scene, width, height);
+                camera = jobs::choose_camera(m_start_camera, scene, m_scene_path, width, height);
                 glm::vec3 lo, hi;
                 jobs::soup_bounds(scene.soup, &lo, &hi);
                 size = std::max(1e-3f, glm::length(hi - lo));
@@ -255,6 +255,7 @@ BvhScene::PassResult BvhScene::render_pass(const RenderKey& key, int pixel_block
     try {
         renderer.emplace(*bvh, queries, settings);
         camera.emplace(key.camera, key.width, key.height);
+        jobs::check_render(key.width, key.height, key.mode, m_bvh_statistics.depth, 1, m_wanted_threads); // fine pass
     } catch (const std::exception& e) {
         m_error = std::string("cannot render: ") + e.what();
         return PassResult::Failed;

@@ -227,7 +227,6 @@ bool brute_force(const TriangleSoup& soup, TriangleIntersector intersector, cons
 std::vector<BvhConfig> configs()
 {
     std::vector<BvhConfig> list(1);
-#if CGLIB_INSTRUCTOR_EDITION
     BvhConfig sah;
     sah.builder = BvhBuildMethod::SAH;
     sah.max_triangles_in_leaf = 4;
@@ -236,7 +235,6 @@ std::vector<BvhConfig> configs()
     BvhConfig median_iterative;
     median_iterative.traversal = BvhTraversal::Iterative;
     list.push_back(median_iterative);
-#endif
     return list;
 }
 
@@ -345,10 +343,9 @@ ExtremeResult collinear_hits(const Extreme& extreme)
 std::vector<ExtremeCase> bvh_extreme_cases()
 {
     std::vector<ExtremeCase> cases;
-    const std::string traversals = framework_methods
-                                       ? "rays on which a traversal (median/recursive, SAH/iterative, median/iterative) "
-                                         "and testing every triangle disagree"
-                                       : "rays on which BVH::intersect_recursive and testing every triangle disagree";
+    const std::string traversals =
+        "rays on which a traversal (median/recursive, SAH/iterative, median/iterative) and testing every triangle "
+        "disagree";
     auto scene = [] { return joined(random_triangles(1500, 1), sphere_mesh(16, 32)); };
     {
         const Extreme e{"BvhExtremes.SceneScaledBy1eMinus6HitsEqualBruteForce", "BVH",

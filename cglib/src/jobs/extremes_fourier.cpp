@@ -66,7 +66,7 @@ ExtremeResult measure(const Extreme& extreme, const std::vector<Size>& sizes, do
 
 std::vector<std::string> accurate_methods()
 {
-    return framework_methods ? std::vector<std::string>{"dft double", "fft"} : std::vector<std::string>{"dft double"};
+    return {"dft double", "fft"};
 }
 
 double unit(Size)
@@ -99,7 +99,7 @@ std::vector<ExtremeCase> fourier_extreme_cases()
 {
     std::vector<ExtremeCase> cases;
     const std::vector<std::string> accurate = accurate_methods();
-    const std::string names = framework_methods ? "the DFT with double sums and the FFT" : "the DFT with double sums";
+    const std::string names = "the DFT with double sums and the FFT";
     {
         const Extreme e{"FourierExtremes.OneByNAndNByOneMatchTheReference", "Fourier",
                         "1x1, 1x2, 2x1, 1x3, 1x1999, 1999x1 (random values in [-1, 1])",

@@ -4,9 +4,7 @@
 
 #include <cglib/core/complex_image.h>
 #include <cglib/core/discrete_fourier_2d.h>
-#if CGLIB_INSTRUCTOR_EDITION
 #include <cglib/core/fft.h>
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -88,20 +86,14 @@ inline ComplexImage dft_double(const ComplexImage& x)
     return DiscreteFourier2D::transform(x, DiscreteFourier2D::INVERSE, DiscreteFourier2D::DOUBLE);
 }
 
-#if CGLIB_INSTRUCTOR_EDITION
 inline ComplexImage fft(const ComplexImage& x)
 {
     return cglib::fft_2d(x, DiscreteFourier2D::INVERSE);
 }
-#endif
 
 inline std::vector<Method> fourier_methods()
 {
-    std::vector<Method> list = {{"dft float", dft_float}, {"dft double", dft_double}};
-#if CGLIB_INSTRUCTOR_EDITION
-    list.push_back({"fft", fft});
-#endif
-    return list;
+    return {{"dft float", dft_float}, {"dft double", dft_double}, {"fft", fft}};
 }
 
 } // namespace cglib::jobs::tradeoffs

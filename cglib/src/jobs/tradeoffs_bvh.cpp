@@ -1,6 +1,6 @@
 // The BVH and thread studies of cg --tradeoffs (see jobs/tradeoffs_job.h): the sheet's
-// median split against the SAH builder with leaf sizes 1 to 16 (instructors' edition) on
-// the hall, Moller-Trumbore against watertight, and the renderer's speed-up with threads.
+// median split against the SAH builder with leaf sizes 1 to 16 on the hall, Moller-Trumbore
+// against watertight, and the renderer's speed-up with threads.
 #include <cglib/jobs/bvh_job.h>
 #include <cglib/jobs/tradeoffs_job.h>
 
@@ -27,11 +27,11 @@ namespace {
 
 using namespace tradeoffs;
 
-// The traversal every tree is measured with: the framework's iterative one where it
-// exists (the same code for every tree), else the sheet's recursion.
+// The traversal every tree is measured with: the framework's iterative one, the same code
+// for every tree.
 BvhTraversal measured_traversal()
 {
-    return framework_methods ? BvhTraversal::Iterative : BvhTraversal::Recursive;
+    return BvhTraversal::Iterative;
 }
 
 // Rays uniformly from inside the scene's box in directions uniform on the sphere: no two
@@ -121,14 +121,12 @@ Study builder_study(const Hall& hall, const TradeoffOptions& options, std::share
     BvhConfig median;
     median.traversal = measured_traversal();
     configs.push_back(median);
-#if CGLIB_INSTRUCTOR_EDITION
     for (int leaf : options.quick ? std::vector<int>{1, 4, 16} : std::vector<int>{1, 2, 4, 6, 8, 12, 16}) {
         BvhConfig sah = median;
         sah.builder = BvhBuildMethod::SAH;
         sah.max_triangles_in_leaf = leaf;
         configs.push_back(sah);
     }
-#endif
     double best_rate = 0.0;
     for (const BvhConfig& config : configs) {
         std::shared_ptr<const BVH> bvh;
@@ -310,11 +308,11 @@ Study intersector_study(const Hall& hall, const TradeoffOptions& options, const 
     const double loss = 1.0 - number(wt[c_hall]) / number(mt[c_hall]);
     const double watertight_misses = number(wt[c_edge]) + number(wt[c_vertex]);
     study.recommendation = format(
-        "Intersector: %s. Through the BVH watertight %s %.0f%% of the ray rate (%.2f against %.2f ns per test); "
+        "Intersector: %s. Through the BVH watertight %s %.0f%% of the ray rate (%.2f against %.2f Mrays/s); "
         "Moller-Trumbore lets %g of %g rays aimed at shared edges and vertices slip through (holes in closed meshes, "
         "specks in renders), watertight %g.",
         watertight_misses == 0.0 ? "watertight (the default)" : "none is watertight here", loss >= 0.0 ? "gives up" : "gains",
-        std::abs(loss) * 100.0, number(wt[c_ns]), number(mt[c_ns]), number(mt[c_edge]) + number(mt[c_vertex]),
+        std::abs(loss) * 100.0, number(wt[c_hall]), number(mt[c_hall]), number(mt[c_edge]) + number(mt[c_vertex]),
         number(mt[c_rays]) + number(mt[c_vrays]), watertight_misses);
     return study;
 }
@@ -400,7 +398,7 @@ std::vector<Study> bvh_tradeoffs(const TradeoffOptions& options, Report& report)
     SceneFile scene = load_bvh_scene(path);
     Hall hall;
     const int width = options.quick ? 160 : 480, height = options.quick ? 120 : 360;
-    hall.camera = Camera(choose_camera(std::nullopt, scene, width, height), width, height);
+    hall.camera = Camera(choose_camera(std::nullopt, scene, path, width, height), width, height);
     hall.soup = std::make_shared<const TriangleSoup>(std::move(scene.soup));
     hall.primary = primary_rays(hall.camera);
     hall.incoherent = incoherent_rays(*hall.soup, options.quick ? 20000 : 200000);

@@ -1,6 +1,6 @@
 // The Fourier study of cg --tradeoffs (see jobs/tradeoffs_job.h): the sheet's separable
-// DFT with float and with double sums, and (instructors' edition) the framework's FFT,
-// against size: time and relative L2 error to a long double reference.
+// DFT with float and with double sums, and the framework's FFT, against size: time and
+// relative L2 error to a long double reference.
 #include <cglib/jobs/tradeoffs_job.h>
 
 #include "fourier_reference.h"

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cglib/core/parallel.h>
+#include <cglib/jobs/interrupt.h>
 #include <cglib/jobs/tradeoffs_job.h>
 
 #include <algorithm>
@@ -49,13 +50,15 @@ inline Timing summarise(std::vector<double> seconds)
 /// Times `work()` `repeats` times (>= 1) after one run that warms the caches; a first run
 /// longer than a tenth of a second warms nothing a second would reuse and counts as the
 /// first of the repeats, and one longer than a second is repeated at most 3 times (the
-/// median of 3 still shows a spread, and the full run stays within minutes).
+/// median of 3 still shows a spread, and the full run stays within minutes). Throws
+/// `Interrupted` after a run once Ctrl-C has arrived (interrupt.h).
 template <class Work>
 Timing time_runs(int repeats, Work&& work)
 {
     std::vector<double> seconds;
     const auto first = std::chrono::steady_clock::now();
     work();
+    throw_if_interrupted();
     const double first_seconds = seconds_since(first);
     if (first_seconds > 0.1)
         seconds.push_back(first_seconds);
@@ -65,6 +68,7 @@ Timing time_runs(int repeats, Work&& work)
         const auto start = std::chrono::steady_clock::now();
         work();
         seconds.push_back(seconds_since(start));
+        throw_if_interrupted();
     }
     return summarise(std::move(seconds));
 }

@@ -13,9 +13,10 @@
 ///  - Threads: the renderer's speed-up for 1 to N threads.
 ///  - Extremes: the named tests of numerical stability (extremes.h), each with its error.
 ///
-/// Every time is the median of repeated runs, with the smallest and largest beside it. The
-/// studies of the framework's SAH builder, iterative traversal and FFT exist only in the
-/// instructors' edition; the others work in both.
+/// Every time is the median of repeated runs, with the smallest and largest beside it.
+/// Instructors only (cmake/CglibEdition.cmake): the studies compare the sheet's functions
+/// with the framework's SAH builder, iterative traversal and FFT, which the students'
+/// package leaves out, and cg has no --tradeoffs there.
 #pragma once
 
 #include <cglib/core/complex_image.h>
@@ -87,7 +88,8 @@ std::vector<Study> extreme_tradeoffs(const TradeoffOptions& options, Report& rep
 /// `std::runtime_error` naming the file that cannot be written.
 void write_tradeoffs(const std::string& folder, const TradeoffResults& results, Report& report);
 
-/// `cg --tradeoffs`: runs the studies and writes them into `folder`/tradeoffs/.
+/// `cg --tradeoffs`: runs the studies and writes them into `folder`/tradeoffs/. Ctrl-C
+/// (interrupt.h) stops it after the timed run in progress, and nothing is written.
 void run_tradeoffs_job(const TradeoffOptions& options, const std::string& folder, Report& report);
 
 /// A table as CSV: a header line of the column names, then one line per row; numbers with
