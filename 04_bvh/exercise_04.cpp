@@ -90,11 +90,25 @@ std::vector<float> Image::create_gaussian_kernel_2d(int kernel_size, float sigma
     cglib::check_gaussian_kernel_arguments(kernel_size, sigma);
     // BEGIN SOLUTION
     // SKELETON: throw cglib::NotImplemented("1a", "Image::create_gaussian_kernel_2d");
-    const std::vector<float> g = create_gaussian_kernel_1d(kernel_size, sigma);
-    std::vector<float> kernel(g.size() * g.size());
-    for (size_t y = 0; y < g.size(); ++y)
-        for (size_t x = 0; x < g.size(); ++x)
-            kernel[y * g.size() + x] = g[y] * g[x];
+    const int r = kernel_size / 2;
+    std::vector<float> kernel(kernel_size * kernel_size, 0.0f);
+    if (sigma == 0.0f) {
+        kernel[r * kernel_size + r] = 1.0f;
+        return kernel;
+    }
+    // The sheet's formula in double, as in 1D, each weight rounded to float once: the outer
+    // product of the rounded 1D weights rounds twice, and sums to 1 - 1.7e-7 for sigma 1e30.
+    const double s = sigma;
+    std::vector<double> weights(kernel_size * kernel_size);
+    double sum = 0.0;
+    for (int j = 0; j < kernel_size; ++j)
+        for (int i = 0; i < kernel_size; ++i) {
+            const double x = i - r, y = j - r;
+            weights[j * kernel_size + i] = std::exp(-(x * x + y * y) / (2.0 * s * s));
+            sum += weights[j * kernel_size + i];
+        }
+    for (size_t i = 0; i < weights.size(); ++i)
+        kernel[i] = static_cast<float>(weights[i] / sum);
     return kernel;
     // END SOLUTION
 }

@@ -11,6 +11,9 @@
 #include <cglib/jobs/bvh_job.h>
 #include <cglib/jobs/fourier_job.h>
 #include <cglib/jobs/gauss_job.h>
+#if CGLIB_INSTRUCTOR_EDITION
+#include <cglib/jobs/tradeoffs_job.h>
+#endif
 #ifdef CGLIB_HAVE_VIEWER
 #include <cglib/gui/viewer.h>
 #endif
@@ -30,16 +33,12 @@ namespace {
 
 namespace jobs = cglib::jobs;
 
-// =========================================================================================
-// Command line
-// =========================================================================================
+// ==== Command line =======================================================================
 
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+struct UsageError : std::runtime_error { using std::runtime_error::runtime_error; };
 
 struct CommandLine {
-    bool gauss = false, bvh = false, fourier = false;
+    bool gauss = false, bvh = false, fourier = false, tradeoffs = false, quick = false;
     std::string output_dir; // empty: the project's assignment_images/
     int threads = 0;        // 0: all hardware threads
     jobs::GaussOptions gauss_options;
@@ -77,6 +76,10 @@ void define_options(CLI::App& app, CommandLine& c)
     app.add_flag("--gauss", c.gauss, "task 1: the 2D and separable filters for the sheet's settings (sigma 5 with 9x9, sigma 10 with 49x49)")->group(gj);
     app.add_flag("--bvh", c.bvh, "task 2: build the BVH of a scene, print its statistics, render every mode to bvh_<mode>.png")->group(gj);
     app.add_flag("--fourier", c.fourier, "task 3: reconstruction.png, amplitude.png and phase.png from a spectrum")->group(gj);
+#if CGLIB_INSTRUCTOR_EDITION
+    app.add_flag("--tradeoffs", c.tradeoffs, "measure the speed/accuracy trade of every setting: report.md, CSVs and plots in tradeoffs/")->group(gj);
+    app.add_flag("--quick", c.quick, "with --tradeoffs: fewer sizes and repetitions (under a minute)")->needs(app.get_option("--tradeoffs"))->group(gj);
+#endif
     app.add_option("--output-dir", c.output_dir, "write results into DIR instead of assignment_images/")->type_name("DIR");
     app.add_option("--threads", c.threads, "worker threads (default: all hardware threads)")->check(CLI::PositiveNumber.description(""))->type_name("N");
     app.add_option_function<double>("--max-work", jobs::set_max_work, "refuse a job estimated above N work units (default " + jobs::describe_work(jobs::default_max_work) + ", about a minute here; or CGLIB_MAX_WORK=N)")->check(CLI::Validator([](std::string& text) { return jobs::work_limit_problem(text); }, ""))->type_name("N");
@@ -121,7 +124,7 @@ void check(const std::string& what, Check check)
 // and the job layer's checks, so that every setting is a usage error before any work.
 void finish(CommandLine& c)
 {
-    const bool batch = c.gauss || c.bvh || c.fourier;
+    const bool batch = c.gauss || c.bvh || c.fourier || c.tradeoffs;
     auto note = [](const char* old, const char* now) { std::fprintf(stderr, "cg: note: %s is now %s; the old spelling goes in the next release\n", old, now); };
     if (!c.old_scene.empty())
         batch ? (note("--scene FILE", "--scene-file FILE"), c.bvh_options.scene_file = c.old_scene)
@@ -151,9 +154,7 @@ void finish(CommandLine& c)
     check("--decades", [&] { jobs::check_fourier_options(c.fourier_options); });
 }
 
-// =========================================================================================
-// Running the jobs or the viewer
-// =========================================================================================
+// ==== Running the jobs or the viewer =====================================================
 
 int run_batch(const CommandLine& c)
 {
@@ -162,18 +163,18 @@ int run_batch(const CommandLine& c)
     jobs::stop_on_interrupt();
     ConsoleReport report(cglib::platform::stderr_is_terminal());
     std::vector<jobs::Output> outputs;
-    auto add = [&](std::vector<jobs::Output> more) {
-        for (jobs::Output& output : more)
-            outputs.push_back(std::move(output));
-    };
+    auto add = [&](std::vector<jobs::Output> more) { for (jobs::Output& output : more) outputs.push_back(std::move(output)); };
     if (c.gauss)
         add(jobs::run_gauss(c.gauss_options, report));
     if (c.bvh)
         add(jobs::run_bvh(c.bvh_options, cglib::parse_render_mode(c.mode), report));
     if (c.fourier)
         add(jobs::run_fourier(c.fourier_options, report));
+#if CGLIB_INSTRUCTOR_EDITION
+    if (c.tradeoffs) jobs::run_tradeoffs_job({c.quick}, folder, report);
+#endif
     jobs::write_outputs(folder, outputs);
-    std::printf("wrote %zu file(s) to %s\n", outputs.size(), folder.c_str());
+    if (!outputs.empty() || !c.tradeoffs) std::printf("wrote %zu file(s) to %s\n", outputs.size(), folder.c_str());
     return 0;
 }
 
@@ -239,7 +240,7 @@ int main(int argc, char** argv)
     }
     try {
         cglib::set_thread_count(command_line.threads);
-        const bool batch = command_line.gauss || command_line.bvh || command_line.fourier;
+        const bool batch = command_line.gauss || command_line.bvh || command_line.fourier || command_line.tradeoffs;
         return batch ? run_batch(command_line) : run_viewer(command_line);
     } catch (const UsageError& error) {
         return usage_error(error.what());

@@ -81,12 +81,30 @@ set_target_properties(cglib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(cglib_jobs STATIC
   src/jobs/batch.cpp
   src/jobs/bvh_job.cpp
+  src/jobs/bvh_ray_cost.cpp
   src/jobs/fourier_job.cpp
   src/jobs/gauss_job.cpp
   src/jobs/inspect_job.cpp
   src/jobs/interrupt.cpp
   src/jobs/work_limit.cpp
 )
+# cg --tradeoffs and its numerical extremes: they compare the sheet's functions with the
+# framework's SAH builder, iterative traversal and FFT, and against references that answer
+# the tasks in another form (a double Gaussian, a long double DFT): instructors only.
+if(CGLIB_INSTRUCTOR_EDITION)
+  target_sources(cglib_jobs PRIVATE
+    src/jobs/extremes.cpp
+    src/jobs/extremes_bvh.cpp
+    src/jobs/extremes_fourier.cpp
+    src/jobs/extremes_gauss.cpp
+    src/jobs/tradeoffs_bvh.cpp
+    src/jobs/tradeoffs_fourier.cpp
+    src/jobs/tradeoffs_gauss.cpp
+    src/jobs/tradeoffs_job.cpp
+    src/jobs/tradeoffs_report.cpp)
+  # The trade-off report names the build type it measured.
+  set_property(SOURCE src/jobs/tradeoffs_job.cpp APPEND PROPERTY COMPILE_DEFINITIONS CGLIB_BUILD_TYPE="$<CONFIG>")
+endif()
 add_library(cglib::jobs ALIAS cglib_jobs)
 set_target_properties(cglib_jobs PROPERTIES EXPORT_NAME jobs)
 target_link_libraries(cglib_jobs PUBLIC cglib PRIVATE $<BUILD_INTERFACE:cglib_warnings>)
@@ -95,6 +113,7 @@ target_link_libraries(cglib_jobs PUBLIC cglib PRIVATE $<BUILD_INTERFACE:cglib_wa
 if(CGLIB_BUILD_VIEWER)
   add_library(cglib_viewer STATIC
     src/gui/background_worker.cpp
+    src/gui/bvh_cost_panel.cpp
     src/gui/bvh_inspector.cpp
     src/gui/bvh_scene.cpp
     src/gui/fourier_scene.cpp

@@ -70,6 +70,7 @@ if(CGLIB_BUILD_VIEWER)
   cglib_add_viewer_test(background_worker_test SOURCES background_worker_test.cpp)
   cglib_add_viewer_test(viewer_test SOURCES viewer_test.cpp)
   cglib_add_viewer_test(fourier_scene_test SOURCES fourier_scene_test.cpp)
+  cglib_add_viewer_test(bvh_cost_panel_test SOURCES bvh_cost_panel_test.cpp)
   cglib_add_viewer_test(bvh_inspector_test SOURCES bvh_inspector_test.cpp)
   if(cglib_solution_markers)
     # The inspector in the viewer on the students' skeleton: these pass there.
@@ -211,6 +212,26 @@ cglib_add_exercise_test(work_limit_test work_limit_test.cpp)
 cglib_add_test(cli_limits_test cli_limits_test.cpp)
 cglib_add_test(cli_error_messages_test cli_error_messages_test.cpp)
 cglib_add_exercise_test(interrupt_test interrupt_test.cpp)
+cglib_add_exercise_test(extremes_test extremes_test.cpp)
+cglib_add_exercise_test(bvh_ray_cost_test bvh_ray_cost_test.cpp)
+
+# cg --tradeoffs --quick runs once, as the fixture of the tests that read what it wrote. Not
+# under sanitizers: there it takes about 100 s (its Gauss and BVH studies 2.5 to 4.5 times as
+# long as in Release) to measure times that mean nothing; extremes_test still runs every
+# extreme case of its report under them.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(CGLIB_TRADEOFFS_DIR "${CGLIB_TEST_SCRATCH_DIR}/tradeoffs_quick")
+  add_test(NAME Tradeoffs.QuickRun COMMAND cg --tradeoffs --quick --output-dir ${CGLIB_TRADEOFFS_DIR})
+  set_tests_properties(Tradeoffs.QuickRun PROPERTIES FIXTURES_SETUP tradeoffs_quick TIMEOUT 600)
+  add_library(tradeoffs_test_objects OBJECT tradeoffs_test.cpp)
+  target_link_libraries(tradeoffs_test_objects PUBLIC cglib_test_support cglib_jobs)
+  target_compile_definitions(tradeoffs_test_objects PRIVATE CGLIB_TRADEOFFS_DIR="${CGLIB_TRADEOFFS_DIR}"
+                             CGLIB_TEST_BUILD_TYPE="$<CONFIG>")
+  add_executable(tradeoffs_test $<TARGET_OBJECTS:tradeoffs_test_objects>)
+  target_link_libraries(tradeoffs_test PRIVATE tradeoffs_test_objects cglib_jobs cglib::exercise)
+  add_dependencies(tradeoffs_test cg)
+  gtest_discover_tests(tradeoffs_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED tradeoffs_quick)
+endif()
 
 # The students' package as a student gets it (tests/handout_test.cmake): written by the
 # `handout` target, unpacked from its zip, built with the sheet's commands, failing cleanly

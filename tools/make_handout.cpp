@@ -30,11 +30,21 @@ const std::vector<std::string> shipped = {
 };
 
 // Files below the shipped folders that only the instructors' tree has: the framework's own
-// answers to tasks 2a (SAH builder), 2b (iterative traversal) and 3 (FFT), in another form.
+// answers to tasks 2a (SAH builder), 2b (iterative traversal) and 3 (FFT), in another form,
+// and cg --tradeoffs with its extremes, which compare them with the sheet's functions and
+// hold references that answer tasks 1 and 3 (a double Gaussian, a long double DFT).
 const std::set<std::string> instructors_only = {
     "cglib/include/cglib/core/fft.h",         "cglib/src/fft.cpp",
     "cglib/include/cglib/rt/bvh_sah_builder.h", "cglib/src/bvh_sah_builder.cpp",
     "cglib/include/cglib/rt/bvh_traversal.h",   "cglib/src/bvh_traversal.cpp",
+    "cglib/include/cglib/jobs/tradeoffs_job.h", "cglib/include/cglib/jobs/extremes.h",
+    "cglib/src/jobs/tradeoffs_bvh.cpp",         "cglib/src/jobs/tradeoffs_fourier.cpp",
+    "cglib/src/jobs/tradeoffs_gauss.cpp",       "cglib/src/jobs/tradeoffs_job.cpp",
+    "cglib/src/jobs/tradeoffs_report.cpp",      "cglib/src/jobs/tradeoffs_mesh.h",
+    "cglib/src/jobs/tradeoffs_support.h",       "cglib/src/jobs/extremes.cpp",
+    "cglib/src/jobs/extremes_bvh.cpp",          "cglib/src/jobs/extremes_fourier.cpp",
+    "cglib/src/jobs/extremes_gauss.cpp",        "cglib/src/jobs/extremes_cases.h",
+    "cglib/src/jobs/gauss_reference.h",         "cglib/src/jobs/fourier_reference.h",
     "cmake/CglibEdition.cmake", // written below
 };
 
