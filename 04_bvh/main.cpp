@@ -147,7 +147,7 @@ void finish(CommandLine& c)
     c.bvh_options.threads = c.threads;
     check("--sigma/--kernel-size", [&] { jobs::check_gauss_options(c.gauss_options); });
     const jobs::BvhOptions& b = c.bvh_options;
-    check("--builder/--leaf-size", [&] { jobs::check_bvh_config(b.config); });
+    check("--builder/--leaf-size/--traversal", [&] { jobs::check_bvh_config(b.config); });
     check("--resolution", [&] { jobs::check_resolution(b.width, b.height); });
     check("--camera", [&] { b.camera ? jobs::check_camera(*b.camera) : void(); });
     check("--exposure", [&] { jobs::check_exposure(b.exposure); });

@@ -65,7 +65,7 @@ public:
 
     /// Fills the tree. It is handed a BVH whose `nodes` hold only the root (all triangles,
     /// an empty box) and whose `triangle_indices` are 0 .. n - 1, and leaves a finished
-    /// tree: the sheet's `[](BVH& b) { b.build_bvh(0, 0); }`, or `cglib::build_sah`.
+    /// tree, e.g. the sheet's `[](BVH& b) { b.build_bvh(0, 0); }`.
     using Builder = std::function<void(BVH&)>;
 
     /// Builds the hierarchy over `soup` with `build` (not called for a soup without
