@@ -13,8 +13,8 @@ if(CGLIB_BUILD_TESTS)
   set(recipe "${CMAKE_CURRENT_BINARY_DIR}/grade_recipe.txt")
   target_compile_definitions(grade PRIVATE CGLIB_GRADE_RECIPE="${recipe}"
                              CGLIB_GRADE_WORK_DIR="${CMAKE_BINARY_DIR}/grade-work")
-  # Beside cg and the tests' programs, so that an instructor finds it: build/release/grade.
-  set_target_properties(grade PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  # Beside the other tools: build/release/tools/grade.
+  set_target_properties(grade PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/..)
   # The programs the recipe links must exist before the grader runs.
   foreach(task 1a 1b 1c 2a 2b bonus)
     add_dependencies(grade grading_${task})
