@@ -29,7 +29,8 @@ add_executable(make_scenes make_scenes.cpp)
 target_link_libraries(make_scenes PRIVATE ${CGLIB_TINYGLTF_TARGET} glm::glm cglib_warnings)
 
 # grade: the course grader's building blocks (see grade/CMakeLists.txt).
-add_subdirectory(grade)
+# Its build files in tools/grade-build/: the program itself is build/.../tools/grade.
+add_subdirectory(grade grade-build)
 
 # make_sheet_data: the golden values of the sheet's tests (tests/sheet/data/) from the
 # reference solution. Instructors only: it links the exercise file, which must be the
