@@ -64,7 +64,10 @@ link $<TARGET_LINKER_FILE:GTest::gtest>
 link -pthread
 link -l${CMAKE_DL_LIBS}
 link ${link_flag_lines}
+readable ${PROJECT_SOURCE_DIR}
+readable ${CMAKE_BINARY_DIR}
 hidden ${PROJECT_SOURCE_DIR}/04_bvh
+hidden ${CMAKE_BINARY_DIR}/04_bvh
 hidden ${PROJECT_SOURCE_DIR}/tests/grading/submissions
 skeleton ${CGLIB_SKELETON_SOURCE}
 ")

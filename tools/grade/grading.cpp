@@ -61,6 +61,10 @@ RunResult run_step(const std::vector<std::string>& argv, const fs::path& dir, co
     sandbox.scratch_dir = dir;
     for (const std::string& hidden : settings.recipe.hidden)
         sandbox.hidden_paths.push_back(hidden);
+    for (const std::string& readable : settings.recipe.readable)
+        sandbox.readable_paths.push_back(readable);
+    // The other submissions' folders too; the scratch folder, inside, stays.
+    sandbox.hidden_paths.push_back(settings.work_dir);
     sandbox.environment.insert(sandbox.environment.end(), environment.begin(), environment.end());
     return run_sandboxed(argv, sandbox, limits);
 }

@@ -29,6 +29,8 @@ Recipe read_recipe(const std::string& path)
             recipe.link_items.push_back(value);
         else if (key == "hidden")
             recipe.hidden.push_back(value);
+        else if (key == "readable")
+            recipe.readable.push_back(value);
         else if (key == "skeleton")
             recipe.skeleton = value;
     }

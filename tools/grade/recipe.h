@@ -15,11 +15,12 @@ struct Recipe {
     std::vector<std::string> objects;       ///< the tests of every task, and their main
     std::vector<std::string> link_items;    ///< libraries and flags after the objects
     std::vector<std::string> hidden;        ///< folders a submission must not see (the reference)
+    std::vector<std::string> readable;      ///< folders its tests read (the source and build trees)
     std::string skeleton;                   ///< the students' skeleton, for the plagiarism check
 };
 
 /// Reads a recipe: one item a line, "KEY VALUE" with KEY compiler, compile_flag, object,
-/// link, hidden or skeleton. Throws std::runtime_error naming the file if it cannot be read
+/// link, hidden, readable or skeleton. Throws std::runtime_error naming the file if it cannot be read
 /// or lacks the compiler or the objects.
 Recipe read_recipe(const std::string& path);
 

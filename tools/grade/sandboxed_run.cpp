@@ -332,6 +332,16 @@ std::vector<std::string> bwrap_arguments(
     sized_tmpfs("/dev/shm");
     args.insert(args.end(), { "--remount-ro", "/dev", "--proc", "/proc" });
     sized_tmpfs("/tmp");
+    // What the program reads from under /tmp, read-only again above the empty /tmp (and
+    // below the hidden folders, which may lie inside it).
+    std::vector<std::filesystem::path> readable = settings.readable_paths;
+    readable.push_back(std::filesystem::path(execution.program).parent_path());
+    for (const auto& path : readable) {
+        const std::filesystem::path absolute = std::filesystem::absolute(path).lexically_normal();
+        const std::string text = absolute.string();
+        if (text.rfind("/tmp/", 0) == 0 && std::filesystem::is_directory(absolute))
+            args.insert(args.end(), { "--ro-bind", text, text });
+    }
     for (const auto& hidden : settings.hidden_paths)
         args.insert(args.end(), { "--size", "4096", "--tmpfs", std::filesystem::absolute(hidden).string() });
     args.insert(args.end(), { "--bind", scratch, scratch, "--chdir", scratch, "--", execution.program });

@@ -57,6 +57,10 @@ struct SandboxSettings {
     /// other submissions and the reference solution. Without bubblewrap they stay visible
     /// (to sandbox_uid, as far as their permissions allow).
     std::vector<std::filesystem::path> hidden_paths;
+    /// Folders the program reads (a build and a source tree) that must stay readable inside
+    /// bubblewrap although they lie under /tmp, which the sandbox replaces by an empty one.
+    /// The program's own folder always does. Folders elsewhere are readable anyway.
+    std::vector<std::filesystem::path> readable_paths;
     /// User and group the program runs as when the caller is root. All processes of this user
     /// count toward RunLimits::max_processes: use an id that no account and no concurrent
     /// run uses.
