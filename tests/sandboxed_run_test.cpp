@@ -139,6 +139,26 @@ TEST(SandboxedRun, ReportsTheExitStatus)
     EXPECT_EQ(result.describe(), "exited with status 3");
 }
 
+TEST(SandboxedRun, AProgramUnderTmpStillRuns)
+{
+    // The sandbox replaces /tmp by an empty one; a program there (a build tree under /tmp)
+    // must still be found and run, its folder readable again.
+    const fs::path folder = fs::temp_directory_path() / ("cglib-sandbox-test-" + std::to_string(getpid()));
+    fs::remove_all(folder);
+    fs::create_directories(folder);
+    const fs::path copy = folder / "probe";
+    fs::copy_file(probe, copy);
+    fs::permissions(copy, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                              fs::perms::others_read | fs::perms::others_exec);
+    fs::permissions(folder, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                fs::perms::others_read | fs::perms::others_exec);
+    const RunResult result = grade::run_sandboxed({ copy.string(), "exit", "7" },
+                                                  settings_for("AProgramUnderTmpStillRuns", 21), small_limits());
+    fs::remove_all(folder);
+    EXPECT_EQ(result.outcome, Outcome::Exited) << copy << ": " << summary(result);
+    EXPECT_EQ(result.exit_code, 7) << copy << ": " << summary(result);
+}
+
 TEST(SandboxedRun, KillsASleeperAtTheWallTimeLimit)
 {
     RunLimits limits = small_limits();
