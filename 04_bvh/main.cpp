@@ -1,7 +1,6 @@
 // cg: the exercise's program. Without a job it opens the viewer; with --gauss, --bvh or
 // --fourier it runs batch jobs that write into assignment_images/. It only reads the command
 // line and hands it to the job layer (cglib/jobs/) or the viewer, which share every setting.
-//
 // Sections: command line · running the jobs or the viewer · main
 //
 // Exit status: 0 success, 1 bad input (one line naming the file and the problem), 2 usage, 130 Ctrl-C.
