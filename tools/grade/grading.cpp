@@ -5,6 +5,7 @@
 #include "grading.h"
 
 #include "gtest_output.h"
+#include "points.h" // tests/grading/points.h
 
 #include <algorithm>
 #include <cmath>
@@ -23,10 +24,18 @@ namespace fs = std::filesystem;
 
 const std::vector<Task>& sheet_tasks()
 {
-    static const std::vector<Task> tasks = {
-        {"1a", "1a Gaussian kernels", 4}, {"1b", "1b 2D filter", 2},     {"1c", "1c separable filter", 2},
-        {"2a", "2a BVH build", 6},        {"2b", "2b BVH traversal", 6}, {"bonus", "3 Fourier (bonus)", 8},
-    };
+    // The ids and points are the points table's (tests/grading/points.h); only the titles
+    // are the report's.
+    static const std::vector<Task> tasks = [] {
+        const std::map<std::string, std::string> titles = {
+            {"1a", "1a Gaussian kernels"}, {"1b", "1b 2D filter"},     {"1c", "1c separable filter"},
+            {"2a", "2a BVH build"},        {"2b", "2b BVH traversal"}, {"bonus", "3 Fourier (bonus)"},
+        };
+        std::vector<Task> result;
+        for (const grading::Task& task : grading::tasks())
+            result.push_back({task.name, titles.at(task.name), task.points});
+        return result;
+    }();
     return tasks;
 }
 
