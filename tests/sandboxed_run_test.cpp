@@ -7,11 +7,13 @@
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -68,11 +70,12 @@ std::string summary(const RunResult& result)
     return out.str();
 }
 
-// Pids of running processes whose command line (arguments joined by spaces) contains
-// `marker`; zombies have none.
-std::vector<int> processes_with(const std::string& marker)
+// The running processes' argument vectors by pid; zombies have none. A process that execs
+// has none for a moment either (the kernel sets the new one up after dropping the old), so
+// a scan can miss a process between two programs: wait only for a process's final program.
+std::vector<std::pair<int, std::vector<std::string>>> running_processes()
 {
-    std::vector<int> found;
+    std::vector<std::pair<int, std::vector<std::string>>> found;
     std::error_code error;
     for (const auto& entry : fs::directory_iterator("/proc", error)) {
         const std::string name = entry.path().filename().string();
@@ -88,11 +91,34 @@ std::vector<int> processes_with(const std::string& marker)
         for (ssize_t got; (got = read(fd, buffer, sizeof buffer)) > 0;)
             cmdline.append(buffer, size_t(got));
         close(fd);
-        std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
-        if (cmdline.find(marker) != std::string::npos)
-            found.push_back(std::stoi(name));
+        std::vector<std::string> argv;
+        for (std::size_t begin = 0; begin < cmdline.size();) {
+            const std::size_t end = std::min(cmdline.find('\0', begin), cmdline.size());
+            argv.push_back(cmdline.substr(begin, end - begin));
+            begin = end + 1;
+        }
+        if (!argv.empty())
+            found.emplace_back(std::stoi(name), std::move(argv));
     }
     return found;
+}
+
+// Pids of running processes one of whose arguments contains `marker`.
+std::vector<int> processes_with(const std::string& marker)
+{
+    std::vector<int> found;
+    for (const auto& [pid, argv] : running_processes())
+        if (std::any_of(argv.begin(), argv.end(),
+                [&](const std::string& arg) { return arg.find(marker) != std::string::npos; }))
+            found.push_back(pid);
+    return found;
+}
+
+// Whether a process runs exactly `argv`.
+bool process_running(const std::vector<std::string>& argv)
+{
+    const auto processes = running_processes();
+    return std::any_of(processes.begin(), processes.end(), [&](const auto& process) { return process.second == argv; });
 }
 
 // Killed processes may take a moment to disappear, long on a loaded machine: up to 10 s.
@@ -148,12 +174,14 @@ TEST(SandboxedRun, AProgramUnderTmpStillRuns)
     fs::create_directories(folder);
     const fs::path copy = folder / "probe";
     fs::copy_file(probe, copy);
-    fs::permissions(copy, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
-                              fs::perms::others_read | fs::perms::others_exec);
-    fs::permissions(folder, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
-                                fs::perms::others_read | fs::perms::others_exec);
-    const RunResult result = grade::run_sandboxed({ copy.string(), "exit", "7" },
-                                                  settings_for("AProgramUnderTmpStillRuns", 21), small_limits());
+    fs::permissions(copy,
+        fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read
+            | fs::perms::others_exec);
+    fs::permissions(folder,
+        fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read
+            | fs::perms::others_exec);
+    const RunResult result = grade::run_sandboxed(
+        { copy.string(), "exit", "7" }, settings_for("AProgramUnderTmpStillRuns", 21), small_limits());
     fs::remove_all(folder);
     EXPECT_EQ(result.outcome, Outcome::Exited) << copy << ": " << summary(result);
     EXPECT_EQ(result.exit_code, 7) << copy << ": " << summary(result);
@@ -232,11 +260,14 @@ TEST(SandboxedRun, TheRunDiesWithItsCaller)
                 limits);
             _exit(0);
         }
-        // Killed once the probe runs. Starting bubblewrap, sh and the probe takes tens of
-        // milliseconds, seconds on a loaded machine: up to 20 s.
-        for (int round = 0; round < 1000 && processes_with("sleep " + marker).empty(); ++round)
+        // Killed once the sleeping probe runs: the shell before it carries the same words in
+        // its command line, but vanishes from a scan while it execs the probe. Starting
+        // bubblewrap, sh and the probe takes tens of milliseconds, seconds on a loaded
+        // machine: up to 20 s.
+        const std::vector<std::string> sleeper = { probe, "sleep", marker };
+        for (int round = 0; round < 1000 && !process_running(sleeper); ++round)
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        EXPECT_FALSE(processes_with("sleep " + marker).empty()) << "the probe never started";
+        EXPECT_TRUE(process_running(sleeper)) << "the probe never started";
         kill(caller, SIGKILL);
         waitpid(caller, nullptr, 0);
         const std::vector<int> left = leftovers(marker);
@@ -267,6 +298,92 @@ TEST(SandboxedRun, TheRunDiesWithACallerKilledDuringItsSetup)
         EXPECT_TRUE(left.empty()) << left.size() << " processes outlived a caller killed after " << delay_ms
                                   << " ms, e.g. pid " << left.front();
     }
+}
+
+// A run whose program waits until the test creates `stop` in its scratch folder, in a
+// thread of its own; `running` appears there once the program has started.
+struct StoppableRun {
+    SandboxSettings settings;
+    RunResult result;
+    std::atomic<bool> done { false };
+    std::thread thread;
+
+    StoppableRun(const std::string& test, unsigned user)
+        : settings(settings_for(test, user))
+    {
+        RunLimits limits = small_limits();
+        limits.cpu_seconds = limits.wall_seconds = 120;
+        thread = std::thread([this, limits] {
+            result = grade::run_sandboxed(
+                { "sh", "-c", "touch running; while [ ! -e stop ]; do sleep 0.02; done; echo stopped" }, settings,
+                limits);
+            done = true;
+        });
+    }
+    // Starting bubblewrap and sh takes tens of milliseconds, seconds on a loaded machine:
+    // up to 20 s.
+    bool wait_until_running() const
+    {
+        for (int round = 0; round < 1000 && !fs::exists(settings.scratch_dir / "running"); ++round)
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        return fs::exists(settings.scratch_dir / "running");
+    }
+    void stop()
+    {
+        std::ofstream(settings.scratch_dir / "stop").put('\n');
+        thread.join();
+    }
+};
+
+TEST(SandboxedRun, ARunHoldsNoDescriptorOfItsCaller)
+{
+    // A pipe the caller has open when the run starts (close-on-exec, as careful code opens
+    // every descriptor, and as another thread's run has its pipes open while it starts):
+    // once the caller closes its writing end, the reader must see the end at once, which it
+    // does not while a process of the run holds a copy of that end.
+    int ends[2];
+    ASSERT_EQ(pipe2(ends, O_CLOEXEC), 0);
+    StoppableRun run("ARunHoldsNoDescriptorOfItsCaller", 22);
+    ASSERT_TRUE(run.wait_until_running()) << "the program never started";
+    close(ends[1]);
+    pollfd reader { ends[0], POLLIN, 0 };
+    EXPECT_EQ(poll(&reader, 1, 0), 1);
+    EXPECT_NE(reader.revents & POLLHUP, 0) << "a process of the run holds the pipe's writing end";
+    close(ends[0]);
+    run.stop();
+    EXPECT_EQ(run.result.outcome, Outcome::Exited) << summary(run.result);
+}
+
+TEST(SandboxedRun, RunsAtTheSameTimeDoNotDisturbEachOther)
+{
+    // A long run, and short runs beside it, each in a thread of this process, as a grader
+    // grading several submissions at once runs them: every short run ends on its own, with
+    // its own status, while the long one still runs; the long one ends as asked, with its
+    // own output.
+    StoppableRun long_run("RunsAtTheSameTimeDoNotDisturbEachOther", 24);
+    ASSERT_TRUE(long_run.wait_until_running()) << "the long run never started";
+    constexpr int short_runs = 4;
+    std::vector<RunResult> results(short_runs);
+    std::vector<std::thread> threads;
+    for (int i = 0; i < short_runs; ++i)
+        threads.emplace_back([&, i] {
+            const SandboxSettings settings
+                = settings_for("RunsAtTheSameTimeDoNotDisturbEachOther" + std::to_string(i), unsigned(25 + i));
+            results[std::size_t(i)]
+                = grade::run_sandboxed({ probe, "exit", std::to_string(10 + i) }, settings, small_limits());
+        });
+    for (std::thread& thread : threads)
+        thread.join();
+    for (int i = 0; i < short_runs; ++i) {
+        EXPECT_EQ(results[std::size_t(i)].outcome, Outcome::Exited)
+            << "short run " << i << ": " << summary(results[std::size_t(i)]);
+        EXPECT_EQ(results[std::size_t(i)].exit_code, 10 + i)
+            << "short run " << i << ": " << summary(results[std::size_t(i)]);
+    }
+    EXPECT_FALSE(long_run.done) << "the long run ended before it was asked to: " << summary(long_run.result);
+    long_run.stop();
+    EXPECT_EQ(long_run.result.outcome, Outcome::Exited) << summary(long_run.result);
+    EXPECT_EQ(long_run.result.output, "stopped\n") << summary(long_run.result);
 }
 
 TEST(SandboxedRun, AnAllocationStormRunsOutOfMemory)

@@ -198,6 +198,25 @@ void kill_children()
     close(fd);
 }
 
+// Closes every descriptor above standard error but the run's own. The monitor never execs,
+// so O_CLOEXEC does not close what it inherited: without this, a monitor forked while
+// another thread of the caller sets up a run would hold that run's pipes open, and that run
+// would see no end of its output (nor of its start) until this one had ended.
+void close_other_descriptors(const ChildPlan& plan)
+{
+    int keep[] = { plan.output_fd, plan.null_fd, plan.error_fd, plan.report_fd };
+    std::sort(std::begin(keep), std::end(keep));
+    unsigned next = 3;
+    for (const int fd : keep) {
+        if (fd < 0)
+            continue;
+        if (unsigned(fd) > next)
+            close_range(next, unsigned(fd) - 1, 0);
+        next = std::max(next, unsigned(fd) + 1);
+    }
+    close_range(next, ~0U, 0);
+}
+
 // The signal by which the caller asks the monitor to stop the run.
 constexpr int stop_signal = SIGUSR1;
 
@@ -212,6 +231,7 @@ constexpr int stop_signal = SIGUSR1;
 //   as the monitor's child.
 [[noreturn]] void run_monitor(const ChildPlan& plan)
 {
+    close_other_descriptors(plan);
     // Events arrive as signals, taken with sigwaitinfo: blocked from here on, so none is lost.
     sigset_t events;
     sigemptyset(&events);
