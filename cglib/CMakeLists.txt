@@ -21,6 +21,7 @@ add_library(cglib STATIC
   src/parallel.cpp
   src/pfm.cpp
   src/platform.cpp
+  src/printable.cpp
   src/progress.cpp
   src/renderer.cpp
   src/scene_file.cpp

@@ -1,6 +1,7 @@
 // cg's batch outputs against files recorded before the program was rebuilt on the job layer
 // (tests/data/golden/README.md): the BVH pictures and the spectrum pictures are identical,
-// the filtered images and the reconstruction within one 8-bit level.
+// the filtered images and the reconstruction within one 8-bit level. And the staging
+// folders that killed runs leave behind, which the next run removes.
 #include "test_support.h"
 
 #include <cglib/core/image.h>
@@ -8,8 +9,12 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -90,18 +95,18 @@ TEST(BatchOutputs, GaussCustomSettingsWithinOneLevel)
 
 TEST(BatchOutputs, BvhPicturesAreIdentical)
 {
-    expect_matches_recording("bvh_small_room",
-                             "--bvh --scene-file " + quoted(scenes / "small_room.glb") + " --resolution 160x120", 0);
-    expect_matches_recording("bvh_hall", "--bvh --scene-file " + quoted(scenes / "hall.glb") + " --resolution 128x96",
-                             0);
+    expect_matches_recording(
+        "bvh_small_room", "--bvh --scene-file " + quoted(scenes / "small_room.glb") + " --resolution 160x120", 0);
+    expect_matches_recording(
+        "bvh_hall", "--bvh --scene-file " + quoted(scenes / "hall.glb") + " --resolution 128x96", 0);
     expect_matches_recording("bvh_hall_sah",
-                             "--bvh --scene-file " + quoted(scenes / "hall.glb") +
-                                 " --resolution 128x96 --builder sah --leaf-size 4 --intersector moller --traversal iterative",
-                             0);
+        "--bvh --scene-file " + quoted(scenes / "hall.glb")
+            + " --resolution 128x96 --builder sah --leaf-size 4 --intersector moller --traversal iterative",
+        0);
     expect_matches_recording("bvh_hall_camera",
-                             "--bvh --scene-file " + quoted(scenes / "hall.glb") +
-                                 " --resolution 96x64 --camera 10,6,3,0,2,0,70 --exposure 2",
-                             0);
+        "--bvh --scene-file " + quoted(scenes / "hall.glb")
+            + " --resolution 96x64 --camera 10,6,3,0,2,0,70 --exposure 2",
+        0);
 }
 
 TEST(BatchOutputs, FourierWithinOneLevelAndSpectrumPicturesIdentical)
@@ -109,4 +114,83 @@ TEST(BatchOutputs, FourierWithinOneLevelAndSpectrumPicturesIdentical)
     const std::string spectrum = "--fourier --spectrum " + quoted(golden / "input_spectrum_61x47.pfm");
     expect_matches_recording("fourier", spectrum, 1);
     expect_matches_recording("fourier_fft", spectrum + " --method fft", 0);
+}
+
+// =========================================================================================
+// Staging folders of killed runs
+// =========================================================================================
+
+namespace {
+
+/// The id of a child process that has ended and been reaped: no process has it, until the
+/// system has handed out a whole round of ids.
+std::string ended_process_id()
+{
+    const pid_t child = ::fork();
+    if (child == 0)
+        ::_exit(0);
+    ::waitpid(child, nullptr, 0);
+    return std::to_string(child);
+}
+
+/// `folder` with a partial image inside, as a run killed while writing leaves it.
+fs::path partial_staging_folder(const fs::path& folder)
+{
+    fs::create_directories(folder);
+    std::ofstream(folder / "partial.png", std::ios::binary) << "\x89PNG\r\n\x1a\n cut short";
+    return folder / "partial.png";
+}
+
+/// Runs a small Gauss job into `out`; it must succeed.
+void run_batch_into(const fs::path& out)
+{
+    const cglib_test::CommandResult result = cglib_test::run_cg(gauss("--output-dir " + quoted(out)));
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    EXPECT_TRUE(fs::exists(out / "gauss_original.png")) << "the run wrote its results";
+}
+
+} // namespace
+
+TEST(BatchOutputs, StagingFolderOfAnEndedRunIsRemoved)
+{
+    const fs::path out = cglib_test::scratch_dir() / "out";
+    const fs::path stale = out / (".cg-staging-" + ended_process_id());
+    partial_staging_folder(stale);
+    run_batch_into(out);
+    EXPECT_FALSE(fs::exists(stale)) << stale;
+}
+
+TEST(BatchOutputs, StagingFolderOfARunningProcessIsKept)
+{
+    // This test's process runs while cg does: as far as cg can tell, another cg writing there.
+    const fs::path out = cglib_test::scratch_dir() / "out";
+    const fs::path partial = partial_staging_folder(out / (".cg-staging-" + std::to_string(::getpid())));
+    run_batch_into(out);
+    EXPECT_TRUE(fs::exists(partial)) << partial;
+}
+
+TEST(BatchOutputs, OnlyFoldersNamedExactlyAsStagingFoldersAreRemoved)
+{
+    const fs::path dir = cglib_test::scratch_dir();
+    const fs::path out = dir / "out";
+    const std::string dead = ended_process_id();
+    std::vector<fs::path> kept = {
+        partial_staging_folder(out / (".cg-staging-0" + dead)),
+        partial_staging_folder(out / (".cg-staging-" + dead + "x")),
+        partial_staging_folder(out / ".cg-staging-"),
+        partial_staging_folder(out / (".cg-probe-" + dead)),
+        partial_staging_folder(out / ("cg-staging-" + dead)),
+    };
+    // A file of a staging folder's name, and a link of one to a folder elsewhere.
+    const fs::path file = out / (".cg-staging-" + ended_process_id());
+    std::ofstream(file) << "not a folder";
+    kept.push_back(file);
+    const fs::path target = partial_staging_folder(dir / "elsewhere");
+    const fs::path link = out / (".cg-staging-" + ended_process_id());
+    fs::create_directory_symlink(dir / "elsewhere", link);
+    kept.push_back(target);
+    run_batch_into(out);
+    for (const fs::path& path : kept)
+        EXPECT_TRUE(fs::exists(path)) << path;
+    EXPECT_TRUE(fs::is_symlink(link)) << link;
 }

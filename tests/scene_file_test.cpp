@@ -20,8 +20,8 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
-#include <limits>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -37,10 +37,10 @@ namespace {
 // =========================================================================================
 
 /// Little-endian bytes of a glTF buffer, built value by value.
-class Bytes {
+class Bytes
+{
 public:
-    template <typename T>
-    Bytes& put(std::initializer_list<T> values)
+    template <typename T> Bytes& put(std::initializer_list<T> values)
     {
         for (T v : values) {
             unsigned char raw[sizeof(T)];
@@ -82,8 +82,8 @@ std::string base64(const std::vector<unsigned char>& bytes)
 /// `json` with the word BUFFERS replaced by a buffer list holding `bytes` as a data URI.
 std::string with_buffer(const Bytes& bytes, std::string json)
 {
-    const std::string buffers = R"("buffers": [{"byteLength": )" + std::to_string(bytes.size()) +
-                                R"(, "uri": "data:application/octet-stream;base64,)" + base64(bytes.data()) + "\"}]";
+    const std::string buffers = R"("buffers": [{"byteLength": )" + std::to_string(bytes.size())
+        + R"(, "uri": "data:application/octet-stream;base64,)" + base64(bytes.data()) + "\"}]";
     const std::size_t at = json.find("BUFFERS");
     if (at != std::string::npos)
         json.replace(at, 7, buffers);
@@ -111,11 +111,12 @@ std::string glb(std::string json, const Bytes& bin)
         std::memcpy(&s[0], &v, 4);
         return s;
     };
-    const std::uint32_t total = static_cast<std::uint32_t>(12 + 8 + json.size() + (payload.empty() ? 0 : 8 + payload.size()));
+    const std::uint32_t total
+        = static_cast<std::uint32_t>(12 + 8 + json.size() + (payload.empty() ? 0 : 8 + payload.size()));
     std::string out = "glTF" + u32(2) + u32(total) + u32(static_cast<std::uint32_t>(json.size())) + "JSON" + json;
     if (!payload.empty())
-        out += u32(static_cast<std::uint32_t>(payload.size())) + "BIN" + std::string(1, '\0') +
-               std::string(payload.begin(), payload.end());
+        out += u32(static_cast<std::uint32_t>(payload.size())) + "BIN" + std::string(1, '\0')
+            + std::string(payload.begin(), payload.end());
     return out;
 }
 
@@ -161,24 +162,26 @@ void expect_json_error(const std::string& json, const std::string& problem)
 Bytes one_triangle()
 {
     Bytes b;
-    b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0});
-    b.floats({0, 0, 1, 0, 0, 1, 0, 0, 1});
+    b.floats({ 0, 0, 0, 1, 0, 0, 0, 1, 0 });
+    b.floats({ 0, 0, 1, 0, 0, 1, 0, 0, 1 });
     return b;
 }
 
 // A file with the triangle above shown by `nodes` (the mesh is mesh 0).
 std::string triangle_file(const std::string& nodes_and_scenes, const std::string& primitive_extra = "")
 {
-    return with_buffer(one_triangle(), R"({
+    return with_buffer(one_triangle(),
+        R"({
       "asset": {"version": "2.0"},
       BUFFERS,
       "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
                       {"buffer": 0, "byteOffset": 36, "byteLength": 36}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
                     {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"}],
-      "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1})" +
-                                                  primitive_extra + R"(}]}],
-      )" + nodes_and_scenes + "}");
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1})"
+            + primitive_extra + R"(}]}],
+      )" + nodes_and_scenes
+            + "}");
 }
 
 const std::string one_node = R"("nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}], "scene": 0)";
@@ -218,9 +221,9 @@ TEST(SceneLoader, LoadsATriangleWithItsNormalsAndMaterial)
     ASSERT_EQ(scene.soup.num_triangles(), 1u);
     EXPECT_TRUE(scene.warnings.empty());
     EXPECT_FALSE(scene.camera);
-    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3> { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }));
     EXPECT_EQ(scene.soup.normals, (std::vector<glm::vec3>(3, glm::vec3(0, 0, 1))));
-    ASSERT_EQ(scene.soup.material_ids, std::vector<int>{0});
+    ASSERT_EQ(scene.soup.material_ids, std::vector<int> { 0 });
     ASSERT_EQ(scene.soup.materials.size(), 1u);
     EXPECT_EQ(scene.soup.materials[0].name, "red");
     EXPECT_EQ(scene.soup.materials[0].base_color, glm::vec3(0.9f, 0.1f, 0.2f));
@@ -229,7 +232,7 @@ TEST(SceneLoader, LoadsATriangleWithItsNormalsAndMaterial)
 TEST(SceneLoader, ComputesFlatNormalsWhereTheFileHasNone)
 {
     Bytes b;
-    b.floats({0, 0, 0, 0, 2, 0, 0, 0, 3}); // in the yz plane, counter-clockwise seen from +x
+    b.floats({ 0, 0, 0, 0, 2, 0, 0, 0, 3 }); // in the yz plane, counter-clockwise seen from +x
     const cglib::SceneFile scene = load_json(with_buffer(b, R"({
       "asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}],
@@ -239,7 +242,7 @@ TEST(SceneLoader, ComputesFlatNormalsWhereTheFileHasNone)
     })"));
     ASSERT_EQ(scene.soup.num_triangles(), 1u);
     for (int k = 0; k < 3; ++k)
-        expect_near(scene.soup.normals[k], {1, 0, 0}, 1e-7, "normal of corner " + std::to_string(k));
+        expect_near(scene.soup.normals[k], { 1, 0, 0 }, 1e-7, "normal of corner " + std::to_string(k));
 }
 
 TEST(SceneLoader, PrimitiveWithoutMaterialGetsTheDefaultMaterial)
@@ -254,33 +257,34 @@ TEST(SceneLoader, PrimitiveWithoutMaterialGetsTheDefaultMaterial)
 TEST(SceneLoader, ReadsEveryIndexComponentType)
 {
     // A quad (two triangles) indexed by unsigned byte, short and int.
-    const std::vector<std::tuple<int, int, std::string>> types = {{5121, 1, "UNSIGNED_BYTE"},
-                                                                  {5123, 2, "UNSIGNED_SHORT"},
-                                                                  {5125, 4, "UNSIGNED_INT"}};
+    const std::vector<std::tuple<int, int, std::string>> types
+        = { { 5121, 1, "UNSIGNED_BYTE" }, { 5123, 2, "UNSIGNED_SHORT" }, { 5125, 4, "UNSIGNED_INT" } };
     for (const auto& [component_type, size, name] : types) {
         SCOPED_TRACE(name);
         Bytes b;
-        b.floats({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0});
-        const std::uint32_t indices[6] = {0, 1, 2, 0, 2, 3};
+        b.floats({ 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0 });
+        const std::uint32_t indices[6] = { 0, 1, 2, 0, 2, 3 };
         for (std::uint32_t i : indices) {
             if (size == 1)
-                b.put<std::uint8_t>({static_cast<std::uint8_t>(i)});
+                b.put<std::uint8_t>({ static_cast<std::uint8_t>(i) });
             else if (size == 2)
-                b.put<std::uint16_t>({static_cast<std::uint16_t>(i)});
+                b.put<std::uint16_t>({ static_cast<std::uint16_t>(i) });
             else
-                b.put<std::uint32_t>({i});
+                b.put<std::uint32_t>({ i });
         }
-        const cglib::SceneFile scene = load_json(with_buffer(b, R"({
+        const cglib::SceneFile scene = load_json(with_buffer(b,
+            R"({
           "asset": {"version": "2.0"}, BUFFERS,
-          "bufferViews": [{"buffer": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": )" +
-                                                     std::to_string(6 * size) + R"(}],
+          "bufferViews": [{"buffer": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": )"
+                + std::to_string(6 * size) + R"(}],
           "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"},
-                        {"bufferView": 1, "componentType": )" + std::to_string(component_type) + R"(, "count": 6, "type": "SCALAR"}],
+                        {"bufferView": 1, "componentType": )"
+                + std::to_string(component_type) + R"(, "count": 6, "type": "SCALAR"}],
           "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
           "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]
         })"));
         EXPECT_EQ(scene.soup.vertices,
-                  (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}}));
+            (std::vector<glm::vec3> { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } }));
     }
 }
 
@@ -289,9 +293,9 @@ TEST(SceneLoader, IndicesAboveSixteenBitsAreRead)
     // 70,000 positions, of which only the last three form a triangle.
     Bytes b;
     for (int i = 0; i < 70000 - 3; ++i)
-        b.floats({float(i), 0, 0});
-    b.floats({5, 5, 5, 6, 5, 5, 5, 6, 5});
-    b.put<std::uint32_t>({69997, 69998, 69999});
+        b.floats({ float(i), 0, 0 });
+    b.floats({ 5, 5, 5, 6, 5, 5, 5, 6, 5 });
+    b.put<std::uint32_t>({ 69997, 69998, 69999 });
     const cglib::SceneFile scene = load_json(with_buffer(b, R"({
       "asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 840000}, {"buffer": 0, "byteOffset": 840000, "byteLength": 12}],
@@ -300,13 +304,13 @@ TEST(SceneLoader, IndicesAboveSixteenBitsAreRead)
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
       "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]
     })"));
-    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{5, 5, 5}, {6, 5, 5}, {5, 6, 5}}));
+    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3> { { 5, 5, 5 }, { 6, 5, 5 }, { 5, 6, 5 } }));
 }
 
 TEST(SceneLoader, NonIndexedPrimitiveUsesVerticesInOrder)
 {
     const cglib::SceneFile scene = load_json(triangle_file(one_node));
-    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3> { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }));
 }
 
 namespace {
@@ -315,17 +319,19 @@ namespace {
 Bytes zigzag()
 {
     Bytes b;
-    b.floats({0, 0, 0, 0, 1, 0, 1, 0, 0, 1, 1, 0, 2, 0, 0});
+    b.floats({ 0, 0, 0, 0, 1, 0, 1, 0, 0, 1, 1, 0, 2, 0, 0 });
     return b;
 }
 
 std::string zigzag_file(int mode)
 {
-    return with_buffer(zigzag(), R"({
+    return with_buffer(zigzag(),
+        R"({
       "asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 60}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 5, "type": "VEC3"}],
-      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": )" + std::to_string(mode) + R"(}]}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": )"
+            + std::to_string(mode) + R"(}]}],
       "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]
     })");
 }
@@ -337,25 +343,25 @@ TEST(SceneLoader, TriangleStripBecomesTrianglesOfOneWinding)
     const cglib::SceneFile scene = load_json(zigzag_file(5));
     // Triangles (0,1,2), (2,1,3), (2,3,4) as glTF defines strips; all face the same way.
     ASSERT_EQ(scene.soup.num_triangles(), 3u);
-    const std::vector<glm::vec3> expected = {{0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 0, 0}, {0, 1, 0},
-                                             {1, 1, 0}, {1, 0, 0}, {1, 1, 0}, {2, 0, 0}};
+    const std::vector<glm::vec3> expected = { { 0, 0, 0 }, { 0, 1, 0 }, { 1, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 },
+        { 1, 1, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 2, 0, 0 } };
     EXPECT_EQ(scene.soup.vertices, expected);
     for (std::size_t t = 0; t < 3; ++t)
-        expect_near(glm::vec3(face_normal(scene.soup, t)), {0, 0, -1}, 1e-12, "triangle " + std::to_string(t));
+        expect_near(glm::vec3(face_normal(scene.soup, t)), { 0, 0, -1 }, 1e-12, "triangle " + std::to_string(t));
 }
 
 TEST(SceneLoader, TriangleFanBecomesTriangles)
 {
     const cglib::SceneFile scene = load_json(zigzag_file(6));
     // Fans: (1,2,0), (2,3,0), (3,4,0).
-    const std::vector<glm::vec3> expected = {{0, 1, 0}, {1, 0, 0}, {0, 0, 0}, {1, 0, 0}, {1, 1, 0},
-                                             {0, 0, 0}, {1, 1, 0}, {2, 0, 0}, {0, 0, 0}};
+    const std::vector<glm::vec3> expected = { { 0, 1, 0 }, { 1, 0, 0 }, { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 },
+        { 0, 0, 0 }, { 1, 1, 0 }, { 2, 0, 0 }, { 0, 0, 0 } };
     EXPECT_EQ(scene.soup.vertices, expected);
 }
 
 TEST(SceneLoader, PointAndLinePrimitivesAreSkippedWithAWarning)
 {
-    for (int mode : {0, 1, 2, 3}) {
+    for (int mode : { 0, 1, 2, 3 }) {
         SCOPED_TRACE("mode " + std::to_string(mode));
         const cglib::SceneFile scene = load_json(zigzag_file(mode));
         EXPECT_EQ(scene.soup.num_triangles(), 0u);
@@ -378,12 +384,12 @@ TEST(SceneLoader, AppliesMatrixAndTrsTransformsDownTheHierarchy)
         const glm::dvec3 child(-3 * p.y, 3 * p.x + 5, 3 * p.z);
         return glm::dvec3(2 * child.x + 10, child.y, child.z);
     };
-    const glm::dvec3 corners[3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    const glm::dvec3 corners[3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } };
     for (int k = 0; k < 3; ++k)
         expect_near(scene.soup.vertices[k], world(corners[k]), 1e-5, "vertex " + std::to_string(k));
     // The normal (0, 0, 1) stays (0, 0, 1): the transforms act in the xy plane.
     for (int k = 0; k < 3; ++k)
-        expect_near(scene.soup.normals[k], {0, 0, 1}, 1e-6, "normal " + std::to_string(k));
+        expect_near(scene.soup.normals[k], { 0, 0, 1 }, 1e-6, "normal " + std::to_string(k));
 }
 
 TEST(SceneLoader, NormalsUseTheInverseTransposeOfTheTransform)
@@ -391,9 +397,9 @@ TEST(SceneLoader, NormalsUseTheInverseTransposeOfTheTransform)
     // A triangle tilted 45 degrees about the y axis, its normal (1, 0, 1) / sqrt 2, scaled
     // by 4 along x: the surface normal becomes proportional to (1/4, 0, 1).
     Bytes b;
-    b.floats({0, 0, 0, 0, 1, 0, -1, 0, 1});
+    b.floats({ 0, 0, 0, 0, 1, 0, -1, 0, 1 });
     const float s = static_cast<float>(1 / std::sqrt(2.0));
-    b.floats({s, 0, s, s, 0, s, s, 0, s});
+    b.floats({ s, 0, s, s, 0, s, s, 0, s });
     const cglib::SceneFile scene = load_json(with_buffer(b, R"({
       "asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36}],
@@ -413,11 +419,11 @@ TEST(SceneLoader, ReadsInterleavedBufferViewsWithByteStride)
 {
     // Per vertex: position, normal and 4 bytes of padding: a stride of 28 bytes.
     Bytes b;
-    const float positions[3][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    const float positions[3][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } };
     for (const auto& p : positions) {
-        b.floats({p[0], p[1], p[2]});
-        b.floats({0, 0, 1});
-        b.put<std::uint32_t>({0xDEADBEEF});
+        b.floats({ p[0], p[1], p[2] });
+        b.floats({ 0, 0, 1 });
+        b.put<std::uint32_t>({ 0xDEADBEEF });
     }
     const cglib::SceneFile scene = load_json(with_buffer(b, R"({
       "asset": {"version": "2.0"}, BUFFERS,
@@ -427,7 +433,7 @@ TEST(SceneLoader, ReadsInterleavedBufferViewsWithByteStride)
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}}]}],
       "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]
     })"));
-    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3> { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }));
     EXPECT_EQ(scene.soup.normals, (std::vector<glm::vec3>(3, glm::vec3(0, 0, 1))));
 }
 
@@ -436,7 +442,7 @@ TEST(SceneLoader, ReadsNormalizedIntegerPositions)
     // KHR_mesh_quantization style: unsigned short positions, normalised to [0, 1], then
     // scaled back by the node. Each element is padded to 8 bytes as glTF requires.
     Bytes b;
-    b.put<std::uint16_t>({0, 0, 0, 0, 65535, 0, 0, 0, 0, 65535, 0, 0});
+    b.put<std::uint16_t>({ 0, 0, 0, 0, 65535, 0, 0, 0, 0, 65535, 0, 0 });
     const cglib::SceneFile scene = load_json(with_buffer(b, R"({
       "asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 24, "byteStride": 8}],
@@ -444,7 +450,7 @@ TEST(SceneLoader, ReadsNormalizedIntegerPositions)
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
       "nodes": [{"mesh": 0, "scale": [2, 2, 2]}], "scenes": [{"nodes": [0]}]
     })"));
-    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{0, 0, 0}, {2, 0, 0}, {0, 2, 0}}));
+    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3> { { 0, 0, 0 }, { 2, 0, 0 }, { 0, 2, 0 } }));
 }
 
 TEST(SceneLoader, RequiredExtensionsThatOnlyChangeAppearanceAreAccepted)
@@ -459,9 +465,9 @@ TEST(SceneLoader, SparseAccessorReplacesValues)
 {
     // Base positions: a degenerate triangle; the sparse part moves vertex 2 to (0, 1, 0).
     Bytes b;
-    b.floats({0, 0, 0, 1, 0, 0, 5, 0, 0}); // 0..35
-    b.put<std::uint16_t>({2}).pad4();     // 36..39: sparse index
-    b.floats({0, 1, 0});                   // 40..51: sparse value
+    b.floats({ 0, 0, 0, 1, 0, 0, 5, 0, 0 }); // 0..35
+    b.put<std::uint16_t>({ 2 }).pad4(); // 36..39: sparse index
+    b.floats({ 0, 1, 0 }); // 40..51: sparse value
     const cglib::SceneFile scene = load_json(with_buffer(b, R"({
       "asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 2},
@@ -472,15 +478,15 @@ TEST(SceneLoader, SparseAccessorReplacesValues)
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
       "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]
     })"));
-    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3> { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }));
 }
 
 TEST(SceneLoader, SparseAccessorWithoutBufferViewStartsFromZeros)
 {
     // All positions are zero except vertices 1 and 2, given sparsely.
     Bytes b;
-    b.put<std::uint8_t>({1, 2}).pad4();
-    b.floats({1, 0, 0, 0, 1, 0});
+    b.put<std::uint8_t>({ 1, 2 }).pad4();
+    b.floats({ 1, 0, 0, 0, 1, 0 });
     const cglib::SceneFile scene = load_json(with_buffer(b, R"({
       "asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 2}, {"buffer": 0, "byteOffset": 4, "byteLength": 24}],
@@ -490,7 +496,7 @@ TEST(SceneLoader, SparseAccessorWithoutBufferViewStartsFromZeros)
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
       "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]
     })"));
-    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3> { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }));
 }
 
 TEST(SceneLoader, MeshUsedByTwoNodesIsInstancedOncePerNode)
@@ -499,7 +505,7 @@ TEST(SceneLoader, MeshUsedByTwoNodesIsInstancedOncePerNode)
       "nodes": [{"mesh": 0}, {"mesh": 0, "translation": [0, 0, 7]}], "scenes": [{"nodes": [0, 1]}])"));
     ASSERT_EQ(scene.soup.num_triangles(), 2u);
     EXPECT_EQ(scene.soup.vertices,
-              (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 7}, {1, 0, 7}, {0, 1, 7}}));
+        (std::vector<glm::vec3> { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 7 }, { 1, 0, 7 }, { 0, 1, 7 } }));
 }
 
 TEST(SceneLoader, NegativeDeterminantFlipsWindingAndNormals)
@@ -509,10 +515,10 @@ TEST(SceneLoader, NegativeDeterminantFlipsWindingAndNormals)
     const cglib::SceneFile scene = load_json(triangle_file(R"(
       "nodes": [{"mesh": 0, "scale": [-1, 1, 1]}], "scenes": [{"nodes": [0]}])"));
     ASSERT_EQ(scene.soup.num_triangles(), 1u);
-    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{0, 0, 0}, {0, 1, 0}, {-1, 0, 0}}));
-    expect_near(glm::vec3(face_normal(scene.soup, 0)), {0, 0, 1}, 1e-12, "face normal");
+    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3> { { 0, 0, 0 }, { 0, 1, 0 }, { -1, 0, 0 } }));
+    expect_near(glm::vec3(face_normal(scene.soup, 0)), { 0, 0, 1 }, 1e-12, "face normal");
     for (int k = 0; k < 3; ++k)
-        expect_near(scene.soup.normals[k], {0, 0, 1}, 1e-7, "normal " + std::to_string(k));
+        expect_near(scene.soup.normals[k], { 0, 0, 1 }, 1e-7, "normal " + std::to_string(k));
 }
 
 TEST(SceneLoader, MirrorAcrossTheSurfaceFlipsTheNormal)
@@ -521,9 +527,9 @@ TEST(SceneLoader, MirrorAcrossTheSurfaceFlipsTheNormal)
     const cglib::SceneFile scene = load_json(triangle_file(R"(
       "nodes": [{"mesh": 0, "matrix": [1,0,0,0, 0,1,0,0, 0,0,-1,0, 0,0,0,1]}], "scenes": [{"nodes": [0]}])"));
     ASSERT_EQ(scene.soup.num_triangles(), 1u);
-    expect_near(glm::vec3(face_normal(scene.soup, 0)), {0, 0, -1}, 1e-12, "face normal");
+    expect_near(glm::vec3(face_normal(scene.soup, 0)), { 0, 0, -1 }, 1e-12, "face normal");
     for (int k = 0; k < 3; ++k)
-        expect_near(scene.soup.normals[k], {0, 0, -1}, 1e-7, "normal " + std::to_string(k));
+        expect_near(scene.soup.normals[k], { 0, 0, -1 }, 1e-7, "normal " + std::to_string(k));
 }
 
 TEST(SceneLoader, FileWithoutDefaultSceneShowsSceneZero)
@@ -559,7 +565,8 @@ TEST(SceneLoader, LongNodeChainIsTraversedWithoutRecursion)
     constexpr int depth = 100000;
     std::string nodes = R"("nodes": [)";
     for (int i = 0; i < depth; ++i)
-        nodes += std::string(i ? "," : "") + R"({"translation": [0, 0, 1], "children": [)" + std::to_string(i + 1) + "]}";
+        nodes
+            += std::string(i ? "," : "") + R"({"translation": [0, 0, 1], "children": [)" + std::to_string(i + 1) + "]}";
     nodes += R"(, {"mesh": 0}], "scenes": [{"nodes": [0]}])";
     const cglib::SceneFile scene = load_json(triangle_file(nodes));
     ASSERT_EQ(scene.soup.num_triangles(), 1u);
@@ -575,9 +582,9 @@ TEST(SceneLoader, ReadsThePerspectiveCameraOfANode)
                               "rotation": [0, 0.7071067811865476, 0, 0.7071067811865476]}],
       "scenes": [{"nodes": [0, 1]}])"));
     ASSERT_TRUE(scene.camera);
-    expect_near(scene.camera->eye, {1, 2, 3}, 1e-6, "eye");
-    expect_near(glm::normalize(scene.camera->target - scene.camera->eye), {-1, 0, 0}, 1e-6, "view direction");
-    expect_near(scene.camera->up, {0, 1, 0}, 1e-6, "up");
+    expect_near(scene.camera->eye, { 1, 2, 3 }, 1e-6, "eye");
+    expect_near(glm::normalize(scene.camera->target - scene.camera->eye), { -1, 0, 0 }, 1e-6, "view direction");
+    expect_near(scene.camera->up, { 0, 1, 0 }, 1e-6, "up");
     EXPECT_NEAR(scene.camera->vertical_fov_degrees, 45.0f, 1e-4f);
 }
 
@@ -588,8 +595,8 @@ TEST(SceneLoader, CameraOfAChildNodeFollowsItsParents)
       "nodes": [{"mesh": 0}, {"translation": [0, 0, 10], "children": [2]}, {"camera": 0, "translation": [0, 1, 0]}],
       "scenes": [{"nodes": [0, 1]}])"));
     ASSERT_TRUE(scene.camera);
-    expect_near(scene.camera->eye, {0, 1, 10}, 1e-6, "eye");
-    expect_near(scene.camera->target, {0, 1, 9}, 1e-6, "target");
+    expect_near(scene.camera->eye, { 0, 1, 10 }, 1e-6, "eye");
+    expect_near(scene.camera->target, { 0, 1, 9 }, 1e-6, "target");
 }
 
 TEST(SceneLoader, OrthographicCameraIsIgnoredWithAWarning)
@@ -610,9 +617,9 @@ TEST(SceneLoader, LoadsBinaryGlb)
                     {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}}]}],
       "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})";
-    const cglib::SceneFile scene =
-        cglib::load_scene(write_file(cglib_test::scratch_dir() / "scene.glb", glb(json, one_triangle())));
-    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+    const cglib::SceneFile scene
+        = cglib::load_scene(write_file(cglib_test::scratch_dir() / "scene.glb", glb(json, one_triangle())));
+    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3> { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }));
     EXPECT_TRUE(scene.warnings.empty());
 }
 
@@ -628,7 +635,7 @@ TEST(SceneLoader, LoadsExternalBuffersInsideTheFilesFolder)
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
       "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})");
     const cglib::SceneFile scene = cglib::load_scene(path);
-    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3> { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }));
 }
 
 TEST(SceneLoader, TexturesAreNeverRequired)
@@ -639,7 +646,7 @@ TEST(SceneLoader, TexturesAreNeverRequired)
       "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.6, 0.7, 1],
                                                "baseColorTexture": {"index": 0}}}],
       "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}])",
-                                                R"(, "material": 0)"));
+        R"(, "material": 0)"));
     ASSERT_EQ(scene.soup.num_triangles(), 1u);
     EXPECT_EQ(scene.soup.materials[0].base_color, glm::vec3(0.5f, 0.6f, 0.7f));
 }
@@ -666,7 +673,8 @@ TEST(SceneLoaderBadFile, EmptyFile)
 TEST(SceneLoaderBadFile, MalformedJsonPassesOnTinygltfsMessage)
 {
     // tinygltf reports JSON syntax errors with "JSON"/"parse" in its text.
-    const std::string path = write_file(cglib_test::scratch_dir() / "scene.gltf", R"({"asset": {"version": "2.0"}, "nodes": [)");
+    const std::string path
+        = write_file(cglib_test::scratch_dir() / "scene.gltf", R"({"asset": {"version": "2.0"}, "nodes": [)");
     try {
         cglib::load_scene(path);
         ADD_FAILURE() << "malformed JSON loaded";
@@ -686,7 +694,7 @@ TEST(SceneLoaderBadFile, TruncatedGlb)
 {
     const std::string json = R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 72}]})";
     const std::string whole = glb(json, one_triangle());
-    for (std::size_t keep : {std::size_t(3), std::size_t(12), std::size_t(20), whole.size() / 2, whole.size() - 4}) {
+    for (std::size_t keep : { std::size_t(3), std::size_t(12), std::size_t(20), whole.size() / 2, whole.size() - 4 }) {
         SCOPED_TRACE("first " + std::to_string(keep) + " bytes");
         expect_load_error(write_file(cglib_test::scratch_dir() / "scene.glb", whole.substr(0, keep)), ": ");
     }
@@ -703,8 +711,8 @@ TEST(SceneLoaderBadFile, GlbWhoseBinChunkIsShorterThanItsBuffer)
 
 TEST(SceneLoaderBadFile, MissingExternalBuffer)
 {
-    expect_json_error(R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 72, "uri": "gone.bin"}]})",
-                      "gone.bin");
+    expect_json_error(
+        R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 72, "uri": "gone.bin"}]})", "gone.bin");
 }
 
 TEST(SceneLoaderBadFile, ShortExternalBuffer)
@@ -713,7 +721,7 @@ TEST(SceneLoaderBadFile, ShortExternalBuffer)
     write_file(dir / "short.bin", std::string(50, 'x'));
     expect_load_error(write_file(dir / "scene.gltf", R"({"asset": {"version": "2.0"},
       "buffers": [{"byteLength": 72, "uri": "short.bin"}]})"),
-                      "size mismatch");
+        "size mismatch");
 }
 
 TEST(SceneLoaderBadFile, EmbeddedBufferShorterThanItsByteLength)
@@ -731,32 +739,36 @@ TEST(SceneLoaderBadFile, BufferViewBeyondItsBuffer)
       "bufferViews": [{"buffer": 0, "byteOffset": 40, "byteLength": 36}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"),
-                      "does not fit in buffer 0");
+        "does not fit in buffer 0");
 }
 
 TEST(SceneLoaderBadFile, AccessorBeyondItsBufferView)
 {
-    for (const char* accessor : {R"("count": 4)", R"("count": 3, "byteOffset": 4)"}) {
+    for (const char* accessor : { R"("count": 4)", R"("count": 3, "byteOffset": 4)" }) {
         SCOPED_TRACE(accessor);
-        expect_json_error(with_buffer(one_triangle(), R"({"asset": {"version": "2.0"}, BUFFERS,
+        expect_json_error(with_buffer(one_triangle(),
+                              R"({"asset": {"version": "2.0"}, BUFFERS,
           "bufferViews": [{"buffer": 0, "byteLength": 36}],
-          "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", )" + std::string(accessor) + R"(}],
+          "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", )"
+                                  + std::string(accessor) + R"(}],
           "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"),
-                          "do not fit in buffer view 0");
+            "do not fit in buffer view 0");
     }
 }
 
 TEST(SceneLoaderBadFile, HugeCountsAndOffsetsDoNotOverflow)
 {
     // Counts and offsets near 2^64 would wrap around in unchecked arithmetic.
-    for (const char* accessor : {R"("count": 6148914691236517206)", R"("count": 3, "byteOffset": 18446744073709551600)",
-                                 R"("count": 1537228672809129302)"}) {
+    for (const char* accessor : { R"("count": 6148914691236517206)",
+             R"("count": 3, "byteOffset": 18446744073709551600)", R"("count": 1537228672809129302)" }) {
         SCOPED_TRACE(accessor);
-        expect_json_error(with_buffer(one_triangle(), R"({"asset": {"version": "2.0"}, BUFFERS,
+        expect_json_error(with_buffer(one_triangle(),
+                              R"({"asset": {"version": "2.0"}, BUFFERS,
           "bufferViews": [{"buffer": 0, "byteLength": 72, "byteStride": 12}],
-          "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", )" + std::string(accessor) + R"(}],
+          "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", )"
+                                  + std::string(accessor) + R"(}],
           "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"),
-                          ": ");
+            ": ");
     }
 }
 
@@ -766,7 +778,7 @@ TEST(SceneLoaderBadFile, ByteStrideSmallerThanAnElement)
       "bufferViews": [{"buffer": 0, "byteLength": 72, "byteStride": 4}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"),
-                      ": ");
+        ": ");
 }
 
 TEST(SceneLoaderBadFile, BufferViewOfAMissingBuffer)
@@ -775,7 +787,7 @@ TEST(SceneLoaderBadFile, BufferViewOfAMissingBuffer)
       "bufferViews": [{"buffer": 3, "byteLength": 36}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"),
-                      "buffer 3 does not exist");
+        "buffer 3 does not exist");
 }
 
 TEST(SceneLoaderBadFile, AccessorOfAMissingBufferView)
@@ -784,14 +796,14 @@ TEST(SceneLoaderBadFile, AccessorOfAMissingBufferView)
       "bufferViews": [{"buffer": 0, "byteLength": 36}],
       "accessors": [{"bufferView": 5, "componentType": 5126, "count": 3, "type": "VEC3"}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"),
-                      "buffer view 5 does not exist");
+        "buffer view 5 does not exist");
 }
 
 TEST(SceneLoaderBadFile, PositionAccessorOutOfRange)
 {
     expect_json_error(with_buffer(one_triangle(), R"({"asset": {"version": "2.0"}, BUFFERS,
       "meshes": [{"primitives": [{"attributes": {"POSITION": 9}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"),
-                      "accessor 9 does not exist");
+        "accessor 9 does not exist");
 }
 
 TEST(SceneLoaderBadFile, IndexAccessorOutOfRange)
@@ -801,17 +813,19 @@ TEST(SceneLoaderBadFile, IndexAccessorOutOfRange)
 
 TEST(SceneLoaderBadFile, IndicesOfASignedOrFloatType)
 {
-    for (int component_type : {5120, 5122, 5126}) {
+    for (int component_type : { 5120, 5122, 5126 }) {
         SCOPED_TRACE(component_type);
         Bytes b = one_triangle();
-        b.put<std::uint32_t>({0, 1, 2});
-        expect_json_error(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
+        b.put<std::uint32_t>({ 0, 1, 2 });
+        expect_json_error(with_buffer(b,
+                              R"({"asset": {"version": "2.0"}, BUFFERS,
           "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 72, "byteLength": 12}],
           "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
-                        {"bufferView": 1, "componentType": )" + std::to_string(component_type) + R"(, "count": 3, "type": "SCALAR"}],
+                        {"bufferView": 1, "componentType": )"
+                                  + std::to_string(component_type) + R"(, "count": 3, "type": "SCALAR"}],
           "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
           "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"),
-                          "must be unsigned");
+            "must be unsigned");
     }
 }
 
@@ -821,15 +835,15 @@ TEST(SceneLoaderBadFile, PositionsThatAreNotVec3)
       "bufferViews": [{"buffer": 0, "byteLength": 36}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC2"}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"),
-                      "not of type VEC3");
+        "not of type VEC3");
 }
 
 TEST(SceneLoaderBadFile, SparseIndexBeyondTheAccessor)
 {
     Bytes b;
-    b.floats({0, 0, 0, 1, 0, 0, 5, 0, 0});
-    b.put<std::uint16_t>({3}).pad4();
-    b.floats({0, 1, 0});
+    b.floats({ 0, 0, 0, 1, 0, 0, 5, 0, 0 });
+    b.put<std::uint16_t>({ 3 }).pad4();
+    b.floats({ 0, 1, 0 });
     expect_json_error(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 2},
                       {"buffer": 0, "byteOffset": 40, "byteLength": 12}],
@@ -837,20 +851,20 @@ TEST(SceneLoaderBadFile, SparseIndexBeyondTheAccessor)
                      "sparse": {"count": 1, "indices": {"bufferView": 1, "componentType": 5123},
                                 "values": {"bufferView": 2}}}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"),
-                      "sparse index 3");
+        "sparse index 3");
 }
 
 TEST(SceneLoaderBadFile, SparseValuesBeyondTheirBufferView)
 {
     Bytes b;
-    b.put<std::uint16_t>({0, 1}).floats({0, 1, 0});
+    b.put<std::uint16_t>({ 0, 1 }).floats({ 0, 1, 0 });
     expect_json_error(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 4}, {"buffer": 0, "byteOffset": 4, "byteLength": 12}],
       "accessors": [{"componentType": 5126, "count": 3, "type": "VEC3",
                      "sparse": {"count": 2, "indices": {"bufferView": 0, "componentType": 5123},
                                 "values": {"bufferView": 1}}}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"),
-                      "sparse values");
+        "sparse values");
 }
 
 TEST(SceneLoaderBadFile, UnknownPrimitiveMode)
@@ -862,7 +876,7 @@ TEST(SceneLoaderBadFile, CyclicNodeGraph)
 {
     expect_json_error(triangle_file(R"("nodes": [{"mesh": 0, "children": [1]}, {"children": [2]}, {"children": [0]}],
                                        "scenes": [{"nodes": [0]}])"),
-                      "cycle");
+        "cycle");
 }
 
 TEST(SceneLoaderBadFile, NodeThatIsItsOwnChild)
@@ -873,7 +887,8 @@ TEST(SceneLoaderBadFile, NodeThatIsItsOwnChild)
 TEST(SceneLoaderBadFile, CycleWithoutRootsInAFileWithoutScenes)
 {
     // Every node is some node's child, so there is no root: nothing to show, no hang.
-    const cglib::SceneFile scene = load_json(triangle_file(R"("nodes": [{"mesh": 0, "children": [1]}, {"children": [0]}])"));
+    const cglib::SceneFile scene
+        = load_json(triangle_file(R"("nodes": [{"mesh": 0, "children": [1]}, {"children": [0]}])"));
     EXPECT_EQ(scene.soup.num_triangles(), 0u);
 }
 
@@ -881,13 +896,13 @@ TEST(SceneLoaderBadFile, NodeWithTwoParents)
 {
     expect_json_error(triangle_file(R"("nodes": [{"children": [2]}, {"children": [2]}, {"mesh": 0}],
                                        "scenes": [{"nodes": [0, 1]}])"),
-                      "reached twice");
+        "reached twice");
 }
 
 TEST(SceneLoaderBadFile, ChildOutOfRange)
 {
-    expect_json_error(triangle_file(R"("nodes": [{"mesh": 0, "children": [4]}], "scenes": [{"nodes": [0]}])"),
-                      "child 4");
+    expect_json_error(
+        triangle_file(R"("nodes": [{"mesh": 0, "children": [4]}], "scenes": [{"nodes": [0]}])"), "child 4");
 }
 
 TEST(SceneLoaderBadFile, SceneNodeOutOfRange)
@@ -907,8 +922,8 @@ TEST(SceneLoaderBadFile, DefaultSceneOutOfRange)
 
 TEST(SceneLoaderBadFile, MatrixOfTheWrongSize)
 {
-    expect_json_error(triangle_file(R"("nodes": [{"mesh": 0, "matrix": [1, 0, 0]}], "scenes": [{"nodes": [0]}])"),
-                      "matrix");
+    expect_json_error(
+        triangle_file(R"("nodes": [{"mesh": 0, "matrix": [1, 0, 0]}], "scenes": [{"nodes": [0]}])"), "matrix");
 }
 
 namespace {
@@ -919,8 +934,10 @@ std::string file_with_buffer_uri(const std::filesystem::path& dir, const std::st
 {
     const Bytes b = one_triangle();
     write_file(dir / "outside.bin", std::string(b.data().begin(), b.data().end()));
-    return write_file(dir / "inner" / "scene.gltf", R"({"asset": {"version": "2.0"},
-      "buffers": [{"byteLength": 72, "uri": ")" + uri + R"("}],
+    return write_file(dir / "inner" / "scene.gltf",
+        R"({"asset": {"version": "2.0"},
+      "buffers": [{"byteLength": 72, "uri": ")"
+            + uri + R"("}],
       "bufferViews": [{"buffer": 0, "byteLength": 36}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})");
@@ -932,7 +949,8 @@ TEST(SceneLoaderBadFile, AbsoluteUriIsRefused)
 {
     const auto dir = cglib_test::scratch_dir();
     const std::string absolute = std::filesystem::absolute(dir / "outside.bin").string();
-    expect_load_error(file_with_buffer_uri(dir, absolute), "refused the external URI '" + absolute + "': it is an absolute path");
+    expect_load_error(
+        file_with_buffer_uri(dir, absolute), "refused the external URI '" + absolute + "': it is an absolute path");
 }
 
 TEST(SceneLoaderBadFile, FileSchemeUriIsRefused)
@@ -944,13 +962,13 @@ TEST(SceneLoaderBadFile, FileSchemeUriIsRefused)
 
 TEST(SceneLoaderBadFile, OtherSchemesAreRefused)
 {
-    expect_load_error(file_with_buffer_uri(cglib_test::scratch_dir(), "http://example.com/outside.bin"),
-                      "scheme 'http:'");
+    expect_load_error(
+        file_with_buffer_uri(cglib_test::scratch_dir(), "http://example.com/outside.bin"), "scheme 'http:'");
 }
 
 TEST(SceneLoaderBadFile, UriLeavingTheFilesFolderIsRefused)
 {
-    for (const char* uri : {"../outside.bin", "sub/../../outside.bin", "%2e%2e/outside.bin", "./../outside.bin"}) {
+    for (const char* uri : { "../outside.bin", "sub/../../outside.bin", "%2e%2e/outside.bin", "./../outside.bin" }) {
         SCOPED_TRACE(uri);
         expect_load_error(file_with_buffer_uri(cglib_test::scratch_dir(), uri), "it leaves the file's folder");
     }
@@ -966,11 +984,12 @@ TEST(SceneLoaderBadFile, SymbolicLinkOutOfTheFolderIsRefused)
 
 TEST(SceneLoaderBadFile, RequiredExtensionThatChangesGeometry)
 {
-    for (const char* extension : {"KHR_draco_mesh_compression", "EXT_meshopt_compression", "EXT_mesh_gpu_instancing"}) {
+    for (const char* extension :
+        { "KHR_draco_mesh_compression", "EXT_meshopt_compression", "EXT_mesh_gpu_instancing" }) {
         SCOPED_TRACE(extension);
-        expect_json_error(triangle_file(one_node + R"(, "extensionsUsed": [")" + extension +
-                                        R"("], "extensionsRequired": [")" + extension + R"("])"),
-                          std::string("requires the extension ") + extension);
+        expect_json_error(triangle_file(one_node + R"(, "extensionsUsed": [")" + extension
+                              + R"("], "extensionsRequired": [")" + extension + R"("])"),
+            std::string("requires the extension ") + extension);
     }
 }
 
@@ -991,6 +1010,83 @@ TEST(SceneLoaderBadFile, UriIsNotSearchedInTheWorkingFolder)
     std::filesystem::current_path(previous);
 }
 
+namespace {
+
+/// The message of the error loading `path` throws, or "" if it loads.
+std::string load_error(const std::string& path)
+{
+    try {
+        cglib::load_scene(path);
+    } catch (const std::runtime_error& e) {
+        return e.what();
+    }
+    return "";
+}
+
+/// Writes `json` as scene.gltf into the test's scratch folder; the message of loading it.
+std::string load_json_error(const std::string& json)
+{
+    return load_error(write_file(cglib_test::scratch_dir() / "scene.gltf", json));
+}
+
+/// True if `text` holds a byte a terminal would obey instead of showing.
+bool has_control_bytes(const std::string& text)
+{
+    return std::any_of(text.begin(), text.end(),
+        [](char c) { return static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) == 0x7f; });
+}
+
+} // namespace
+
+TEST(SceneLoaderBadFile, ControlCharactersOfAUriAreEscapedInTheMessage)
+{
+    // Percent-encoded and JSON-escaped: the loader sees the decoded bytes either way.
+    const std::tuple<const char*, const char*, const char*> cases[] = {
+        { "part%0Aline.bin", R"('part\nline.bin': )", "no such file" },
+        { R"(part\nline.bin)", R"('part\nline.bin': )", "no such file" },
+        { "red%1B[31mtext.bin", R"('red\x1b[31mtext.bin': )", "no such file" },
+        { "cut%00here.bin", R"('cut\0here.bin': )", "it contains a NUL byte" },
+        { "back%5Cslash.bin", R"('back\\slash.bin': )", "it contains a backslash" },
+        { "bad%FFbyte.bin", R"('bad\xffbyte.bin': )", "no such file" },
+    };
+    for (const auto& [uri, shown, reason] : cases) {
+        SCOPED_TRACE(uri);
+        const std::string message = load_error(file_with_buffer_uri(cglib_test::scratch_dir(), uri));
+        EXPECT_FALSE(has_control_bytes(message)) << message;
+        EXPECT_NE(message.find(std::string(shown) + reason), std::string::npos) << message;
+    }
+}
+
+TEST(SceneLoaderBadFile, TinygltfsMessageQuotingTheFileIsEscaped)
+{
+    const std::string message = load_json_error(triangle_file(R"(
+      "cameras": [{"type": "\u001b[31mred", "perspective": {"yfov": 1.0, "znear": 0.1}}],
+      "nodes": [{"mesh": 0}, {"camera": 0}], "scenes": [{"nodes": [0, 1]}])"));
+    EXPECT_FALSE(has_control_bytes(message)) << message;
+    EXPECT_NE(message.find(R"(\x1b[31mred)"), std::string::npos) << message;
+}
+
+TEST(SceneLoaderBadFile, JsonParsersMessageQuotingBadBytesIsEscaped)
+{
+    // Raw bytes in a JSON string: the parser stops at the byte that is not UTF-8 and quotes it.
+    const std::string message
+        = load_json_error("{\"asset\": {\"version\": \"2.0\"}, \"nodes\": [{\"name\": \"a\xff\x1b[31m\"}]}");
+    EXPECT_FALSE(has_control_bytes(message)) << message;
+    EXPECT_EQ(message.find('\xff'), std::string::npos) << message;
+    EXPECT_NE(message.find(R"(\xff)"), std::string::npos) << message;
+}
+
+TEST(SceneLoaderBadFile, OverlongTextFromTheFileIsCut)
+{
+    const std::string name = "EXT_" + std::string(5000, 'x');
+    const std::string message = load_json_error(triangle_file(
+        one_node + R"(, "extensionsUsed": [")" + name + R"("], "extensionsRequired": [")" + name + R"("])"));
+    EXPECT_NE(message.find("requires the extension EXT_" + std::string(196, 'x') + "... (cut, 5004 bytes in all), "),
+        std::string::npos)
+        << message;
+    EXPECT_LT(message.size(), 1000u) << message;
+}
+
 TEST(SceneLoaderBadFile, DeeplyNestedJsonIsRefusedInsteadOfOverflowingTheStack)
 {
     const std::string deep = std::string(1000000, '[') + std::string(1000000, ']');
@@ -1001,8 +1097,8 @@ TEST(SceneLoaderBadFile, DeeplyNestedJsonIsRefusedInsteadOfOverflowingTheStack)
 
 TEST(SceneLoaderBadFile, BracketsInsideStringsDoNotCountAsNesting)
 {
-    const cglib::SceneFile scene = load_json(triangle_file(one_node + R"(, "extras": {"text": ")" + std::string(1000, '[') +
-                                                R"(\"{"})"));
+    const cglib::SceneFile scene
+        = load_json(triangle_file(one_node + R"(, "extras": {"text": ")" + std::string(1000, '[') + R"(\"{"})"));
     EXPECT_EQ(scene.soup.num_triangles(), 1u);
 }
 
@@ -1018,8 +1114,8 @@ TEST(SceneLoaderBadFile, TooManyTrianglesIsAnError)
     }
     const std::string json = R"({"asset": {"version": "2.0"},
       "accessors": [{"componentType": 5126, "count": 4194303, "type": "VEC3"}],
-      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], )" +
-                             nodes + R"(], "scenes": [{"nodes": [)" + roots + "]}]}";
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], )"
+        + nodes + R"(], "scenes": [{"nodes": [)" + roots + "]}]}";
     expect_json_error(json, "more than " + std::to_string(cglib::max_scene_triangles) + " triangles");
 }
 
@@ -1028,7 +1124,7 @@ TEST(SceneLoaderBadFile, AccessorWithoutDataBeyondItsLimit)
     expect_json_error(R"({"asset": {"version": "2.0"},
       "accessors": [{"componentType": 5126, "count": 100000000000, "type": "VEC3"}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})",
-                      "without a buffer view");
+        "without a buffer view");
 }
 
 // =========================================================================================
@@ -1039,15 +1135,15 @@ TEST(SceneLoaderSkips, TrianglesWithNanOrInfinitePositions)
 {
     const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
     Bytes b;
-    b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0});   // good
-    b.floats({nan, 0, 0, 1, 0, 0, 0, 1, 0}); // NaN
-    b.floats({0, 0, 0, inf, 0, 0, 0, 1, 0}); // +inf
-    b.floats({0, 0, 0, 1, 0, 0, 0, -inf, 0}); // -inf
+    b.floats({ 0, 0, 0, 1, 0, 0, 0, 1, 0 }); // good
+    b.floats({ nan, 0, 0, 1, 0, 0, 0, 1, 0 }); // NaN
+    b.floats({ 0, 0, 0, inf, 0, 0, 0, 1, 0 }); // +inf
+    b.floats({ 0, 0, 0, 1, 0, 0, 0, -inf, 0 }); // -inf
     const cglib::SceneFile scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 144}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 12, "type": "VEC3"}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"));
-    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+    EXPECT_EQ(scene.soup.vertices, (std::vector<glm::vec3> { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }));
     EXPECT_TRUE(has_warning(scene, "3 triangles with NaN or infinite vertex positions skipped"));
 }
 
@@ -1055,7 +1151,7 @@ TEST(SceneLoaderSkips, TrianglesThatATransformMakesInfinite)
 {
     // Finite in the file, beyond float range after the node's scale.
     Bytes b;
-    b.floats({0, 0, 0, 1e30f, 0, 0, 0, 1, 0});
+    b.floats({ 0, 0, 0, 1e30f, 0, 0, 0, 1, 0 });
     const cglib::SceneFile scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
@@ -1068,7 +1164,7 @@ TEST(SceneLoaderSkips, TrianglesThatATransformMakesInfinite)
 TEST(SceneLoaderSkips, TrianglesWithVertexIndicesBeyondThePositions)
 {
     Bytes b = one_triangle();
-    b.put<std::uint16_t>({0, 1, 2, 0, 1, 3, 65535, 1, 2});
+    b.put<std::uint16_t>({ 0, 1, 2, 0, 1, 3, 65535, 1, 2 });
     const cglib::SceneFile scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 72, "byteLength": 18}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
@@ -1082,7 +1178,7 @@ TEST(SceneLoaderSkips, TrianglesWithVertexIndicesBeyondThePositions)
 TEST(SceneLoaderSkips, ZeroAreaTriangles)
 {
     Bytes b = one_triangle();
-    b.put<std::uint8_t>({0, 1, 2, 0, 0, 1, 2, 2, 2}).pad4();
+    b.put<std::uint8_t>({ 0, 1, 2, 0, 0, 1, 2, 2, 2 }).pad4();
     Bytes collinear;
     const cglib::SceneFile scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 72, "byteLength": 9}],
@@ -1097,7 +1193,7 @@ TEST(SceneLoaderSkips, ZeroAreaTriangles)
 TEST(SceneLoaderSkips, CollinearTriangles)
 {
     Bytes b;
-    b.floats({0, 0, 0, 1, 1, 1, 2, 2, 2});
+    b.floats({ 0, 0, 0, 1, 1, 1, 2, 2, 2 });
     const cglib::SceneFile scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
@@ -1109,7 +1205,7 @@ TEST(SceneLoaderSkips, CollinearTriangles)
 TEST(SceneLoaderSkips, IndicesAfterTheLastWholeTriangle)
 {
     Bytes b = one_triangle();
-    b.put<std::uint8_t>({0, 1, 2, 0, 1}).pad4();
+    b.put<std::uint8_t>({ 0, 1, 2, 0, 1 }).pad4();
     const cglib::SceneFile scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 72, "byteLength": 5}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
@@ -1139,15 +1235,15 @@ TEST(SceneLoaderSkips, NormalsThatDoNotMatchThePositionsGiveFlatNormals)
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}}]}],
       "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"));
     ASSERT_EQ(scene.soup.num_triangles(), 1u);
-    expect_near(scene.soup.normals[0], {0, 0, 1}, 1e-7, "flat normal");
+    expect_near(scene.soup.normals[0], { 0, 0, 1 }, 1e-7, "flat normal");
     EXPECT_TRUE(has_warning(scene, "flat normals used"));
 }
 
 TEST(SceneLoaderSkips, ZeroNormalsAreReplacedByFlatNormals)
 {
     Bytes b;
-    b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0});
-    b.floats({0, 0, 0, 0, 0, 0, 0, 0, 0});
+    b.floats({ 0, 0, 0, 1, 0, 0, 0, 1, 0 });
+    b.floats({ 0, 0, 0, 0, 0, 0, 0, 0, 0 });
     const cglib::SceneFile scene = load_json(with_buffer(b, R"({"asset": {"version": "2.0"}, BUFFERS,
       "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
@@ -1156,7 +1252,7 @@ TEST(SceneLoaderSkips, ZeroNormalsAreReplacedByFlatNormals)
       "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})"));
     ASSERT_EQ(scene.soup.num_triangles(), 1u);
     for (int k = 0; k < 3; ++k)
-        expect_near(scene.soup.normals[k], {0, 0, 1}, 1e-7, "normal " + std::to_string(k));
+        expect_near(scene.soup.normals[k], { 0, 0, 1 }, 1e-7, "normal " + std::to_string(k));
 }
 
 TEST(SceneLoaderSkips, MaterialThatDoesNotExistGivesTheDefault)
@@ -1174,11 +1270,14 @@ TEST(SceneLoaderSkips, MaterialThatDoesNotExistGivesTheDefault)
 
 namespace {
 
-std::string shipped(const std::string& name) { return std::string(CGLIB_ASSETS_DIR) + "/scenes/" + name; }
+std::string shipped(const std::string& name)
+{
+    return std::string(CGLIB_ASSETS_DIR) + "/scenes/" + name;
+}
 
 struct Bounds {
-    glm::dvec3 lo{std::numeric_limits<double>::infinity()};
-    glm::dvec3 hi{-std::numeric_limits<double>::infinity()};
+    glm::dvec3 lo { std::numeric_limits<double>::infinity() };
+    glm::dvec3 hi { -std::numeric_limits<double>::infinity() };
     bool contains_strictly(const glm::dvec3& p) const
     {
         return p.x > lo.x && p.y > lo.y && p.z > lo.z && p.x < hi.x && p.y < hi.y && p.z < hi.z;
@@ -1285,7 +1384,7 @@ TEST(SceneFiles, HallMaterialsAreAllUsedAndDistinct)
 
 TEST(SceneFiles, ShadingNormalsAgreeWithTheWinding)
 {
-    for (const char* name : {"hall.glb", "small_room.glb"}) {
+    for (const char* name : { "hall.glb", "small_room.glb" }) {
         const TriangleSoup soup = cglib::load_scene(shipped(name)).soup;
         std::size_t disagreeing = 0, first = 0;
         for (std::size_t t = 0; t < soup.num_triangles(); ++t) {
@@ -1321,16 +1420,15 @@ TEST(SceneFiles, SmallRoomIsClosed)
     for (std::size_t t : box)
         for (int k = 0; k < 3; ++k) {
             const glm::vec3 a = soup.vertices[3 * t + k], b = soup.vertices[3 * t + (k + 1) % 3];
-            ++directed[{{a.x, a.y, a.z}, {b.x, b.y, b.z}}];
+            ++directed[{ { a.x, a.y, a.z }, { b.x, b.y, b.z } }];
         }
     for (const auto& [edge, count] : directed) {
-        const auto reverse = directed.find({edge.second, edge.first});
+        const auto reverse = directed.find({ edge.second, edge.first });
         const auto [ax, ay, az] = edge.first;
         const auto [bx, by, bz] = edge.second;
         EXPECT_EQ(count, 1) << "edge (" << ax << "," << ay << "," << az << ")-(" << bx << "," << by << "," << bz << ")";
         EXPECT_TRUE(reverse != directed.end() && reverse->second == 1)
-            << "edge (" << ax << "," << ay << "," << az << ")-(" << bx << "," << by << "," << bz
-            << ") has no opposite";
+            << "edge (" << ax << "," << ay << "," << az << ")-(" << bx << "," << by << "," << bz << ") has no opposite";
     }
 }
 
@@ -1364,7 +1462,7 @@ TEST(SceneFiles, EveryRayFromTheSmallRoomsCameraHitsTheRoom)
 
 TEST(SceneFiles, ShippedFilesAreUnderTenMegabytes)
 {
-    for (const char* name : {"hall.glb", "small_room.glb"})
+    for (const char* name : { "hall.glb", "small_room.glb" })
         EXPECT_LT(std::filesystem::file_size(shipped(name)), 10u * 1000u * 1000u) << name;
 }
 
@@ -1377,7 +1475,7 @@ TEST(SceneFiles, RegeneratingGivesTheCommittedBytes)
         std::ifstream in(path, std::ios::binary);
         return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     };
-    for (const char* name : {"hall.glb", "small_room.glb"}) {
+    for (const char* name : { "hall.glb", "small_room.glb" }) {
         const std::string made = bytes((dir / name).string());
         EXPECT_FALSE(made.empty()) << name;
         EXPECT_TRUE(made == bytes(shipped(name)))
@@ -1400,19 +1498,21 @@ std::string corrupted(const std::string& original, std::mt19937& random)
     std::memcpy(&json_length, bytes.data() + 12, 4);
     const std::size_t json_begin = 20, json_end = 20 + json_length;
     if (random() % 2 == 0) {
-        static const char* extremes[] = {"-1", "0", "3", "65535", "65536", "2147483647", "2147483648", "4294967295",
-                                         "4294967296", "18446744073709551615", "1e308", "-1e308", "0.5"};
+        static const char* extremes[] = { "-1", "0", "3", "65535", "65536", "2147483647", "2147483648", "4294967295",
+            "4294967296", "18446744073709551615", "1e308", "-1e308", "0.5" };
         // Find the digits of a random number in the JSON and put an extreme in its place,
         // keeping the JSON's length by padding with spaces where the new number is shorter.
         std::vector<std::pair<std::size_t, std::size_t>> numbers;
         for (std::size_t i = json_begin; i < json_end; ++i)
-            if (std::isdigit(static_cast<unsigned char>(bytes[i])) && !std::isalnum(static_cast<unsigned char>(bytes[i - 1])) &&
-                bytes[i - 1] != '.' && bytes[i - 1] != '-') {
+            if (std::isdigit(static_cast<unsigned char>(bytes[i]))
+                && !std::isalnum(static_cast<unsigned char>(bytes[i - 1])) && bytes[i - 1] != '.'
+                && bytes[i - 1] != '-') {
                 std::size_t j = i;
-                while (j < json_end && (std::isdigit(static_cast<unsigned char>(bytes[j])) || bytes[j] == '.' || bytes[j] == 'e' ||
-                                        bytes[j] == '-' || bytes[j] == '+'))
+                while (j < json_end
+                    && (std::isdigit(static_cast<unsigned char>(bytes[j])) || bytes[j] == '.' || bytes[j] == 'e'
+                        || bytes[j] == '-' || bytes[j] == '+'))
                     ++j;
-                numbers.push_back({i, j});
+                numbers.push_back({ i, j });
             }
         const auto [from, to] = numbers[random() % numbers.size()];
         std::string value = extremes[random() % (sizeof extremes / sizeof *extremes)];

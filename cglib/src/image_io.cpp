@@ -9,6 +9,7 @@
 #include <cglib/core/atomic_file.h>
 #include <cglib/core/input_file.h>
 #include <cglib/core/pfm.h>
+#include <cglib/core/printable.h>
 #include <cglib/core/srgb8.h>
 
 #include "image_io_module.h"
@@ -45,7 +46,8 @@ constexpr long long max_pixels = 1LL << 28;
 std::string lower_extension(const std::string& path)
 {
     std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(
+        ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext;
 }
 
@@ -77,11 +79,11 @@ LoadedModule load_module()
         void* module = cglib::platform::load_library(candidate, &why);
         void* entry = module ? cglib::platform::library_symbol(module, CGLIB_IMAGE_IO_ENTRY) : nullptr;
         if (entry)
-            return {reinterpret_cast<const cglib::image_io_module::Functions* (*)()>(entry)(), {}};
+            return { reinterpret_cast<const cglib::image_io_module::Functions* (*)()>(entry)(), {} };
         if (module || !bare_name) // a file that is there but does not load says why
             problem = module ? candidate + " has no " CGLIB_IMAGE_IO_ENTRY : why;
     }
-    return {nullptr, problem};
+    return { nullptr, problem };
 }
 
 // The module, or an error naming the file `path` and what could not be done with it.
@@ -89,10 +91,12 @@ const cglib::image_io_module::Functions& image_io(const std::string& path, const
 {
     static const LoadedModule module = load_module();
     if (!module.functions)
-        fail(path, action + ": " + (module.problem.empty()
-                                        ? "the module " CGLIB_IMAGE_IO_FILE " (OpenImageIO) is not beside the program, "
-                                          "in " CGLIB_IMAGE_IO_BUILD_PATH " or on the library path"
-                                        : module.problem));
+        fail(path,
+            action + ": "
+                + (module.problem.empty() ? "the module " CGLIB_IMAGE_IO_FILE
+                                            " (OpenImageIO) is not beside the program, "
+                                            "in " CGLIB_IMAGE_IO_BUILD_PATH " or on the library path"
+                                          : module.problem));
     return *module.functions;
 }
 #else
@@ -128,9 +132,8 @@ Format format_of(const std::string& path)
         fail(path, "cannot open the file");
     file.read(reinterpret_cast<char*>(head), sizeof head);
     const auto n = static_cast<std::size_t>(file.gcount());
-    auto starts_with = [&](const char* magic, std::size_t length) {
-        return n >= length && std::memcmp(head, magic, length) == 0;
-    };
+    auto starts_with
+        = [&](const char* magic, std::size_t length) { return n >= length && std::memcmp(head, magic, length) == 0; };
     if (starts_with("\x89PNG\r\n\x1a\n", 8))
         return Format::Png;
     if (starts_with("\xff\xd8\xff", 3))
@@ -139,7 +142,8 @@ Format format_of(const std::string& path)
         return Format::OpenExr;
     if (starts_with("#?RADIANCE", 10) || starts_with("#?RGBE", 6))
         return Format::Hdr;
-    if (n >= 3 && head[0] == 'P' && (head[1] == 'F' || head[1] == 'f') && std::strchr(" \t\n\r\v\f", head[2]) && head[2])
+    if (n >= 3 && head[0] == 'P' && (head[1] == 'F' || head[1] == 'f') && std::strchr(" \t\n\r\v\f", head[2])
+        && head[2])
         return Format::Pfm;
     if (lower_extension(path) == ".tga")
         return Format::Tga;
@@ -149,11 +153,16 @@ Format format_of(const std::string& path)
 const char* oiio_format_name(Format format)
 {
     switch (format) {
-    case Format::Png: return "png";
-    case Format::Jpeg: return "jpeg";
-    case Format::OpenExr: return "openexr";
-    case Format::Hdr: return "hdr";
-    default: return "targa";
+    case Format::Png:
+        return "png";
+    case Format::Jpeg:
+        return "jpeg";
+    case Format::OpenExr:
+        return "openexr";
+    case Format::Hdr:
+        return "hdr";
+    default:
+        return "targa";
     }
 }
 
@@ -190,13 +199,13 @@ std::string png_structure_problem(const std::string& path, std::uint64_t size)
     if (!file)
         return "cannot open the file";
     constexpr std::uint64_t max_chunk_length = 0x7fffffff; // PNG's own limit
-    std::uint64_t offset = 8;                              // after the signature
+    std::uint64_t offset = 8; // after the signature
     for (bool first = true;; first = false) {
         if (offset == size)
             return "truncated PNG: the file ends after " + std::to_string(size) + " bytes without an IEND chunk";
         if (size - offset < 12)
-            return "truncated PNG: the file ends after " + std::to_string(size) + " bytes, inside the chunk header at byte " +
-                   std::to_string(offset);
+            return "truncated PNG: the file ends after " + std::to_string(size)
+                + " bytes, inside the chunk header at byte " + std::to_string(offset);
         unsigned char header[8];
         file.seekg(static_cast<std::streamoff>(offset));
         file.read(reinterpret_cast<char*>(header), 8);
@@ -207,15 +216,15 @@ std::string png_structure_problem(const std::string& path, std::uint64_t size)
         if (type.find('?') != std::string::npos)
             return "malformed PNG: the chunk at byte " + std::to_string(offset) + " has no valid type";
         if (length > max_chunk_length)
-            return "malformed PNG: chunk " + type + " at byte " + std::to_string(offset) + " declares " +
-                   std::to_string(length) + " bytes, more than PNG allows";
+            return "malformed PNG: chunk " + type + " at byte " + std::to_string(offset) + " declares "
+                + std::to_string(length) + " bytes, more than PNG allows";
         if (length > size - offset - 12)
-            return "truncated PNG: chunk " + type + " at byte " + std::to_string(offset) + " needs " +
-                   std::to_string(12 + length) + " bytes, the file ends after " + std::to_string(size);
+            return "truncated PNG: chunk " + type + " at byte " + std::to_string(offset) + " needs "
+                + std::to_string(12 + length) + " bytes, the file ends after " + std::to_string(size);
         if (first) {
             if (type != "IHDR" || length != 13)
-                return "malformed PNG: the first chunk is " + type + " of " + std::to_string(length) +
-                       " bytes, not IHDR of 13";
+                return "malformed PNG: the first chunk is " + type + " of " + std::to_string(length)
+                    + " bytes, not IHDR of 13";
             unsigned char size_bytes[8];
             if (!file.read(reinterpret_cast<char*>(size_bytes), 8))
                 return "read error at byte " + std::to_string(offset + 8);
@@ -240,10 +249,9 @@ std::string size_problem(long long width, long long height, long long channels)
     const std::string size = std::to_string(width) + "x" + std::to_string(height);
     const auto pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
     const std::uint64_t bytes_per_pixel = static_cast<std::uint64_t>(channels) * sizeof(float) + sizeof(glm::vec4);
-    const std::uint64_t bytes =
-        pixels > UINT64_MAX / bytes_per_pixel ? UINT64_MAX : pixels * bytes_per_pixel;
-    if (std::string problem = cglib::image_memory_problem(
-            "this " + size + " image of " + std::to_string(channels) + " channels", bytes);
+    const std::uint64_t bytes = pixels > UINT64_MAX / bytes_per_pixel ? UINT64_MAX : pixels * bytes_per_pixel;
+    if (std::string problem
+        = cglib::image_memory_problem("this " + size + " image of " + std::to_string(channels) + " channels", bytes);
         !problem.empty())
         return problem;
     if (static_cast<long long>(pixels) > max_pixels)
@@ -260,8 +268,9 @@ Image Image::load(const std::string& path)
     if (format == Format::Pfm)
         return cglib::read_pfm(path);
     if (format == Format::Unknown)
-        fail(path, "not an image file cglib reads: its first bytes are those of no PNG, JPEG, OpenEXR, Radiance HDR "
-                   "or PFM file, and its name does not end in .tga");
+        fail(path,
+            "not an image file cglib reads: its first bytes are those of no PNG, JPEG, OpenEXR, Radiance HDR "
+            "or PFM file, and its name does not end in .tga");
     if (format == Format::Png)
         if (const std::string problem = png_structure_problem(path, cglib::regular_file_size(path)); !problem.empty())
             fail(path, problem);
@@ -270,14 +279,17 @@ Image Image::load(const std::string& path)
     cglib::image_io_module::Pixels spec;
     {
         const SilencedStderr silenced;
+        // OpenImageIO's and libpng's messages may quote what the file holds. The whole
+        // message is longer than a quoted name, so it is cut later.
         if (const std::string problem = io.read(path, oiio_format_name(format), &size_problem, spec); !problem.empty())
-            fail(path, problem);
+            fail(path, cglib::printable(problem, 4 * cglib::max_printable_length));
     }
     const std::vector<float>& data = spec.data;
 
     const int channels = spec.channels;
     const bool srgb = spec.integer_format;
-    const int alpha = spec.alpha_channel >= 0 ? spec.alpha_channel : (channels == 2 || channels >= 4 ? channels - 1 : -1);
+    const int alpha
+        = spec.alpha_channel >= 0 ? spec.alpha_channel : (channels == 2 || channels >= 4 ? channels - 1 : -1);
     Image image(spec.width, spec.height);
     for (size_t i = 0; i < image.m_pixels.size(); ++i) {
         const float* p = data.data() + i * channels;
@@ -324,7 +336,8 @@ void Image::save(const std::string& path) const
         bytes.resize(m_pixels.size() * channels);
         for (size_t i = 0; i < m_pixels.size(); ++i)
             for (int c = 0; c < channels; ++c)
-                bytes[i * channels + c] = c < 3 ? cglib::linear_to_srgb8(m_pixels[i][c]) : cglib::unit_to_8bit(m_pixels[i][c]);
+                bytes[i * channels + c]
+                    = c < 3 ? cglib::linear_to_srgb8(m_pixels[i][c]) : cglib::unit_to_8bit(m_pixels[i][c]);
     } else {
         floats.resize(m_pixels.size() * channels);
         for (size_t i = 0; i < m_pixels.size(); ++i)
@@ -333,8 +346,10 @@ void Image::save(const std::string& path) const
     }
 
     cglib::write_atomically(path, [&](const std::string& temporary) {
-        const void* pixels = eight_bit ? static_cast<const void*>(bytes.data()) : static_cast<const void*>(floats.data());
-        if (const std::string problem = io.write(path, temporary, m_width, m_height, channels, has_alpha, eight_bit, pixels);
+        const void* pixels
+            = eight_bit ? static_cast<const void*>(bytes.data()) : static_cast<const void*>(floats.data());
+        if (const std::string problem
+            = io.write(path, temporary, m_width, m_height, channels, has_alpha, eight_bit, pixels);
             !problem.empty())
             fail(path, problem);
     });

@@ -2,6 +2,7 @@
 
 #include <cglib/core/atomic_file.h>
 #include <cglib/core/input_file.h>
+#include <cglib/core/printable.h>
 
 #include <algorithm>
 #include <cmath>
@@ -41,15 +42,6 @@ std::string next_token(const std::vector<unsigned char>& bytes, size_t& pos)
     return token;
 }
 
-// A header token as it may appear in a message: control and non-ASCII bytes as '?'.
-std::string printable(std::string text)
-{
-    for (char& c : text)
-        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e)
-            c = '?';
-    return text;
-}
-
 long long parse_size(const std::string& path, const std::string& token, const char* what)
 {
     if (token.empty() || token.find_first_not_of("0123456789") != std::string::npos)
@@ -73,7 +65,7 @@ bool host_is_little_endian()
 
 float read_float(const unsigned char* p, bool swap)
 {
-    unsigned char b[4] = {p[0], p[1], p[2], p[3]};
+    unsigned char b[4] = { p[0], p[1], p[2], p[3] };
     if (swap) {
         std::swap(b[0], b[3]);
         std::swap(b[1], b[2]);
@@ -123,8 +115,8 @@ Image read_pfm(const std::string& path)
     const long long width = parse_size(path, next_token(header, pos), "width");
     const long long height = parse_size(path, next_token(header, pos), "height");
     if (width > max_pfm_pixels || height > max_pfm_pixels || width * height > max_pfm_pixels)
-        fail(path, "PFM size " + std::to_string(width) + "x" + std::to_string(height) +
-                       " exceeds the limit of 2^28 pixels");
+        fail(path,
+            "PFM size " + std::to_string(width) + "x" + std::to_string(height) + " exceeds the limit of 2^28 pixels");
 
     const std::string scale_token = next_token(header, pos);
     double scale = 0.0;
@@ -135,7 +127,7 @@ Image read_pfm(const std::string& path)
             fail(path, "PFM scale is not a number: '" + printable(scale_token) + "'");
     }
     if (scale == 0.0 || !std::isfinite(scale))
-        fail(path, "PFM scale must be finite and non-zero, got " + scale_token);
+        fail(path, "PFM scale must be finite and non-zero, got " + printable(scale_token));
     // Exactly one white-space byte ends the header; the pixel data may begin with a byte
     // that looks like white space, so nothing more is skipped.
     if (pos >= header.size() || !is_space(header[pos]))
@@ -148,13 +140,14 @@ Image read_pfm(const std::string& path)
     const long long file_size = static_cast<long long>(file.tellg());
     const long long available = file_size - static_cast<long long>(pos);
     if (file_size < 0 || available < expected)
-        fail(path, "truncated PFM data: expected " + std::to_string(expected) + " bytes of pixels, found " +
-                       std::to_string(std::max(available, 0LL)));
+        fail(path,
+            "truncated PFM data: expected " + std::to_string(expected) + " bytes of pixels, found "
+                + std::to_string(std::max(available, 0LL)));
     // The file's bytes and the image live at the same time.
-    const auto memory = static_cast<std::uint64_t>(expected) + static_cast<std::uint64_t>(width * height) * sizeof(glm::vec4);
-    if (const std::string problem = image_memory_problem("this " + std::to_string(width) + "x" + std::to_string(height) +
-                                                             " PFM image",
-                                                         memory);
+    const auto memory
+        = static_cast<std::uint64_t>(expected) + static_cast<std::uint64_t>(width * height) * sizeof(glm::vec4);
+    if (const std::string problem
+        = image_memory_problem("this " + std::to_string(width) + "x" + std::to_string(height) + " PFM image", memory);
         !problem.empty())
         fail(path, problem);
     std::vector<unsigned char> bytes(static_cast<size_t>(expected));
@@ -191,8 +184,8 @@ void write_pfm(const Image& image, const std::string& path, PfmByteOrder byte_or
     const bool swap = little != host_is_little_endian();
     const bool grey = channels == PfmChannels::Grey;
 
-    std::string out = std::string(grey ? "Pf" : "PF") + "\n" + std::to_string(image.width()) + " " +
-                      std::to_string(image.height()) + "\n" + (little ? "-1.0" : "1.0") + "\n";
+    std::string out = std::string(grey ? "Pf" : "PF") + "\n" + std::to_string(image.width()) + " "
+        + std::to_string(image.height()) + "\n" + (little ? "-1.0" : "1.0") + "\n";
     out.reserve(out.size() + image.pixels().size() * (grey ? 4 : 12));
     for (int y = image.height() - 1; y >= 0; --y)
         for (int x = 0; x < image.width(); ++x) {

@@ -22,6 +22,7 @@
 #include <cstring>
 #include <dlfcn.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/utsname.h>
@@ -58,6 +59,30 @@ unsigned long process_id()
     return static_cast<unsigned long>(::getpid());
 #else
     return 0;
+#endif
+}
+
+bool process_is_running(unsigned long pid)
+{
+#if defined(_WIN32)
+    if (pid == 0 || pid > 0xffffffffUL)
+        return true;
+    HANDLE process = OpenProcess(SYNCHRONIZE, FALSE, static_cast<DWORD>(pid));
+    if (!process)
+        return GetLastError() != ERROR_INVALID_PARAMETER; // the system's word for "no such process"
+    const bool exited = WaitForSingleObject(process, 0) == WAIT_OBJECT_0;
+    CloseHandle(process);
+    return !exited;
+#elif defined(__unix__) || defined(__APPLE__)
+    // kill(0, ...) and negative ids address process groups, not one process.
+    const auto id = static_cast<pid_t>(pid);
+    if (id <= 0 || static_cast<unsigned long>(id) != pid)
+        return true;
+    // Signal 0 only checks: ESRCH says no such process; EPERM, one that belongs to another user.
+    return ::kill(id, 0) == 0 || errno != ESRCH;
+#else
+    (void)pid;
+    return true;
 #endif
 }
 
@@ -150,7 +175,7 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
 {
     ProgramResult result;
 #if defined(__unix__) || defined(__APPLE__)
-    std::vector<std::string> words = {program};
+    std::vector<std::string> words = { program };
     words.insert(words.end(), arguments.begin(), arguments.end());
     std::vector<char*> argv;
     for (std::string& word : words)
@@ -189,8 +214,7 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
     }
     ::close(pipe_ends[0]);
     int status = 0;
-    while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
-    }
+    while (::waitpid(child, &status, 0) < 0 && errno == EINTR) { }
     result.started = true;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return result;
@@ -222,7 +246,7 @@ ProgramResult run_program(const std::string& program, const std::vector<std::str
 double load_average()
 {
 #if defined(__linux__) || defined(__APPLE__) || defined(__FreeBSD__)
-    double load[1] = {0.0};
+    double load[1] = { 0.0 };
     return ::getloadavg(load, 1) == 1 ? load[0] : -1.0;
 #else
     return -1.0;

@@ -9,17 +9,18 @@
 #include "finite.h"
 
 #include <cglib/core/input_file.h>
+#include <cglib/core/printable.h>
 #include <cglib/rt/scene_file.h>
 
 #include <tiny_gltf.h>
 
-#include <glm/mat3x3.hpp>
-#include <glm/mat4x4.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
 
 #include <algorithm>
@@ -28,9 +29,9 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -53,24 +54,25 @@ struct BadFile : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-[[noreturn]] void fail(const std::string& problem) { throw BadFile(problem); }
+[[noreturn]] void fail(const std::string& problem)
+{
+    throw BadFile(problem);
+}
 
 /// tinygltf separates its messages by newlines; one line reads better in an error. Each
-/// message is cut short, since tinygltf quotes whole data URIs, which may be megabytes.
+/// message quotes the file's text as it is, so it is escaped, and cut short, since
+/// tinygltf quotes whole data URIs, which may be megabytes.
 std::string one_line(const std::string& text)
 {
-    constexpr std::size_t max_part = 240;
     std::string line;
     std::istringstream lines(text);
     std::string part;
     while (std::getline(lines, part)) {
         if (part.empty())
             continue;
-        if (part.size() > max_part)
-            part = part.substr(0, max_part) + "...";
         if (!line.empty())
             line += "; ";
-        line += part;
+        line += printable(part);
     }
     return line;
 }
@@ -103,7 +105,6 @@ glm::vec3 to_float(const glm::dvec3& v)
     return glm::vec3(narrow(v.x), narrow(v.y), narrow(v.z));
 }
 
-
 // =========================================================================================
 // Reading the file
 // =========================================================================================
@@ -117,9 +118,9 @@ struct ReadBudget {
 /// The sentence that ends every refusal for the budget: what the limit is and how to lift it.
 std::string over_the_limit(const ReadBudget& budget)
 {
-    return "more than the limit of " + describe_bytes(budget.max_bytes) + " (" + std::to_string(budget.max_bytes) +
-           " bytes) of what a scene may make cglib read; raise it with SceneLoadOptions::max_bytes or the "
-           "environment variable CGLIB_MAX_SCENE_BYTES";
+    return "more than the limit of " + describe_bytes(budget.max_bytes) + " (" + std::to_string(budget.max_bytes)
+        + " bytes) of what a scene may make cglib read; raise it with SceneLoadOptions::max_bytes or the "
+          "environment variable CGLIB_MAX_SCENE_BYTES";
 }
 
 /// The whole file, after checking, without opening it, that it is a regular file (a named
@@ -179,14 +180,14 @@ std::pair<const unsigned char*, const unsigned char*> json_part(const std::vecto
     const unsigned char* begin = bytes.data();
     const unsigned char* end = bytes.data() + bytes.size();
     if (!binary)
-        return {begin, end};
+        return { begin, end };
     if (bytes.size() < 20)
-        return {end, end};
+        return { end, end };
     std::uint32_t length;
     std::memcpy(&length, begin + 12, 4);
     if (length > bytes.size() - 20)
-        return {end, end};
-    return {begin + 20, begin + 20 + length};
+        return { end, end };
+    return { begin + 20, begin + 20 + length };
 }
 
 constexpr std::size_t max_json_nesting = 256;
@@ -228,8 +229,8 @@ std::string url_decode(const std::string& text)
         if (text[i] == '+') {
             out += ' ';
         } else if (text[i] == '%' && text.size() > i + 2) {
-            out += static_cast<char>((hex(static_cast<unsigned char>(text[i + 1])) << 4) |
-                                     hex(static_cast<unsigned char>(text[i + 2])));
+            out += static_cast<char>(
+                (hex(static_cast<unsigned char>(text[i + 1])) << 4) | hex(static_cast<unsigned char>(text[i + 2])));
             i += 2;
         } else {
             out += text[i];
@@ -241,7 +242,11 @@ std::string url_decode(const std::string& text)
 class BufferScan
 {
 public:
-    BufferScan(const unsigned char* begin, const unsigned char* end) : m_p(begin), m_end(end) {}
+    BufferScan(const unsigned char* begin, const unsigned char* end)
+        : m_p(begin)
+        , m_end(end)
+    {
+    }
 
     /// The external buffers of the top-level "buffers" array (of every such array, should
     /// the key repeat), in file order.
@@ -330,11 +335,21 @@ private:
             const unsigned char escaped = *m_p++;
             std::uint32_t code = escaped;
             switch (escaped) {
-            case 'b': code = '\b'; break;
-            case 'f': code = '\f'; break;
-            case 'n': code = '\n'; break;
-            case 'r': code = '\r'; break;
-            case 't': code = '\t'; break;
+            case 'b':
+                code = '\b';
+                break;
+            case 'f':
+                code = '\f';
+                break;
+            case 'n':
+                code = '\n';
+                break;
+            case 'r':
+                code = '\r';
+                break;
+            case 't':
+                code = '\t';
+                break;
             case 'u': {
                 if (!hex4(code))
                     return false;
@@ -347,7 +362,8 @@ private:
                 }
                 break;
             }
-            default: break; // '"', '\\', '/' stand for themselves
+            default:
+                break; // '"', '\\', '/' stand for themselves
             }
             if (out)
                 append_utf8(*out, code);
@@ -381,8 +397,8 @@ private:
             return false;
         }
         const unsigned char* start = m_p;
-        while (m_p < m_end && *m_p != ',' && *m_p != '}' && *m_p != ']' && *m_p != ' ' && *m_p != '\t' &&
-               *m_p != '\n' && *m_p != '\r')
+        while (m_p < m_end && *m_p != ',' && *m_p != '}' && *m_p != ']' && *m_p != ' ' && *m_p != '\t' && *m_p != '\n'
+            && *m_p != '\r')
             ++m_p;
         return m_p > start;
     }
@@ -445,7 +461,7 @@ private:
                 ++m_p;
                 for (const std::string& uri : uris)
                     if (!tinygltf::IsDataURI(uri))
-                        found.push_back({url_decode(uri), byte_length});
+                        found.push_back({ url_decode(uri), byte_length });
             } else if (!skip_value()) {
                 return false;
             }
@@ -474,7 +490,7 @@ private:
 // folder) is never allowed.
 
 struct UriPolicy {
-    std::string base_dir;           ///< the glTF file's folder, absolute, ending in '/'
+    std::string base_dir; ///< the glTF file's folder, absolute, ending in '/'
     std::string canonical_base_dir; ///< the same with symbolic links resolved, ending in '/'
     /// The external buffers' URIs (decoded) with the byteLengths declared for them; no
     /// other file is opened.
@@ -482,7 +498,8 @@ struct UriPolicy {
     std::set<std::string> skipped_images; ///< URIs of other files (textures), never opened
     ReadBudget* budget = nullptr;
     std::string refused_uri; ///< the first URI refused, if any
-    std::string refusal;     ///< why it was refused
+    std::string refusal; ///< why it was refused, with file text already escaped
+    std::string missing_uri; ///< the first buffer URI that names no file, if any
 
     void refuse(const std::string& uri, const std::string& reason)
     {
@@ -509,13 +526,12 @@ std::string why_refused(const std::string& uri)
     const std::size_t colon = uri.find(':');
     if (colon != std::string::npos && std::isalpha(static_cast<unsigned char>(uri[0]))) {
         const std::string scheme = uri.substr(0, colon);
-        const bool is_scheme = std::all_of(scheme.begin(), scheme.end(), [](char c) {
-            return std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.';
-        });
+        const bool is_scheme = std::all_of(scheme.begin(), scheme.end(),
+            [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.'; });
         if (is_scheme) {
             std::string lower = scheme;
             std::transform(lower.begin(), lower.end(), lower.begin(),
-                           [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
+                [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
             return lower == "file" ? "file: URIs are not allowed"
                                    : "it has the scheme '" + scheme + ":' (only relative file names are allowed)";
         }
@@ -583,6 +599,8 @@ bool file_exists(const std::string& path, void* user_data)
     // A named pipe, device or folder is refused here by name, before anything opens it.
     if (!problem.empty() && problem != "no such file")
         policy->refuse(uri_of(path, *policy).value_or(path), "it " + problem);
+    else if (!problem.empty() && policy->missing_uri.empty())
+        policy->missing_uri = uri_of(path, *policy).value_or(path);
     return problem.empty();
 }
 
@@ -597,7 +615,7 @@ bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const st
         return false;
     };
     if (!uri || !why_refused(*uri).empty() || policy->buffer_lengths.count(*uri) == 0)
-        return refuse("refused to open '" + path + "'");
+        return refuse("refused to open '" + printable(path) + "'");
     // Sizes are checked before a byte is read: tinygltf would read the whole file first and
     // only then compare its size with the buffer's byteLength.
     std::error_code error;
@@ -606,8 +624,8 @@ bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const st
         return refuse("cannot read the file: " + error.message());
     const std::set<std::uint64_t>& lengths = policy->buffer_lengths.at(*uri);
     if (!lengths.empty() && lengths.count(size) == 0)
-        return refuse("size mismatch: the file is " + std::to_string(size) + " bytes, but the buffer's byteLength is " +
-                      std::to_string(*lengths.begin()));
+        return refuse("size mismatch: the file is " + std::to_string(size) + " bytes, but the buffer's byteLength is "
+            + std::to_string(*lengths.begin()));
     try {
         *out = read_file(path, *policy->budget);
     } catch (const BadFile& e) {
@@ -655,9 +673,9 @@ std::size_t component_size(int component_type)
 
 bool is_unsigned_index_type(int component_type)
 {
-    return component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-           component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
-           component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    return component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE
+        || component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT
+        || component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
 }
 
 /// One component at `p`, converted to double; normalised integers map to [0, 1] or [-1, 1]
@@ -716,7 +734,7 @@ struct ElementSpan {
 };
 
 ElementSpan checked_span(const tinygltf::Model& model, long long view_index, unsigned long long byte_offset,
-                         std::size_t count, std::size_t element_size, bool use_view_stride, const std::string& what)
+    std::size_t count, std::size_t element_size, bool use_view_stride, const std::string& what)
 {
     if (view_index < 0 || static_cast<unsigned long long>(view_index) >= model.bufferViews.size())
         fail(what + ": buffer view " + std::to_string(view_index) + " does not exist");
@@ -726,15 +744,15 @@ ElementSpan checked_span(const tinygltf::Model& model, long long view_index, uns
         fail(view_name + ": buffer " + std::to_string(view.buffer) + " does not exist");
     const std::vector<unsigned char>& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
     if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
-        fail(view_name + " (bytes " + std::to_string(view.byteOffset) + " to " +
-             std::to_string(static_cast<unsigned long long>(view.byteOffset) + view.byteLength) +
-             ") does not fit in buffer " + std::to_string(view.buffer) + " of " + std::to_string(data.size()) +
-             " bytes");
+        fail(view_name + " (bytes " + std::to_string(view.byteOffset) + " to "
+            + std::to_string(static_cast<unsigned long long>(view.byteOffset) + view.byteLength)
+            + ") does not fit in buffer " + std::to_string(view.buffer) + " of " + std::to_string(data.size())
+            + " bytes");
     std::size_t stride = element_size;
     if (use_view_stride && view.byteStride != 0) {
         if (view.byteStride < element_size)
-            fail(what + ": byteStride " + std::to_string(view.byteStride) + " of " + view_name +
-                 " is smaller than an element (" + std::to_string(element_size) + " bytes)");
+            fail(what + ": byteStride " + std::to_string(view.byteStride) + " of " + view_name
+                + " is smaller than an element (" + std::to_string(element_size) + " bytes)");
         stride = view.byteStride;
     }
     const unsigned long long offset = byte_offset;
@@ -742,14 +760,14 @@ ElementSpan checked_span(const tinygltf::Model& model, long long view_index, uns
         // The last element ends at offset + (count-1) * stride + element_size, which must
         // not pass the view's end; the divisions keep the arithmetic from overflowing.
         const unsigned long long length = view.byteLength;
-        const bool fits = offset <= length && element_size <= length - offset &&
-                          (count - 1) <= (length - offset - element_size) / stride;
+        const bool fits = offset <= length && element_size <= length - offset
+            && (count - 1) <= (length - offset - element_size) / stride;
         if (!fits)
-            fail(what + ": " + std::to_string(count) + " elements of " + std::to_string(element_size) +
-                 " bytes (stride " + std::to_string(stride) + ") from byte " + std::to_string(offset) +
-                 " do not fit in " + view_name + " of " + std::to_string(length) + " bytes");
+            fail(what + ": " + std::to_string(count) + " elements of " + std::to_string(element_size)
+                + " bytes (stride " + std::to_string(stride) + ") from byte " + std::to_string(offset)
+                + " do not fit in " + view_name + " of " + std::to_string(length) + " bytes");
     }
-    return {data.data() + view.byteOffset + offset, stride};
+    return { data.data() + view.byteOffset + offset, stride };
 }
 
 /// The most elements an accessor without a buffer view (all zeros, perhaps with sparse
@@ -769,7 +787,7 @@ struct DecodeBudget {
 /// All `count` x `components` values of an accessor as doubles, sparse substitution
 /// applied. `what` names the accessor in error messages.
 std::vector<double> read_accessor(const tinygltf::Model& model, int accessor_index, const std::string& what,
-                                  DecodeBudget& budget, bool apply_normalized = true)
+    DecodeBudget& budget, bool apply_normalized = true)
 {
     if (accessor_index < 0 || static_cast<std::size_t>(accessor_index) >= model.accessors.size())
         fail(what + ": accessor " + std::to_string(accessor_index) + " does not exist");
@@ -781,8 +799,8 @@ std::vector<double> read_accessor(const tinygltf::Model& model, int accessor_ind
         fail(name + ": unknown type or component type");
     const auto components = static_cast<std::size_t>(components_signed);
     // Matrix columns are padded to 4 bytes in glTF; no mesh attribute used here is a matrix.
-    if (accessor.type == TINYGLTF_TYPE_MAT2 || accessor.type == TINYGLTF_TYPE_MAT3 ||
-        accessor.type == TINYGLTF_TYPE_MAT4)
+    if (accessor.type == TINYGLTF_TYPE_MAT2 || accessor.type == TINYGLTF_TYPE_MAT3
+        || accessor.type == TINYGLTF_TYPE_MAT4)
         fail(name + ": matrix accessors are not vertex data");
     const std::size_t element_size = components * size;
     const std::size_t count = accessor.count;
@@ -793,15 +811,15 @@ std::vector<double> read_accessor(const tinygltf::Model& model, int accessor_ind
     if (accessor.bufferView < 0 && count > max_elements_without_data)
         fail(name + ": " + std::to_string(count) + " elements without a buffer view is more than cglib accepts");
     if (count > budget.elements_left)
-        fail(name + ": the file's accessors hold more than " + std::to_string(max_decoded_elements) +
-             " elements in all, more than cglib accepts");
+        fail(name + ": the file's accessors hold more than " + std::to_string(max_decoded_elements)
+            + " elements in all, more than cglib accepts");
     budget.elements_left -= count;
     std::vector<double> values;
     if (accessor.bufferView < 0) {
         values.assign(count * components, 0.0);
     } else {
-        const ElementSpan span = checked_span(model, accessor.bufferView, accessor.byteOffset,
-                                              count, element_size, true, name);
+        const ElementSpan span
+            = checked_span(model, accessor.bufferView, accessor.byteOffset, count, element_size, true, name);
         values.resize(count * components);
         for (std::size_t i = 0; i < count; ++i) {
             const unsigned char* element = span.first + i * span.stride;
@@ -818,22 +836,22 @@ std::vector<double> read_accessor(const tinygltf::Model& model, int accessor_ind
         if (!is_unsigned_index_type(sparse.indices.componentType))
             fail(name + ": sparse indices must be unsigned byte, short or int");
         const std::size_t index_size = component_size(sparse.indices.componentType);
-        const ElementSpan indices = checked_span(model, sparse.indices.bufferView,
-                                                 static_cast<unsigned long long>(sparse.indices.byteOffset),
-                                                 sparse_count, index_size, false, name + " sparse indices");
-        const ElementSpan substitutes = checked_span(model, sparse.values.bufferView,
-                                                     static_cast<unsigned long long>(sparse.values.byteOffset),
-                                                     sparse_count, element_size, false, name + " sparse values");
+        const ElementSpan indices
+            = checked_span(model, sparse.indices.bufferView, static_cast<unsigned long long>(sparse.indices.byteOffset),
+                sparse_count, index_size, false, name + " sparse indices");
+        const ElementSpan substitutes
+            = checked_span(model, sparse.values.bufferView, static_cast<unsigned long long>(sparse.values.byteOffset),
+                sparse_count, element_size, false, name + " sparse values");
         for (std::size_t s = 0; s < sparse_count; ++s) {
-            const double target = read_component(indices.first + s * indices.stride, sparse.indices.componentType,
-                                                 false);
+            const double target
+                = read_component(indices.first + s * indices.stride, sparse.indices.componentType, false);
             if (target >= static_cast<double>(count))
-                fail(name + ": sparse index " + std::to_string(static_cast<unsigned long long>(target)) +
-                     " is beyond its " + std::to_string(count) + " elements");
+                fail(name + ": sparse index " + std::to_string(static_cast<unsigned long long>(target))
+                    + " is beyond its " + std::to_string(count) + " elements");
             const auto i = static_cast<std::size_t>(target);
             for (std::size_t c = 0; c < components; ++c)
-                values[i * components + c] = read_component(substitutes.first + s * substitutes.stride + c * size,
-                                                            accessor.componentType, normalized);
+                values[i * components + c] = read_component(
+                    substitutes.first + s * substitutes.stride + c * size, accessor.componentType, normalized);
         }
     }
     return values;
@@ -864,7 +882,8 @@ glm::dmat4 local_transform(const tinygltf::Node& node, int index)
     if (!node.translation.empty()) {
         if (node.translation.size() != 3)
             fail(name + ": translation has " + std::to_string(node.translation.size()) + " numbers instead of 3");
-        transform = glm::translate(transform, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+        transform
+            = glm::translate(transform, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
     }
     if (!node.rotation.empty()) {
         if (node.rotation.size() != 4)
@@ -903,13 +922,13 @@ std::vector<NodeInstance> scene_nodes(const tinygltf::Model& model)
         if (scene < 0)
             scene = 0; // a file without a default scene shows scene 0
         if (static_cast<std::size_t>(scene) >= model.scenes.size())
-            fail("the default scene " + std::to_string(scene) + " does not exist (the file has " +
-                 std::to_string(model.scenes.size()) + ")");
+            fail("the default scene " + std::to_string(scene) + " does not exist (the file has "
+                + std::to_string(model.scenes.size()) + ")");
         roots = model.scenes[static_cast<std::size_t>(scene)].nodes;
         for (int root : roots)
             if (root < 0 || static_cast<std::size_t>(root) >= node_count)
-                fail("scene " + std::to_string(scene) + " names node " + std::to_string(root) +
-                     ", which does not exist");
+                fail("scene " + std::to_string(scene) + " names node " + std::to_string(root)
+                    + ", which does not exist");
     } else {
         // No scenes at all: show every node that is no other node's child.
         std::vector<char> is_child(node_count, 0);
@@ -932,13 +951,14 @@ std::vector<NodeInstance> scene_nodes(const tinygltf::Model& model)
     };
     std::vector<Pending> stack;
     for (auto root = roots.rbegin(); root != roots.rend(); ++root)
-        stack.push_back({*root, -1});
+        stack.push_back({ *root, -1 });
     while (!stack.empty()) {
         const Pending pending = stack.back();
         stack.pop_back();
         const auto n = static_cast<std::size_t>(pending.node);
         if (reached[n]) {
-            for (int ancestor = pending.parent; ancestor != -1; ancestor = parent_of[static_cast<std::size_t>(ancestor)])
+            for (int ancestor = pending.parent; ancestor != -1;
+                 ancestor = parent_of[static_cast<std::size_t>(ancestor)])
                 if (ancestor == pending.node)
                     fail("the node graph has a cycle through node " + std::to_string(pending.node));
             fail("node " + std::to_string(pending.node) + " is reached twice (glTF nodes must form trees)");
@@ -947,15 +967,16 @@ std::vector<NodeInstance> scene_nodes(const tinygltf::Model& model)
         parent_of[n] = pending.parent;
         const tinygltf::Node& node = model.nodes[n];
         const glm::dmat4 local = local_transform(node, pending.node);
-        const glm::dmat4 world =
-            pending.parent < 0 ? local : instances[instance_of[static_cast<std::size_t>(pending.parent)]].world * local;
+        const glm::dmat4 world = pending.parent < 0
+            ? local
+            : instances[instance_of[static_cast<std::size_t>(pending.parent)]].world * local;
         instance_of[n] = instances.size();
-        instances.push_back({pending.node, world});
+        instances.push_back({ pending.node, world });
         for (auto child = node.children.rbegin(); child != node.children.rend(); ++child) {
             if (*child < 0 || static_cast<std::size_t>(*child) >= node_count)
-                fail("node " + std::to_string(pending.node) + " has child " + std::to_string(*child) +
-                     ", which does not exist");
-            stack.push_back({*child, pending.node});
+                fail("node " + std::to_string(pending.node) + " has child " + std::to_string(*child)
+                    + ", which does not exist");
+            stack.push_back({ *child, pending.node });
         }
     }
     return instances;
@@ -976,22 +997,22 @@ struct DecodedPrimitive {
     std::size_t trailing_indices = 0;
 };
 
-std::vector<glm::vec3> read_vec3s(const tinygltf::Model& model, int accessor_index, const std::string& what,
-                                  DecodeBudget& budget)
+std::vector<glm::vec3> read_vec3s(
+    const tinygltf::Model& model, int accessor_index, const std::string& what, DecodeBudget& budget)
 {
     if (accessor_at(model, accessor_index, what).type != TINYGLTF_TYPE_VEC3)
         fail(what + " (accessor " + std::to_string(accessor_index) + ") is not of type VEC3");
     const tinygltf::Accessor& accessor = model.accessors[static_cast<std::size_t>(accessor_index)];
-    if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && !accessor.sparse.isSparse &&
-        accessor.bufferView >= 0) {
+    if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && !accessor.sparse.isSparse
+        && accessor.bufferView >= 0) {
         // The common case, read directly: plain floats, checked like any other accessor.
         const std::string name = what + " (accessor " + std::to_string(accessor_index) + ")";
         if (accessor.count > budget.elements_left)
-            fail(name + ": the file's accessors hold more than " + std::to_string(max_decoded_elements) +
-                 " elements in all, more than cglib accepts");
+            fail(name + ": the file's accessors hold more than " + std::to_string(max_decoded_elements)
+                + " elements in all, more than cglib accepts");
         budget.elements_left -= accessor.count;
-        const ElementSpan span = checked_span(model, accessor.bufferView, accessor.byteOffset,
-                                              accessor.count, sizeof(float) * 3, true, name);
+        const ElementSpan span = checked_span(
+            model, accessor.bufferView, accessor.byteOffset, accessor.count, sizeof(float) * 3, true, name);
         std::vector<glm::vec3> vectors(accessor.count);
         for (std::size_t i = 0; i < accessor.count; ++i) {
             float xyz[3];
@@ -1007,24 +1028,24 @@ std::vector<glm::vec3> read_vec3s(const tinygltf::Model& model, int accessor_ind
     return vectors;
 }
 
-std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int accessor_index, const std::string& what,
-                                        DecodeBudget& budget)
+std::vector<std::uint32_t> read_indices(
+    const tinygltf::Model& model, int accessor_index, const std::string& what, DecodeBudget& budget)
 {
     const tinygltf::Accessor& accessor = accessor_at(model, accessor_index, what);
     if (accessor.type != TINYGLTF_TYPE_SCALAR)
         fail(what + " (accessor " + std::to_string(accessor_index) + ") is not of type SCALAR");
     if (!is_unsigned_index_type(accessor.componentType))
-        fail(what + " (accessor " + std::to_string(accessor_index) +
-             ") must be unsigned byte, unsigned short or unsigned int");
+        fail(what + " (accessor " + std::to_string(accessor_index)
+            + ") must be unsigned byte, unsigned short or unsigned int");
     const std::vector<double> values = read_accessor(model, accessor_index, what, budget, false);
     std::vector<std::uint32_t> indices(values.size());
-    std::transform(values.begin(), values.end(), indices.begin(),
-                   [](double v) { return static_cast<std::uint32_t>(v); });
+    std::transform(
+        values.begin(), values.end(), indices.begin(), [](double v) { return static_cast<std::uint32_t>(v); });
     return indices;
 }
 
 DecodedPrimitive decode_primitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
-                                  const std::string& name, SkipCounts& skipped, DecodeBudget& budget)
+    const std::string& name, SkipCounts& skipped, DecodeBudget& budget)
 {
     DecodedPrimitive decoded;
     decoded.material = primitive.material;
@@ -1074,7 +1095,7 @@ DecodedPrimitive decode_primitive(const tinygltf::Model& model, const tinygltf::
         if (a >= vertex_count || b >= vertex_count || c >= vertex_count)
             ++decoded.index_out_of_range;
         else
-            decoded.triangles.push_back({a, b, c});
+            decoded.triangles.push_back({ a, b, c });
     };
     if (primitive.mode == TINYGLTF_MODE_TRIANGLES) {
         decoded.triangles.reserve(n / 3);
@@ -1098,8 +1119,8 @@ DecodedPrimitive decode_primitive(const tinygltf::Model& model, const tinygltf::
 }
 
 /// Appends the triangles of one primitive, transformed by `world`, to the soup.
-void instance_primitive(const DecodedPrimitive& primitive, const glm::dmat4& world, int material_id,
-                        TriangleSoup& soup, SkipCounts& skipped)
+void instance_primitive(const DecodedPrimitive& primitive, const glm::dmat4& world, int material_id, TriangleSoup& soup,
+    SkipCounts& skipped)
 {
     const glm::dmat3 linear(world);
     const double determinant = glm::determinant(linear);
@@ -1160,8 +1181,8 @@ void instance_primitive(const DecodedPrimitive& primitive, const glm::dmat4& wor
 // =========================================================================================
 
 /// The camera of a node, or nothing (with a warning) if it cannot be used.
-std::optional<CameraView> node_camera(const tinygltf::Model& model, const NodeInstance& instance,
-                                       std::vector<std::string>& warnings)
+std::optional<CameraView> node_camera(
+    const tinygltf::Model& model, const NodeInstance& instance, std::vector<std::string>& warnings)
 {
     const int index = model.nodes[static_cast<std::size_t>(instance.node)].camera;
     const std::string name = "camera " + std::to_string(index) + " of node " + std::to_string(instance.node);
@@ -1171,14 +1192,14 @@ std::optional<CameraView> node_camera(const tinygltf::Model& model, const NodeIn
     }
     const tinygltf::Camera& camera = model.cameras[static_cast<std::size_t>(index)];
     if (camera.type != "perspective") {
-        warnings.push_back(name + " is " + (camera.type.empty() ? "of no type" : camera.type) +
-                           ", only perspective cameras are used; ignored");
+        warnings.push_back(name + " is " + (camera.type.empty() ? "of no type" : printable(camera.type))
+            + ", only perspective cameras are used; ignored");
         return std::nullopt;
     }
     const double yfov = camera.perspective.yfov;
     if (!(yfov > 0.0 && yfov < glm::pi<double>())) {
-        warnings.push_back(name + " has a vertical field of view of " + std::to_string(yfov) +
-                           " radians, outside (0, pi); ignored");
+        warnings.push_back(
+            name + " has a vertical field of view of " + std::to_string(yfov) + " radians, outside (0, pi); ignored");
         return std::nullopt;
     }
     // glTF cameras look down their local -Z with +Y up.
@@ -1193,12 +1214,12 @@ std::optional<CameraView> node_camera(const tinygltf::Model& model, const NodeIn
     const glm::vec3 eye_f = to_float(eye);
     const glm::vec3 target_f = to_float(eye + direction);
     const glm::vec3 up_f = to_float(up_orthogonal / up_length);
-    if (!(forward_length > 0.0) || !(up_length > 1e-9 * forward_length) || !is_finite(eye_f) ||
-        !is_finite(target_f) || !is_finite(up_f)) {
+    if (!(forward_length > 0.0) || !(up_length > 1e-9 * forward_length) || !is_finite(eye_f) || !is_finite(target_f)
+        || !is_finite(up_f)) {
         warnings.push_back(name + " has a degenerate or non-finite transform; ignored");
         return std::nullopt;
     }
-    return CameraView{eye_f, target_f, up_f, static_cast<float>(glm::degrees(yfov))};
+    return CameraView { eye_f, target_f, up_f, static_cast<float>(glm::degrees(yfov)) };
 }
 
 } // namespace
@@ -1232,11 +1253,11 @@ std::vector<Material> convert_materials(const tinygltf::Model& model)
 void check_required_extensions(const tinygltf::Model& model)
 {
     for (const std::string& extension : model.extensionsRequired) {
-        const bool supported = extension == "KHR_mesh_quantization" || extension == "KHR_lights_punctual" ||
-                               extension.rfind("KHR_materials_", 0) == 0 || extension.rfind("KHR_texture_", 0) == 0 ||
-                               extension.rfind("EXT_texture_", 0) == 0;
+        const bool supported = extension == "KHR_mesh_quantization" || extension == "KHR_lights_punctual"
+            || extension.rfind("KHR_materials_", 0) == 0 || extension.rfind("KHR_texture_", 0) == 0
+            || extension.rfind("EXT_texture_", 0) == 0;
         if (!supported)
-            fail("the file requires the extension " + extension + ", which cglib does not support");
+            fail("the file requires the extension " + printable(extension) + ", which cglib does not support");
     }
 }
 
@@ -1254,9 +1275,8 @@ std::string without_skipped_images(const std::string& warn, const std::set<std::
     std::string line;
     while (std::getline(lines, line)) {
         const std::string not_found = "File not found : ";
-        const bool skipped_image =
-            line.rfind("Failed to load external 'uri' for image[", 0) == 0 ||
-            (line.rfind(not_found, 0) == 0 && skipped.count(line.substr(not_found.size())) > 0);
+        const bool skipped_image = line.rfind("Failed to load external 'uri' for image[", 0) == 0
+            || (line.rfind(not_found, 0) == 0 && skipped.count(line.substr(not_found.size())) > 0);
         if (!skipped_image)
             kept += line + "\n";
     }
@@ -1285,9 +1305,9 @@ void check_declared_bytes(const std::vector<DeclaredBuffer>& buffers, const Read
             largest = &buffer;
     }
     if (total > budget.max_bytes)
-        fail("the file and the " + std::to_string(buffers.size()) + " external buffers it declares come to " +
-             describe_bytes(total) + " (the largest, '" + largest->uri + "', " +
-             describe_bytes(largest->byte_length.value_or(0)) + "), " + over_the_limit(budget));
+        fail("the file and the " + std::to_string(buffers.size()) + " external buffers it declares come to "
+            + describe_bytes(total) + " (the largest, '" + printable(largest->uri) + "', "
+            + describe_bytes(largest->byte_length.value_or(0)) + "), " + over_the_limit(budget));
 }
 
 SceneFile load(const std::string& path, const SceneLoadOptions& options)
@@ -1321,24 +1341,28 @@ SceneFile load(const std::string& path, const SceneLoadOptions& options)
 
     tinygltf::TinyGLTF gltf;
     gltf.SetImageLoader(&skip_image, nullptr);
-    gltf.SetFsCallbacks({&file_exists, &expand_file_path, &read_whole_file, &refuse_writing, &policy});
+    gltf.SetFsCallbacks({ &file_exists, &expand_file_path, &read_whole_file, &refuse_writing, &policy });
 
     tinygltf::Model model;
     std::string err;
     std::string warn;
     bool loaded = false;
     if (binary) {
-        loaded = gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
-                                           policy.base_dir);
+        loaded = gltf.LoadBinaryFromMemory(
+            &model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), policy.base_dir);
     } else {
         // tinygltf's JSON parser needs at least one byte to look at.
         if (bytes.empty())
             fail("the file is empty");
         loaded = gltf.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
-                                          static_cast<unsigned int>(bytes.size()), policy.base_dir);
+            static_cast<unsigned int>(bytes.size()), policy.base_dir);
     }
     if (!policy.refused_uri.empty() && !loaded)
-        fail("refused the external URI '" + policy.refused_uri + "': " + policy.refusal);
+        fail("refused the external URI '" + printable(policy.refused_uri) + "': " + policy.refusal);
+    // tinygltf's message would quote the URI with its newlines, which separate its messages.
+    if (!policy.missing_uri.empty() && !loaded)
+        fail("cannot load the external buffer '" + printable(policy.missing_uri)
+            + "': no such file in the scene file's folder");
     if (!loaded)
         fail(err.empty() ? std::string("tinygltf could not load the file") : one_line(err));
 
@@ -1347,7 +1371,7 @@ SceneFile load(const std::string& path, const SceneLoadOptions& options)
     SceneFile scene;
     std::vector<std::string>& warnings = scene.warnings;
     if (!policy.refused_uri.empty())
-        warnings.push_back("refused the external URI '" + policy.refused_uri + "': " + policy.refusal);
+        warnings.push_back("refused the external URI '" + printable(policy.refused_uri) + "': " + policy.refusal);
     if (!err.empty())
         warnings.push_back("tinygltf: " + one_line(err));
     warn = without_skipped_images(warn, policy.skipped_images);
@@ -1375,20 +1399,19 @@ SceneFile load(const std::string& path, const SceneLoadOptions& options)
             continue;
         const auto mesh_index = static_cast<std::size_t>(node.mesh);
         if (mesh_index >= model.meshes.size())
-            fail("node " + std::to_string(instance.node) + " uses mesh " + std::to_string(node.mesh) +
-                 ", which does not exist");
+            fail("node " + std::to_string(instance.node) + " uses mesh " + std::to_string(node.mesh)
+                + ", which does not exist");
         if (!is_decoded[mesh_index]) {
             const tinygltf::Mesh& mesh = model.meshes[mesh_index];
             for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
-                decoded_meshes[mesh_index].push_back(decode_primitive(
-                    model, mesh.primitives[p], "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p),
-                    skipped, budget));
+                decoded_meshes[mesh_index].push_back(decode_primitive(model, mesh.primitives[p],
+                    "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p), skipped, budget));
             is_decoded[mesh_index] = 1;
         }
         for (const DecodedPrimitive& primitive : decoded_meshes[mesh_index]) {
             if (primitive.triangles.size() > max_scene_triangles - candidate_triangles)
-                fail("the scene has more than " + std::to_string(max_scene_triangles) +
-                     " triangles, more than cglib accepts");
+                fail("the scene has more than " + std::to_string(max_scene_triangles)
+                    + " triangles, more than cglib accepts");
             candidate_triangles += primitive.triangles.size();
         }
     }
@@ -1408,7 +1431,7 @@ SceneFile load(const std::string& path, const SceneLoadOptions& options)
                     ++skipped.missing_materials;
                 if (default_material < 0) {
                     default_material = static_cast<int>(soup.materials.size());
-                    soup.materials.push_back(Material{"default", glm::vec3(0.8f)});
+                    soup.materials.push_back(Material { "default", glm::vec3(0.8f) });
                 }
                 material_id = default_material;
             }
@@ -1417,15 +1440,17 @@ SceneFile load(const std::string& path, const SceneLoadOptions& options)
     }
 
     add_count_warning(warnings, skipped.non_finite, "triangles with NaN or infinite vertex positions skipped");
-    add_count_warning(warnings, skipped.index_out_of_range, "triangles with vertex indices beyond the positions skipped");
+    add_count_warning(
+        warnings, skipped.index_out_of_range, "triangles with vertex indices beyond the positions skipped");
     add_count_warning(warnings, skipped.degenerate, "triangles with zero area skipped");
     add_count_warning(warnings, skipped.trailing_indices, "indices after the last whole triangle ignored");
-    add_count_warning(warnings, skipped.non_triangle_primitives, "point or line primitives skipped (only triangles are kept)");
+    add_count_warning(
+        warnings, skipped.non_triangle_primitives, "point or line primitives skipped (only triangles are kept)");
     add_count_warning(warnings, skipped.primitives_without_positions, "primitives without POSITION skipped");
     add_count_warning(warnings, skipped.missing_materials,
-                      "primitive instances name a material that does not exist; they use the default material");
+        "primitive instances name a material that does not exist; they use the default material");
     add_count_warning(warnings, skipped.unusable_normal_accessors,
-                      "primitives have NORMAL data that does not match their positions; flat normals used");
+        "primitives have NORMAL data that does not match their positions; flat normals used");
     for (std::string& warning : warnings)
         warning = path + ": " + warning;
     return scene;
@@ -1444,8 +1469,8 @@ SceneFile load_scene(const std::string& path, const SceneLoadOptions& options)
     } catch (const std::runtime_error&) {
         throw;
     } catch (const std::exception& e) {
-        // tinygltf's JSON parser may throw its own exceptions.
-        throw std::runtime_error(path + ": " + e.what());
+        // tinygltf's JSON parser may throw its own exceptions, which quote what it read.
+        throw std::runtime_error(path + ": " + printable(e.what(), 4 * max_printable_length));
     }
 }
 

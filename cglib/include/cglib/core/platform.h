@@ -14,6 +14,12 @@ std::string executable_path();
 /// A number that tells this process from others running at the same time (the process id).
 unsigned long process_id();
 
+/// False only if the system says that no process with the id `pid` (a `process_id` of
+/// this machine) exists, for instance because it was killed; true where the process runs
+/// (under any user), where the system cannot tell and for ids no process can have, so
+/// that a caller never takes what a live process owns.
+bool process_is_running(unsigned long pid);
+
 /// True if standard error is a terminal (then progress may be redrawn in place).
 bool stderr_is_terminal();
 
@@ -27,8 +33,8 @@ struct ProgramResult {
     /// False if the program could not be started: not found, not executable, or a system
     /// where this build cannot start programs (then `output` says why).
     bool started = false;
-    int exit_code = -1;  ///< the program's exit status; -1 if it was ended by a signal
-    std::string output;  ///< its standard output and standard error together (the first 1 MiB)
+    int exit_code = -1; ///< the program's exit status; -1 if it was ended by a signal
+    std::string output; ///< its standard output and standard error together (the first 1 MiB)
 };
 
 /// Runs `program` with `arguments`, without a shell (so no argument is ever interpreted),

@@ -38,7 +38,11 @@ struct Output {
     std::optional<std::string> text;
 
     Output() = default;
-    Output(std::string name, Image picture) : file_name(std::move(name)), image(std::move(picture)) {}
+    Output(std::string name, Image picture)
+        : file_name(std::move(name))
+        , image(std::move(picture))
+    {
+    }
     /// A text file `name` holding `contents`.
     static Output text_file(std::string name, std::string contents)
     {
@@ -76,12 +80,14 @@ public:
 class SilentReport final : public Report
 {
 public:
-    void line(const std::string&) override {}
+    void line(const std::string&) override { }
 };
 
 /// Writes every output into `folder` (created if missing) or none: all are first saved into
 /// a staging folder inside it, and only when each has been written are they renamed into
 /// place; if a rename fails, the files already placed by this call are removed again.
+/// Staging folders that killed runs left in `folder` are removed first (only those whose
+/// process no longer runs).
 /// Throws `std::runtime_error` naming the folder or file and the problem, and `Interrupted`
 /// (writing nothing) once SIGINT has arrived (see interrupt.h).
 void write_outputs(const std::string& folder, const std::vector<Output>& outputs);
