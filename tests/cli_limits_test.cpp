@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,9 @@ using cglib_test::files_in;
 using cglib_test::run_cg_within;
 using cglib_test::scratch_dir;
 
-constexpr double deadline = 60.0; // seconds; the refusals take a fraction of one
+// The refusals take a fraction of a second, the renders stopped at the limit a few seconds
+// of CPU time; the deadline only ends a job that runs on past the limit.
+constexpr double deadline = 60.0; // seconds
 
 std::string quoted(const fs::path& path)
 {
@@ -49,8 +52,8 @@ std::vector<std::string> lines_of(const std::string& text)
 std::string error_line(const cglib_test::CommandResult& result)
 {
     const std::vector<std::string> lines = lines_of(result.output);
-    const auto errors = std::count_if(lines.begin(), lines.end(),
-                                      [](const std::string& line) { return line.rfind("cg: error: ", 0) == 0; });
+    const auto errors = std::count_if(
+        lines.begin(), lines.end(), [](const std::string& line) { return line.rfind("cg: error: ", 0) == 0; });
     EXPECT_EQ(errors, 1) << result.output;
     EXPECT_FALSE(lines.empty() || lines.back().rfind("cg: error: ", 0) != 0) << "the error comes last:\n"
                                                                              << result.output;
@@ -85,7 +88,66 @@ fs::path write_small_image(const fs::path& dir)
     return path;
 }
 
+// A glTF scene of `instances` copies of one square of two triangles at the same place, in
+// front of the camera that frames it: every box overlaps every other, so every ray visits
+// every leaf, which no estimate from the tree's depth sees.
+fs::path write_stacked_scene(const fs::path& dir, int instances)
+{
+    const float square[6][3] = { { -1, -1, 0 }, { 1, -1, 0 }, { 1, 1, 0 }, { -1, -1, 0 }, { 1, 1, 0 }, { -1, 1, 0 } };
+    std::ofstream(dir / "square.bin", std::ios::binary).write(reinterpret_cast<const char*>(square), sizeof square);
+    std::string nodes, roots;
+    for (int i = 0; i < instances; ++i) {
+        nodes += std::string(i ? ", " : "") + R"({"mesh": 0})";
+        roots += (i ? ", " : "") + std::to_string(i);
+    }
+    const fs::path path = dir / "stacked.gltf";
+    std::ofstream(path) << R"({"asset": {"version": "2.0"},
+      "buffers": [{"byteLength": 72, "uri": "square.bin"}],
+      "bufferViews": [{"buffer": 0, "byteLength": 72}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "count": 6, "type": "VEC3",
+                     "min": [-1, -1, 0], "max": [1, 1, 0]}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+      "nodes": [)" << nodes
+                        << R"(], "scenes": [{"nodes": [)" << roots << "]}]}";
+    return path;
+}
+
 } // namespace
+
+TEST(CliLimits, StackedInstancesStopAtTheLimitWhileTheyRender)
+{
+    // 20000 squares on top of each other: the estimate from the tree's depth is 4e8 work units,
+    // but each ray tests all 40000 triangles, some 6e10 work units in all, minutes of work.
+    // Stopped once the tests it counts pass the limit of 1e9, after a few seconds.
+    const fs::path dir = scratch_dir();
+    const fs::path scene = write_stacked_scene(dir, 20000);
+    const auto result
+        = run_cg_within("--bvh --mode normals --scene-file " + quoted(scene) + " --output-dir " + quoted(dir / "out"),
+            deadline, "CGLIB_MAX_WORK=1e9");
+    EXPECT_EQ(result.exit_code, 1) << result.output;
+    const std::string error = error_line(result);
+    expect_contains(error, "cg: error: " + scene.string() + ": rendering 1 mode(s) at 1024x768");
+    expect_contains(error, "passed the limit of 1.0e9 work units that CGLIB_MAX_WORK sets while it ran");
+    expect_contains(error, "of its pixels, so all of it needs about ");
+    expect_contains(error, "--max-work ");
+    // What it suggests is what all of it needs: some 6e10 work units, far above the estimate.
+    const double suggested = std::strtod(suggested_limit(error).c_str(), nullptr);
+    EXPECT_GT(suggested, 1e10) << error;
+    EXPECT_TRUE(files_in(dir / "out").empty());
+}
+
+TEST(CliLimits, StackedInstancesStopAtTheLimitInAnInspection)
+{
+    const fs::path dir = scratch_dir();
+    const fs::path scene = write_stacked_scene(dir, 20000);
+    const auto result = run_cg_within(
+        "--bvh --inspect 500,400 --mode normals --scene-file " + quoted(scene) + " --output-dir " + quoted(dir / "out"),
+        deadline, "CGLIB_MAX_WORK=1e9");
+    EXPECT_EQ(result.exit_code, 1) << result.output;
+    const std::string error = error_line(result);
+    expect_contains(error, "stacked.gltf: rendering Normals at 1024x768 passed the limit of 1.0e9 work units");
+    EXPECT_TRUE(files_in(dir / "out").empty());
+}
 
 TEST(CliLimits, MillionByOneSpectrumIsRefusedAtOnce)
 {
@@ -97,8 +159,8 @@ TEST(CliLimits, MillionByOneSpectrumIsRefusedAtOnce)
     const fs::path file = dir / "long.pfm";
     cglib::write_pfm(spectrum, file.string());
 
-    const auto result = run_cg_within("--fourier --spectrum " + quoted(file) + " --output-dir " + quoted(dir / "out"),
-                                      deadline);
+    const auto result
+        = run_cg_within("--fourier --spectrum " + quoted(file) + " --output-dir " + quoted(dir / "out"), deadline);
     EXPECT_EQ(result.exit_code, 1) << result.output;
     const std::string error = error_line(result);
     expect_contains(error, "cg: error: " + file.string() + ": ");
@@ -129,9 +191,9 @@ TEST(CliLimits, HugeRenderIsRefusedBeforeItStarts)
 TEST(CliLimits, HugeInspectionIsRefusedBeforeItStarts)
 {
     const fs::path dir = scratch_dir();
-    const auto result = run_cg_within("--bvh --inspect 0,0 --mode normals --scene-file " + small_room +
-                                          " --resolution 16384x16384 --output-dir " + quoted(dir),
-                                      deadline);
+    const auto result = run_cg_within("--bvh --inspect 0,0 --mode normals --scene-file " + small_room
+            + " --resolution 16384x16384 --output-dir " + quoted(dir),
+        deadline);
     EXPECT_EQ(result.exit_code, 1) << result.output;
     const std::string error = error_line(result);
     expect_contains(error, "small_room.glb: rendering 1 mode(s) at 16384x16384");
@@ -171,10 +233,10 @@ TEST(CliLimits, LoweredLimitNamesWhereItComesFromAndItsSuggestionRuns)
 TEST(CliLimits, MalformedLimitsAreRefusedNamingTheirSetting)
 {
     const fs::path dir = scratch_dir();
-    const std::string job = "--gauss --image-file " + quoted(write_small_image(dir)) + " --output-dir " +
-                            quoted(dir / "out");
+    const std::string job
+        = "--gauss --image-file " + quoted(write_small_image(dir)) + " --output-dir " + quoted(dir / "out");
     // More spellings in WorkLimit.MalformedEnvironmentIsAnErrorNamingIt; here: what cg does.
-    for (const char* text : {"0", "lots", "1e400"}) {
+    for (const char* text : { "0", "lots", "1e400" }) {
         const auto option = run_cg_within(job + " --max-work " + text, deadline);
         EXPECT_EQ(option.exit_code, 2) << text << "\n" << option.output;
         expect_contains(option.output, std::string("cg: --max-work: '") + text + "'");
@@ -190,9 +252,9 @@ TEST(CliLimits, RenderBeyondTheMemoryIsRefusedBeforeItAllocates)
 {
     // 4096 x 4096 pictures take 256 MiB each; CGLIB_MAX_IMAGE_BYTES stands for a small machine.
     const fs::path dir = scratch_dir();
-    const auto result = run_cg_within("--bvh --scene-file " + small_room +
-                                          " --resolution 4096x4096 --max-work inf --output-dir " + quoted(dir),
-                                      deadline, "CGLIB_MAX_IMAGE_BYTES=64M");
+    const auto result = run_cg_within(
+        "--bvh --scene-file " + small_room + " --resolution 4096x4096 --max-work inf --output-dir " + quoted(dir),
+        deadline, "CGLIB_MAX_IMAGE_BYTES=64M");
     EXPECT_EQ(result.exit_code, 1) << result.output;
     const std::string error = error_line(result);
     expect_contains(error, "small_room.glb: rendering 4 mode(s) at 4096x4096 needs about");
@@ -205,9 +267,9 @@ TEST(CliLimits, FiltersBeyondTheMemoryAreRefusedBeforeTheyAllocate)
 {
     // The image (15 KiB as floats) may be decoded; its six copies of the job may not.
     const fs::path dir = scratch_dir();
-    const auto result = run_cg_within("--gauss --image-file " + quoted(write_small_image(dir)) + " --output-dir " +
-                                          quoted(dir / "out"),
-                                      deadline, "CGLIB_MAX_IMAGE_BYTES=40K");
+    const auto result = run_cg_within(
+        "--gauss --image-file " + quoted(write_small_image(dir)) + " --output-dir " + quoted(dir / "out"), deadline,
+        "CGLIB_MAX_IMAGE_BYTES=40K");
     EXPECT_EQ(result.exit_code, 1) << result.output;
     const std::string error = error_line(result);
     expect_contains(error, "small.png: filtering 41x23 pixels for the sheet's settings needs about");

@@ -6,8 +6,8 @@
 
 #include <cglib/core/heatmap.h>
 #include <cglib/rt/bvh.h>
-#include <cglib/rt/renderer.h>
 #include <cglib/rt/bvh_traversal.h>
+#include <cglib/rt/renderer.h>
 #include <cglib/rt/scene_file.h>
 #include <cglib/rt/triangle_intersection.h>
 
@@ -37,8 +37,9 @@ namespace {
 TriangleSoup clutter_scene()
 {
     TriangleSoup soup;
-    soup.materials = {{"floor", {0.6f, 0.6f, 0.6f}}, {"red", {0.8f, 0.2f, 0.1f}}, {"blue", {0.1f, 0.3f, 0.8f}}};
-    cglib_test::add_quad(soup, {-5, 0, -5}, {-5, 0, 5}, {5, 0, 5}, {5, 0, -5}, 0);
+    soup.materials
+        = { { "floor", { 0.6f, 0.6f, 0.6f } }, { "red", { 0.8f, 0.2f, 0.1f } }, { "blue", { 0.1f, 0.3f, 0.8f } } };
+    cglib_test::add_quad(soup, { -5, 0, -5 }, { -5, 0, 5 }, { 5, 0, 5 }, { 5, 0, -5 }, 0);
     std::mt19937 random(7);
     std::uniform_real_distribution<float> position(-4.0f, 4.0f), size(0.2f, 1.2f);
     for (int i = 0; i < 40; ++i) {
@@ -50,18 +51,18 @@ TriangleSoup clutter_scene()
 
 Camera clutter_camera(int width, int height)
 {
-    return Camera({6.0f, 5.0f, 8.0f}, {0.0f, 0.5f, 0.0f}, {0.0f, 1.0f, 0.0f}, 50.0f, width, height);
+    return Camera({ 6.0f, 5.0f, 8.0f }, { 0.0f, 0.5f, 0.0f }, { 0.0f, 1.0f, 0.0f }, 50.0f, width, height);
 }
 
 bool same_bits(const Frame& a, const Frame& b)
 {
-    if (a.width != b.width || a.height != b.height || a.heat.size() != b.heat.size() ||
-        a.color.pixels().size() != b.color.pixels().size())
+    if (a.width != b.width || a.height != b.height || a.heat.size() != b.heat.size()
+        || a.color.pixels().size() != b.color.pixels().size())
         return false;
     // memcmp must not see the null data() of an empty vector.
     auto same = [](const void* x, const void* y, size_t bytes) { return bytes == 0 || std::memcmp(x, y, bytes) == 0; };
-    return same(a.heat.data(), b.heat.data(), a.heat.size() * sizeof(float)) &&
-           same(a.color.pixels().data(), b.color.pixels().data(), a.color.pixels().size() * sizeof(glm::vec4));
+    return same(a.heat.data(), b.heat.data(), a.heat.size() * sizeof(float))
+        && same(a.color.pixels().data(), b.color.pixels().data(), a.color.pixels().size() * sizeof(glm::vec4));
 }
 
 Frame render(const BVH& bvh, RenderSettings settings, const Camera& camera)
@@ -79,17 +80,18 @@ TEST(Renderer, ImageDoesNotDependOnThreadCountOrTileSize)
     const TriangleSoup soup = clutter_scene();
     const BVH bvh = make_bvh(soup);
     const Camera camera = clutter_camera(97, 61); // sizes that leave partial tiles
-    for (RenderMode mode : {RenderMode::Shaded, RenderMode::Normals, RenderMode::AabbIntersectionCount}) {
+    for (RenderMode mode : { RenderMode::Shaded, RenderMode::Normals, RenderMode::AabbIntersectionCount }) {
         RenderSettings settings;
         settings.mode = mode;
         settings.threads = 1;
         const Frame reference = render(bvh, settings, camera);
-        for (int threads : {2, 3, 8})
-            for (int tile_size : {1, 7, 32, 500}) {
+        for (int threads : { 2, 3, 8 })
+            for (int tile_size : { 1, 7, 32, 500 }) {
                 settings.threads = threads;
                 settings.tile_size = tile_size;
                 EXPECT_TRUE(same_bits(render(bvh, settings, camera), reference))
-                    << cglib::render_mode_name(mode) << " differs with " << threads << " threads, tile size " << tile_size;
+                    << cglib::render_mode_name(mode) << " differs with " << threads << " threads, tile size "
+                    << tile_size;
             }
     }
 }
@@ -110,12 +112,13 @@ TEST(Renderer, StopsBetweenTilesAndKeepsTheRest)
     for (glm::vec4& p : frame.color.pixels())
         p = marker;
     RenderControl control;
-    std::atomic<int> tiles_done{0};
+    std::atomic<int> tiles_done { 0 };
     control.on_tile_done = [&](const cglib::Tile&) {
         ++tiles_done;
         control.stop = true;
     };
-    const cglib::RenderStatistics statistics = Renderer(bvh, iterative_queries(), settings).render(camera, frame, &control);
+    const cglib::RenderStatistics statistics
+        = Renderer(bvh, iterative_queries(), settings).render(camera, frame, &control);
     EXPECT_FALSE(statistics.completed);
     EXPECT_LE(tiles_done.load(), 2) << "each of the 2 workers may finish the tile it was on";
     EXPECT_EQ(control.progress.done(), tiles_done.load());
@@ -124,6 +127,65 @@ TEST(Renderer, StopsBetweenTilesAndKeepsTheRest)
     for (const glm::vec4& p : frame.color.pixels())
         kept += (p == marker);
     EXPECT_EQ(kept, 64 * 64 - 64 * tiles_done.load()) << "pixels of tiles never started keep their values";
+}
+
+TEST(Renderer, CountsItsTestsTheSameWithAnyThreadsOrTiles)
+{
+    const TriangleSoup soup = clutter_scene();
+    const BVH bvh = make_bvh(soup);
+    const Camera camera = clutter_camera(97, 61);
+    RenderSettings settings;
+    settings.threads = 1;
+    Frame first;
+    const std::uint64_t reference = Renderer(bvh, iterative_queries(), settings).render(camera, first).tests;
+    EXPECT_GT(reference, 97u * 61u) << "at least a box test per ray";
+    for (int threads : { 2, 3 })
+        for (int tile_size : { 1, 7, 500 }) {
+            settings.threads = threads;
+            settings.tile_size = tile_size;
+            Frame frame;
+            EXPECT_EQ(Renderer(bvh, iterative_queries(), settings).render(camera, frame).tests, reference)
+                << threads << " threads, tile size " << tile_size;
+        }
+}
+
+TEST(Renderer, StopsOnceItsTestsPassTheBound)
+{
+    // Squares stacked at one place: every ray that meets them visits every leaf.
+    TriangleSoup soup;
+    soup.materials = { { "grey", { 0.5f, 0.5f, 0.5f } } };
+    for (int i = 0; i < 400; ++i)
+        cglib_test::add_quad(soup, { -1, -1, 0 }, { 1, -1, 0 }, { 1, 1, 0 }, { -1, 1, 0 });
+    const BVH bvh = make_bvh(soup);
+    const Camera camera({ 0.0f, 0.0f, 3.0f }, { 0.0f, 0.0f, 0.0f }, { 0.0f, 1.0f, 0.0f }, 50.0f, 64, 64);
+    RenderSettings settings;
+    settings.mode = RenderMode::Normals;
+    for (int threads : { 1, 2 }) {
+        settings.threads = threads;
+        settings.tile_size = 8;
+        Frame whole;
+        const cglib::RenderStatistics full = Renderer(bvh, iterative_queries(), settings).render(camera, whole);
+        ASSERT_TRUE(full.completed);
+        ASSERT_GT(full.tests, 8 * cglib::test_count_step) << "the scene is too small for the test";
+
+        RenderControl control;
+        control.max_tests = full.tests / 4;
+        Frame frame;
+        const cglib::RenderStatistics stopped
+            = Renderer(bvh, iterative_queries(), settings).render(camera, frame, &control);
+        EXPECT_FALSE(stopped.completed) << threads << " threads";
+        EXPECT_TRUE(stopped.over_test_limit) << threads << " threads";
+        EXPECT_GT(stopped.tests, control.max_tests) << threads << " threads";
+        // Each thread looks at the common count after every ray, adding what it made since it
+        // last did once that is a step or more: it passes the bound by at most a step and a ray.
+        const std::uint64_t most_per_ray = 2 * bvh.nodes.size() + soup.num_triangles();
+        EXPECT_LE(stopped.tests, control.max_tests + std::uint64_t(threads) * (cglib::test_count_step + most_per_ray))
+            << threads << " threads";
+        // The tiles done lie all over the picture, so the fraction done tells what the whole needs.
+        const double projected = static_cast<double>(stopped.tests) / stopped.fraction_done;
+        EXPECT_GT(stopped.fraction_done, 0.0) << threads << " threads";
+        EXPECT_NEAR(projected / static_cast<double>(full.tests), 1.0, 0.5) << threads << " threads";
+    }
 }
 
 TEST(Renderer, ReportsEveryTileOnceAndCoversEveryPixel)
@@ -141,7 +203,8 @@ TEST(Renderer, ReportsEveryTileOnceAndCoversEveryPixel)
             for (int x = tile.x0; x < tile.x1; ++x)
                 ++covered[static_cast<size_t>(y * 45 + x)];
     };
-    const cglib::RenderStatistics statistics = Renderer(bvh, iterative_queries(), settings).render(clutter_camera(45, 23), frame, &control);
+    const cglib::RenderStatistics statistics
+        = Renderer(bvh, iterative_queries(), settings).render(clutter_camera(45, 23), frame, &control);
     EXPECT_TRUE(statistics.completed);
     EXPECT_TRUE(control.progress.finished());
     EXPECT_EQ(control.progress.total(), 5 * 3);
@@ -162,7 +225,8 @@ TEST(Renderer, CoarseBlocksRepeatTheFinePixelAtTheirCorner)
     const Frame coarse = render(bvh, settings, camera);
     for (int y = 0; y < 30; ++y)
         for (int x = 0; x < 50; ++x)
-            ASSERT_EQ(coarse.color.pixel(x, y), fine.color.pixel(x / 4 * 4, y / 4 * 4)) << "pixel (" << x << ", " << y << ")";
+            ASSERT_EQ(coarse.color.pixel(x, y), fine.color.pixel(x / 4 * 4, y / 4 * 4))
+                << "pixel (" << x << ", " << y << ")";
 }
 
 TEST(Renderer, WorkerExceptionIsRethrownAfterAllStop)
@@ -178,7 +242,8 @@ TEST(Renderer, WorkerExceptionIsRethrownAfterAllStop)
         if (tile.x0 == 8 && tile.y0 == 4)
             throw std::runtime_error("tile failed");
     };
-    EXPECT_THROW(Renderer(bvh, iterative_queries(), settings).render(clutter_camera(16, 16), frame, &control), std::runtime_error);
+    EXPECT_THROW(Renderer(bvh, iterative_queries(), settings).render(clutter_camera(16, 16), frame, &control),
+        std::runtime_error);
 }
 
 TEST(Renderer, BadSettingsAreRejected)
@@ -190,12 +255,19 @@ TEST(Renderer, BadSettingsAreRejected)
         change(settings);
         return settings;
     };
-    EXPECT_THROW(Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.threads = -1; })), std::invalid_argument);
-    EXPECT_THROW(Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.tile_size = 0; })), std::invalid_argument);
-    EXPECT_THROW(Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.pixel_block = 0; })), std::invalid_argument);
-    EXPECT_THROW(Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.light_direction = glm::vec3(0.0f); })), std::invalid_argument);
-    EXPECT_THROW(Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.exposure = 0.0f; })), std::invalid_argument);
-    EXPECT_THROW(Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.ambient = 1.5f; })), std::invalid_argument);
+    EXPECT_THROW(
+        Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.threads = -1; })), std::invalid_argument);
+    EXPECT_THROW(
+        Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.tile_size = 0; })), std::invalid_argument);
+    EXPECT_THROW(
+        Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.pixel_block = 0; })), std::invalid_argument);
+    EXPECT_THROW(
+        Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.light_direction = glm::vec3(0.0f); })),
+        std::invalid_argument);
+    EXPECT_THROW(
+        Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.exposure = 0.0f; })), std::invalid_argument);
+    EXPECT_THROW(
+        Renderer(bvh, iterative_queries(), with([](RenderSettings& s) { s.ambient = 1.5f; })), std::invalid_argument);
 }
 
 TEST(RenderMode, NamesRoundTrip)
@@ -215,18 +287,19 @@ TEST(RenderMode, NamesRoundTrip)
 TEST(Renderer, CameraInsideAClosedMeshSeesNoBackground)
 {
     // 6 * 48 * 48 * 2 = 27648 triangles meeting at edges in every direction.
-    const TriangleSoup soup = cglib_test::cube_sphere(48, 3.0f, {0.3f, -0.2f, 0.1f});
+    const TriangleSoup soup = cglib_test::cube_sphere(48, 3.0f, { 0.3f, -0.2f, 0.1f });
     BvhConfig config;
     config.intersector = TriangleIntersector::Watertight;
     const BVH bvh = make_bvh(soup, config);
     RenderSettings settings;
     settings.mode = RenderMode::Normals;
-    settings.background = {1.0f, 0.0f, 1.0f}; // no normal maps to magenta: (n + 1) / 2 = (1, 0, 1) is no unit n
+    settings.background = { 1.0f, 0.0f, 1.0f }; // no normal maps to magenta: (n + 1) / 2 = (1, 0, 1) is no unit n
     const glm::vec3 eye(0.9f, 0.4f, -0.5f);
-    const glm::vec3 targets[] = {{5, 0.4f, -0.5f}, {-5, 0.1f, 0}, {0.9f, 5, -0.4f}, {1, -5, -0.5f},
-                                 {0.9f, 0.4f, 5}, {0.8f, 0.4f, -5}, {3, 2, 1}, {-2, -3, -4}};
+    const glm::vec3 targets[] = { { 5, 0.4f, -0.5f }, { -5, 0.1f, 0 }, { 0.9f, 5, -0.4f }, { 1, -5, -0.5f },
+        { 0.9f, 0.4f, 5 }, { 0.8f, 0.4f, -5 }, { 3, 2, 1 }, { -2, -3, -4 } };
     for (const glm::vec3& target : targets) {
-        const Camera camera(eye, target, std::abs(target.y) > 4 ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0), 90.0f, 128, 128);
+        const Camera camera(
+            eye, target, std::abs(target.y) > 4 ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0), 90.0f, 128, 128);
         const Frame frame = render(bvh, settings, camera);
         for (int y = 0; y < 128; ++y)
             for (int x = 0; x < 128; ++x)
@@ -263,17 +336,17 @@ TEST(Renderer, ShadowsHaveNoAcneAndNoLeaksAtAnyScale)
     // under the box when too large).
     const glm::dvec3 light = glm::normalize(glm::dvec3(0.3, 1.0, 0.2));
     const glm::dvec3 box_lo(-1, 1, -1), box_hi(1, 2, 1);
-    for (TriangleIntersector intersector : {TriangleIntersector::MollerTrumbore, TriangleIntersector::Watertight})
-        for (double s : {1e-4, 1.0, 1e5})
-            for (double shift : {0.0, 3000.0}) {
+    for (TriangleIntersector intersector : { TriangleIntersector::MollerTrumbore, TriangleIntersector::Watertight })
+        for (double s : { 1e-4, 1.0, 1e5 })
+            for (double shift : { 0.0, 3000.0 }) {
                 auto place = [&](glm::dvec3 p) { return glm::vec3(s * (p + glm::dvec3(shift, 0.0, -shift))); };
                 TriangleSoup soup;
-                soup.materials = {{"grey", glm::vec3(0.5f)}};
+                soup.materials = { { "grey", glm::vec3(0.5f) } };
                 for (int i = 0; i < 8; ++i)
                     for (int j = 0; j < 8; ++j) {
                         const double x0 = -10 + 2.5 * i, z0 = -10 + 2.5 * j;
-                        cglib_test::add_quad(soup, place({x0, 0, z0}), place({x0, 0, z0 + 2.5}),
-                                             place({x0 + 2.5, 0, z0 + 2.5}), place({x0 + 2.5, 0, z0}));
+                        cglib_test::add_quad(soup, place({ x0, 0, z0 }), place({ x0, 0, z0 + 2.5 }),
+                            place({ x0 + 2.5, 0, z0 + 2.5 }), place({ x0 + 2.5, 0, z0 }));
                     }
                 cglib_test::add_box(soup, place(box_lo), place(box_hi));
                 BvhConfig config;
@@ -281,7 +354,7 @@ TEST(Renderer, ShadowsHaveNoAcneAndNoLeaksAtAnyScale)
                 const BVH bvh = make_bvh(soup, config);
                 RenderSettings settings;
                 settings.light_direction = glm::vec3(light);
-                const Camera camera(place({0, 9, 11}), place({0, 0, 0}), {0, 1, 0}, 60.0f, 96, 72);
+                const Camera camera(place({ 0, 9, 11 }), place({ 0, 0, 0 }), { 0, 1, 0 }, 60.0f, 96, 72);
                 const Frame frame = render(bvh, settings, camera);
 
                 const float lit = 0.5f * (settings.ambient + (1.0f - settings.ambient) * static_cast<float>(light.y));
@@ -302,8 +375,8 @@ TEST(Renderer, ShadowsHaveNoAcneAndNoLeaksAtAnyScale)
                             continue; // the box or its edge is in front
                         // Skip the penumbra-free but rounding-sensitive border of the shadow.
                         int shadowed = 0;
-                        for (glm::dvec3 q : {p, p + glm::dvec3(0.05, 0, 0), p - glm::dvec3(0.05, 0, 0),
-                                             p + glm::dvec3(0, 0, 0.05), p - glm::dvec3(0, 0, 0.05)})
+                        for (glm::dvec3 q : { p, p + glm::dvec3(0.05, 0, 0), p - glm::dvec3(0.05, 0, 0),
+                                 p + glm::dvec3(0, 0, 0.05), p - glm::dvec3(0, 0, 0.05) })
                             shadowed += box_entry(q, light, box_lo, box_hi) >= 0.0;
                         if (shadowed != 0 && shadowed != 5)
                             continue;
@@ -330,9 +403,9 @@ bool brute_force_intersect(const TriangleSoup& soup, const Ray& ray, Intersectio
         cglib::TriangleHit hit;
         const float tmax = found ? isect->t : ray.tmax;
         if (cglib::intersect_watertight(prepared, soup.vertices[3 * t], soup.vertices[3 * t + 1],
-                                        soup.vertices[3 * t + 2], ray.tmin, tmax, &hit) &&
-            (!found || hit.t < isect->t)) {
-            *isect = {hit.t, static_cast<int>(t), hit.u, hit.v};
+                soup.vertices[3 * t + 2], ray.tmin, tmax, &hit)
+            && (!found || hit.t < isect->t)) {
+            *isect = { hit.t, static_cast<int>(t), hit.u, hit.v };
             found = true;
         }
     }
@@ -345,7 +418,7 @@ bool brute_force_occluded(const TriangleSoup& soup, const Ray& ray)
     for (size_t t = 0; t < soup.num_triangles(); ++t) {
         cglib::TriangleHit hit;
         if (cglib::intersect_watertight(prepared, soup.vertices[3 * t], soup.vertices[3 * t + 1],
-                                        soup.vertices[3 * t + 2], ray.tmin, ray.tmax, &hit))
+                soup.vertices[3 * t + 2], ray.tmin, ray.tmax, &hit))
             return true;
     }
     return false;
@@ -373,7 +446,7 @@ int double_slab_test(const Ray& ray, const AABB& box)
     if (t0 <= t1)
         return 1;
     // AABB::intersect widens the interval by about 2^-20 of t; 1e-5 covers that.
-    const double scale = std::max({std::abs(t0), std::abs(t1), 1e-30});
+    const double scale = std::max({ std::abs(t0), std::abs(t1), 1e-30 });
     return t0 - t1 <= 1e-5 * scale ? -1 : 0;
 }
 
@@ -382,7 +455,7 @@ int double_slab_test(const Ray& ray, const AABB& box)
 TEST(Renderer, AabbIntersectionCountEqualsBruteForceOverAllNodes)
 {
     const cglib::SceneFile scene = cglib::load_scene(std::string(CGLIB_ASSETS_DIR) + "/scenes/small_room.glb");
-    for (BvhBuildMethod builder : {BvhBuildMethod::Median, BvhBuildMethod::SAH}) {
+    for (BvhBuildMethod builder : { BvhBuildMethod::Median, BvhBuildMethod::SAH }) {
         BvhConfig config;
         config.builder = builder;
         const BVH bvh = make_bvh(scene.soup, config);
@@ -405,8 +478,8 @@ TEST(Renderer, AabbIntersectionCountEqualsBruteForceOverAllNodes)
                 const float count = frame.heat[static_cast<size_t>(y * 80 + x)];
                 ASSERT_TRUE(count >= at_least && count <= at_most)
                     << "pixel (" << x << ", " << y << "): the renderer counts " << count << " boxes, the brute force "
-                    << at_least << (at_most != at_least ? " to " + std::to_string(at_most) : std::string())
-                    << " of " << bvh.nodes.size() << (builder == BvhBuildMethod::SAH ? " (SAH)" : " (median)");
+                    << at_least << (at_most != at_least ? " to " + std::to_string(at_most) : std::string()) << " of "
+                    << bvh.nodes.size() << (builder == BvhBuildMethod::SAH ? " (SAH)" : " (median)");
             }
         EXPECT_LT(grazing, 10) << "too many grazing rays for the comparison to mean much";
     }
@@ -420,8 +493,8 @@ struct LightCounts {
 
 // Renders Shaded through the BVH and compares every pixel with a brute-force render that
 // uses the same shading functions but no BVH at all.
-LightCounts expect_shaded_equals_brute_force(const TriangleSoup& soup, const Camera& camera,
-                                             const RenderSettings& settings = {})
+LightCounts expect_shaded_equals_brute_force(
+    const TriangleSoup& soup, const Camera& camera, const RenderSettings& settings = {})
 {
     const BVH bvh = make_bvh(soup); // watertight, as the brute force
     const Frame frame = render(bvh, settings, camera);
@@ -445,7 +518,8 @@ LightCounts expect_shaded_equals_brute_force(const TriangleSoup& soup, const Cam
             // The one allowed difference: two triangles hit at exactly the same t (a shared
             // edge), where the BVH may meet the other one first.
             Intersection via_bvh;
-            EXPECT_TRUE(cglib::intersect_nearest(bvh, ray, &via_bvh) && via_bvh.t == isect.t && via_bvh.triangle != isect.triangle)
+            EXPECT_TRUE(cglib::intersect_nearest(bvh, ray, &via_bvh) && via_bvh.t == isect.t
+                && via_bvh.triangle != isect.triangle)
                 << "pixel (" << x << ", " << y << "): rendered (" << actual.r << ", " << actual.g << ", " << actual.b
                 << "), brute force (" << expected.r << ", " << expected.g << ", " << expected.b << "), triangle "
                 << isect.triangle << " at t = " << isect.t;
@@ -462,15 +536,15 @@ TEST(Renderer, ShadedEqualsBruteForceRenderOfTheSmallRoom)
     // The room is closed, so the sun reaches no pixel: every shadow ray must be occluded.
     const cglib::SceneFile scene = cglib::load_scene(std::string(CGLIB_ASSETS_DIR) + "/scenes/small_room.glb");
     const cglib::CameraView& c = scene.camera.value();
-    const LightCounts counts =
-        expect_shaded_equals_brute_force(scene.soup, Camera(c.eye, c.target, c.up, c.vertical_fov_degrees, 160, 120));
+    const LightCounts counts
+        = expect_shaded_equals_brute_force(scene.soup, Camera(c.eye, c.target, c.up, c.vertical_fov_degrees, 160, 120));
     EXPECT_EQ(counts.lit + counts.shadowed, 160 * 120) << "inside the room every pixel sees a wall";
 }
 
 TEST(Renderer, ShadedEqualsBruteForceRenderWithCastShadows)
 {
     RenderSettings low_sun;
-    low_sun.light_direction = {1.0f, 0.6f, 0.4f}; // long shadows
+    low_sun.light_direction = { 1.0f, 0.6f, 0.4f }; // long shadows
     const LightCounts counts = expect_shaded_equals_brute_force(clutter_scene(), clutter_camera(120, 90), low_sun);
     EXPECT_GT(counts.lit, 120 * 90 / 10) << "the comparison needs lit pixels";
     EXPECT_GT(counts.shadowed, 120 * 90 / 50) << "the comparison needs shadowed pixels";
@@ -487,7 +561,8 @@ TEST(Renderer, IntersectionTimeIsPositiveAndShownWithALegend)
     renderer.render(clutter_camera(40, 30), frame);
     ASSERT_EQ(frame.heat.size(), 40u * 30u);
     for (size_t i = 0; i < frame.heat.size(); ++i)
-        ASSERT_TRUE(std::isfinite(frame.heat[i]) && frame.heat[i] >= 0.0f) << "pixel " << i << ": " << frame.heat[i] << " us";
+        ASSERT_TRUE(std::isfinite(frame.heat[i]) && frame.heat[i] >= 0.0f)
+            << "pixel " << i << ": " << frame.heat[i] << " us";
     const Image image = renderer.display_image(frame);
     EXPECT_EQ(image.width(), 40);
     EXPECT_EQ(image.height(), 30 + cglib::heatmap_legend_height(40));
@@ -496,14 +571,14 @@ TEST(Renderer, IntersectionTimeIsPositiveAndShownWithALegend)
 TEST(Renderer, AabbIntersectionCountEqualsTheBvhsCountOverEveryNode)
 {
     // The renderer counts down the tree; BVH::count_aabb_intersections tests every node.
-    const TriangleSoup soup = cglib_test::cube_sphere(16, 2.0f, {0, 0, 0});
+    const TriangleSoup soup = cglib_test::cube_sphere(16, 2.0f, { 0, 0, 0 });
     TriangleSoup scene = clutter_scene();
     for (size_t i = 0; i < soup.vertices.size(); ++i) {
         scene.vertices.push_back(soup.vertices[i] + glm::vec3(0, 4, 0));
         scene.normals.push_back(soup.normals[i]);
     }
     scene.material_ids.resize(scene.vertices.size() / 3, 0);
-    for (BvhBuildMethod builder : {BvhBuildMethod::Median, BvhBuildMethod::SAH}) {
+    for (BvhBuildMethod builder : { BvhBuildMethod::Median, BvhBuildMethod::SAH }) {
         BvhConfig config;
         config.builder = builder;
         const BVH bvh = make_bvh(scene, config);
@@ -514,7 +589,7 @@ TEST(Renderer, AabbIntersectionCountEqualsTheBvhsCountOverEveryNode)
         for (int y = 0; y < 48; ++y)
             for (int x = 0; x < 64; ++x)
                 ASSERT_EQ(frame.heat[static_cast<size_t>(y * 64 + x)],
-                          cglib::count_aabb_intersections(bvh, camera.ray(x + 0.5f, y + 0.5f)))
+                    cglib::count_aabb_intersections(bvh, camera.ray(x + 0.5f, y + 0.5f)))
                     << "pixel (" << x << ", " << y << ")" << (builder == BvhBuildMethod::SAH ? " (SAH)" : " (median)");
     }
 }
@@ -525,12 +600,12 @@ TEST(Renderer, CameraInsideTheSmallRoomSeesNoBackground)
     const BVH bvh = make_bvh(scene.soup); // watertight by default
     RenderSettings settings;
     settings.mode = RenderMode::Normals;
-    settings.background = {1.0f, 0.0f, 1.0f}; // no unit normal maps to magenta
+    settings.background = { 1.0f, 0.0f, 1.0f }; // no unit normal maps to magenta
     const cglib::CameraView& c = scene.camera.value();
     const glm::vec3 forward = c.target - c.eye;
     // The scene's view, the view behind it, and straight up and down.
-    const std::pair<glm::vec3, glm::vec3> views[] = {
-        {forward, c.up}, {-forward, c.up}, {c.up, forward}, {-c.up, forward}};
+    const std::pair<glm::vec3, glm::vec3> views[]
+        = { { forward, c.up }, { -forward, c.up }, { c.up, forward }, { -c.up, forward } };
     for (const auto& [direction, up] : views) {
         const Camera camera(c.eye, c.eye + direction, up, 100.0f, 96, 72);
         const Frame frame = render(bvh, settings, camera);
@@ -547,14 +622,14 @@ TEST(Renderer, NormalsShowTheShadingNormalAsHalfPlusHalf)
     // A quad facing +z whose vertex normals all point to (0.6, 0, 0.8): a saved PNG holds
     // ((0.6, 0, 0.8) + 1) / 2 * 255 = (204, 128, 230) wherever the quad is seen.
     TriangleSoup soup;
-    soup.materials = {{"grey", glm::vec3(0.5f)}};
-    cglib_test::add_quad(soup, {-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
+    soup.materials = { { "grey", glm::vec3(0.5f) } };
+    cglib_test::add_quad(soup, { -1, -1, 0 }, { 1, -1, 0 }, { 1, 1, 0 }, { -1, 1, 0 });
     for (glm::vec3& n : soup.normals)
-        n = {0.6f, 0.0f, 0.8f};
+        n = { 0.6f, 0.0f, 0.8f };
     const BVH bvh = make_bvh(soup);
     RenderSettings settings;
     settings.mode = RenderMode::Normals;
-    const Frame frame = render(bvh, settings, Camera({0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 30.0f, 32, 32));
+    const Frame frame = render(bvh, settings, Camera({ 0, 0, 3 }, { 0, 0, 0 }, { 0, 1, 0 }, 30.0f, 32, 32));
     const auto dir = cglib_test::scratch_dir();
     frame.color.save((dir / "normals.png").string());
     const Image saved = Image::load((dir / "normals.png").string());

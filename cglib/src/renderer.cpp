@@ -2,6 +2,7 @@
 
 #include <cglib/core/heatmap.h>
 #include <cglib/core/parallel.h>
+#include <cglib/rt/test_counts.h>
 
 #include <glm/glm.hpp>
 
@@ -21,10 +22,14 @@ namespace cglib {
 const char* render_mode_name(RenderMode mode)
 {
     switch (mode) {
-    case RenderMode::Shaded: return "Shaded";
-    case RenderMode::Normals: return "Normals";
-    case RenderMode::BvhIntersectionTime: return "BVH Intersection Time";
-    case RenderMode::AabbIntersectionCount: return "AABB Intersection Count";
+    case RenderMode::Shaded:
+        return "Shaded";
+    case RenderMode::Normals:
+        return "Normals";
+    case RenderMode::BvhIntersectionTime:
+        return "BVH Intersection Time";
+    case RenderMode::AabbIntersectionCount:
+        return "AABB Intersection Count";
     }
     return "unknown";
 }
@@ -32,10 +37,14 @@ const char* render_mode_name(RenderMode mode)
 const char* render_mode_file_name(RenderMode mode)
 {
     switch (mode) {
-    case RenderMode::Shaded: return "shaded";
-    case RenderMode::Normals: return "normals";
-    case RenderMode::BvhIntersectionTime: return "intersection_time";
-    case RenderMode::AabbIntersectionCount: return "aabb_intersection_count";
+    case RenderMode::Shaded:
+        return "shaded";
+    case RenderMode::Normals:
+        return "normals";
+    case RenderMode::BvhIntersectionTime:
+        return "intersection_time";
+    case RenderMode::AabbIntersectionCount:
+        return "aabb_intersection_count";
     }
     return "unknown";
 }
@@ -43,8 +52,8 @@ const char* render_mode_file_name(RenderMode mode)
 std::optional<RenderMode> parse_render_mode(const std::string& name)
 {
     auto lower = [](std::string text) {
-        std::transform(text.begin(), text.end(), text.begin(),
-                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        std::transform(
+            text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
         return text;
     };
     for (RenderMode mode : all_render_modes)
@@ -84,12 +93,12 @@ void check_render_settings(const RenderSettings& settings)
 std::vector<Tile> make_tiles(int width, int height, int tile_size)
 {
     if (width < 0 || height < 0 || tile_size < 1)
-        throw std::invalid_argument("make_tiles: bad size " + std::to_string(width) + "x" + std::to_string(height) +
-                                    " or tile size " + std::to_string(tile_size));
+        throw std::invalid_argument("make_tiles: bad size " + std::to_string(width) + "x" + std::to_string(height)
+            + " or tile size " + std::to_string(tile_size));
     std::vector<Tile> tiles;
     for (int y = 0; y < height; y += tile_size)
         for (int x = 0; x < width; x += tile_size)
-            tiles.push_back({x, y, std::min(width, x + tile_size), std::min(height, y + tile_size)});
+            tiles.push_back({ x, y, std::min(width, x + tile_size), std::min(height, y + tile_size) });
     return tiles;
 }
 
@@ -101,16 +110,17 @@ namespace {
 
 bool box_contains(const AABB& outer, const AABB& inner)
 {
-    return inner.empty() || (glm::all(glm::lessThanEqual(outer.min, inner.min)) &&
-                             glm::all(glm::lessThanEqual(inner.max, outer.max)));
+    return inner.empty()
+        || (glm::all(glm::lessThanEqual(outer.min, inner.min)) && glm::all(glm::lessThanEqual(inner.max, outer.max)));
 }
 
 // True if every child's box lies inside its parent's, as a correct build makes them.
 bool boxes_nest(const BVH& bvh)
 {
     for (const BVH::Node& node : bvh.nodes)
-        if (node.left >= 0 && !(box_contains(node.aabb, bvh.nodes[static_cast<size_t>(node.left)].aabb) &&
-                                box_contains(node.aabb, bvh.nodes[static_cast<size_t>(node.right)].aabb)))
+        if (node.left >= 0
+            && !(box_contains(node.aabb, bvh.nodes[static_cast<size_t>(node.left)].aabb)
+                && box_contains(node.aabb, bvh.nodes[static_cast<size_t>(node.right)].aabb)))
             return false;
     return true;
 }
@@ -160,7 +170,9 @@ int count_aabb_intersections(const BVH& bvh, const Ray& ray)
 // =========================================================================================
 
 Renderer::Renderer(const BVH& bvh, const BvhQueries& queries, const RenderSettings& settings)
-    : m_bvh(bvh), m_queries(queries), m_settings(settings)
+    : m_bvh(bvh)
+    , m_queries(queries)
+    , m_settings(settings)
 {
     check_render_settings(settings);
     if (!queries.nearest)
@@ -215,9 +227,59 @@ double clock_overhead_microseconds()
 
 } // namespace
 
-void Renderer::render_tile(const Camera& camera, const Tile& tile, Frame& frame, double clock_overhead,
-                           std::int64_t* rays) const
+namespace {
+
+// The order in which a render takes its tiles: rows of tiles in bit-reversed order (0, 8, 4,
+// 12, 2, ... of 16), each row from the left, so that the tiles done at any moment are
+// spread over the whole picture: a render stopped over its test budget then knows what the
+// whole would have needed, and one that is watched fills in everywhere at once.
+std::vector<int> spread_order(const std::vector<Tile>& tiles)
 {
+    std::vector<int> row_starts; // index of each row's first tile
+    for (int i = 0; i < static_cast<int>(tiles.size()); ++i)
+        if (i == 0 || tiles[static_cast<size_t>(i)].y0 != tiles[static_cast<size_t>(i) - 1].y0)
+            row_starts.push_back(i);
+    const int rows = static_cast<int>(row_starts.size());
+    int bits = 0;
+    while ((1 << bits) < rows)
+        ++bits;
+    std::vector<int> order;
+    order.reserve(tiles.size());
+    for (int i = 0; i < (1 << bits); ++i) {
+        int row = 0;
+        for (int b = 0; b < bits; ++b)
+            row |= ((i >> b) & 1) << (bits - 1 - b);
+        if (row >= rows)
+            continue;
+        const int end = row + 1 < rows ? row_starts[static_cast<size_t>(row) + 1] : static_cast<int>(tiles.size());
+        for (int t = row_starts[static_cast<size_t>(row)]; t < end; ++t)
+            order.push_back(t);
+    }
+    return order;
+}
+
+} // namespace
+
+// The tests a render's threads have made together, and its bound (0: none).
+struct Renderer::TestBudget {
+    std::atomic<std::uint64_t> made { 0 };
+    std::uint64_t max = 0;
+
+    // Adds what this thread made since `*counted` (its count then); false once over the bound.
+    bool add(std::uint64_t* counted)
+    {
+        const std::uint64_t now = thread_test_counts.total();
+        const std::uint64_t total = made.fetch_add(now - *counted, std::memory_order_relaxed) + (now - *counted);
+        *counted = now;
+        return max == 0 || total <= max;
+    }
+};
+
+// Renders `tile`; false if it stopped early, over the test budget.
+bool Renderer::render_tile(const Camera& camera, const Tile& tile, Frame& frame, double clock_overhead,
+    TestBudget& budget, std::int64_t* rays) const
+{
+    std::uint64_t counted = thread_test_counts.total();
     const int block = m_settings.pixel_block;
     // Blocks are aligned to the image, not the tile, so a coarse render looks the same
     // whatever the tile size; a block that straddles tiles is filled by each tile in part.
@@ -229,7 +291,9 @@ void Renderer::render_tile(const Camera& camera, const Tile& tile, Frame& frame,
             float heat = 0.0f;
             switch (m_settings.mode) {
             case RenderMode::Shaded:
-            case RenderMode::Normals: color = glm::vec4(trace(ray, rays), 1.0f); break;
+            case RenderMode::Normals:
+                color = glm::vec4(trace(ray, rays), 1.0f);
+                break;
             case RenderMode::BvhIntersectionTime: {
                 Intersection isect;
                 const auto start = std::chrono::steady_clock::now();
@@ -241,19 +305,23 @@ void Renderer::render_tile(const Camera& camera, const Tile& tile, Frame& frame,
                 break;
             }
             case RenderMode::AabbIntersectionCount:
-                heat = static_cast<float>(m_count_in_tree ? count_box_hits_in_tree(m_bvh, ray)
-                                                          : count_aabb_intersections(m_bvh, ray));
+                heat = static_cast<float>(
+                    m_count_in_tree ? count_box_hits_in_tree(m_bvh, ray) : count_aabb_intersections(m_bvh, ray));
                 ++*rays;
                 break;
             }
             for (int y = std::max(by, tile.y0); y < std::min(by + block, tile.y1); ++y)
                 for (int x = std::max(bx, tile.x0); x < std::min(bx + block, tile.x1); ++x) {
                     if (is_heatmap(m_settings.mode))
-                        frame.heat[static_cast<size_t>(y) * static_cast<size_t>(frame.width) + static_cast<size_t>(x)] = heat;
+                        frame.heat[static_cast<size_t>(y) * static_cast<size_t>(frame.width) + static_cast<size_t>(x)]
+                            = heat;
                     else
                         frame.color.pixel(x, y) = color;
                 }
+            if (thread_test_counts.total() - counted >= test_count_step && !budget.add(&counted))
+                return false;
         }
+    return budget.add(&counted);
 }
 
 RenderStatistics Renderer::render(const Camera& camera, Frame& frame, RenderControl* control) const
@@ -261,9 +329,9 @@ RenderStatistics Renderer::render(const Camera& camera, Frame& frame, RenderCont
     const auto start = std::chrono::steady_clock::now();
     const int width = camera.width(), height = camera.height();
     const bool heatmap = is_heatmap(m_settings.mode);
-    const bool fits = frame.width == width && frame.height == height &&
-                      (heatmap ? frame.heat.size() == static_cast<size_t>(width) * static_cast<size_t>(height)
-                               : frame.color.width() == width && frame.color.height() == height);
+    const bool fits = frame.width == width && frame.height == height
+        && (heatmap ? frame.heat.size() == static_cast<size_t>(width) * static_cast<size_t>(height)
+                    : frame.color.width() == width && frame.color.height() == height);
     if (!fits) {
         frame.width = width;
         frame.height = height;
@@ -272,14 +340,18 @@ RenderStatistics Renderer::render(const Camera& camera, Frame& frame, RenderCont
     }
 
     const std::vector<Tile> tiles = make_tiles(width, height, m_settings.tile_size);
-    const double clock_overhead =
-        m_settings.mode == RenderMode::BvhIntersectionTime ? clock_overhead_microseconds() : 0.0;
+    const std::vector<int> order = spread_order(tiles);
+    const double clock_overhead
+        = m_settings.mode == RenderMode::BvhIntersectionTime ? clock_overhead_microseconds() : 0.0;
     if (control)
         control->progress.reset(static_cast<std::int64_t>(tiles.size()));
     // One tile at a time: tiles are coarse already, and a stop request is then seen
     // within one tile's time. Threads 0 means cglib::thread_count(), as for parallel_for.
-    std::atomic<std::int64_t> rays{0};
-    std::atomic<bool> stopped{false};
+    std::atomic<std::int64_t> rays { 0 };
+    std::atomic<std::int64_t> tiles_done { 0 };
+    std::atomic<bool> stopped { false }, over_test_limit { false };
+    TestBudget budget;
+    budget.max = control ? control->max_tests : 0;
     const int ran = parallel_for(0, static_cast<int>(tiles.size()), m_settings.threads, 1, [&](int index) {
         if (stopped.load(std::memory_order_relaxed))
             return;
@@ -287,10 +359,16 @@ RenderStatistics Renderer::render(const Camera& camera, Frame& frame, RenderCont
             stopped.store(true, std::memory_order_relaxed);
             return;
         }
-        const Tile& tile = tiles[static_cast<size_t>(index)];
+        const Tile& tile = tiles[static_cast<size_t>(order[static_cast<size_t>(index)])];
         std::int64_t tile_rays = 0;
-        render_tile(camera, tile, frame, clock_overhead, &tile_rays);
+        const bool within_budget = render_tile(camera, tile, frame, clock_overhead, budget, &tile_rays);
         rays.fetch_add(tile_rays, std::memory_order_relaxed);
+        if (!within_budget) {
+            over_test_limit.store(true, std::memory_order_relaxed);
+            stopped.store(true, std::memory_order_relaxed);
+            return;
+        }
+        tiles_done.fetch_add(1, std::memory_order_relaxed);
         if (control) {
             control->progress.add(1);
             if (control->on_tile_done)
@@ -300,7 +378,11 @@ RenderStatistics Renderer::render(const Camera& camera, Frame& frame, RenderCont
 
     RenderStatistics statistics;
     statistics.completed = !stopped.load();
+    statistics.over_test_limit = over_test_limit.load();
     statistics.rays = rays.load();
+    statistics.tests = budget.made.load();
+    statistics.fraction_done
+        = tiles.empty() ? 1.0 : static_cast<double>(tiles_done.load()) / static_cast<double>(tiles.size());
     statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     statistics.threads = ran;
     return statistics;

@@ -29,9 +29,9 @@ using Clock = std::chrono::steady_clock;
 // The coarse pass casts one ray per block of this many pixels squared: 1/64 of the rays,
 // so a moved camera shows a picture at once.
 constexpr int coarse_block = 8;
-const char* const builder_labels[2] = {"median (the sheet's)", "SAH (binned)"};
-const char* const intersector_labels[2] = {"Moller-Trumbore", "watertight"};
-const char* const traversal_labels[2] = {"iterative (framework)", "intersect_recursive (the sheet's)"};
+const char* const builder_labels[2] = { "median (the sheet's)", "SAH (binned)" };
+const char* const intersector_labels[2] = { "Moller-Trumbore", "watertight" };
+const char* const traversal_labels[2] = { "iterative (framework)", "intersect_recursive (the sheet's)" };
 
 std::size_t image_bytes(const Image* image)
 {
@@ -49,9 +49,16 @@ std::vector<std::string> BvhScene::image_ids()
 }
 
 BvhScene::BvhScene(const jobs::BvhOptions& options, const SceneContext& context)
-    : m_context(context), m_scene_path(jobs::bvh_scene_file(options)), m_fixed_width(options.width),
-      m_fixed_height(options.height), m_start_camera(options.camera), m_config(options.config),
-      m_exposure(options.exposure), m_threads(options.threads), m_cost_panel(context.wake), m_worker(context.wake)
+    : m_context(context)
+    , m_scene_path(jobs::bvh_scene_file(options))
+    , m_fixed_width(options.width)
+    , m_fixed_height(options.height)
+    , m_start_camera(options.camera)
+    , m_config(options.config)
+    , m_exposure(options.exposure)
+    , m_threads(options.threads)
+    , m_cost_panel(context.wake)
+    , m_worker(context.wake)
 {
     jobs::check_bvh_options(options);
 }
@@ -68,7 +75,7 @@ std::vector<ImageChoice> BvhScene::images() const
 {
     std::vector<ImageChoice> choices;
     for (RenderMode mode : all_render_modes)
-        choices.push_back({render_mode_file_name(mode), render_mode_name(mode)});
+        choices.push_back({ render_mode_file_name(mode), render_mode_name(mode) });
     return choices;
 }
 
@@ -123,14 +130,14 @@ void BvhScene::update()
     // Finished tiles of a colour render show at the next frame. While the UI's copy is
     // shown, only the rows they changed are copied (and converted and uploaded by the view).
     if (m_live_dirty) {
-        const bool same_picture = m_live_shown && m_shown == m_live_shown && m_live_shown->width() == m_live.width() &&
-                                  m_live_shown->height() == m_live.height();
+        const bool same_picture = m_live_shown && m_shown == m_live_shown && m_live_shown->width() == m_live.width()
+            && m_live_shown->height() == m_live.height();
         if (same_picture) {
             const std::size_t width = std::size_t(m_live.width());
             std::copy(m_live.pixels().begin() + std::ptrdiff_t(std::size_t(m_dirty_first) * width),
-                      m_live.pixels().begin() + std::ptrdiff_t(std::size_t(m_dirty_end) * width),
-                      m_live_shown->pixels().begin() + std::ptrdiff_t(std::size_t(m_dirty_first) * width));
-            m_shown_change = PictureChange{m_shown_version, m_dirty_first, m_dirty_end};
+                m_live.pixels().begin() + std::ptrdiff_t(std::size_t(m_dirty_end) * width),
+                m_live_shown->pixels().begin() + std::ptrdiff_t(std::size_t(m_dirty_first) * width));
+            m_shown_change = PictureChange { m_shown_version, m_dirty_first, m_dirty_end };
         } else {
             if (m_live_shown)
                 *m_live_shown = m_live; // same size: no new allocation
@@ -196,7 +203,8 @@ void BvhScene::pump(const std::atomic<bool>& cancelled)
         if (!m_bvh || m_bvh_config != m_wanted_config) {
             const jobs::BvhConfig config = m_wanted_config;
             const std::shared_ptr<const TriangleSoup> soup = m_soup;
-            m_activity = std::string("building the BVH, ") + builder_labels[config.builder == jobs::BvhBuildMethod::SAH];
+            m_activity
+                = std::string("building the BVH, ") + builder_labels[config.builder == jobs::BvhBuildMethod::SAH];
             m_bvh.reset(); // its memory goes before the new one is built
             lock.unlock();
             std::shared_ptr<const BVH> bvh;
@@ -269,13 +277,14 @@ BvhScene::PassResult BvhScene::render_pass(const RenderKey& key, int pixel_block
     if (colour && !(m_live.width() == key.width && m_live.height() == key.height))
         m_live = Image(key.width, key.height);
     RenderControl control;
+    control.max_tests = jobs::tests_within(jobs::max_work());
     control.on_tile_done = [this, colour](const Tile& tile) {
         if (!colour)
             return;
         std::lock_guard<std::mutex> tile_lock(m_mutex);
         for (int y = tile.y0; y < tile.y1; ++y)
             std::copy(&m_frame.color.pixel(tile.x0, y), &m_frame.color.pixel(tile.x0, y) + (tile.x1 - tile.x0),
-                      &m_live.pixel(tile.x0, y));
+                &m_live.pixel(tile.x0, y));
         m_dirty_first = m_live_dirty ? std::min(m_dirty_first, tile.y0) : tile.y0;
         m_dirty_end = m_live_dirty ? std::max(m_dirty_end, tile.y1) : tile.y1;
         m_live_dirty = true;
@@ -296,6 +305,13 @@ BvhScene::PassResult BvhScene::render_pass(const RenderKey& key, int pixel_block
     } catch (const std::exception& e) {
         error = std::string("render failed: ") + e.what();
     }
+    if (statistics.over_test_limit)
+        error = std::string("cannot render: ")
+            + jobs::over_limit_while_running(
+                jobs::format("rendering %s at %dx%d", render_mode_name(key.mode), key.width, key.height),
+                static_cast<double>(statistics.tests) * jobs::test_units, statistics.fraction_done, "of its pixels",
+                statistics.threads)
+                  .what();
     lock.lock();
     m_active_control = nullptr;
     if (!error.empty()) {
@@ -350,8 +366,8 @@ std::size_t BvhScene::memory_bytes() const
     std::size_t bytes = 0;
     if (m_soup) {
         const TriangleSoup& soup = *m_soup;
-        bytes += (soup.vertices.capacity() + soup.normals.capacity()) * sizeof(glm::vec3) +
-                 soup.material_ids.capacity() * sizeof(int) + soup.materials.size() * sizeof(Material);
+        bytes += (soup.vertices.capacity() + soup.normals.capacity()) * sizeof(glm::vec3)
+            + soup.material_ids.capacity() * sizeof(int) + soup.materials.size() * sizeof(Material);
     }
     if (m_bvh)
         bytes += std::size_t(m_bvh_statistics.bytes_per_triangle * m_bvh_statistics.triangles);
@@ -387,8 +403,8 @@ bool BvhScene::handle_picture_input(const PictureInput& input)
         float pitch = std::asin(std::clamp(offset.y / radius, -1.0f, 1.0f));
         yaw -= input.cursor_delta.x * 0.005f;
         pitch = std::clamp(pitch + input.cursor_delta.y * 0.005f, -1.5f, 1.5f);
-        camera.eye = camera.target + radius * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
-                                                        std::cos(pitch) * std::cos(yaw));
+        camera.eye = camera.target
+            + radius * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
         camera.up = world_up;
         used = true;
     }
@@ -422,8 +438,8 @@ bool BvhScene::handle_picture_input(const PictureInput& input)
     }
     // Keep a camera the renderer accepts: finite, eye off the target, up not along the view.
     const glm::vec3 view = camera.target - camera.eye;
-    const bool valid = std::isfinite(camera.eye.x + camera.eye.y + camera.eye.z) && glm::length(view) > 1e-6f &&
-                       glm::length(glm::cross(glm::normalize(view), camera.up)) > 1e-3f;
+    const bool valid = std::isfinite(camera.eye.x + camera.eye.y + camera.eye.z) && glm::length(view) > 1e-6f
+        && glm::length(glm::cross(glm::normalize(view), camera.up)) > 1e-3f;
     if (valid && !(camera == m_camera)) {
         std::lock_guard<std::mutex> lock(m_mutex);
         m_camera = camera;
@@ -443,8 +459,8 @@ void BvhScene::save_picture()
     try {
         const std::filesystem::path folder = cglib::default_output_dir();
         std::filesystem::create_directories(folder);
-        const std::filesystem::path path =
-            folder / (std::string("viewer_bvh_") + render_mode_file_name(all_render_modes[m_selected]) + ".png");
+        const std::filesystem::path path
+            = folder / (std::string("viewer_bvh_") + render_mode_file_name(all_render_modes[m_selected]) + ".png");
         m_shown->save(path.string());
         m_save_message = "saved " + path.string();
     } catch (const std::exception& e) {
@@ -509,13 +525,13 @@ void BvhScene::draw_panel()
     }
     if (m_last_render.rays > 0)
         ImGui::Text("last pass: %.3f s, %d thread(s), %.2f Mrays/s", m_last_render.seconds, m_last_render.threads,
-                    m_last_render.mrays_per_second());
+            m_last_render.mrays_per_second());
     ImGui::Text("render %d x %d%s", m_wanted.width, m_wanted.height, m_fixed_width > 0 ? " (fixed)" : " (window)");
     // The trade-off of this setting, once the frame is complete (bvh_cost_panel.h).
     const bool frame_done = m_bvh && m_done_key && *m_done_key == m_wanted;
     m_cost_panel.draw(frame_done ? m_bvh : nullptr, m_bvh_config,
-                      frame_done ? std::optional<Camera>(Camera(m_done_key->camera, m_done_key->width, m_done_key->height))
-                                 : std::nullopt);
+        frame_done ? std::optional<Camera>(Camera(m_done_key->camera, m_done_key->width, m_done_key->height))
+                   : std::nullopt);
 }
 
 } // namespace cglib::gui

@@ -35,6 +35,15 @@ double seconds_between(Clock::time_point start, Clock::time_point end)
     return std::chrono::duration<double>(end - start).count();
 }
 
+// An error in the panel, in red and wrapped to the panel's width: its messages are long
+// sentences (what, how much, how to lift a limit).
+void error_text(const std::string& message)
+{
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+    ImGui::TextWrapped("%s", message.c_str());
+    ImGui::PopStyleColor();
+}
+
 // =========================================================================================
 // Scene registry
 // =========================================================================================
@@ -48,18 +57,18 @@ struct SceneKind {
 const std::vector<SceneKind>& scene_kinds()
 {
     static const std::vector<SceneKind> kinds = {
-        {"Gauss", &GaussScene::image_ids,
-         [](const ViewerOptions& o, const SceneContext& c) -> std::unique_ptr<Scene> {
-             return std::make_unique<GaussScene>(o.gauss, c);
-         }},
-        {"BVH", &BvhScene::image_ids,
-         [](const ViewerOptions& o, const SceneContext& c) -> std::unique_ptr<Scene> {
-             return std::make_unique<BvhInspector>(o.bvh, c, o.play_inspection);
-         }},
-        {"Fourier", &FourierScene::image_ids,
-         [](const ViewerOptions& o, const SceneContext& c) -> std::unique_ptr<Scene> {
-             return std::make_unique<FourierScene>(o.fourier, c);
-         }},
+        { "Gauss", &GaussScene::image_ids,
+            [](const ViewerOptions& o, const SceneContext& c) -> std::unique_ptr<Scene> {
+                return std::make_unique<GaussScene>(o.gauss, c);
+            } },
+        { "BVH", &BvhScene::image_ids,
+            [](const ViewerOptions& o, const SceneContext& c) -> std::unique_ptr<Scene> {
+                return std::make_unique<BvhInspector>(o.bvh, c, o.play_inspection);
+            } },
+        { "Fourier", &FourierScene::image_ids,
+            [](const ViewerOptions& o, const SceneContext& c) -> std::unique_ptr<Scene> {
+                return std::make_unique<FourierScene>(o.fourier, c);
+            } },
     };
     return kinds;
 }
@@ -186,7 +195,9 @@ class Viewer
 {
 public:
     Viewer(const ViewerOptions& options, GLFWwindow* window, float ui_scale)
-        : m_options(options), m_window(window), m_ui_scale(ui_scale)
+        : m_options(options)
+        , m_window(window)
+        , m_ui_scale(ui_scale)
     {
         m_context.wake = [] { glfwPostEmptyEvent(); };
         if (!options.scene.empty())
@@ -212,7 +223,7 @@ public:
     {
         const WindowGeometry g = geometry_of(m_window);
         const int panel_pixels = int(std::round(panel_width_units * m_ui_scale * g.pixels_per_unit));
-        m_picture_area = PixelRect{0, 0, std::max(0, g.framebuffer_width - panel_pixels), g.framebuffer_height};
+        m_picture_area = PixelRect { 0, 0, std::max(0, g.framebuffer_width - panel_pixels), g.framebuffer_height };
 
         if (Scene* s = scene()) {
             s->set_picture_area(m_picture_area.width, m_picture_area.height);
@@ -267,7 +278,8 @@ private:
         const float panel_units = panel_width_units * m_ui_scale;
         ImGui::SetNextWindowPos(ImVec2(float(g.window_width) - panel_units, 0.0f), ImGuiCond_Always);
         ImGui::SetNextWindowSize(ImVec2(panel_units, float(g.window_height)), ImGuiCond_Always);
-        ImGui::Begin("cglib", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+        ImGui::Begin(
+            "cglib", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
 
         const char* shown = m_current.empty() ? "(choose a scene)" : m_current.c_str();
         if (ImGui::BeginCombo("Scene", shown)) {
@@ -277,7 +289,7 @@ private:
             ImGui::EndCombo();
         }
         if (!m_scene_error.empty())
-            ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", m_scene_error.c_str());
+            error_text(m_scene_error);
 
         Scene* s = scene();
         if (!s) {
@@ -299,13 +311,13 @@ private:
         const SceneStatus status = s->status();
         if (status.busy) {
             // A bar that moves even when the amount of work is unknown.
-            const float progress = status.progress >= 0.0f ? status.progress
-                                                           : float(std::fmod(ImGui::GetTime() * 0.5, 1.0));
+            const float progress
+                = status.progress >= 0.0f ? status.progress : float(std::fmod(ImGui::GetTime() * 0.5, 1.0));
             ImGui::ProgressBar(progress, ImVec2(-1.0f, 0.0f), status.progress >= 0.0f ? nullptr : "working");
             ImGui::TextWrapped("%s", status.activity.c_str());
         }
         if (!status.error.empty())
-            ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", status.error.c_str());
+            error_text(status.error);
         ImGui::Separator();
 
         s->draw_panel();
@@ -338,12 +350,12 @@ private:
         double cx = 0.0, cy = 0.0;
         glfwGetCursorPos(m_window, &cx, &cy);
         const glm::vec2 cursor(float(cx) * g.pixels_per_unit - float(m_picture_area.x),
-                               float(cy) * g.pixels_per_unit - float(m_picture_area.y));
+            float(cy) * g.pixels_per_unit - float(m_picture_area.y));
         const glm::vec2 delta = m_had_cursor ? cursor - m_last_cursor : glm::vec2(0.0f);
         m_last_cursor = cursor;
         m_had_cursor = true;
-        const bool over_picture = cursor.x >= 0 && cursor.y >= 0 && cursor.x < float(m_picture_area.width) &&
-                                  cursor.y < float(m_picture_area.height);
+        const bool over_picture = cursor.x >= 0 && cursor.y >= 0 && cursor.x < float(m_picture_area.width)
+            && cursor.y < float(m_picture_area.height);
         m_cursor_pixel = over_picture ? view.pixel_at(cursor) : std::nullopt;
 
         const bool left = glfwGetMouseButton(m_window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
@@ -366,9 +378,8 @@ private:
         input.right_down = mouse_for_picture && right;
         input.middle_down = mouse_for_picture && middle;
         GLFWwindow* window = m_window;
-        input.key_down = [window, keys_for_picture](int key) {
-            return keys_for_picture && glfwGetKey(window, key) == GLFW_PRESS;
-        };
+        input.key_down
+            = [window, keys_for_picture](int key) { return keys_for_picture && glfwGetKey(window, key) == GLFW_PRESS; };
         input.frame_seconds = frame_seconds;
         if (Scene* s = scene(); s && s->handle_picture_input(input))
             return;
@@ -403,7 +414,7 @@ private:
     std::string m_current;
     std::string m_scene_error;
     PixelRect m_picture_area;
-    glm::vec2 m_last_cursor{0.0f};
+    glm::vec2 m_last_cursor { 0.0f };
     bool m_had_cursor = false;
     bool m_dragging = false;
     std::optional<glm::ivec2> m_cursor_pixel;
@@ -452,8 +463,8 @@ namespace {
 bool same_ignoring_case(const std::string& a, const std::string& b)
 {
     return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](unsigned char x, unsigned char y) {
-               return std::tolower(x) == std::tolower(y);
-           });
+        return std::tolower(x) == std::tolower(y);
+    });
 }
 
 } // namespace
@@ -496,8 +507,8 @@ void check_viewer_options(const ViewerOptions& options)
     }
     const std::vector<std::string> ids = viewer_image_ids(options.scene);
     if (!options.image.empty() && std::find(ids.begin(), ids.end(), options.image) == ids.end())
-        throw std::invalid_argument("scene " + options.scene + " has no image '" + options.image +
-                                    "' (images: " + joined(ids) + ")");
+        throw std::invalid_argument(
+            "scene " + options.scene + " has no image '" + options.image + "' (images: " + joined(ids) + ")");
     if (options.window_width < 1 || options.window_height < 1)
         throw std::invalid_argument("window size must be positive");
 }
@@ -513,7 +524,7 @@ ViewerReport run_viewer(const ViewerOptions& options)
     struct WindowCloser {
         GLFWwindow* window;
         ~WindowCloser() { glfwDestroyWindow(window); }
-    } closer{window};
+    } closer { window };
 
     float xscale = 1.0f, yscale = 1.0f;
     glfwGetWindowContentScale(window, &xscale, &yscale);
@@ -535,7 +546,7 @@ ViewerReport run_viewer(const ViewerOptions& options)
     try {
         while (!glfwWindowShouldClose(window)) {
             Scene* s = viewer->scene();
-            const SceneStatus before = s ? s->status() : SceneStatus{};
+            const SceneStatus before = s ? s->status() : SceneStatus {};
             const bool busy = before.busy;
             const bool animating = before.animating && !busy;
             // Busy or animating: about 60 frames per second without spinning a core that
@@ -579,7 +590,7 @@ ViewerReport run_viewer(const ViewerOptions& options)
                 s = viewer->scene();
                 if (!viewer->scene_error().empty())
                     throw std::runtime_error(viewer->scene_error());
-                const SceneStatus status = s ? s->status() : SceneStatus{};
+                const SceneStatus status = s ? s->status() : SceneStatus {};
                 if (!status.error.empty() && !status.busy)
                     throw std::runtime_error(status.error);
                 // Dear ImGui sizes its widgets during the first frames; a few complete frames

@@ -28,15 +28,14 @@ void check_bvh_config(const BvhConfig& config)
         throw std::invalid_argument("the iterative traversal is not part of the students' package");
     if (config.builder == BvhBuildMethod::Median) {
         if (config.max_triangles_in_leaf != BVH::MAX_TRIANGLES_IN_LEAF)
-            throw std::invalid_argument("the median builder keeps the sheet's leaf size of " +
-                                        std::to_string(BVH::MAX_TRIANGLES_IN_LEAF) + "; leaf size " +
-                                        std::to_string(config.max_triangles_in_leaf) + " needs the SAH builder");
+            throw std::invalid_argument("the median builder keeps the sheet's leaf size of "
+                + std::to_string(BVH::MAX_TRIANGLES_IN_LEAF) + "; leaf size "
+                + std::to_string(config.max_triangles_in_leaf) + " needs the SAH builder");
     }
 #if CGLIB_INSTRUCTOR_EDITION
     else if (config.max_triangles_in_leaf < min_sah_leaf_size || config.max_triangles_in_leaf > max_sah_leaf_size) {
-        throw std::invalid_argument("the leaf size must be from " + std::to_string(min_sah_leaf_size) + " to " +
-                                    std::to_string(max_sah_leaf_size) + ", got " +
-                                    std::to_string(config.max_triangles_in_leaf));
+        throw std::invalid_argument("the leaf size must be from " + std::to_string(min_sah_leaf_size) + " to "
+            + std::to_string(max_sah_leaf_size) + ", got " + std::to_string(config.max_triangles_in_leaf));
     }
 #endif
 }
@@ -58,7 +57,7 @@ const char* traversal_name(BvhTraversal traversal)
 
 std::optional<BvhBuildMethod> parse_builder(const std::string& name)
 {
-    for (BvhBuildMethod b : {BvhBuildMethod::Median, BvhBuildMethod::SAH})
+    for (BvhBuildMethod b : { BvhBuildMethod::Median, BvhBuildMethod::SAH })
         if (name == builder_name(b))
             return b;
     return std::nullopt;
@@ -66,7 +65,7 @@ std::optional<BvhBuildMethod> parse_builder(const std::string& name)
 
 std::optional<TriangleIntersector> parse_intersector(const std::string& name)
 {
-    for (TriangleIntersector i : {TriangleIntersector::MollerTrumbore, TriangleIntersector::Watertight})
+    for (TriangleIntersector i : { TriangleIntersector::MollerTrumbore, TriangleIntersector::Watertight })
         if (name == intersector_name(i))
             return i;
     return std::nullopt;
@@ -74,7 +73,7 @@ std::optional<TriangleIntersector> parse_intersector(const std::string& name)
 
 std::optional<BvhTraversal> parse_traversal(const std::string& name)
 {
-    for (BvhTraversal t : {BvhTraversal::Recursive, BvhTraversal::Iterative})
+    for (BvhTraversal t : { BvhTraversal::Recursive, BvhTraversal::Iterative })
         if (name == traversal_name(t))
             return t;
     return std::nullopt;
@@ -134,8 +133,8 @@ std::shared_ptr<const BVH> build_bvh(std::shared_ptr<const TriangleSoup> soup, c
 void check_resolution(int width, int height)
 {
     if (width < 0 || height < 0 || (width == 0) != (height == 0) || width > max_resolution || height > max_resolution)
-        throw std::invalid_argument("the resolution must be from 1 to " + std::to_string(max_resolution) +
-                                    " on each side, got " + std::to_string(width) + "x" + std::to_string(height));
+        throw std::invalid_argument("the resolution must be from 1 to " + std::to_string(max_resolution)
+            + " on each side, got " + std::to_string(width) + "x" + std::to_string(height));
 }
 
 void check_camera(const CameraView& camera)
@@ -159,8 +158,8 @@ void check_bvh_options(const BvhOptions& options)
     if (options.threads < 0)
         throw std::invalid_argument("the thread count must not be negative");
     if (options.inspect && (options.inspect->x < 0 || options.inspect->y < 0))
-        throw std::invalid_argument(format("the pixel to inspect must not be negative, got %d,%d", options.inspect->x,
-                                           options.inspect->y));
+        throw std::invalid_argument(
+            format("the pixel to inspect must not be negative, got %d,%d", options.inspect->x, options.inspect->y));
 }
 
 std::string bvh_scene_file(const BvhOptions& options)
@@ -172,8 +171,8 @@ SceneFile load_bvh_scene(const std::string& path)
 {
     SceneFile scene = load_scene(path);
     if (scene.soup.num_triangles() == 0)
-        throw std::runtime_error(path + ": the scene has no triangles to render" +
-                                 (scene.warnings.empty() ? std::string() : " (" + scene.warnings.front() + ")"));
+        throw std::runtime_error(path + ": the scene has no triangles to render"
+            + (scene.warnings.empty() ? std::string() : " (" + scene.warnings.front() + ")"));
     return scene;
 }
 
@@ -200,7 +199,7 @@ std::string camera_problem(const std::exception& error)
 } // namespace
 
 CameraView choose_camera(const std::optional<CameraView>& given, const SceneFile& scene, const std::string& scene_path,
-                         int width, int height)
+    int width, int height)
 {
     if (given)
         return *given;
@@ -208,8 +207,8 @@ CameraView choose_camera(const std::optional<CameraView>& given, const SceneFile
         try {
             Camera(*scene.camera, width, height);
         } catch (const std::invalid_argument& error) {
-            throw std::runtime_error(scene_path + ": the scene's camera cannot be used: " + camera_problem(error) +
-                                     "; choose one with --camera");
+            throw std::runtime_error(scene_path + ": the scene's camera cannot be used: " + camera_problem(error)
+                + "; choose one with --camera");
         }
         return *scene.camera;
     }
@@ -218,8 +217,8 @@ CameraView choose_camera(const std::optional<CameraView>& given, const SceneFile
     try {
         return Camera::framing(lo, hi, width, height).view();
     } catch (const std::invalid_argument& error) {
-        throw std::runtime_error(scene_path + ": no camera can frame the scene: " + camera_problem(error) +
-                                 "; choose one with --camera");
+        throw std::runtime_error(
+            scene_path + ": no camera can frame the scene: " + camera_problem(error) + "; choose one with --camera");
     }
 }
 
@@ -248,8 +247,8 @@ int render_threads(int threads)
 
 void check_render(int width, int height, RenderMode mode, int tree_depth, int pixel_block, int threads)
 {
-    const std::string what = format("rendering %s at %dx%d (tree depth %d)", render_mode_name(mode), width, height,
-                                    tree_depth);
+    const std::string what
+        = format("rendering %s at %dx%d (tree depth %d)", render_mode_name(mode), width, height, tree_depth);
     check_work(what, render_work(width, height, mode, tree_depth, pixel_block), render_threads(threads));
     check_memory(what, 2.0 * picture_bytes(width, height)); // the frame and the picture made from it
 }
@@ -264,7 +263,7 @@ double seconds_since(std::chrono::steady_clock::time_point start)
 void report_statistics(const BvhStatistics& s, Report& report)
 {
     report.line(format("  %d triangles, %d nodes, %d leaves, depth %d, SAH cost %.2f, %.1f bytes per triangle",
-                       s.triangles, s.nodes, s.leaves, s.depth, s.sah_cost, s.bytes_per_triangle));
+        s.triangles, s.nodes, s.leaves, s.depth, s.sah_cost, s.bytes_per_triangle));
     std::string sizes = "  leaf sizes:";
     for (size_t n = 0; n < s.leaf_size_histogram.size(); ++n)
         if (s.leaf_size_histogram[n] > 0)
@@ -290,7 +289,7 @@ std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode>
     auto start = std::chrono::steady_clock::now();
     SceneFile scene = load_bvh_scene(path);
     report.line(format("BVH: %s: %zu triangles, %zu materials, loaded in %.2f s", path.c_str(),
-                       scene.soup.num_triangles(), scene.soup.materials.size(), seconds_since(start)));
+        scene.soup.num_triangles(), scene.soup.materials.size(), seconds_since(start)));
     for (const std::string& warning : scene.warnings)
         report.line("  warning: " + warning);
 
@@ -307,8 +306,8 @@ std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode>
 
     const BvhConfig& config = options.config;
     report.line(format("  built (%s, leaf size %d, %s, %s traversal) in %.2f s", builder_name(config.builder),
-                       config.max_triangles_in_leaf, intersector_name(config.intersector),
-                       traversal_name(config.traversal), seconds_since(start)));
+        config.max_triangles_in_leaf, intersector_name(config.intersector), traversal_name(config.traversal),
+        seconds_since(start)));
     const BvhStatistics statistics = bvh_statistics(*bvh);
     report_statistics(statistics, report);
 
@@ -325,6 +324,7 @@ std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode>
         return run_inspection(*bvh, options, camera, modes.front(), path, report);
 
     std::vector<Output> outputs;
+    double measured = 0.0; // work units of the renders so far, counted as they ran
     for (RenderMode mode : modes) {
         throw_if_interrupted();
         RenderSettings settings;
@@ -334,6 +334,7 @@ std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode>
         const Renderer renderer(*bvh, bvh_queries(config), settings);
         Frame frame;
         RenderControl control;
+        control.max_tests = tests_within(max_work() - measured);
         const std::string name = render_mode_name(mode);
         control.on_tile_done = [&](const Tile&) {
             if (interrupted())
@@ -342,11 +343,17 @@ std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode>
         };
         const RenderStatistics rendered = renderer.render(camera, frame, &control);
         report.step_done(name, control.progress);
+        measured += static_cast<double>(rendered.tests) * test_units;
+        if (rendered.over_test_limit)
+            throw over_limit_while_running(what, measured,
+                (static_cast<double>(outputs.size()) + rendered.fraction_done) / static_cast<double>(modes.size()),
+                "of its pixels", threads);
         if (!rendered.completed)
-            throw Interrupted(); // the only reason to stop
+            throw Interrupted(); // the only other reason to stop
         report.line(format("  %-24s %dx%d, %d thread(s), %.3f s, %.2f Mrays/s", name.c_str(), camera.width(),
-                           camera.height(), rendered.threads, rendered.seconds, rendered.mrays_per_second()));
-        outputs.push_back({std::string("bvh_") + render_mode_file_name(mode) + ".png", renderer.display_image(frame)});
+            camera.height(), rendered.threads, rendered.seconds, rendered.mrays_per_second()));
+        outputs.push_back(
+            { std::string("bvh_") + render_mode_file_name(mode) + ".png", renderer.display_image(frame) });
     }
     return outputs;
 }

@@ -20,8 +20,8 @@ namespace cglib::jobs {
 void check_inspect_pixel(glm::ivec2 pixel, int width, int height)
 {
     if (pixel.x < 0 || pixel.y < 0 || pixel.x >= width || pixel.y >= height)
-        throw std::invalid_argument(format("--inspect: pixel (%d, %d) is outside the %dx%d picture", pixel.x, pixel.y,
-                                           width, height));
+        throw std::invalid_argument(
+            format("--inspect: pixel (%d, %d) is outside the %dx%d picture", pixel.x, pixel.y, width, height));
 }
 
 Ray pixel_ray(const Camera& camera, glm::ivec2 pixel)
@@ -78,7 +78,7 @@ int counting_stride(int width, int height, int max_rays)
 }
 
 NodeCounts frame_node_counts(const BVH& bvh, const BvhConfig& config, const Camera& camera, int stride, int threads,
-                             const std::atomic<bool>* cancel, ProgressReporter* progress)
+    const std::atomic<bool>* cancel, ProgressReporter* progress)
 {
     check_bvh_config(config);
     if (stride < 1)
@@ -102,7 +102,7 @@ NodeCounts frame_node_counts(const BVH& bvh, const BvhConfig& config, const Came
                 return;
             const int y = row * stride;
             for (int x = 0; x < camera.width(); x += stride) {
-                const Ray ray = pixel_ray(camera, {x, y});
+                const Ray ray = pixel_ray(camera, { x, y });
                 Intersection isect;
                 bool traced = false;
 #if CGLIB_INSTRUCTOR_EDITION
@@ -160,7 +160,7 @@ std::string vec(const glm::vec3& v)
 } // namespace
 
 std::vector<Output> run_inspection(const BVH& bvh, const BvhOptions& options, const Camera& camera, RenderMode mode,
-                                   const std::string& scene, Report& report)
+    const std::string& scene, Report& report)
 {
     if (!options.inspect)
         throw std::invalid_argument("run_inspection: no pixel to inspect");
@@ -180,6 +180,7 @@ std::vector<Output> run_inspection(const BVH& bvh, const BvhOptions& options, co
     const Renderer renderer(bvh, bvh_queries(config), settings);
     Frame frame;
     RenderControl control;
+    control.max_tests = tests_within(max_work());
     control.on_tile_done = [&control](const Tile&) {
         if (interrupted())
             control.stop = true;
@@ -190,8 +191,13 @@ std::vector<Output> run_inspection(const BVH& bvh, const BvhOptions& options, co
     } catch (const std::exception& error) {
         throw std::runtime_error(std::string("--inspect: the render failed: ") + error.what());
     }
+    if (rendered.over_test_limit)
+        throw over_limit_while_running(
+            format("%s: rendering %s at %dx%d", scene.c_str(), render_mode_name(mode), camera.width(), camera.height()),
+            static_cast<double>(rendered.tests) * test_units, rendered.fraction_done, "of its pixels",
+            rendered.threads);
     if (!rendered.completed)
-        throw Interrupted(); // the only reason to stop
+        throw Interrupted(); // the only other reason to stop
     Image picture = renderer.display_image(frame);
     Overlay overlay(camera.width(), camera.height());
     draw_trace(overlay, camera, bvh, trace, static_cast<int>(trace.steps.size()) - 1);
@@ -199,19 +205,19 @@ std::vector<Output> run_inspection(const BVH& bvh, const BvhOptions& options, co
 
     const std::vector<std::string> header = {
         format("pixel (%d, %d) of the %dx%d %s render of %s", pixel.x, pixel.y, camera.width(), camera.height(),
-               render_mode_name(mode), scene.c_str()),
+            render_mode_name(mode), scene.c_str()),
         format("BVH: %zu triangles, %zu nodes; %s builder, leaf size %d, %s triangle test, %s traversal",
-               bvh.triangle_indices.size(), bvh.nodes.size(), builder_name(config.builder),
-               config.max_triangles_in_leaf, intersector_name(config.intersector), traversal_name(config.traversal)),
-        "camera: eye " + vec(camera.eye()) + ", target " + vec(camera.target()) + ", up " + vec(camera.up()) +
-            format(", vertical field of view %g degrees", double(camera.vertical_fov_degrees())),
+            bvh.triangle_indices.size(), bvh.nodes.size(), builder_name(config.builder), config.max_triangles_in_leaf,
+            intersector_name(config.intersector), traversal_name(config.traversal)),
+        "camera: eye " + vec(camera.eye()) + ", target " + vec(camera.target()) + ", up " + vec(camera.up())
+            + format(", vertical field of view %g degrees", double(camera.vertical_fov_degrees())),
         "ray: origin " + vec(ray.origin) + ", direction " + vec(ray.direction),
         format("query time: %.3f us (the least of 32 runs, unrecorded)", query_microseconds(bvh, config, ray)),
     };
     const std::string name = inspection_name(pixel);
     report.line(format("  inspected pixel (%d, %d): %zu steps, %d nodes entered, %d box tests, %d triangle tests",
-                       pixel.x, pixel.y, trace.steps.size(), trace.counts.nodes_entered, trace.counts.box_tests,
-                       trace.counts.triangle_tests));
+        pixel.x, pixel.y, trace.steps.size(), trace.counts.nodes_entered, trace.counts.box_tests,
+        trace.counts.triangle_tests));
     std::vector<Output> outputs;
     outputs.emplace_back(name + ".png", std::move(picture));
     outputs.push_back(Output::text_file(name + ".txt", inspection_text(trace, bvh, header)));

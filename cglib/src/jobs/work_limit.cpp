@@ -6,6 +6,7 @@
 
 #include <glm/vec4.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -15,7 +16,7 @@
 namespace cglib::jobs {
 namespace {
 
-std::atomic<double> option_limit{0.0}; // 0: --max-work not given
+std::atomic<double> option_limit { 0.0 }; // 0: --max-work not given
 
 const char* const environment_name = "CGLIB_MAX_WORK";
 
@@ -73,23 +74,65 @@ double max_work()
     return environment > 0.0 ? environment : default_max_work;
 }
 
-void check_work(const std::string& what, double units, int threads)
+namespace {
+
+// " that --max-work sets", " that CGLIB_MAX_WORK sets" or "": where the limit comes from.
+std::string limit_source()
 {
-    const double limit = max_work();
-    if (units <= limit)
-        return;
-    const char* source = option_limit > 0.0 ? " that --max-work sets"
-                         : environment_limit() > 0.0 ? " that CGLIB_MAX_WORK sets" : "";
+    return option_limit > 0.0 ? " that --max-work sets" : environment_limit() > 0.0 ? " that CGLIB_MAX_WORK sets" : "";
+}
+
+// "3.1 h on one core", "12 min on 2 threads".
+std::string duration_on(double units, int threads)
+{
+    return describe_seconds(estimated_seconds(units, threads))
+        + (threads > 1 ? format(" on %d threads", threads) : std::string(" on one core"));
+}
+
+// "; lift it with --max-work X or CGLIB_MAX_WORK=X" for a job of `units`.
+std::string lift_advice(double units)
+{
     // The suggestion must parse to at least `units` wherever it is typed in again.
     double suggestion = rounded_up(units);
     while (std::strtod(describe_work(suggestion).c_str(), nullptr) < units)
         suggestion = rounded_up(suggestion * 1.01);
     const std::string lifted = describe_work(suggestion);
-    throw WorkLimitError(what + " needs about " + describe_work(units) + " work units (" +
-                         describe_seconds(estimated_seconds(units, threads)) +
-                         (threads > 1 ? format(" on %d threads", threads) : std::string(" on one core")) +
-                         "), more than the limit of " + describe_work(limit) + source + "; lift it with --max-work " +
-                         lifted + " or " + environment_name + "=" + lifted);
+    return "; lift it with --max-work " + lifted + " or " + environment_name + "=" + lifted;
+}
+
+} // namespace
+
+void check_work(const std::string& what, double units, int threads)
+{
+    const double limit = max_work();
+    if (units <= limit)
+        return;
+    throw WorkLimitError(what + " needs about " + describe_work(units) + " work units (" + duration_on(units, threads)
+        + "), more than the limit of " + describe_work(limit) + limit_source() + lift_advice(units));
+}
+
+std::uint64_t tests_within(double units)
+{
+    const double tests = std::floor(units / test_units);
+    if (!(tests < 1.8e19))
+        return std::numeric_limits<std::uint64_t>::max();
+    return tests >= 1.0 ? static_cast<std::uint64_t>(tests) : 1;
+}
+
+WorkLimitError over_limit_while_running(
+    const std::string& what, double measured_units, double fraction_done, const std::string& done_what, int threads)
+{
+    const std::string passed = what + " passed the limit of " + describe_work(max_work()) + " work units"
+        + limit_source() + " while it ran: it had measured " + describe_work(measured_units) + " work units";
+    if (!(fraction_done > 0.0))
+        return WorkLimitError(passed + " and was not done, so all of it needs more than that ("
+            + duration_on(measured_units, threads) + "); lift it with --max-work N or " + environment_name
+            + "=N for an N above " + describe_work(measured_units) + ", or inf for no limit");
+    // What it needs in all at the rate it measured; at least what it measured.
+    const double whole = std::max(measured_units, measured_units / fraction_done);
+    return WorkLimitError(passed + " at " + format("%.0f %%", 100.0 * std::min(fraction_done, 1.0)) + " " + done_what
+        + ", so all of it needs about " + describe_work(whole) + " (" + duration_on(whole, threads) + ")"
+        + lift_advice(whole));
 }
 
 double estimated_seconds(double units, int threads)
@@ -99,10 +142,10 @@ double estimated_seconds(double units, int threads)
 
 std::string describe_estimate(double units, int threads)
 {
-    return "estimated " + describe_seconds(estimated_seconds(units, threads)) +
-           (threads > 1 ? format(" on %d threads", threads) : std::string(" on one core")) + " (" +
-           describe_work(units) + " work units, " +
-           (std::isinf(max_work()) ? std::string("no limit") : "limit " + describe_work(max_work())) + ")";
+    return "estimated " + describe_seconds(estimated_seconds(units, threads))
+        + (threads > 1 ? format(" on %d threads", threads) : std::string(" on one core")) + " (" + describe_work(units)
+        + " work units, " + (std::isinf(max_work()) ? std::string("no limit") : "limit " + describe_work(max_work()))
+        + ")";
 }
 
 std::string describe_work(double units)
@@ -146,11 +189,10 @@ void check_memory(const std::string& what, double bytes)
     if (limit == 0 || bytes <= static_cast<double>(limit))
         return;
     const bool lowered = limit != physical_memory_bytes();
-    const std::uint64_t needed =
-        bytes < 1.8e19 ? static_cast<std::uint64_t>(bytes) : std::numeric_limits<std::uint64_t>::max();
-    throw std::runtime_error(what + " needs about " + describe_bytes(needed) + " of memory, more than the " +
-                             describe_bytes(limit) +
-                             (lowered ? " that CGLIB_MAX_IMAGE_BYTES allows" : " this machine has"));
+    const std::uint64_t needed
+        = bytes < 1.8e19 ? static_cast<std::uint64_t>(bytes) : std::numeric_limits<std::uint64_t>::max();
+    throw std::runtime_error(what + " needs about " + describe_bytes(needed) + " of memory, more than the "
+        + describe_bytes(limit) + (lowered ? " that CGLIB_MAX_IMAGE_BYTES allows" : " this machine has"));
 }
 
 } // namespace cglib::jobs

@@ -11,6 +11,7 @@
 ///   filter tap: pixels x taps (k^2 or 2k)         1       3.7 ns
 ///   DFT term: complex multiply-add, M N (M + N)   3       9.8 ns
 ///   ray level: rays x (tree depth + 1)           40       96 to 151 ns
+///   box or triangle test, counted as it runs     1.5      5 to 7 ns
 ///
 /// Measured with the reference solution on a 2-core Debian 12 VM (g++ 12, Release), from
 /// the CPU time of `cg --gauss --sigma 10 --kernel-size 49`, `cg --fourier` and
@@ -29,12 +30,18 @@
 /// 16384 x 16384 (8.6e11). `--max-work N` or the environment variable CGLIB_MAX_WORK=N
 /// lifts (or lowers) it.
 ///
+/// An estimate made beforehand cannot see everything: where a scene's boxes overlap, every
+/// ray visits every leaf. So a render also counts the box and triangle tests it makes while
+/// it runs (rt/test_counts.h) and stops once they pass what is left of the limit, with a
+/// message of the same kind (`over_limit_while_running`).
+///
 /// The filters and the DFT are the students' functions: they cannot be stopped from inside,
 /// so the limit is what bounds them. Renders also stop between tiles (interrupt.h). The
 /// viewer's scenes check each filter, transform and render the same way, and show a refused
 /// one's message in their panel instead of running it.
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -44,6 +51,7 @@ namespace cglib::jobs {
 constexpr double filter_tap_units = 1.0;
 constexpr double dft_term_units = 3.0;
 constexpr double ray_level_units = 40.0;
+constexpr double test_units = 1.5;
 /// What one unit costs on one core here, for the estimates the jobs report.
 constexpr double seconds_per_unit = 3.7e-9;
 /// The limit unless `--max-work` or CGLIB_MAX_WORK says otherwise.
@@ -70,6 +78,19 @@ struct WorkLimitError : std::runtime_error {
 /// the limit of 2.0e10; lift it with --max-work 3.0e12 or CGLIB_MAX_WORK=3.0e12".
 /// `threads`: the threads the work is spread over (1 for the students' functions).
 void check_work(const std::string& what, double units, int threads = 1);
+
+/// The box and triangle tests (`RenderControl::max_tests`) that `units` allow, at least 1.
+std::uint64_t tests_within(double units);
+
+/// The `WorkLimitError` of a job that passed the limit while it ran, having measured
+/// `measured_units` when `fraction_done` (in [0, 1]) of it was done, e.g. "hall.glb:
+/// rendering Normals at 1024x768 passed the limit of 2.0e10 work units while it ran: it had
+/// measured 2.0e10 work units at 12 % of its pixels, so all of it needs about 1.7e11 (12 min
+/// on 2 threads); lift it with --max-work 1.7e11 or CGLIB_MAX_WORK=1.7e11". `done_what`
+/// names what `fraction_done` counts ("of its pixels"); a `fraction_done` of 0 says that
+/// how much is done is not known (the students' functions, work_watch.h).
+WorkLimitError over_limit_while_running(const std::string& what, double measured_units, double fraction_done,
+    const std::string& done_what, int threads = 1);
 
 /// The time `units` take here on `threads` threads, in seconds.
 double estimated_seconds(double units, int threads = 1);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cglib/rt/ray.h>
+#include <cglib/rt/test_counts.h>
 #include <cglib/rt/traversal_hook.h>
 
 #include <glm/common.hpp>
@@ -14,15 +15,16 @@
 /// A ray prepared for many box tests: the reciprocal direction and, per axis, whether the
 /// direction is negative (by its sign bit, so that -0 counts as negative and +0 as positive).
 struct RaySlabs {
-    glm::vec3 origin{0.0f};
-    glm::vec3 inv_direction{0.0f};
-    int negative[3] = {0, 0, 0};
+    glm::vec3 origin { 0.0f };
+    glm::vec3 inv_direction { 0.0f };
+    int negative[3] = { 0, 0, 0 };
 
     RaySlabs() = default;
     /// Precomputes the slab data of `ray`. A zero direction component gives an infinite
     /// reciprocal with the zero's sign, which `AABB::intersect` handles.
     explicit RaySlabs(const Ray& ray)
-        : origin(ray.origin), inv_direction(1.0f / ray.direction.x, 1.0f / ray.direction.y, 1.0f / ray.direction.z)
+        : origin(ray.origin)
+        , inv_direction(1.0f / ray.direction.x, 1.0f / ray.direction.y, 1.0f / ray.direction.z)
     {
         for (int a = 0; a < 3; ++a)
             negative[a] = std::signbit(ray.direction[a]) ? 1 : 0;
@@ -39,8 +41,8 @@ struct RaySlabs {
 /// for a scene measured in micrometres. Padding is monotone in x, so the box of many points
 /// equals the padded exact bounds of those points.
 struct AABB {
-    glm::vec3 min{std::numeric_limits<float>::infinity()};
-    glm::vec3 max{-std::numeric_limits<float>::infinity()};
+    glm::vec3 min { std::numeric_limits<float>::infinity() };
+    glm::vec3 max { -std::numeric_limits<float>::infinity() };
 
     /// The padding of coordinate `x`: a little more than one part in a million of |x|,
     /// and at least the smallest normal float, so that x - pad < x < x + pad for every
@@ -56,10 +58,10 @@ struct AABB {
         for (int a = 0; a < 3; ++a) {
             const float pad = epsilon(p[a]);
             // Comparisons rather than std::fmin: the same for non-NaN values, and inlined.
-            const float lo = p[a] - pad > -std::numeric_limits<float>::max() ? p[a] - pad
-                                                                             : -std::numeric_limits<float>::max();
-            const float hi = p[a] + pad < std::numeric_limits<float>::max() ? p[a] + pad
-                                                                            : std::numeric_limits<float>::max();
+            const float lo
+                = p[a] - pad > -std::numeric_limits<float>::max() ? p[a] - pad : -std::numeric_limits<float>::max();
+            const float hi
+                = p[a] + pad < std::numeric_limits<float>::max() ? p[a] + pad : std::numeric_limits<float>::max();
             min[a] = lo < min[a] ? lo : min[a];
             max[a] = hi > max[a] ? hi : max[a];
         }
@@ -112,6 +114,7 @@ struct AABB {
     /// exactly rounded entry distance, and must not be culled for that.
     bool intersect(const RaySlabs& ray, float tmin, float tmax, float* t_entry) const
     {
+        ++cglib::thread_test_counts.box_tests;
         float t_near = -std::numeric_limits<float>::infinity();
         float t_far = std::numeric_limits<float>::infinity();
         for (int a = 0; a < 3; ++a) {
@@ -120,7 +123,7 @@ struct AABB {
             const float t0 = (near_plane - ray.origin[a]) * ray.inv_direction[a];
             const float t1 = (far_plane - ray.origin[a]) * ray.inv_direction[a];
             t_near = t0 > t_near ? t0 : t_near; // NaN compares false: t_near stays
-            t_far = t1 < t_far ? t1 : t_far;    // NaN compares false: t_far stays
+            t_far = t1 < t_far ? t1 : t_far; // NaN compares false: t_far stays
         }
         // Scaling the minimum equals scaling each t1 (the factor is positive).
         t_far *= t_far > 0.0f ? robust_far_factor : 1.0f / robust_far_factor;

@@ -41,15 +41,15 @@ namespace cglib {
 
 /// What a render shows; the sheet's visualisation modes keep the sheet's names.
 enum class RenderMode {
-    Shaded,                ///< base colour, one directional light, hard shadows
-    Normals,               ///< the shading normal n as the colour (n + 1) / 2
-    BvhIntersectionTime,   ///< heatmap: microseconds the primary ray's BVH query took (clock overhead removed)
+    Shaded, ///< base colour, one directional light, hard shadows
+    Normals, ///< the shading normal n as the colour (n + 1) / 2
+    BvhIntersectionTime, ///< heatmap: microseconds the primary ray's BVH query took (clock overhead removed)
     AabbIntersectionCount, ///< heatmap: node boxes of the whole hierarchy the ray intersects
 };
 
 /// Every mode, in the order above.
-constexpr RenderMode all_render_modes[] = {RenderMode::Shaded, RenderMode::Normals, RenderMode::BvhIntersectionTime,
-                                           RenderMode::AabbIntersectionCount};
+constexpr RenderMode all_render_modes[]
+    = { RenderMode::Shaded, RenderMode::Normals, RenderMode::BvhIntersectionTime, RenderMode::AabbIntersectionCount };
 
 /// The mode's name as the sheet and the viewer write it, e.g. "BVH Intersection Time".
 const char* render_mode_name(RenderMode mode);
@@ -79,11 +79,11 @@ struct RenderSettings {
     /// coarse pixel equals the fine render's pixel at the block's corner.
     int pixel_block = 1;
     /// Direction towards the directional light (need not be unit length, must not be zero).
-    glm::vec3 light_direction{0.35f, 1.0f, 0.25f};
+    glm::vec3 light_direction { 0.35f, 1.0f, 0.25f };
     /// Shaded: the fraction of the base colour seen where the light does not reach, in [0, 1].
     float ambient = 0.15f;
     /// Colour (linear RGB) of pixels whose ray hits nothing, in the colour modes.
-    glm::vec3 background{0.55f, 0.65f, 0.8f};
+    glm::vec3 background { 0.55f, 0.65f, 0.8f };
     /// Heatmaps: the heat is multiplied by this (> 0) before colour mapping, so 2 shows
     /// differences among the cool pixels better and saturates the hot ones sooner.
     float exposure = 1.0f;
@@ -114,9 +114,9 @@ std::vector<Tile> make_tiles(int width, int height, int tile_size);
 /// What a render produces, `width x height` pixels. Colour modes fill `color` (linear RGB,
 /// alpha 1); heatmap modes fill `heat` (row by row; microseconds or counts).
 struct Frame {
-    int width = 0;           ///< in pixels
-    int height = 0;          ///< in pixels
-    Image color;             ///< colour modes: the picture; empty for heatmaps
+    int width = 0; ///< in pixels
+    int height = 0; ///< in pixels
+    Image color; ///< colour modes: the picture; empty for heatmaps
     std::vector<float> heat; ///< heatmaps: one number per pixel, row by row; empty otherwise
 };
 
@@ -124,20 +124,32 @@ struct Frame {
 /// while `Renderer::render` runs.
 struct RenderControl {
     /// Set to true to end the render after the tiles in flight; `render` then returns early.
-    std::atomic<bool> stop{false};
+    std::atomic<bool> stop { false };
     /// Finished tiles out of all tiles, reset when a render starts.
     ProgressReporter progress;
     /// Called on a worker thread right after each tile is finished (its pixels are final);
     /// a viewer copies the tile out here. May be empty. Must be safe to call concurrently.
     std::function<void(const Tile&)> on_tile_done;
+    /// The most box and triangle tests (test_counts.h) the render may make; 0: no bound.
+    /// Counted while it runs, it holds where no estimate made beforehand sees the work, as
+    /// where the boxes overlap and every ray visits every leaf. Once passed, the render ends
+    /// after the rays in flight (passing it by at most `test_count_step` per thread) with
+    /// `RenderStatistics::over_test_limit`.
+    std::uint64_t max_tests = 0;
 };
+
+/// How many tests a thread makes between two looks at a render's common count.
+constexpr std::uint64_t test_count_step = 1 << 16;
 
 /// What a render did.
 struct RenderStatistics {
-    bool completed = false;   ///< false if stopped before every tile was done
-    std::int64_t rays = 0;    ///< primary and shadow rays cast
-    double seconds = 0.0;     ///< wall-clock time of the render
-    int threads = 0;          ///< worker threads used
+    bool completed = false; ///< false if stopped before every tile was done
+    bool over_test_limit = false; ///< stopped because it passed `RenderControl::max_tests`
+    std::uint64_t tests = 0; ///< box and triangle tests made (test_counts.h)
+    double fraction_done = 0; ///< of the tiles, in [0, 1]
+    std::int64_t rays = 0; ///< primary and shadow rays cast
+    double seconds = 0.0; ///< wall-clock time of the render
+    int threads = 0; ///< worker threads used
     /// Rays per second in millions (0 for an empty render).
     double mrays_per_second() const { return seconds > 0.0 ? static_cast<double>(rays) / seconds * 1e-6 : 0.0; }
 };
@@ -172,8 +184,9 @@ public:
     const BvhQueries& queries() const { return m_queries; }
 
 private:
-    void render_tile(const Camera& camera, const Tile& tile, Frame& frame, double clock_overhead,
-                     std::int64_t* rays) const;
+    struct TestBudget;
+    bool render_tile(const Camera& camera, const Tile& tile, Frame& frame, double clock_overhead, TestBudget& budget,
+        std::int64_t* rays) const;
     glm::vec3 trace(const Ray& ray, std::int64_t* rays) const;
 
     bool occluded(const Ray& ray) const;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cglib/rt/ray.h>
+#include <cglib/rt/test_counts.h>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -30,7 +31,7 @@ struct TriangleHit {
 /// an edge or vertex shared by two triangles can miss both (rounding); a degenerate triangle
 /// or a ray in the triangle's plane never hits; NaN anywhere never hits.
 bool intersect_moller_trumbore(const Ray& ray, const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2,
-                               float tmin, float tmax, TriangleHit* hit);
+    float tmin, float tmax, TriangleHit* hit);
 
 /// A ray prepared for the watertight test: the axis kz along which the direction is largest
 /// in magnitude, kx and ky the other two (swapped to keep the winding), and the shear
@@ -38,14 +39,16 @@ bool intersect_moller_trumbore(const Ray& ray, const glm::vec3& v0, const glm::v
 /// direction itself is kept for the distance t, which the test computes from the unsheared
 /// ray.
 struct WatertightRay {
-    glm::vec3 origin{0.0f};
-    glm::vec3 direction{0.0f, 0.0f, -1.0f};
+    glm::vec3 origin { 0.0f };
+    glm::vec3 direction { 0.0f, 0.0f, -1.0f };
     int kx = 0, ky = 1, kz = 2;
     float sx = 0.0f, sy = 0.0f;
 
     WatertightRay() = default;
     /// Prepares `ray` (its direction must not be zero).
-    explicit WatertightRay(const Ray& ray) : origin(ray.origin), direction(ray.direction)
+    explicit WatertightRay(const Ray& ray)
+        : origin(ray.origin)
+        , direction(ray.direction)
     {
         const glm::vec3 a = glm::abs(ray.direction);
         kz = a.x >= a.y ? (a.x >= a.z ? 0 : 2) : (a.y >= a.z ? 1 : 2);
@@ -78,15 +81,16 @@ struct WatertightRay {
 /// tmin = 0 hits its own triangle again at a tiny t about half of the time. Rays that leave a
 /// surface need a tmin > 0 or an offset origin.
 bool intersect_watertight(const WatertightRay& ray, const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2,
-                          float tmin, float tmax, TriangleHit* hit);
+    float tmin, float tmax, TriangleHit* hit);
 
 // -----------------------------------------------------------------------------------------
 // Definitions (inline: they run in the innermost loop of every traversal)
 // -----------------------------------------------------------------------------------------
 
 inline bool intersect_moller_trumbore(const Ray& ray, const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2,
-                                      float tmin, float tmax, TriangleHit* hit)
+    float tmin, float tmax, TriangleHit* hit)
 {
+    ++thread_test_counts.triangle_tests;
     const glm::vec3 e1 = v1 - v0;
     const glm::vec3 e2 = v2 - v0;
     const glm::vec3 p = glm::cross(ray.direction, e2);
@@ -105,7 +109,7 @@ inline bool intersect_moller_trumbore(const Ray& ray, const glm::vec3& v0, const
     const float t = glm::dot(e2, q) * inv_det;
     if (!(t >= tmin && t <= tmax))
         return false;
-    *hit = {t, u, v};
+    *hit = { t, u, v };
     return true;
 }
 
@@ -114,8 +118,7 @@ namespace detail {
 // True if the ray is inside by the edge functions u, v, w: all of one sign (either
 // winding), and not all 0 (a ray in the triangle's plane, or a degenerate triangle). NaN
 // fails.
-template <class T>
-bool edge_functions_inside(T u, T v, T w)
+template <class T> bool edge_functions_inside(T u, T v, T w)
 {
     return ((u >= 0 && v >= 0 && w >= 0) || (u <= 0 && v <= 0 && w <= 0)) && u + v + w != 0;
 }
@@ -123,8 +126,9 @@ bool edge_functions_inside(T u, T v, T w)
 } // namespace detail
 
 inline bool intersect_watertight(const WatertightRay& ray, const glm::vec3& v0, const glm::vec3& v1,
-                                 const glm::vec3& v2, float tmin, float tmax, TriangleHit* hit)
+    const glm::vec3& v2, float tmin, float tmax, TriangleHit* hit)
 {
+    ++thread_test_counts.triangle_tests;
     // Vertices relative to the origin, sheared so that the ray runs along +z. Their depths
     // along z are not needed beyond the shear: t comes from the unsheared triangle below.
     // Components by index through value_ptr, since glm's operator[] is a switch, which
@@ -151,10 +155,9 @@ inline bool intersect_watertight(const WatertightRay& ray, const glm::vec3& v0, 
     const float v = ax * cy - ay * cx;
     const float w = bx * ay - by * ax;
     const bool inside = std::abs(u) > 0.0f && std::abs(v) > 0.0f && std::abs(w) > 0.0f
-                            ? detail::edge_functions_inside(u, v, w)
-                            : detail::edge_functions_inside(double(cx) * double(by) - double(cy) * double(bx),
-                                                            double(ax) * double(cy) - double(ay) * double(cx),
-                                                            double(bx) * double(ay) - double(by) * double(ax));
+        ? detail::edge_functions_inside(u, v, w)
+        : detail::edge_functions_inside(double(cx) * double(by) - double(cy) * double(bx),
+            double(ax) * double(cy) - double(ay) * double(cx), double(bx) * double(ay) - double(by) * double(ax));
     if (!inside)
         return false;
 
@@ -205,7 +208,7 @@ inline bool intersect_watertight(const WatertightRay& ray, const glm::vec3& v0, 
         bu /= sum;
         bv /= sum;
     }
-    *hit = {static_cast<float>(t), static_cast<float>(bu), static_cast<float>(bv)};
+    *hit = { static_cast<float>(t), static_cast<float>(bu), static_cast<float>(bv) };
     return true;
 }
 
