@@ -88,6 +88,7 @@ add_library(cglib_jobs STATIC
   src/jobs/inspect_job.cpp
   src/jobs/interrupt.cpp
   src/jobs/work_limit.cpp
+  src/jobs/work_watch.cpp
 )
 # cg --tradeoffs and its numerical extremes: they compare the sheet's functions with the
 # framework's SAH builder, iterative traversal and FFT, and against references that answer

@@ -22,11 +22,13 @@
 #include <cstring>
 #include <dlfcn.h>
 #include <fcntl.h>
+#include <pthread.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/utsname.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 #if defined(__linux__)
 #include <sys/syscall.h>
@@ -85,6 +87,57 @@ bool process_is_running(unsigned long pid)
     return true;
 #endif
 }
+
+#if defined(_WIN32)
+ThreadCpuClock::ThreadCpuClock()
+{
+    HANDLE thread = nullptr;
+    if (DuplicateHandle(GetCurrentProcess(), GetCurrentThread(), GetCurrentProcess(), &thread,
+            THREAD_QUERY_LIMITED_INFORMATION, FALSE, 0))
+        m_clock = reinterpret_cast<long long>(thread);
+}
+
+ThreadCpuClock::~ThreadCpuClock()
+{
+    if (m_clock != -1)
+        CloseHandle(reinterpret_cast<HANDLE>(m_clock));
+}
+
+double ThreadCpuClock::seconds() const
+{
+    FILETIME created, exited, kernel, user;
+    if (m_clock == -1 || !GetThreadTimes(reinterpret_cast<HANDLE>(m_clock), &created, &exited, &kernel, &user))
+        return 0.0;
+    const auto ticks = [](const FILETIME& time) {
+        return static_cast<double>((static_cast<unsigned long long>(time.dwHighDateTime) << 32) | time.dwLowDateTime);
+    };
+    return (ticks(kernel) + ticks(user)) * 1e-7; // in units of 100 ns
+}
+#elif defined(__unix__) || defined(__APPLE__)
+ThreadCpuClock::ThreadCpuClock()
+{
+    clockid_t clock;
+    if (pthread_getcpuclockid(pthread_self(), &clock) == 0)
+        m_clock = static_cast<long long>(clock);
+}
+
+ThreadCpuClock::~ThreadCpuClock() = default;
+
+double ThreadCpuClock::seconds() const
+{
+    timespec time {};
+    if (m_clock == -1 || clock_gettime(static_cast<clockid_t>(m_clock), &time) != 0)
+        return 0.0;
+    return static_cast<double>(time.tv_sec) + 1e-9 * static_cast<double>(time.tv_nsec);
+}
+#else
+ThreadCpuClock::ThreadCpuClock() = default;
+ThreadCpuClock::~ThreadCpuClock() = default;
+double ThreadCpuClock::seconds() const
+{
+    return 0.0;
+}
+#endif
 
 bool stderr_is_terminal()
 {

@@ -9,6 +9,7 @@
 #include <cglib/core/image.h>
 #include <cglib/core/parallel.h>
 #include <cglib/core/spectrum_images.h>
+#include <cglib/jobs/work_watch.h>
 
 #include <algorithm>
 #include <chrono>
@@ -24,7 +25,7 @@ const char* method_name(FourierMethod method)
 
 std::optional<FourierMethod> parse_fourier_method(const std::string& name)
 {
-    for (FourierMethod m : {FourierMethod::DFT, FourierMethod::FFT})
+    for (FourierMethod m : { FourierMethod::DFT, FourierMethod::FFT })
         if (name == method_name(m))
             return m;
     return std::nullopt;
@@ -35,8 +36,8 @@ void check_fourier_options(const FourierOptions& options)
     if (!framework_methods && options.method == FourierMethod::FFT)
         throw std::invalid_argument("the FFT is not part of the students' package");
     if (!(options.amplitude_decades > 0.0) || !std::isfinite(options.amplitude_decades))
-        throw std::invalid_argument("the amplitude decades must be a number > 0, got " +
-                                    std::to_string(options.amplitude_decades));
+        throw std::invalid_argument(
+            "the amplitude decades must be a number > 0, got " + std::to_string(options.amplitude_decades));
 }
 
 std::string spectrum_file(const FourierOptions& options)
@@ -67,8 +68,8 @@ constexpr double job_bytes_per_value = transform_bytes_per_value + 8.0 + 3.0 * 1
 
 std::string transform_name(const ComplexImage& spectrum, FourierMethod method)
 {
-    return std::string("the inverse ") + (method == FourierMethod::FFT ? "FFT" : "DFT") + " of " +
-           std::to_string(spectrum.width) + "x" + std::to_string(spectrum.height) + " values";
+    return std::string("the inverse ") + (method == FourierMethod::FFT ? "FFT" : "DFT") + " of "
+        + std::to_string(spectrum.width) + "x" + std::to_string(spectrum.height) + " values";
 }
 
 double values(const ComplexImage& spectrum)
@@ -78,19 +79,19 @@ double values(const ComplexImage& spectrum)
 
 } // namespace
 
-ComplexImage reconstruct(const ComplexImage& spectrum, FourierMethod method)
+ComplexImage reconstruct(const ComplexImage& spectrum, FourierMethod method, const std::string& source)
 {
-    const std::string what = transform_name(spectrum, method);
+    const std::string what = (source.empty() ? std::string() : source + ": ") + transform_name(spectrum, method);
     check_work(what, fourier_work(spectrum.width, spectrum.height, method),
-               method == FourierMethod::FFT ? cglib::thread_count() : 1);
+        method == FourierMethod::FFT ? cglib::thread_count() : 1);
     check_memory(what, transform_bytes_per_value * values(spectrum));
 #if CGLIB_INSTRUCTOR_EDITION
     if (method == FourierMethod::FFT)
         return cglib::fft_2d(spectrum, DiscreteFourier2D::INVERSE);
 #else
-    check_fourier_options({"", method});
+    check_fourier_options({ "", method });
 #endif
-    return DiscreteFourier2D::transform(spectrum, DiscreteFourier2D::INVERSE);
+    return run_watched(what, [&] { return DiscreteFourier2D::transform(spectrum, DiscreteFourier2D::INVERSE); });
 }
 
 double imaginary_ratio(const ComplexImage& reconstruction)
@@ -114,22 +115,22 @@ std::vector<Output> run_fourier(const FourierOptions& options, Report& report)
     check_work(what, work, threads);
     check_memory(what, job_bytes_per_value * values(spectrum));
 
-    report.line(format("Fourier: %s (%dx%d), %d thread(s)", path.c_str(), spectrum.width, spectrum.height,
-                       cglib::thread_count()));
+    report.line(format(
+        "Fourier: %s (%dx%d), %d thread(s)", path.c_str(), spectrum.width, spectrum.height, cglib::thread_count()));
     if (estimated_seconds(work, threads) >= 1.0)
         report.line("  " + describe_estimate(work, threads));
     const auto start = std::chrono::steady_clock::now();
-    const ComplexImage reconstruction = reconstruct(spectrum, options.method);
+    const ComplexImage reconstruction = reconstruct(spectrum, options.method, path);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     throw_if_interrupted();
     report.line(format("inverse transform (%s): %.2f ms, largest |imaginary part| / largest |real part| = %.3g",
-                       options.method == FourierMethod::FFT ? "fft, the framework's" : "dft, DiscreteFourier2D::transform",
-                       seconds * 1e3, imaginary_ratio(reconstruction)));
+        options.method == FourierMethod::FFT ? "fft, the framework's" : "dft, DiscreteFourier2D::transform",
+        seconds * 1e3, imaginary_ratio(reconstruction)));
 
     std::vector<Output> outputs;
-    outputs.push_back({"reconstruction.png", Image::complex_to_image(reconstruction, Image::GREY)});
-    outputs.push_back({"amplitude.png", cglib::amplitude_image(spectrum, options.amplitude_decades)});
-    outputs.push_back({"phase.png", cglib::phase_image(spectrum)});
+    outputs.push_back({ "reconstruction.png", Image::complex_to_image(reconstruction, Image::GREY) });
+    outputs.push_back({ "amplitude.png", cglib::amplitude_image(spectrum, options.amplitude_decades) });
+    outputs.push_back({ "phase.png", cglib::phase_image(spectrum) });
     return outputs;
 }
 

@@ -20,6 +20,24 @@ unsigned long process_id();
 /// that a caller never takes what a live process owns.
 bool process_is_running(unsigned long pid);
 
+/// The CPU time of the thread that made it, readable from any thread while that thread
+/// runs (a watcher measures so what a thread does). Where the system keeps no CPU time per
+/// thread, `seconds` is always 0.
+class ThreadCpuClock
+{
+public:
+    ThreadCpuClock();
+    ~ThreadCpuClock();
+    ThreadCpuClock(const ThreadCpuClock&) = delete;
+    ThreadCpuClock& operator=(const ThreadCpuClock&) = delete;
+
+    /// The CPU time (user and system) the thread has used since it started, in seconds.
+    double seconds() const;
+
+private:
+    long long m_clock = -1; // the system's name for the thread's clock, or -1
+};
+
 /// True if standard error is a terminal (then progress may be redrawn in place).
 bool stderr_is_terminal();
 

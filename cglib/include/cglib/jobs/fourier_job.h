@@ -44,9 +44,11 @@ ComplexImage load_spectrum(const std::string& path);
 double fourier_work(int width, int height, FourierMethod method);
 
 /// The inverse transform (2) of `spectrum` by `method`. Throws `WorkLimitError` before it
-/// starts for work above `max_work()`, and `std::runtime_error` if its values would not fit
-/// in memory (work_limit.h).
-ComplexImage reconstruct(const ComplexImage& spectrum, FourierMethod method);
+/// starts for work above `max_work()`, and after it for work that passed it while it ran
+/// (work_watch.h), and `std::runtime_error` if its values would not fit in memory
+/// (work_limit.h). `source`, if not empty, is the spectrum's file, which the messages of
+/// the work limit name first.
+ComplexImage reconstruct(const ComplexImage& spectrum, FourierMethod method, const std::string& source = "");
 /// Largest |imaginary part| over largest |real part| of a reconstruction (0 for all zeros).
 /// The spectrum of a real image inverts to a real image, so what is left is rounding; a
 /// large value points at a wrong transform or a wrong spectrum.

@@ -34,11 +34,11 @@ constexpr int max_custom_kernel_size = 1001;
 
 /// The two filters of task 1.
 enum class GaussMethod {
-    Filter2D,  ///< task 1b: `Image::filter` with the 2D kernel
+    Filter2D, ///< task 1b: `Image::filter` with the 2D kernel
     Separable, ///< task 1c: `Image::filter_separable` with the 1D kernel
 };
 /// Both, in the order the sheet has them.
-constexpr GaussMethod gauss_methods[] = {GaussMethod::Filter2D, GaussMethod::Separable};
+constexpr GaussMethod gauss_methods[] = { GaussMethod::Filter2D, GaussMethod::Separable };
 /// "2d" or "separable", as file names and picture ids end.
 const char* method_id(GaussMethod method);
 /// "2D" or "separable", as the viewer labels them.
@@ -46,8 +46,8 @@ const char* method_label(GaussMethod method);
 
 /// What `cg --gauss` and the viewer's Gauss scene start from.
 struct GaussOptions {
-    std::string image_file;         ///< the image to filter; empty: assets/astronaut.png
-    std::optional<float> sigma;     ///< a custom setting's sigma: batch mode filters only it
+    std::string image_file; ///< the image to filter; empty: assets/astronaut.png
+    std::optional<float> sigma; ///< a custom setting's sigma: batch mode filters only it
     std::optional<int> kernel_size; ///< the custom kernel size; none: 2 * ceil(3 sigma) + 1
     Image::WrapMode wrap = Image::CLAMP;
 };
@@ -67,10 +67,13 @@ double gauss_work(int width, int height, const GaussSetting& setting, GaussMetho
 
 /// `image` filtered with the students' functions: the kernel of task 1a for `setting`, then
 /// `Image::filter` (1b) or `Image::filter_separable` (1c). Throws `WorkLimitError` before
-/// it starts for work above `max_work()`, `std::runtime_error` if its images would not fit
-/// in memory (work_limit.h), what the students' functions throw, and `std::runtime_error`
-/// if a result is not of the image's size.
-Image gauss_filter(const Image& image, const GaussSetting& setting, Image::WrapMode wrap, GaussMethod method);
+/// it starts for work above `max_work()`, and after it for work that passed it while it ran
+/// (work_watch.h), `std::runtime_error` if its images would not fit in memory
+/// (work_limit.h), what the students' functions throw, and `std::runtime_error` if a result
+/// is not of the image's size. `source`, if not empty, is the image's file, which the
+/// messages of the work limit name first.
+Image gauss_filter(const Image& image, const GaussSetting& setting, Image::WrapMode wrap, GaussMethod method,
+    const std::string& source = "");
 
 /// The largest difference of any channel of two filtered images; throws
 /// `std::runtime_error` naming the two functions if their sizes differ.
