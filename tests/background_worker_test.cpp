@@ -15,9 +15,10 @@ using cglib::gui::BackgroundWorker;
 
 namespace {
 
-// Waits (up to 10 s) until `done` holds; false on timeout.
-template <typename Condition>
-bool eventually(Condition done)
+// Waits until `done` holds; false on timeout. The work the tests wait for takes
+// milliseconds; 10 s only ends a test whose worker never gets there, and leaves a loaded
+// machine room.
+template <typename Condition> bool eventually(Condition done)
 {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     while (!done()) {
@@ -35,7 +36,7 @@ TEST(BackgroundWorker, RunsJobsInOrderOnAnotherThread)
     std::mutex mutex;
     std::vector<int> order;
     std::vector<std::thread::id> threads;
-    std::atomic<int> done_calls{0};
+    std::atomic<int> done_calls { 0 };
     BackgroundWorker worker([&] { ++done_calls; });
     for (int i = 0; i < 20; ++i)
         worker.submit([&, i](const std::atomic<bool>&) {
@@ -54,7 +55,7 @@ TEST(BackgroundWorker, RunsJobsInOrderOnAnotherThread)
 
 TEST(BackgroundWorker, DestructorStopsARunningJob)
 {
-    std::atomic<bool> started{false}, saw_cancel{false};
+    std::atomic<bool> started { false }, saw_cancel { false };
     {
         BackgroundWorker worker;
         worker.submit([&](const std::atomic<bool>& cancelled) {
@@ -70,9 +71,9 @@ TEST(BackgroundWorker, DestructorStopsARunningJob)
 
 TEST(BackgroundWorker, CancelDropsQueuedJobsAndSparesLaterOnes)
 {
-    std::atomic<bool> release{false}, first_started{false}, first_cancelled{false};
-    std::atomic<int> queued_runs{0}, later_runs{0};
-    std::atomic<bool> later_saw_cancel{false};
+    std::atomic<bool> release { false }, first_started { false }, first_cancelled { false };
+    std::atomic<int> queued_runs { 0 }, later_runs { 0 };
+    std::atomic<bool> later_saw_cancel { false };
     BackgroundWorker worker;
     worker.submit([&](const std::atomic<bool>& cancelled) {
         first_started = true;
@@ -98,7 +99,7 @@ TEST(BackgroundWorker, CancelDropsQueuedJobsAndSparesLaterOnes)
 
 TEST(BackgroundWorker, EscapedExceptionIsKeptAndWorkContinues)
 {
-    std::atomic<bool> second_ran{false};
+    std::atomic<bool> second_ran { false };
     BackgroundWorker worker;
     worker.submit([](const std::atomic<bool>&) { throw std::runtime_error("scene.glb: broken"); });
     worker.submit([&](const std::atomic<bool>&) { second_ran = true; });

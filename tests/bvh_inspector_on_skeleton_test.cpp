@@ -25,13 +25,15 @@ cglib::jobs::BvhOptions small_room()
     return options;
 }
 
-// Updates the scene as the viewer does each frame until `done` holds (at most a minute).
+// Updates the scene as the viewer does each frame until `done` holds: at most a minute, which
+// only ends a test whose scene never gets there (it takes well under a second).
 void update_until(BvhInspector& scene, const std::function<bool()>& done)
 {
     const auto start = std::chrono::steady_clock::now();
     while (!done()) {
         scene.update();
-        ASSERT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60)) << "status: " << scene.status().error;
+        ASSERT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(60))
+            << "status: " << scene.status().error;
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
 }
@@ -40,7 +42,7 @@ void update_until(BvhInspector& scene, const std::function<bool()>& done)
 
 TEST(BvhInspectorOnSkeleton, WithoutABuildTheSceneSaysTask2aIsMissing)
 {
-    BvhInspector scene(small_room(), {[] {}});
+    BvhInspector scene(small_room(), { [] {} });
     scene.inspect(glm::ivec2(60, 45));
     update_until(scene, [&] { return !scene.status().error.empty(); });
     EXPECT_NE(scene.status().error.find("task 2a"), std::string::npos) << scene.status().error;
@@ -54,12 +56,12 @@ TEST(BvhInspectorOnSkeleton, UnimplementedTraversalIsReportedAndTheExplorerStill
     cglib::jobs::BvhOptions options = small_room();
     options.config.builder = cglib::jobs::BvhBuildMethod::SAH;
     options.config.max_triangles_in_leaf = 4;
-    BvhInspector scene(options, {[] {}});
+    BvhInspector scene(options, { [] {} });
     scene.inspect(glm::ivec2(60, 45));
     update_until(scene, [&] { return scene.trace() != nullptr && !scene.status().busy; });
     EXPECT_EQ(scene.trace()->error, "task 2b: BVH::intersect_recursive is not implemented yet");
-    EXPECT_NE(scene.status().error.find("task 2b"), std::string::npos) << "the render fails too: "
-                                                                       << scene.status().error;
+    EXPECT_NE(scene.status().error.find("task 2b"), std::string::npos)
+        << "the render fails too: " << scene.status().error;
     scene.set_explorer(BvhInspector::ExplorerShows::NodesAtDepth, 2, BvhInspector::ExplorerColours::Depth);
     update_until(scene, [&] { return scene.picture() != nullptr; });
     size_t drawn = 0;

@@ -37,7 +37,8 @@ cglib::jobs::BvhOptions small_room()
     return options;
 }
 
-// Updates the scene as the viewer does each frame until its picture is complete.
+// Updates the scene as the viewer does each frame until its picture is complete. The small
+// renders take well under a second; a minute only ends a test whose render never finishes.
 void settle(BvhInspector& scene)
 {
     const auto start = std::chrono::steady_clock::now();
@@ -72,8 +73,8 @@ void click(BvhInspector& scene, glm::ivec2 pixel)
 
 void press_key(BvhInspector& scene, int key)
 {
-    input(scene, {0, 0}, false, glm::vec2(0.0f), key);
-    input(scene, {0, 0}, false);
+    input(scene, { 0, 0 }, false, glm::vec2(0.0f), key);
+    input(scene, { 0, 0 }, false);
 }
 
 // The render of the scene's camera that the batch job makes, and the scene's tree.
@@ -86,13 +87,14 @@ struct Batch {
 Batch batch_render(const cglib::jobs::BvhOptions& options)
 {
     cglib::SceneFile scene = cglib::jobs::load_bvh_scene(options.scene_file);
-    const cglib::Camera camera(cglib::jobs::choose_camera(options.camera, scene, options.scene_file, width, height), width, height);
+    const cglib::Camera camera(
+        cglib::jobs::choose_camera(options.camera, scene, options.scene_file, width, height), width, height);
     auto bvh = cglib::jobs::build_bvh(std::make_shared<const TriangleSoup>(std::move(scene.soup)), options.config);
     cglib::RenderSettings settings;
     const cglib::Renderer renderer(*bvh, cglib::jobs::bvh_queries(options.config), settings);
     cglib::Frame frame;
     renderer.render(camera, frame);
-    return {bvh, camera, renderer.display_image(frame)};
+    return { bvh, camera, renderer.display_image(frame) };
 }
 
 size_t pixels_differing(const Image& a, const Image& b)
@@ -108,7 +110,7 @@ size_t pixels_differing(const Image& a, const Image& b)
 TEST(BvhInspector, ClickInspectsThePixelAsTheBatchJobDoes)
 {
     const cglib::jobs::BvhOptions options = small_room();
-    BvhInspector scene(options, {[] {}});
+    BvhInspector scene(options, { [] {} });
     settle(scene);
     ASSERT_EQ(scene.trace(), nullptr) << "nothing is inspected before a click";
     const glm::ivec2 pixel(70, 65);
@@ -122,8 +124,8 @@ TEST(BvhInspector, ClickInspectsThePixelAsTheBatchJobDoes)
     batch_options.inspect = pixel;
     cglib::jobs::SilentReport report;
     const Batch batch = batch_render(options);
-    const std::vector<cglib::jobs::Output> outputs =
-        cglib::jobs::run_inspection(*batch.bvh, batch_options, batch.camera, cglib::RenderMode::Shaded, "", report);
+    const std::vector<cglib::jobs::Output> outputs
+        = cglib::jobs::run_inspection(*batch.bvh, batch_options, batch.camera, cglib::RenderMode::Shaded, "", report);
     ASSERT_EQ(outputs.size(), 2u);
     ASSERT_NE(scene.picture(), nullptr);
     const Image& shown = *scene.picture();
@@ -145,13 +147,13 @@ TEST(BvhInspector, ClickInspectsThePixelAsTheBatchJobDoes)
 
 TEST(BvhInspector, DragOrbitsTheCameraInsteadOfInspecting)
 {
-    BvhInspector scene(small_room(), {[] {}});
+    BvhInspector scene(small_room(), { [] {} });
     settle(scene);
     const std::uint64_t version = scene.picture_version();
-    input(scene, {50, 50}, true);
+    input(scene, { 50, 50 }, true);
     for (int i = 0; i < 5; ++i)
-        input(scene, {50 + 3 * i, 50}, true, glm::vec2(3.0f, 0.0f));
-    input(scene, {65, 50}, false);
+        input(scene, { 50 + 3 * i, 50 }, true, glm::vec2(3.0f, 0.0f));
+    input(scene, { 65, 50 }, false);
     EXPECT_FALSE(scene.inspected_pixel()) << "a drag is not a click";
     settle(scene);
     EXPECT_NE(scene.picture_version(), version) << "the camera moved: a new picture";
@@ -163,7 +165,7 @@ TEST(BvhInspector, DragOrbitsTheCameraInsteadOfInspecting)
 TEST(BvhInspector, ExplorerClickSelectsTheNodeOfTheSurfaceAndKeysWalkTheTree)
 {
     const cglib::jobs::BvhOptions options = small_room();
-    BvhInspector scene(options, {[] {}});
+    BvhInspector scene(options, { [] {} });
     settle(scene);
     scene.set_click_selects_nodes(true);
     scene.set_explorer(BvhInspector::ExplorerShows::NodesAtDepth, 3, BvhInspector::ExplorerColours::TriangleCount);
@@ -208,9 +210,9 @@ TEST(BvhInspector, ExplorerClickSelectsTheNodeOfTheSurfaceAndKeysWalkTheTree)
     int most = 0;
     for (const int n : nodes)
         most = std::max(most, bvh.nodes[size_t(n)].num_triangles);
-    cglib::draw_nodes(overlay, batch.camera, bvh, nodes,
-                      [&](int n) { return cglib::scale_colour(float(bvh.nodes[size_t(n)].num_triangles) / float(most)); },
-                      node);
+    cglib::draw_nodes(
+        overlay, batch.camera, bvh, nodes,
+        [&](int n) { return cglib::scale_colour(float(bvh.nodes[size_t(n)].num_triangles) / float(most)); }, node);
     Image expected = batch.render;
     cglib::composite(overlay, expected);
     EXPECT_EQ(pixels_differing(*scene.picture(), expected), 0u);

@@ -56,10 +56,12 @@ Image small_image()
 // Waits for cg to print `started`, then `delay`, sends SIGINT and expects exit status 130,
 // "cg: interrupted" as the last line and no file in `out`.
 void expect_interrupted_cleanly(const std::string& arguments, const std::string& started,
-                                std::chrono::milliseconds delay, const fs::path& out, const fs::path& log)
+    std::chrono::milliseconds delay, const fs::path& out, const fs::path& log)
 {
     cglib_test::CgProcess cg(arguments + " --output-dir " + quoted(out), log);
     ASSERT_TRUE(cg.started());
+    // Up to a minute, both waits: cg starts its job and ends after SIGINT within a second
+    // on an idle machine; the bound only ends a run that hangs, with room for a loaded one.
     ASSERT_TRUE(cg.wait_for_output(started, 60.0)) << "cg did not start the job:\n" << cg.output();
     std::this_thread::sleep_for(delay);
     ASSERT_EQ(::kill(cg.pid(), SIGINT), 0);
@@ -88,8 +90,8 @@ TEST(Interrupt, WriteOutputsWritesNothingOnceInterrupted)
 {
     interrupt_this_process();
     const fs::path out = scratch_dir() / "out";
-    EXPECT_THROW(jobs::write_outputs(out.string(), {{"a.png", small_image()}, {"b.png", small_image()}}),
-                 jobs::Interrupted);
+    EXPECT_THROW(jobs::write_outputs(out.string(), { { "a.png", small_image() }, { "b.png", small_image() } }),
+        jobs::Interrupted);
     EXPECT_TRUE(files_in(out).empty()) << files_in(out).size() << " file(s) and folders left";
 }
 
@@ -123,7 +125,7 @@ TEST(Interrupt, SigintDuringARenderExits130AndWritesNothing)
     // SIGINT comes a second after the job says it starts rendering.
     const fs::path dir = scratch_dir();
     expect_interrupted_cleanly("--bvh --resolution 4096x4096 --max-work inf", "  rendering: ", std::chrono::seconds(1),
-                               dir / "out", dir / "cg.log");
+        dir / "out", dir / "cg.log");
     std::ifstream log(dir / "cg.log");
     const std::string output((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
     EXPECT_NE(output.find("Shaded: "), std::string::npos) << "the render had begun:\n" << output;
@@ -141,6 +143,6 @@ TEST(Interrupt, SigintDuringAFilterExits130AfterItAndWritesNothing)
             image.setPixel(x, y, glm::vec4((x ^ y) % 7 / 6.0f, 0.5f, 0.25f, 1.0f));
     const fs::path file = dir / "input.png";
     image.save(file.string());
-    expect_interrupted_cleanly("--gauss --sigma 10 --kernel-size 49 --image-file " + quoted(file), "Gauss: ",
-                               std::chrono::milliseconds(0), dir / "out", dir / "cg.log");
+    expect_interrupted_cleanly("--gauss --sigma 10 --kernel-size 49 --image-file " + quoted(file),
+        "Gauss: ", std::chrono::milliseconds(0), dir / "out", dir / "cg.log");
 }

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the Release configuration (g++ 12) and the ASan+UBSan configuration (clang 14),
 # with warnings in the project's own code as errors, and runs the whole test suite in each;
-# then fuzzes the image, PFM and glTF readers for 60 s each under ASan+UBSan (fuzz/run.sh).
+# repeats the sandbox tests; then fuzzes the image, PFM and glTF readers for 60 s each
+# under ASan+UBSan (fuzz/run.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 for preset in release asan; do
@@ -10,5 +11,9 @@ for preset in release asan; do
   cmake --build --preset "$preset"
   ctest --preset "$preset"
 done
+# The sandbox runs several programs at once when tests or gradings run in parallel: its tests
+# again and again, four at a time, so that a race shows as a failure, not as bad luck.
+echo "== sandbox, repeated"
+ctest --preset release -R '^SandboxedRun\.' -j4 --repeat until-fail:20 --output-on-failure | grep -v -e ' Passed ' -e ' Start '
 echo "== fuzz"
 fuzz/run.sh 60
