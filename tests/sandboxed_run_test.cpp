@@ -45,6 +45,9 @@ SandboxSettings settings_for(const std::string& test, unsigned user)
     SandboxSettings settings;
     settings.scratch_dir = scratch;
     settings.sandbox_uid = settings.sandbox_gid = 99900 + user;
+    // The probe's folder stays readable also where the build lies under /tmp (which the
+    // sandbox replaces by an empty one) and a shell, not the probe, is the program run.
+    settings.readable_paths = { fs::path(probe).parent_path() };
     return settings;
 }
 

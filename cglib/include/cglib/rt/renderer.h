@@ -169,8 +169,10 @@ public:
     /// kind differs from the camera's resolution and the mode; otherwise pixels of tiles not
     /// reached before a stop keep their previous values, so a fine render can start on top
     /// of a coarse one. The result depends neither on the thread count nor on the tile size
-    /// (except in BvhIntersectionTime, which measures time). Rethrows the first exception of
-    /// a worker after all workers have stopped.
+    /// (except in BvhIntersectionTime, which measures time). The tiles are taken rows apart
+    /// (in bit-reversed order of their rows), so that those done at any moment are spread
+    /// over the picture. Rethrows the first exception of a worker after all workers have
+    /// stopped.
     RenderStatistics render(const Camera& camera, Frame& frame, RenderControl* control = nullptr) const;
 
     /// The image to show or save: `frame.color` for the colour modes; for heatmaps
