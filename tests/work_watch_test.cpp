@@ -1,6 +1,6 @@
 // The students' functions, measured while they run (jobs/work_watch.h): a filter or a DFT
-// that does far more than its estimate passes the limit by its CPU time, and is reported
-// while it still runs, in one line of the work limit's kind.
+// that does far more than its estimate passes the limit and ten times its estimate by its
+// CPU time, and is reported while it still runs, in one line of the work limit's kind.
 #include <cglib/core/complex_image.h>
 #include <cglib/core/image.h>
 #include <cglib/jobs/work_watch.h>
@@ -78,9 +78,10 @@ ComplexImage dft_over_all_terms(const ComplexImage& input)
 
 TEST(WorkWatch, AFilterThatComputesItsWeightsAtEveryTapPassesTheLimitWhileItRuns)
 {
-    // 200 x 200 pixels, 31 taps: the separable filter's estimate is 2.5e6 work units; this one
-    // computes 32 exponentials per tap, some 6e7 work units' time or more.
-    Image image(200, 200);
+    // 120 x 120 pixels, 61 taps: the separable filter's estimate is 1.8e6 work units; this one
+    // computes 62 exponentials per tap, some 4e7 work units' time or more, past the limit
+    // and 10 times the estimate.
+    Image image(120, 120);
     for (int y = 0; y < image.height(); ++y)
         for (int x = 0; x < image.width(); ++x)
             image.setPixel(x, y, glm::vec4(float((x * 7 + y * 3) % 11) / 10.0f, 0.5f, 0.25f, 1.0f));
@@ -88,19 +89,22 @@ TEST(WorkWatch, AFilterThatComputesItsWeightsAtEveryTapPassesTheLimitWhileItRuns
     Reports reports;
     record_into(reports);
     try {
-        jobs::run_watched("photo.png: the slow filter of 200x200 pixels",
-            [&] { return filter_with_weights_at_every_tap(image, 31, 5.0f); });
+        jobs::run_watched("photo.png: the slow filter of 120x120 pixels", 120.0 * 120.0 * 122.0,
+            [&] { return filter_with_weights_at_every_tap(image, 61, 10.0f); });
         ADD_FAILURE() << "no error after the filter ran past the limit";
     } catch (const jobs::WorkLimitError& error) {
         EXPECT_EQ(std::string(error.what()), reports.first) << "thrown after it returned, as reported while it ran";
     }
     EXPECT_EQ(reports.count.load(), 1) << "reported once, while it ran";
-    EXPECT_EQ(reports.first.rfind("photo.png: the slow filter of 200x200 pixels passed the limit of 1.0e7 work units "
-                                  "that --max-work sets while it ran: it had measured ",
+    EXPECT_EQ(reports.first.rfind("photo.png: the slow filter of 120x120 pixels passed the limit while it ran: by its "
+                                  "CPU time it had done ",
                   0),
         0u)
         << reports.first;
-    EXPECT_NE(reports.first.find(" and was not done"), std::string::npos) << reports.first;
+    EXPECT_NE(reports.first.find(" work units, more than the limit of 1.0e7 that --max-work sets and than 10 times its "
+                                 "estimate of 1.8e6, and was not done"),
+        std::string::npos)
+        << reports.first;
     EXPECT_NE(reports.first.find("; lift it with --max-work N or CGLIB_MAX_WORK=N for an N above "), std::string::npos)
         << reports.first;
     EXPECT_EQ(reports.first.find('\n'), std::string::npos) << "one line: " << reports.first;
@@ -108,19 +112,24 @@ TEST(WorkWatch, AFilterThatComputesItsWeightsAtEveryTapPassesTheLimitWhileItRuns
 
 TEST(WorkWatch, ADftOverAllTermsPassesTheLimitWhileItRuns)
 {
-    // 40 x 40 values: the sheet's DFT has 1.3e5 terms (3.8e5 work units); this one 2.6e6
-    // terms, each with a complex exponential, some 3e7 work units' time or more.
-    ComplexImage spectrum(40, 40);
-    for (int i = 0; i < 40 * 40; ++i)
+    // 64 x 64 values: the sheet's DFT has 5.2e5 terms (1.6e6 work units); this one 1.7e7
+    // terms, each with a complex exponential, some 7e7 work units' time or more, past the
+    // limit and 10 times the estimate.
+    ComplexImage spectrum(64, 64);
+    for (int i = 0; i < 64 * 64; ++i)
         spectrum.values[static_cast<size_t>(i)] = { float(i % 7), float(i % 3) };
     jobs::set_max_work(2e6);
     Reports reports;
     record_into(reports);
-    EXPECT_THROW(
-        jobs::run_watched("mystery.pfm: the DFT of 40x40 values", [&] { return dft_over_all_terms(spectrum); }),
+    EXPECT_THROW(jobs::run_watched("mystery.pfm: the DFT of 64x64 values", 64.0 * 64.0 * 128.0 * 3.0,
+                     [&] { return dft_over_all_terms(spectrum); }),
         jobs::WorkLimitError);
     EXPECT_EQ(reports.count.load(), 1);
-    EXPECT_EQ(reports.first.rfind("mystery.pfm: the DFT of 40x40 values passed the limit of 2.0e6 work units", 0), 0u)
+    EXPECT_EQ(reports.first.rfind("mystery.pfm: the DFT of 64x64 values passed the limit while it ran", 0), 0u)
+        << reports.first;
+    EXPECT_NE(reports.first.find("more than the limit of 2.0e6 that --max-work sets and than 10 times its estimate of "
+                                 "1.6e6"),
+        std::string::npos)
         << reports.first;
 }
 
@@ -129,8 +138,26 @@ TEST(WorkWatch, WorkWithinTheLimitReturnsItsResult)
     jobs::set_max_work(1e9);
     Reports reports;
     record_into(reports);
-    EXPECT_EQ(jobs::run_watched("x", [] { return 42; }), 42);
+    EXPECT_EQ(jobs::run_watched("x", 1.0, [] { return 42; }), 42);
     EXPECT_EQ(reports.count.load(), 0);
+}
+
+TEST(WorkWatch, WorkSlowerThanItsEstimateByLessThanTheSlackRunsOn)
+{
+    // A sanitizer's build of the sheet's functions takes a few times its estimate: 0.12 s of
+    // spinning (3.2e7 work units at most) on an estimate and limit of 1e7 runs to its end.
+    jobs::set_max_work(1e7);
+    Reports reports;
+    record_into(reports);
+    const auto spin = [] {
+        const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(120);
+        long turns = 0;
+        while (std::chrono::steady_clock::now() < end)
+            ++turns;
+        return turns;
+    };
+    EXPECT_GT(jobs::run_watched("x", 1e7, spin), 0);
+    EXPECT_EQ(reports.count.load(), 0) << reports.first;
 }
 
 TEST(WorkWatch, TimeSpentWaitingIsNoWork)
@@ -140,7 +167,7 @@ TEST(WorkWatch, TimeSpentWaitingIsNoWork)
     jobs::set_max_work(1e7);
     Reports reports;
     record_into(reports);
-    EXPECT_EQ(jobs::run_watched("x",
+    EXPECT_EQ(jobs::run_watched("x", 1.0,
                   [] {
                       std::this_thread::sleep_for(std::chrono::milliseconds(300));
                       return 1;
@@ -152,8 +179,8 @@ TEST(WorkWatch, TimeSpentWaitingIsNoWork)
 TEST(WorkWatch, TheFunctionsOwnErrorPassesThrough)
 {
     jobs::set_max_work(1e9);
-    EXPECT_THROW(
-        jobs::run_watched("x", []() -> int { throw std::invalid_argument("task 1b: broken"); }), std::invalid_argument);
+    EXPECT_THROW(jobs::run_watched("x", 1.0, []() -> int { throw std::invalid_argument("task 1b: broken"); }),
+        std::invalid_argument);
 }
 
 TEST(WorkWatch, NoLimitWatchesNothing)
@@ -161,6 +188,6 @@ TEST(WorkWatch, NoLimitWatchesNothing)
     jobs::set_max_work(std::numeric_limits<double>::infinity());
     Reports reports;
     record_into(reports);
-    EXPECT_EQ(jobs::run_watched("x", [] { return 7; }), 7);
+    EXPECT_EQ(jobs::run_watched("x", 1.0, [] { return 7; }), 7);
     EXPECT_EQ(reports.count.load(), 0);
 }

@@ -138,11 +138,13 @@ int count_box_hits_in_tree(const BVH& bvh, const Ray& ray)
     const RaySlabs slabs(ray);
     int stack[2 * BVH::max_depth + 2];
     int size = 0, count = 0;
+    std::uint64_t tests = 0;
     stack[size++] = 0;
     while (size > 0) {
         const BVH::Node& node = bvh.nodes[static_cast<size_t>(stack[--size])];
         float t_entry = 0.0f;
-        if (!node.aabb.intersect(slabs, ray.tmin, ray.tmax, &t_entry))
+        ++tests;
+        if (!node.aabb.intersect_uncounted(slabs, ray.tmin, ray.tmax, &t_entry))
             continue;
         ++count;
         if (node.left >= 0) {
@@ -150,6 +152,7 @@ int count_box_hits_in_tree(const BVH& bvh, const Ray& ray)
             stack[size++] = node.right;
         }
     }
+    thread_test_counts.box_tests += tests;
     return count;
 }
 
@@ -161,7 +164,8 @@ int count_aabb_intersections(const BVH& bvh, const Ray& ray)
     int count = 0;
     float t_entry = 0.0f;
     for (const BVH::Node& node : bvh.nodes)
-        count += node.aabb.intersect(slabs, ray.tmin, ray.tmax, &t_entry) ? 1 : 0;
+        count += node.aabb.intersect_uncounted(slabs, ray.tmin, ray.tmax, &t_entry) ? 1 : 0;
+    thread_test_counts.box_tests += bvh.nodes.size();
     return count;
 }
 

@@ -82,8 +82,8 @@ double values(const ComplexImage& spectrum)
 ComplexImage reconstruct(const ComplexImage& spectrum, FourierMethod method, const std::string& source)
 {
     const std::string what = (source.empty() ? std::string() : source + ": ") + transform_name(spectrum, method);
-    check_work(what, fourier_work(spectrum.width, spectrum.height, method),
-        method == FourierMethod::FFT ? cglib::thread_count() : 1);
+    const double work = fourier_work(spectrum.width, spectrum.height, method);
+    check_work(what, work, method == FourierMethod::FFT ? cglib::thread_count() : 1);
     check_memory(what, transform_bytes_per_value * values(spectrum));
 #if CGLIB_INSTRUCTOR_EDITION
     if (method == FourierMethod::FFT)
@@ -91,7 +91,7 @@ ComplexImage reconstruct(const ComplexImage& spectrum, FourierMethod method, con
 #else
     check_fourier_options({ "", method });
 #endif
-    return run_watched(what, [&] { return DiscreteFourier2D::transform(spectrum, DiscreteFourier2D::INVERSE); });
+    return run_watched(what, work, [&] { return DiscreteFourier2D::transform(spectrum, DiscreteFourier2D::INVERSE); });
 }
 
 double imaginary_ratio(const ComplexImage& reconstruction)

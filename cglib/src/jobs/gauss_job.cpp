@@ -87,10 +87,11 @@ Image gauss_filter(const Image& image, const GaussSetting& setting, Image::WrapM
 {
     const std::string what = (source.empty() ? std::string() : source + ": ") + "the " + method_label(method)
         + " filter (" + setting_label(setting) + ") of " + size_text(image) + " pixels";
-    check_work(what, gauss_work(image.width(), image.height(), setting, method));
+    const double work = gauss_work(image.width(), image.height(), setting, method);
+    check_work(what, work);
     check_memory(what, 2.0 * image_bytes(image.width(), image.height())); // the result, and the separable's rows
     const int k = setting.kernel_size;
-    Image result = run_watched(what, [&] {
+    Image result = run_watched(what, work, [&] {
         return method == GaussMethod::Filter2D
             ? image.filter(Image::create_gaussian_kernel_2d(k, setting.sigma), k, wrap)
             : image.filter_separable(Image::create_gaussian_kernel_1d(k, setting.sigma), wrap);

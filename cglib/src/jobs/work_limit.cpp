@@ -135,6 +135,15 @@ WorkLimitError over_limit_while_running(
         + lift_advice(whole));
 }
 
+WorkLimitError over_limit_by_cpu_time(const std::string& what, double measured_units, double estimated_units)
+{
+    return WorkLimitError(what + " passed the limit while it ran: by its CPU time it had done "
+        + describe_work(measured_units) + " work units, more than the limit of " + describe_work(max_work())
+        + limit_source() + " and than " + format("%.0f", cpu_time_slack) + " times its estimate of "
+        + describe_work(estimated_units) + ", and was not done; lift it with --max-work N or " + environment_name
+        + "=N for an N above " + describe_work(measured_units) + ", or inf for no limit");
+}
+
 double estimated_seconds(double units, int threads)
 {
     return units * seconds_per_unit / (threads > 1 ? threads : 1);

@@ -18,7 +18,8 @@ struct WorkWatch::State {
     std::string what;
     platform::ThreadCpuClock clock; // of the watched thread: made there
     double start_seconds = clock.seconds();
-    double limit = max_work();
+    double estimate = 0.0;
+    double limit = 0.0; // the larger of the limit and cpu_time_slack times the estimate
     std::optional<WorkLimitError> error; // set by the watcher, under its lock
 };
 
@@ -79,7 +80,7 @@ private:
                 const double units = (watch->clock.seconds() - watch->start_seconds) / seconds_per_unit;
                 if (watch->error || units <= watch->limit)
                     continue;
-                watch->error = over_limit_while_running(watch->what, units, 0.0, "");
+                watch->error = over_limit_by_cpu_time(watch->what, units, watch->estimate);
                 if (!m_handler)
                     continue;
                 const std::function<void(const WorkLimitError&)> handler = m_handler;
@@ -106,10 +107,12 @@ void on_work_over_limit(std::function<void(const WorkLimitError&)> handler)
     Watcher::instance().set_handler(std::move(handler));
 }
 
-WorkWatch::WorkWatch(std::string what)
+WorkWatch::WorkWatch(std::string what, double estimated_units)
     : m_state(std::make_unique<State>())
 {
     m_state->what = std::move(what);
+    m_state->estimate = estimated_units;
+    m_state->limit = std::max(max_work(), cpu_time_slack * estimated_units);
     if (std::isfinite(m_state->limit))
         Watcher::instance().add(m_state.get());
 }

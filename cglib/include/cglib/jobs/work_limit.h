@@ -87,10 +87,23 @@ std::uint64_t tests_within(double units);
 /// rendering Normals at 1024x768 passed the limit of 2.0e10 work units while it ran: it had
 /// measured 2.0e10 work units at 12 % of its pixels, so all of it needs about 1.7e11 (12 min
 /// on 2 threads); lift it with --max-work 1.7e11 or CGLIB_MAX_WORK=1.7e11". `done_what`
-/// names what `fraction_done` counts ("of its pixels"); a `fraction_done` of 0 says that
-/// how much is done is not known (the students' functions, work_watch.h).
+/// names what `fraction_done` counts ("of its pixels"); with a `fraction_done` of 0 (none
+/// done yet) the message says that all of it needs more than it measured.
 WorkLimitError over_limit_while_running(const std::string& what, double measured_units, double fraction_done,
     const std::string& done_what, int threads = 1);
+
+/// How far a function measured by its CPU time (work_watch.h) may run past its estimate
+/// before it is stopped below the limit: CPU time stands for work only roughly, and a
+/// sanitizer's build or a slower machine takes several times as long for the same work.
+constexpr double cpu_time_slack = 10.0;
+
+/// The `WorkLimitError` of a function measured by its CPU time at `measured_units`, more
+/// than the limit and than `cpu_time_slack` times its estimate `estimated_units`, e.g.
+/// "photo.png: the 2D filter (sigma 5, 9x9) of 512x512 pixels passed the limit while it ran:
+/// by its CPU time it had done 2.1e10 work units, more than the limit of 2.0e10 and than 10
+/// times its estimate of 2.1e7, and was not done; lift it with --max-work N or
+/// CGLIB_MAX_WORK=N for an N above 2.1e10, or inf for no limit".
+WorkLimitError over_limit_by_cpu_time(const std::string& what, double measured_units, double estimated_units);
 
 /// The time `units` take here on `threads` threads, in seconds.
 double estimated_seconds(double units, int threads = 1);

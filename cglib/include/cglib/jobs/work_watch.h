@@ -2,9 +2,11 @@
 /// The students' filters and DFT, measured while they run. They cannot be stopped from
 /// inside and call nothing of the framework per term, so what they do is measured in time:
 /// the CPU time of their thread, in work units at `seconds_per_unit` (work_limit.h), read
-/// by a second thread every few milliseconds. A filter that computes its weights at every
-/// tap, or a DFT summed over all M N terms for each of its M N values, passes the limit
-/// so although its estimate stayed below it.
+/// by a second thread every few milliseconds. CPU time stands for work only roughly, so a
+/// function is stopped once it passes both the limit and `cpu_time_slack` times its
+/// estimate: a filter that computes its weights at every tap, or a DFT summed over all M N
+/// terms for each of its M N values, although its estimate stayed below the limit; not the
+/// sheet's functions in a sanitizer's build.
 #pragma once
 
 #include <cglib/jobs/work_limit.h>
@@ -29,8 +31,8 @@ public:
     struct State;
 
     /// `what` names the work in the message, e.g. "the 2D filter (sigma 5, 9x9) of
-    /// 512x512 pixels".
-    explicit WorkWatch(std::string what);
+    /// 512x512 pixels"; `estimated_units` is what it should take (work_limit.h).
+    WorkWatch(std::string what, double estimated_units);
     /// Stops watching.
     ~WorkWatch();
     WorkWatch(const WorkWatch&) = delete;
@@ -43,10 +45,10 @@ private:
     std::unique_ptr<State> m_state;
 };
 
-/// `function()`, watched by a `WorkWatch` named `what`.
-template <class Function> auto run_watched(const std::string& what, Function&& function)
+/// `function()`, watched by a `WorkWatch`.
+template <class Function> auto run_watched(const std::string& what, double estimated_units, Function&& function)
 {
-    WorkWatch watch(what);
+    WorkWatch watch(what, estimated_units);
     auto result = function();
     watch.finish();
     return result;

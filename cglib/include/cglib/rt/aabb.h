@@ -112,9 +112,18 @@ struct AABB {
     /// the caller's comparison with a triangle's hit distance: a ray through a vertex on
     /// the box's face gets a t from the triangle test that may be a few ulps below the
     /// exactly rounded entry distance, and must not be culled for that.
+    ///
+    /// Counted as a box test of the calling thread (test_counts.h).
     bool intersect(const RaySlabs& ray, float tmin, float tmax, float* t_entry) const
     {
         ++cglib::thread_test_counts.box_tests;
+        return intersect_uncounted(ray, tmin, tmax, t_entry);
+    }
+
+    /// The same test, not counted: for a loop over many boxes that adds its count at once,
+    /// where an add at every box would be a large part of the loop's time.
+    bool intersect_uncounted(const RaySlabs& ray, float tmin, float tmax, float* t_entry) const
+    {
         float t_near = -std::numeric_limits<float>::infinity();
         float t_far = std::numeric_limits<float>::infinity();
         for (int a = 0; a < 3; ++a) {
