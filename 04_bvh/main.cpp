@@ -265,7 +265,6 @@ struct CommandLine {
     std::optional<cglib::RenderMode> mode; // none: every mode
     std::string viewer_scene, viewer_image, screenshot;
     long frames = 0;
-    std::string old_scene, old_image, old_input; // the spellings before --scene-file and --image-file
 
     bool batch() const { return gauss || bvh || fourier || tradeoffs; }
 };
@@ -387,14 +386,6 @@ void define_options(OptionTable& o, CommandLine& c)
         "render until the picture is complete, save the window as PNG FILE and exit; needs a scene",
         text_into(c.screenshot));
     o.option("--frames", "N", "close the viewer after N frames (start-up benchmarks)", number_into<long>(c.frames, 1));
-
-    o.group("Old spellings (accepted for one more release)");
-    o.option(
-        "--scene", "FILE|NAME", "with a job: --scene-file FILE; without: --viewer-scene NAME", text_into(c.old_scene));
-    o.option(
-        "--image", "FILE|NAME", "with a job: --image-file FILE; without: --viewer-image NAME", text_into(c.old_image));
-    o.option("--input", "FILE", "the viewer scene's input: its --image-file, --scene-file or --spectrum",
-        text_into(c.old_input));
 }
 
 template <class Check> void check(const std::string& what, Check check)
@@ -406,25 +397,14 @@ template <class Check> void check(const std::string& what, Check check)
     }
 }
 
-// The rest of the command line's meaning: old spellings, options that belong to a job, and
+// The rest of the command line's meaning: options that belong to a job or to the viewer, and
 // the job layer's checks, so that every setting is a usage error before any work.
 void finish(CommandLine& c)
 {
     const bool batch = c.batch();
-    auto note = [](const char* old, const char* now) {
-        std::fprintf(stderr, "cg: note: %s is now %s; the old spelling goes in the next release\n", old, now);
-    };
-    if (!c.old_scene.empty())
-        batch ? (note("--scene FILE", "--scene-file FILE"), c.bvh_options.scene_file = c.old_scene)
-              : (note("--scene NAME", "--viewer-scene NAME"), c.viewer_scene = c.old_scene);
-    if (!c.old_image.empty())
-        batch ? (note("--image FILE", "--image-file FILE"), c.gauss_options.image_file = c.old_image)
-              : (note("--image NAME", "--viewer-image NAME"), c.viewer_image = c.old_image);
-    if (batch
-        && (!c.screenshot.empty() || !c.old_input.empty() || c.frames || !c.viewer_scene.empty()
-            || !c.viewer_image.empty()))
-        throw UsageError("--viewer-scene, --viewer-image, --screenshot, --input and --frames are for the viewer, which "
-                         "runs without a job");
+    if (batch && (!c.screenshot.empty() || c.frames || !c.viewer_scene.empty() || !c.viewer_image.empty()))
+        throw UsageError("--viewer-scene, --viewer-image, --screenshot and --frames are for the viewer, which runs "
+                         "without a job");
     if (c.mode && !c.bvh)
         throw UsageError("--mode is for --bvh");
     if (batch && !c.bvh && c.bvh_options.inspect)
@@ -489,14 +469,6 @@ int run_viewer(const CommandLine& c)
     viewer.gauss = c.gauss_options;
     viewer.bvh = c.bvh_options;
     viewer.fourier = c.fourier_options;
-    if (!c.old_input.empty()) {
-        if (viewer.scene.empty())
-            throw UsageError("--input needs a scene: it is that scene's input file");
-        (viewer.scene == "Gauss"        ? viewer.gauss.image_file
-                : viewer.scene == "BVH" ? viewer.bvh.scene_file
-                                        : viewer.fourier.spectrum_file)
-            = c.old_input;
-    }
     check("the viewer", [&] { gui::check_viewer_options(viewer); });
     try {
         gui::run_viewer(viewer);

@@ -16,6 +16,7 @@
 #include <iterator>
 #include <string>
 #include <thread>
+#include <vector>
 
 extern char** environ;
 
@@ -31,8 +32,8 @@ public:
     CgProcess(const std::string& arguments, const std::filesystem::path& log, const std::string& environment = "")
         : m_log(log)
     {
-        const std::string command = environment + " exec '" + CGLIB_CG_PATH + "' " + arguments + " >'" + log.string() +
-                                    "' 2>&1";
+        const std::string command
+            = environment + " exec '" + CGLIB_CG_PATH + "' " + arguments + " >'" + log.string() + "' 2>&1";
         posix_spawnattr_t attributes;
         posix_spawnattr_init(&attributes);
         sigset_t defaults;
@@ -40,7 +41,7 @@ public:
         sigaddset(&defaults, SIGINT);
         posix_spawnattr_setsigdefault(&attributes, &defaults);
         posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
-        const char* argv[] = {"sh", "-c", command.c_str(), nullptr};
+        const char* argv[] = { "sh", "-c", command.c_str(), nullptr };
         if (posix_spawn(&m_pid, "/bin/sh", nullptr, &attributes, const_cast<char* const*>(argv), environ) != 0)
             m_pid = -1;
         posix_spawnattr_destroy(&attributes);
@@ -120,9 +121,8 @@ inline CommandResult run_cg_within(const std::string& arguments, double seconds,
     // Next to the test's scratch folder, which stays the test's own.
     static int runs = 0;
     const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    const std::filesystem::path log = std::filesystem::path(CGLIB_TEST_SCRATCH_DIR) /
-                                      (std::string(test->test_suite_name()) + "." + test->name() + "." +
-                                       std::to_string(++runs) + ".log");
+    const std::filesystem::path log = std::filesystem::path(CGLIB_TEST_SCRATCH_DIR)
+        / (std::string(test->test_suite_name()) + "." + test->name() + "." + std::to_string(++runs) + ".log");
     CgProcess process(arguments, log, environment);
     CommandResult result;
     result.exit_code = process.wait(seconds);
@@ -130,6 +130,20 @@ inline CommandResult run_cg_within(const std::string& arguments, double seconds,
     if (process.timed_out())
         result.output += "\n[still running after " + std::to_string(seconds) + " s: killed]";
     return result;
+}
+
+/// The lines of cg's `output`, without their newlines.
+inline std::vector<std::string> lines_of(const std::string& output)
+{
+    std::vector<std::string> lines;
+    std::string::size_type start = 0, end;
+    while ((end = output.find('\n', start)) != std::string::npos) {
+        lines.push_back(output.substr(start, end - start));
+        start = end + 1;
+    }
+    if (start < output.size())
+        lines.push_back(output.substr(start));
+    return lines;
 }
 
 } // namespace cglib_test

@@ -67,18 +67,6 @@ TEST(CliBvh, ModeRendersOnlyThatMode)
     EXPECT_EQ(cglib_test::files_in(dir), std::vector<std::string> { "bvh_aabb_intersection_count.png" });
 }
 
-TEST(CliBvh, OldSceneSpellingStillWorksAndSaysTheNewOne)
-{
-    // --scene FILE with a job was the spelling before --scene-file; it works for one more
-    // release, with a note on stderr.
-    const auto dir = cglib_test::scratch_dir();
-    const auto result
-        = cglib_test::run_cg("--bvh --mode normals --scene " + small_room + " --resolution 32x24" + in(dir));
-    ASSERT_EQ(result.exit_code, 0) << result.output;
-    EXPECT_NE(result.output.find("--scene-file"), std::string::npos) << result.output;
-    EXPECT_EQ(cglib_test::files_in(dir), std::vector<std::string> { "bvh_normals.png" });
-}
-
 TEST(CliBvh, DefaultSceneIsTheHall)
 {
     const auto dir = cglib_test::scratch_dir();

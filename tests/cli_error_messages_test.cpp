@@ -20,6 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using cglib_test::files_in;
+using cglib_test::lines_of;
 using cglib_test::run_cg_within;
 using cglib_test::scratch_dir;
 
@@ -72,19 +73,6 @@ std::string expect_one_error_line(const std::string& arguments, const std::strin
     EXPECT_EQ(result.output.rfind("cg: error: " + start, 0), 0u) << "expected 'cg: error: " << start << "...', got\n"
                                                                  << result.output;
     return result.output;
-}
-
-std::vector<std::string> lines_of(const std::string& text)
-{
-    std::vector<std::string> lines;
-    std::string::size_type start = 0, end;
-    while ((end = text.find('\n', start)) != std::string::npos) {
-        lines.push_back(text.substr(start, end - start));
-        start = end + 1;
-    }
-    if (start < text.size())
-        lines.push_back(text.substr(start));
-    return lines;
 }
 
 const std::string usage_line = "usage: cg [JOB...] [OPTION...]; cg --help lists every option";

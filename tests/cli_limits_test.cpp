@@ -20,6 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using cglib_test::files_in;
+using cglib_test::lines_of;
 using cglib_test::run_cg_within;
 using cglib_test::scratch_dir;
 
@@ -33,19 +34,6 @@ std::string quoted(const fs::path& path)
 }
 
 const std::string small_room = quoted(fs::path(CGLIB_ASSETS_DIR) / "scenes" / "small_room.glb");
-
-std::vector<std::string> lines_of(const std::string& text)
-{
-    std::vector<std::string> lines;
-    std::string::size_type start = 0, end;
-    while ((end = text.find('\n', start)) != std::string::npos) {
-        lines.push_back(text.substr(start, end - start));
-        start = end + 1;
-    }
-    if (start < text.size())
-        lines.push_back(text.substr(start));
-    return lines;
-}
 
 // The one line of cg's output that starts with "cg: error: " (fails the test unless there
 // is exactly one, and it is the last).

@@ -40,8 +40,8 @@ TEST(ViewerCommandLine, ScreenshotWithoutDisplayWritesNothing)
 {
     forget_display();
     const auto dir = cglib_test::scratch_dir();
-    const cglib_test::CommandResult result =
-        cglib_test::run_cg("--viewer-scene Gauss --viewer-image original --screenshot '" + (dir / "shot.png").string() + "'");
+    const cglib_test::CommandResult result = cglib_test::run_cg(
+        "--viewer-scene Gauss --viewer-image original --screenshot '" + (dir / "shot.png").string() + "'");
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_EQ(line_count(result.output), 1) << result.output;
     EXPECT_TRUE(cglib_test::files_in(dir).empty());
@@ -53,18 +53,8 @@ TEST(ViewerCommandLine, UnknownSceneIsAUsageError)
     const cglib_test::CommandResult result = cglib_test::run_cg("--viewer-scene Mandelbrot");
     EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_NE(result.output.find("Mandelbrot"), std::string::npos) << result.output;
-    EXPECT_NE(result.output.find("Gauss"), std::string::npos) << "the message should list the scenes: " << result.output;
-}
-
-TEST(ViewerCommandLine, OldSceneAndImageSpellingsStillNameTheViewersScene)
-{
-    // Without a job, --scene NAME and --image NAME were the viewer's spellings before
-    // --viewer-scene and --viewer-image; they work for one more release, with a note.
-    forget_display();
-    const cglib_test::CommandResult result = cglib_test::run_cg("--scene Mandelbrot --image shaded");
-    EXPECT_EQ(result.exit_code, 2) << result.output;
-    EXPECT_NE(result.output.find("unknown scene 'Mandelbrot'"), std::string::npos) << result.output;
-    EXPECT_NE(result.output.find("--viewer-scene"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("Gauss"), std::string::npos)
+        << "the message should list the scenes: " << result.output;
 }
 
 TEST(ViewerCommandLine, SceneAndImageNamesInAnyLetterCaseAreAccepted)
@@ -97,8 +87,8 @@ TEST(ViewerCommandLine, ScreenshotNeedsAScene)
 TEST(ViewerCommandLine, ScreenshotWithABatchJobIsAUsageError)
 {
     const auto dir = cglib_test::scratch_dir();
-    const cglib_test::CommandResult result =
-        cglib_test::run_cg("--gauss --output-dir '" + dir.string() + "' --screenshot '" + (dir / "shot.png").string() + "'");
+    const cglib_test::CommandResult result = cglib_test::run_cg(
+        "--gauss --output-dir '" + dir.string() + "' --screenshot '" + (dir / "shot.png").string() + "'");
     EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_TRUE(cglib_test::files_in(dir).empty());
 }
