@@ -40,6 +40,7 @@ void ConsoleReport::step_done(const std::string& what, const cglib::ProgressRepo
     if (m_terminal)
         std::fprintf(stderr, "\r\033[K");
     else
-        std::fprintf(stderr, "%s: %lld of %lld tiles in %.2f s\n", what.c_str(), static_cast<long long>(progress.done()),
-                     static_cast<long long>(progress.total()), progress.elapsed_seconds());
+        std::fprintf(stderr, "%s: %lld of %lld tiles in %.2f s\n", what.c_str(),
+            static_cast<long long>(progress.done()), static_cast<long long>(progress.total()),
+            progress.elapsed_seconds());
 }

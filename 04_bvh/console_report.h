@@ -18,7 +18,10 @@ int report_failure(const std::exception& error);
 class ConsoleReport final : public cglib::jobs::Report
 {
 public:
-    explicit ConsoleReport(bool stderr_is_terminal) : m_terminal(stderr_is_terminal) {}
+    explicit ConsoleReport(bool stderr_is_terminal)
+        : m_terminal(stderr_is_terminal)
+    {
+    }
 
     void line(const std::string& text) override;
     void progress(const std::string& what, const cglib::ProgressReporter& progress) override;

@@ -258,9 +258,8 @@ int BVH::reorder_triangles_median(int first_triangle_idx, int num_triangles, int
     // SKELETON: throw cglib::NotImplemented("2a", "BVH::reorder_triangles_median");
     const auto begin = triangle_indices.begin() + first_triangle_idx;
     const int half = num_triangles / 2;
-    std::nth_element(begin, begin + half, begin + num_triangles, [&](int a, int b) {
-        return triangle_center(a)[split_axis] < triangle_center(b)[split_axis];
-    });
+    std::nth_element(begin, begin + half, begin + num_triangles,
+        [&](int a, int b) { return triangle_center(a)[split_axis] < triangle_center(b)[split_axis]; });
     return half;
     // END SOLUTION
 }
@@ -323,8 +322,8 @@ namespace {
 // from a table computed in double, and the exponent m k is counted modulo n in integers, so
 // no phase error grows with m, k or n. The sums are kept in `Real`.
 template <typename Real>
-std::vector<std::complex<Real>> centred_dft_1d(const std::vector<std::complex<Real>>& x,
-                                               DiscreteFourier2D::Direction direction)
+std::vector<std::complex<Real>> centred_dft_1d(
+    const std::vector<std::complex<Real>>& x, DiscreteFourier2D::Direction direction)
 {
     const int n = static_cast<int>(x.size());
     const double pi = 3.14159265358979323846;
@@ -357,8 +356,7 @@ std::vector<std::complex<Real>> centred_dft_1d(const std::vector<std::complex<Re
     return result;
 }
 
-template <typename Real>
-ComplexImage separable_dft(const ComplexImage& input, DiscreteFourier2D::Direction direction)
+template <typename Real> ComplexImage separable_dft(const ComplexImage& input, DiscreteFourier2D::Direction direction)
 {
     const int width = input.width, height = input.height;
     std::vector<std::complex<Real>> data(input.values.begin(), input.values.end());

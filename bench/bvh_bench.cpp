@@ -139,8 +139,7 @@ const BVH& bvh_for(const BvhConfig& config)
 void set_ray_counters(benchmark::State& state, size_t rays, size_t hits)
 {
     state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(rays));
-    state.counters["Mrays/s"] =
-        benchmark::Counter(double(rays) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["Mrays/s"] = benchmark::Counter(double(rays) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
     state.counters["hit%"] = 100.0 * double(hits) / double(rays);
 }
 
@@ -251,40 +250,50 @@ void BM_EmbreeOccluded(benchmark::State& state, const std::vector<Ray>* rays)
 
 #endif
 
-const char* name(BvhBuildMethod b) { return b == BvhBuildMethod::Median ? "median" : "SAH"; }
-const char* name(TriangleIntersector i) { return i == TriangleIntersector::Watertight ? "watertight" : "MT"; }
-const char* name(BvhTraversal t) { return t == BvhTraversal::Iterative ? "iterative" : "recursive"; }
+const char* name(BvhBuildMethod b)
+{
+    return b == BvhBuildMethod::Median ? "median" : "SAH";
+}
+const char* name(TriangleIntersector i)
+{
+    return i == TriangleIntersector::Watertight ? "watertight" : "MT";
+}
+const char* name(BvhTraversal t)
+{
+    return t == BvhTraversal::Iterative ? "iterative" : "recursive";
+}
 
 void register_benchmarks()
 {
     // Every benchmark is a whole pass over its ray set or one build, so few iterations do.
     const Workload& w = workload();
     auto setup = [](benchmark::internal::Benchmark* b) { b->Unit(benchmark::kMillisecond)->MinTime(0.5); };
-    for (BvhBuildMethod builder : {BvhBuildMethod::Median, BvhBuildMethod::SAH})
+    for (BvhBuildMethod builder : { BvhBuildMethod::Median, BvhBuildMethod::SAH })
         setup(benchmark::RegisterBenchmark((std::string("build/") + name(builder)).c_str(), BM_Build, builder));
 #ifdef CGLIB_HAVE_EMBREE
     setup(benchmark::RegisterBenchmark("build/embree", BM_EmbreeBuild));
 #endif
-    const std::pair<const char*, const std::vector<Ray>*> sets[] = {{"primary", &w.primary},
-                                                                    {"incoherent", &w.incoherent}};
+    const std::pair<const char*, const std::vector<Ray>*> sets[]
+        = { { "primary", &w.primary }, { "incoherent", &w.incoherent } };
     for (const auto& [set, rays] : sets) {
-        for (BvhBuildMethod builder : {BvhBuildMethod::Median, BvhBuildMethod::SAH})
-            for (TriangleIntersector intersector : {TriangleIntersector::Watertight, TriangleIntersector::MollerTrumbore})
-                for (BvhTraversal traversal : {BvhTraversal::Iterative, BvhTraversal::Recursive}) {
-                    const std::string label = std::string("intersect/") + set + "/" + name(builder) + "/" +
-                                              name(intersector) + "/" + name(traversal);
-                    setup(benchmark::RegisterBenchmark(label.c_str(), BM_Trace, rays,
-                                                       make_config(builder, intersector, traversal)));
+        for (BvhBuildMethod builder : { BvhBuildMethod::Median, BvhBuildMethod::SAH })
+            for (TriangleIntersector intersector :
+                { TriangleIntersector::Watertight, TriangleIntersector::MollerTrumbore })
+                for (BvhTraversal traversal : { BvhTraversal::Iterative, BvhTraversal::Recursive }) {
+                    const std::string label = std::string("intersect/") + set + "/" + name(builder) + "/"
+                        + name(intersector) + "/" + name(traversal);
+                    setup(benchmark::RegisterBenchmark(
+                        label.c_str(), BM_Trace, rays, make_config(builder, intersector, traversal)));
                 }
 #ifdef CGLIB_HAVE_EMBREE
-        setup(benchmark::RegisterBenchmark((std::string("intersect/") + set + "/embree").c_str(), BM_EmbreeTrace, rays));
-#endif
-        setup(benchmark::RegisterBenchmark(
-            (std::string("occluded/") + set + "/SAH/watertight").c_str(), BM_Occluded, rays,
-            make_config(BvhBuildMethod::SAH, TriangleIntersector::Watertight, BvhTraversal::Iterative)));
-#ifdef CGLIB_HAVE_EMBREE
         setup(
-            benchmark::RegisterBenchmark((std::string("occluded/") + set + "/embree").c_str(), BM_EmbreeOccluded, rays));
+            benchmark::RegisterBenchmark((std::string("intersect/") + set + "/embree").c_str(), BM_EmbreeTrace, rays));
+#endif
+        setup(benchmark::RegisterBenchmark((std::string("occluded/") + set + "/SAH/watertight").c_str(), BM_Occluded,
+            rays, make_config(BvhBuildMethod::SAH, TriangleIntersector::Watertight, BvhTraversal::Iterative)));
+#ifdef CGLIB_HAVE_EMBREE
+        setup(benchmark::RegisterBenchmark(
+            (std::string("occluded/") + set + "/embree").c_str(), BM_EmbreeOccluded, rays));
 #endif
     }
 }

@@ -49,7 +49,7 @@ struct EmbreeScene {
 /// `ray` for rtcOccluded1: the same origin, direction and [tmin, tmax].
 inline RTCRay embree_ray(const Ray& ray)
 {
-    RTCRay r{};
+    RTCRay r {};
     r.org_x = ray.origin.x;
     r.org_y = ray.origin.y;
     r.org_z = ray.origin.z;
@@ -65,7 +65,7 @@ inline RTCRay embree_ray(const Ray& ray)
 /// `ray` for rtcIntersect1, with no hit yet.
 inline RTCRayHit embree_ray_hit(const Ray& ray)
 {
-    RTCRayHit rh{};
+    RTCRayHit rh {};
     rh.ray = embree_ray(ray);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;

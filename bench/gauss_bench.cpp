@@ -45,10 +45,11 @@ void set_counters(benchmark::State& state, int kernel_size, bool two_dimensional
 {
     const double pixels = double(width) * height;
     const double taps = two_dimensional ? double(kernel_size) * kernel_size : 2.0 * kernel_size;
-    state.counters["mul-add/s"] = benchmark::Counter(pixels * 4.0 * taps, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["mul-add/s"]
+        = benchmark::Counter(pixels * 4.0 * taps, benchmark::Counter::kIsIterationInvariantRate);
     state.counters["pixels/s"] = benchmark::Counter(pixels, benchmark::Counter::kIsIterationInvariantRate);
-    state.SetLabel(std::to_string(kernel_size) + "x" + std::to_string(kernel_size) + ", " +
-                   std::to_string(state.range(1)) + " thread(s)");
+    state.SetLabel(std::to_string(kernel_size) + "x" + std::to_string(kernel_size) + ", "
+        + std::to_string(state.range(1)) + " thread(s)");
 }
 
 void BM_Filter2D(benchmark::State& state)
@@ -128,10 +129,10 @@ void BM_OpenCV_sepFilter2D(benchmark::State& state)
 
 void opencv_settings(benchmark::internal::Benchmark* b)
 {
-    for (int kernel_size : {9, 49})
-        for (int threads : {1, 2})
-            for (int fresh_output : {1, 0})
-                b->Args({kernel_size, threads, fresh_output});
+    for (int kernel_size : { 9, 49 })
+        for (int threads : { 1, 2 })
+            for (int fresh_output : { 1, 0 })
+                b->Args({ kernel_size, threads, fresh_output });
     b->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 #endif
@@ -154,15 +155,16 @@ void BM_PeakMulAdd(benchmark::State& state)
                 acc[i] = acc[i] * a + b;
         benchmark::DoNotOptimize(acc);
     }
-    state.counters["mul-add/s"] = benchmark::Counter(double(chains) * steps, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["mul-add/s"]
+        = benchmark::Counter(double(chains) * steps, benchmark::Counter::kIsIterationInvariantRate);
     state.SetLabel("one core");
 }
 
 void settings(benchmark::internal::Benchmark* b)
 {
-    for (int kernel_size : {9, 49})
-        for (int threads : {1, 2})
-            b->Args({kernel_size, threads});
+    for (int kernel_size : { 9, 49 })
+        for (int threads : { 1, 2 })
+            b->Args({ kernel_size, threads });
     b->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 

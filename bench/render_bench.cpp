@@ -83,8 +83,8 @@ void BM_ShadedHall(benchmark::State& state)
     report(state, rays);
 }
 BENCHMARK(BM_ShadedHall)
-    ->ArgNames({"sah", "threads"})
-    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->ArgNames({ "sah", "threads" })
+    ->ArgsProduct({ { 0, 1 }, { 1, 2 } })
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);
@@ -99,7 +99,7 @@ std::int64_t embree_frame(const EmbreeScene& embree, const cglib::Camera& camera
     const glm::vec3 light = glm::normalize(settings.light_direction);
     const TriangleSoup& soup = hall().soup;
     const std::vector<cglib::Tile> tiles = cglib::make_tiles(width, height, settings.tile_size);
-    std::atomic<std::int64_t> rays{0};
+    std::atomic<std::int64_t> rays { 0 };
     // One tile at a time on cglib's parallel_for, as cglib's renderer runs its tiles.
     cglib::parallel_for(0, static_cast<int>(tiles.size()), threads, 1, [&](int t) {
         RTCIntersectContext context;

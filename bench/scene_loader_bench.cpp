@@ -15,7 +15,10 @@
 
 namespace {
 
-std::string scene_path(const std::string& name) { return std::string(CGLIB_ASSETS_DIR) + "/scenes/" + name; }
+std::string scene_path(const std::string& name)
+{
+    return std::string(CGLIB_ASSETS_DIR) + "/scenes/" + name;
+}
 
 bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*)
 {
@@ -32,8 +35,8 @@ void BM_LoadScene(benchmark::State& state, const std::string& name)
         benchmark::DoNotOptimize(scene.soup.vertices.data());
     }
     state.counters["triangles"] = static_cast<double>(triangles);
-    state.counters["Mtriangles/s"] = benchmark::Counter(static_cast<double>(triangles) * 1e-6,
-                                                        benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["Mtriangles/s"]
+        = benchmark::Counter(static_cast<double>(triangles) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_TinygltfParseOnly(benchmark::State& state, const std::string& name)

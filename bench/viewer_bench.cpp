@@ -34,12 +34,12 @@ void BM_LaunchToFirstFrame(benchmark::State& state)
         char program[] = CGLIB_CG_PROGRAM;
         char frames[] = "--frames";
         char one[] = "1";
-        char* argv[] = {program, frames, one, nullptr};
+        char* argv[] = { program, frames, one, nullptr };
         const auto start = std::chrono::steady_clock::now();
         pid_t child = 0;
         int status = 0;
-        if (posix_spawn(&child, program, nullptr, nullptr, argv, environ) != 0 || waitpid(child, &status, 0) != child ||
-            !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        if (posix_spawn(&child, program, nullptr, nullptr, argv, environ) != 0 || waitpid(child, &status, 0) != child
+            || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
             state.SkipWithError("cg --frames 1 failed");
             break;
         }
@@ -62,8 +62,8 @@ BENCHMARK(BM_TimeToFirstFrame)->UseManualTime()->Unit(benchmark::kMillisecond)->
 
 // A scene shown until its picture is complete (screenshot mode); the time is the whole
 // run, the counters the UI's frame rate while work ran and the scene's memory.
-void show_scene(benchmark::State& state, const char* scene, const char* image,
-                std::optional<glm::ivec2> inspect = std::nullopt)
+void show_scene(
+    benchmark::State& state, const char* scene, const char* image, std::optional<glm::ivec2> inspect = std::nullopt)
 {
     for (auto _ : state) {
         cglib::gui::ViewerOptions options;
@@ -74,11 +74,12 @@ void show_scene(benchmark::State& state, const char* scene, const char* image,
         const auto start = std::chrono::steady_clock::now();
         const cglib::gui::ViewerReport report = cglib::gui::run_viewer(options);
         state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-        state.counters["ui_fps_while_busy"] = report.busy_seconds > 0.0 ? report.busy_frames / report.busy_seconds : 0.0;
+        state.counters["ui_fps_while_busy"]
+            = report.busy_seconds > 0.0 ? report.busy_frames / report.busy_seconds : 0.0;
         state.counters["busy_frames"] = double(report.busy_frames);
         // While a render reports its progress: the number the viewer's issue sets a target for.
-        state.counters["ui_fps_while_rendering"] =
-            report.progress_seconds > 0.0 ? report.progress_frames / report.progress_seconds : 0.0;
+        state.counters["ui_fps_while_rendering"]
+            = report.progress_seconds > 0.0 ? report.progress_frames / report.progress_seconds : 0.0;
         state.counters["scene_MB"] = double(report.scene_memory.at(scene)) / 1e6;
         std::filesystem::remove(options.screenshot);
     }
@@ -130,10 +131,10 @@ void BM_BvhHallInspectorStepping(benchmark::State& state)
         const auto start = std::chrono::steady_clock::now();
         const cglib::gui::ViewerReport report = cglib::gui::run_viewer(options);
         state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-        state.counters["ui_fps_while_stepping"] =
-            report.animation_seconds > 0.0 ? report.animation_frames / report.animation_seconds : 0.0;
-        state.counters["cpu_ms_per_step"] =
-            report.animation_frames > 0 ? 1e3 * report.animation_cpu_seconds / report.animation_frames : 0.0;
+        state.counters["ui_fps_while_stepping"]
+            = report.animation_seconds > 0.0 ? report.animation_frames / report.animation_seconds : 0.0;
+        state.counters["cpu_ms_per_step"]
+            = report.animation_frames > 0 ? 1e3 * report.animation_cpu_seconds / report.animation_frames : 0.0;
         state.counters["stepping_frames"] = double(report.animation_frames);
         state.counters["scene_MB"] = double(report.scene_memory.at("BVH")) / 1e6;
     }

@@ -10,7 +10,7 @@
 
 extern "C" int LLVMFuzzerInitialize(int*, char***)
 {
-    const float triangle[18] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+    const float triangle[18] = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 1 };
     std::ofstream(cglib_fuzz::work_dir() / "triangle.bin", std::ios::binary)
         .write(reinterpret_cast<const char*>(triangle), sizeof triangle);
     std::ofstream(cglib_fuzz::work_dir() / "texture.png", std::ios::binary) << "not read";

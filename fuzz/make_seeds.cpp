@@ -48,22 +48,23 @@ try {
         return 2;
     }
     const std::filesystem::path assets = argv[1], out = argv[2];
-    for (const char* sub : {"image", "pfm", "gltf"})
+    for (const char* sub : { "image", "pfm", "gltf" })
         std::filesystem::create_directories(out / sub);
 
     const Image photo = crop(Image::load((assets / "astronaut.png").string()), 32);
-    for (const char* name : {"seed.png", "seed.jpg", "seed.exr", "seed.hdr", "seed.tga", "seed.pfm"})
+    for (const char* name : { "seed.png", "seed.jpg", "seed.exr", "seed.hdr", "seed.tga", "seed.pfm" })
         photo.save((out / "image" / name).string());
 
     const Image spectrum = crop(Image::load((assets / "mystery.pfm").string()), 16);
     using cglib::PfmByteOrder, cglib::PfmChannels;
-    cglib::write_pfm(spectrum, (out / "pfm" / "colour_le.pfm").string(), PfmByteOrder::LittleEndian, PfmChannels::Colour);
+    cglib::write_pfm(
+        spectrum, (out / "pfm" / "colour_le.pfm").string(), PfmByteOrder::LittleEndian, PfmChannels::Colour);
     cglib::write_pfm(spectrum, (out / "pfm" / "colour_be.pfm").string(), PfmByteOrder::BigEndian, PfmChannels::Colour);
     cglib::write_pfm(spectrum, (out / "pfm" / "grey_le.pfm").string(), PfmByteOrder::LittleEndian, PfmChannels::Grey);
     cglib::write_pfm(spectrum, (out / "pfm" / "grey_be.pfm").string(), PfmByteOrder::BigEndian, PfmChannels::Grey);
 
     std::filesystem::copy_file(assets / "scenes" / "small_room.glb", out / "gltf" / "small_room.glb",
-                               std::filesystem::copy_options::overwrite_existing);
+        std::filesystem::copy_options::overwrite_existing);
     std::ofstream(out / "gltf" / "triangle.gltf") << text_gltf;
     return 0;
 } catch (const std::exception& e) {

@@ -17,19 +17,10 @@ namespace {
 constexpr float flt_max = std::numeric_limits<float>::max();
 constexpr float inf = std::numeric_limits<float>::infinity();
 
-const float magnitudes[] = {0.0f,
-                            std::numeric_limits<float>::denorm_min(),
-                            std::numeric_limits<float>::min(),
-                            1e-30f,
-                            1e-4f,
-                            1.0f,
-                            3.0f,
-                            1e4f,
-                            1e6f,
-                            16777216.0f, // 2^24: float spacing 2
-                            1e30f,
-                            1e38f,
-                            flt_max};
+const float magnitudes[] = { 0.0f, std::numeric_limits<float>::denorm_min(), std::numeric_limits<float>::min(), 1e-30f,
+    1e-4f, 1.0f, 3.0f, 1e4f, 1e6f,
+    16777216.0f, // 2^24: float spacing 2
+    1e30f, 1e38f, flt_max };
 
 AABB unit_box()
 {
@@ -61,7 +52,7 @@ TEST(AABB, DefaultBoxIsEmpty)
 TEST(AABB, PointBoxHasVolumeOnEveryAxisAtEveryMagnitude)
 {
     for (float m : magnitudes)
-        for (float sign : {1.0f, -1.0f}) {
+        for (float sign : { 1.0f, -1.0f }) {
             const float x = sign * m;
             AABB box;
             box.extend(glm::vec3(x, x, x));
@@ -108,7 +99,7 @@ TEST(AABB, BoxOfPointsIsThePaddedExactBounds)
     // box of their exact minimum and maximum.
     std::mt19937 rng(3);
     std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
-    for (float scale : {1e-30f, 1.0f, 1e6f, 1e30f})
+    for (float scale : { 1e-30f, 1.0f, 1e6f, 1e30f })
         for (int trial = 0; trial < 200; ++trial) {
             AABB box;
             glm::vec3 lo(inf), hi(-inf);
@@ -136,7 +127,7 @@ TEST(AABB, ExtendByBoxIsTheUnionWithoutMorePadding)
     EXPECT_EQ(u.min, glm::min(a.min, b.min));
     EXPECT_EQ(u.max, glm::max(a.max, b.max));
     AABB empty_union = a;
-    empty_union.extend(AABB{});
+    empty_union.extend(AABB {});
     EXPECT_EQ(empty_union.min, a.min);
     EXPECT_EQ(empty_union.max, a.max);
 }
@@ -146,10 +137,10 @@ TEST(AABB, AxisParallelRaysWithSignedZerosNeverDecideByNaN)
     // The unit box, rays along +-Z with the x and y components +0 or -0, origins inside,
     // outside and exactly on the slab planes x = 0, x = 1, y = 0, y = 1.
     const AABB box = unit_box();
-    const float coordinates[] = {-0.5f, 0.0f, 0.5f, 1.0f, 1.5f};
-    for (float dx : {0.0f, -0.0f})
-        for (float dy : {0.0f, -0.0f})
-            for (float dz : {1.0f, -1.0f})
+    const float coordinates[] = { -0.5f, 0.0f, 0.5f, 1.0f, 1.5f };
+    for (float dx : { 0.0f, -0.0f })
+        for (float dy : { 0.0f, -0.0f })
+            for (float dz : { 1.0f, -1.0f })
                 for (float x : coordinates)
                     for (float y : coordinates) {
                         Ray ray;
@@ -158,9 +149,9 @@ TEST(AABB, AxisParallelRaysWithSignedZerosNeverDecideByNaN)
                         const bool expected = x >= 0.0f && x <= 1.0f && y >= 0.0f && y <= 1.0f;
                         float t = -1.0f;
                         const bool hit = box.intersect(ray, 0.0f, inf, &t);
-                        const std::string where = "origin " + vec(ray.origin) + " direction " +
-                                                  (std::signbit(dx) ? "-0 " : "+0 ") +
-                                                  (std::signbit(dy) ? "-0 " : "+0 ") + std::to_string(dz);
+                        const std::string where = "origin " + vec(ray.origin) + " direction "
+                            + (std::signbit(dx) ? "-0 " : "+0 ") + (std::signbit(dy) ? "-0 " : "+0 ")
+                            + std::to_string(dz);
                         ASSERT_EQ(hit, expected) << where;
                         ASSERT_FALSE(std::isnan(t)) << where;
                         if (hit) {
@@ -175,7 +166,7 @@ TEST(AABB, OriginInsideEntersAtTmin)
     const AABB box = unit_box();
     Ray ray;
     ray.origin = glm::vec3(0.25f, 0.5f, 0.75f);
-    for (const glm::vec3 d : {glm::vec3(1, 0, 0), glm::vec3(-1, -1, 0), glm::vec3(0.3f, -0.2f, 0.9f)}) {
+    for (const glm::vec3 d : { glm::vec3(1, 0, 0), glm::vec3(-1, -1, 0), glm::vec3(0.3f, -0.2f, 0.9f) }) {
         ray.direction = d;
         float t = -1.0f;
         ASSERT_TRUE(box.intersect(ray, 0.0f, inf, &t)) << vec(d);
@@ -213,7 +204,7 @@ TEST(AABB, SlabTestMatchesDoublePrecision)
     // reference is within rounding of touching (entry within 1e-5 of exit, relative).
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
-    for (float scale : {1e-20f, 1.0f, 1e5f, 1e20f})
+    for (float scale : { 1e-20f, 1.0f, 1e5f, 1e20f })
         for (int trial = 0; trial < 20000; ++trial) {
             AABB box;
             box.extend(scale * cglib_test::draw_vec3([&] { return unit(rng); }));

@@ -69,7 +69,7 @@ TEST(BitmapFont, DrawsExactlyTheGlyphPixelsScaled)
     int expected = 0;
     for (char c : text)
         expected += glyph_pixels(c);
-    for (int scale : {1, 2, 3}) {
+    for (int scale : { 1, 2, 3 }) {
         Image image(cglib::text_width(text, scale), cglib::glyph_height * scale);
         cglib::draw_text(image, 0, 0, text, glm::vec4(1.0f), scale);
         EXPECT_EQ(painted(image, glm::vec4(1.0f)), expected * scale * scale) << "at scale " << scale;
@@ -88,8 +88,8 @@ TEST(BitmapFont, TextWidthCountsGapsBetweenGlyphsOnly)
 TEST(BitmapFont, TextOffTheImageIsClippedNotCrashing)
 {
     Image image(8, 8);
-    for (int x : {INT_MIN, -20, -3, 0, 5, 7, 100, INT_MAX})
-        for (int y : {INT_MIN, -5, 0, 6, INT_MAX})
+    for (int x : { INT_MIN, -20, -3, 0, 5, 7, 100, INT_MAX })
+        for (int y : { INT_MIN, -5, 0, 6, INT_MAX })
             cglib::draw_text(image, x, y, "88", glm::vec4(1.0f), 2);
     // The one placement fully inside at the origin drew something; the rest only clipped.
     Image inside(8, 8);

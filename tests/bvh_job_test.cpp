@@ -39,7 +39,7 @@ TEST(BvhJob, EmptySoupHitsNothing)
 {
     const BVH bvh(std::make_shared<const TriangleSoup>(), cglib::sah_builder(4));
     Intersection isect;
-    EXPECT_FALSE(cglib::jobs::intersect_by_recursion(bvh, Ray{}, &isect));
+    EXPECT_FALSE(cglib::jobs::intersect_by_recursion(bvh, Ray {}, &isect));
 }
 
 TEST(BvhJob, InvalidRaysHitNothingAndLeaveTheIntersection)
@@ -59,13 +59,14 @@ TEST(BvhJob, InvalidRaysHitNothingAndLeaveTheIntersection)
     rays[4].tmax = 1.5f;
     rays[5].tmax = nan;
     const BVH bvh(std::make_shared<const TriangleSoup>(grid(4)), cglib::sah_builder(4));
-    for (BvhTraversal traversal : {BvhTraversal::Iterative, BvhTraversal::Recursive}) {
+    for (BvhTraversal traversal : { BvhTraversal::Iterative, BvhTraversal::Recursive }) {
         BvhConfig config;
         config.traversal = traversal;
         for (size_t i = 0; i < rays.size(); ++i) {
             Intersection isect;
             isect.triangle = 12345;
-            EXPECT_FALSE(nearest_hit(bvh, config, rays[i], &isect)) << cglib::jobs::traversal_name(traversal) << " ray " << i;
+            EXPECT_FALSE(nearest_hit(bvh, config, rays[i], &isect))
+                << cglib::jobs::traversal_name(traversal) << " ray " << i;
             EXPECT_EQ(isect.triangle, 12345) << cglib::jobs::traversal_name(traversal) << " ray " << i;
         }
     }

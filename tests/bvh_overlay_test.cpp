@@ -71,10 +71,9 @@ TEST(BvhOverlay, ProjectedBoxCornersLandOnTheCameraPixels)
     std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
     int corners_seen = 0;
     for (int c = 0; c < 20; ++c) {
-        const cglib::CameraView view{{4.0f * unit(random), 2.0f + unit(random), 6.0f + unit(random)},
-                                     {0.5f * unit(random), 0.5f * unit(random), 0.0f},
-                                     {0.1f * unit(random), 1.0f, 0.0f},
-                                     40.0f + 20.0f * unit(random)};
+        const cglib::CameraView view { { 4.0f * unit(random), 2.0f + unit(random), 6.0f + unit(random) },
+            { 0.5f * unit(random), 0.5f * unit(random), 0.0f }, { 0.1f * unit(random), 1.0f, 0.0f },
+            40.0f + 20.0f * unit(random) };
         const int width = 200 + c * 7, height = 150 + c * 3;
         const Camera camera(view, width, height);
         for (int b = 0; b < 5; ++b) {
@@ -84,8 +83,8 @@ TEST(BvhOverlay, ProjectedBoxCornersLandOnTheCameraPixels)
             Overlay overlay(width, height);
             cglib::draw_box(overlay, camera, box, glm::vec3(1.0f));
             for (int i = 0; i < 8; ++i) {
-                const glm::vec3 corner(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y,
-                                       i & 4 ? box.max.z : box.min.z);
+                const glm::vec3 corner(
+                    i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z);
                 const std::optional<glm::ivec2> pixel = reference_pixel(view, width, height, corner);
                 if (!pixel)
                     continue;
@@ -103,7 +102,7 @@ TEST(BvhOverlay, ProjectedBoxCornersLandOnTheCameraPixels)
 // pixels the reference projects its two ends to are drawn.
 TEST(BvhOverlay, SegmentIsDrawnAlongItsProjection)
 {
-    const cglib::CameraView view{{0.0f, 0.0f, 5.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, 45.0f};
+    const cglib::CameraView view { { 0.0f, 0.0f, 5.0f }, { 0.0f, 0.0f, 0.0f }, { 0.0f, 1.0f, 0.0f }, 45.0f };
     const Camera camera(view, 320, 240);
     const glm::vec3 a(-1.2f, -0.7f, 0.5f), b(1.1f, 0.9f, -1.5f);
     Overlay overlay(320, 240);
@@ -125,7 +124,7 @@ TEST(BvhOverlay, SegmentIsDrawnAlongItsProjection)
 // diagonal; a box behind the eye draws nothing.
 TEST(BvhOverlay, BoxesAroundAndBehindTheEyeAreCutAtTheEye)
 {
-    const cglib::CameraView view{{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, -1.0f}, {0.0f, 1.0f, 0.0f}, 60.0f};
+    const cglib::CameraView view { { 0.0f, 0.0f, 0.0f }, { 0.0f, 0.0f, -1.0f }, { 0.0f, 1.0f, 0.0f }, 60.0f };
     const Camera camera(view, 300, 200);
     AABB around;
     around.extend(glm::vec3(-3.0f, -2.0f, -4.0f));
@@ -133,7 +132,8 @@ TEST(BvhOverlay, BoxesAroundAndBehindTheEyeAreCutAtTheEye)
     Overlay overlay(300, 200);
     cglib::draw_box(overlay, camera, around, glm::vec3(1.0f));
     // The far face's corners, and the edges from them towards the eye leave the picture.
-    for (const glm::vec3& corner : {glm::vec3(-3, -2, -4), glm::vec3(3, -2, -4), glm::vec3(3, 2, -4), glm::vec3(-3, 2, -4)})
+    for (const glm::vec3& corner :
+        { glm::vec3(-3, -2, -4), glm::vec3(3, -2, -4), glm::vec3(3, 2, -4), glm::vec3(-3, 2, -4) })
         if (const auto pixel = reference_pixel(view, 300, 200, corner)) {
             EXPECT_TRUE(painted_near(overlay, *pixel)) << corner.x << " " << corner.y;
         }
@@ -161,7 +161,8 @@ TEST(BvhOverlay, CompositeCoversOnlyWhatIsDrawn)
     EXPECT_EQ(overlay.end_row(), 3);
     cglib::composite(overlay, picture);
     EXPECT_EQ(picture.pixel(1, 1), glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));
-    EXPECT_LT(glm::length(picture.pixel(4, 2) - glm::vec4(0.1f, 0.7f, 0.3f, 1.0f)), 1e-6f) << "half green over the picture";
+    EXPECT_LT(glm::length(picture.pixel(4, 2) - glm::vec4(0.1f, 0.7f, 0.3f, 1.0f)), 1e-6f)
+        << "half green over the picture";
     for (int y = 0; y < 4; ++y)
         for (int x = 0; x < 6; ++x)
             if (!((x == 1 && y == 1) || (x == 4 && y == 2))) {
@@ -174,7 +175,7 @@ TEST(BvhOverlay, CompositeCoversOnlyWhatIsDrawn)
 // The hit point's marker is centred on the pixel the hit projects to.
 TEST(BvhOverlay, MarkerIsCentredOnTheProjectedPoint)
 {
-    const cglib::CameraView view{{1.0f, 2.0f, 3.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, 50.0f};
+    const cglib::CameraView view { { 1.0f, 2.0f, 3.0f }, { 0.0f, 0.0f, 0.0f }, { 0.0f, 1.0f, 0.0f }, 50.0f };
     const Camera camera(view, 250, 180);
     const glm::vec3 point(0.3f, -0.2f, 0.1f);
     Overlay overlay(250, 180);
@@ -182,7 +183,7 @@ TEST(BvhOverlay, MarkerIsCentredOnTheProjectedPoint)
     const glm::ivec2 p = *reference_pixel(view, 250, 180, point);
     EXPECT_TRUE(painted(overlay, p.x, p.y));
     EXPECT_EQ(glm::vec3(overlay.layer().pixel(p.x, p.y)), glm::vec3(1.0f)) << "the cross's colour at its centre";
-    for (const glm::ivec2 arm : {glm::ivec2(6, 0), glm::ivec2(-6, 0), glm::ivec2(0, 6), glm::ivec2(0, -6)})
+    for (const glm::ivec2 arm : { glm::ivec2(6, 0), glm::ivec2(-6, 0), glm::ivec2(0, 6), glm::ivec2(0, -6) })
         EXPECT_TRUE(painted(overlay, p.x + arm.x, p.y + arm.y)) << arm.x << ", " << arm.y;
     EXPECT_FALSE(painted(overlay, p.x + 5, p.y + 5)) << "a cross, not a square";
 }

@@ -23,7 +23,7 @@ const cglib::Camera camera(glm::vec3(0.0f, 0.0f, 4.0f), glm::vec3(0.0f), glm::ve
 
 std::array<float, 3> key(const Ray& ray)
 {
-    return {ray.direction.x, ray.direction.y, ray.direction.z};
+    return { ray.direction.x, ray.direction.y, ray.direction.z };
 }
 
 // The directions of the camera's rays through every pixel centre.
@@ -43,7 +43,7 @@ const std::set<std::array<float, 3>>& pixel_centre_rays()
 
 TEST(BvhRayCost, SampledRaysAreCameraRaysThroughPixelCentresSpreadOverThePicture)
 {
-    for (int max_rays : {1, 7, 100, 14400, 100000}) {
+    for (int max_rays : { 1, 7, 100, 14400, 100000 }) {
         const std::vector<Ray> rays = cglib::jobs::sample_primary_rays(camera, max_rays);
         ASSERT_FALSE(rays.empty()) << max_rays;
         EXPECT_LE(int(rays.size()), std::max(max_rays, 1)) << max_rays;
@@ -64,7 +64,7 @@ TEST(BvhRayCost, CountsTheBoxTestsOfEveryRayAndATimeForEach)
 {
     const BVH bvh = make_bvh(sphere(24, 48));
     const std::vector<Ray> rays = cglib::jobs::sample_primary_rays(camera, 500);
-    const cglib::jobs::RayCosts costs = cglib::jobs::measure_ray_costs(bvh, BvhConfig{}, rays);
+    const cglib::jobs::RayCosts costs = cglib::jobs::measure_ray_costs(bvh, BvhConfig {}, rays);
     ASSERT_EQ(costs.nanoseconds.size(), rays.size());
     ASSERT_EQ(costs.box_tests.size(), rays.size());
     for (size_t i = 0; i < rays.size(); ++i) {
@@ -84,9 +84,9 @@ TEST(BvhRayCost, CountsTheBoxTestsOfEveryRayAndATimeForEach)
 TEST(BvhRayCost, StopsWhenCancelled)
 {
     const BVH bvh = make_bvh(sphere(8, 16));
-    const std::atomic<bool> cancelled{true};
-    const cglib::jobs::RayCosts costs =
-        cglib::jobs::measure_ray_costs(bvh, BvhConfig{}, cglib::jobs::sample_primary_rays(camera, 100), &cancelled);
+    const std::atomic<bool> cancelled { true };
+    const cglib::jobs::RayCosts costs
+        = cglib::jobs::measure_ray_costs(bvh, BvhConfig {}, cglib::jobs::sample_primary_rays(camera, 100), &cancelled);
     EXPECT_TRUE(costs.nanoseconds.empty());
     EXPECT_TRUE(costs.box_tests.empty());
 }

@@ -21,7 +21,7 @@ using namespace sheet;
 TEST(SahBuilder, KeepsEveryInvariant)
 {
     for (const NamedMesh& mesh : build_meshes())
-        for (int leaf : {1, 4, 8}) {
+        for (int leaf : { 1, 4, 8 }) {
             const BVH bvh(mesh.soup, cglib::sah_builder(leaf));
             EXPECT_TRUE(all_invariants(bvh, leaf, false)) << mesh.name << ", leaves <= " << leaf;
         }

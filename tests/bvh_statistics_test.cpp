@@ -20,9 +20,9 @@ TEST(BvhStatistics, CountsDescribeTheTree)
 {
     std::vector<std::pair<std::string, std::shared_ptr<const BVH>>> bvhs;
     for (const NamedMesh& mesh : build_meshes())
-        for (int leaf : {1, 4, 8})
+        for (int leaf : { 1, 4, 8 })
             bvhs.emplace_back(mesh.name + ", SAH leaves <= " + std::to_string(leaf),
-                              std::make_shared<const BVH>(mesh.soup, cglib::sah_builder(leaf)));
+                std::make_shared<const BVH>(mesh.soup, cglib::sah_builder(leaf)));
     for (const NamedMesh& mesh : data_meshes())
         bvhs.emplace_back(mesh.name + ", the reference's median tree", stored_bvh(mesh));
     for (const auto& [name, bvh] : bvhs) {

@@ -41,7 +41,7 @@ TEST(BvhTopology, ParentsDepthsLevelsAndLeavesAgreeWithTheNodes)
                 EXPECT_EQ(topology.leaf_of_position[size_t(k)], i) << "entry " << k;
             continue;
         }
-        for (const int child : {node.left, node.right}) {
+        for (const int child : { node.left, node.right }) {
             EXPECT_EQ(topology.parent[size_t(child)], i);
             EXPECT_EQ(topology.depth[size_t(child)], topology.depth[size_t(i)] + 1);
             EXPECT_LT(position_in_post_order[size_t(child)], position_in_post_order[size_t(i)])
@@ -69,7 +69,7 @@ TEST(BvhTopology, InferredSplitOfTheMedianBuildIsItsAxisBetweenTheChildren)
         ++inner;
         ASSERT_TRUE(split.clean) << "node " << i;
         on_the_axis += split.axis == topology.depth[size_t(i)] % 3;
-        for (const auto& [child, first] : {std::pair{node.left, true}, std::pair{node.right, false}})
+        for (const auto& [child, first] : { std::pair { node.left, true }, std::pair { node.right, false } })
             for (int k = bvh.nodes[size_t(child)].triangle_idx;
                  k < bvh.nodes[size_t(child)].triangle_idx + bvh.nodes[size_t(child)].num_triangles; ++k) {
                 const float c = bvh.triangle_center(bvh.triangle_indices[size_t(k)])[split.axis];
@@ -100,10 +100,9 @@ TEST(BvhTopology, SubtreeSahCostOfTheRootIsTheStatisticsCost)
             continue;
         }
         const double area = node.aabb.surface_area();
-        const double expected = 1.0 + bvh.nodes[size_t(node.left)].aabb.surface_area() / area *
-                                          cglib::subtree_sah_cost(bvh, node.left) +
-                                bvh.nodes[size_t(node.right)].aabb.surface_area() / area *
-                                    cglib::subtree_sah_cost(bvh, node.right);
+        const double expected = 1.0
+            + bvh.nodes[size_t(node.left)].aabb.surface_area() / area * cglib::subtree_sah_cost(bvh, node.left)
+            + bvh.nodes[size_t(node.right)].aabb.surface_area() / area * cglib::subtree_sah_cost(bvh, node.right);
         EXPECT_NEAR(own, expected, 1e-9 * expected) << "node " << i;
     }
 }

@@ -34,7 +34,7 @@ namespace {
 // A small triangle facing +z around the z axis at depth z (its box is about 2 x 2 x 0).
 void add_plate(TriangleSoup& soup, float z, float x = 0.0f)
 {
-    add_triangle(soup, {x - 1.0f, -1.0f, z}, {x + 1.0f, -1.0f, z}, {x, 1.0f, z});
+    add_triangle(soup, { x - 1.0f, -1.0f, z }, { x + 1.0f, -1.0f, z }, { x, 1.0f, z });
 }
 
 // A node of a hand-made tree: children, or a range of triangle_indices.
@@ -48,7 +48,7 @@ BVH hand_made(const TriangleSoup& soup, const std::vector<HandNode>& nodes, cons
 {
     const auto build = [&](BVH& bvh) {
         bvh.triangle_indices = order;
-        bvh.nodes.assign(nodes.size(), BVH::Node{});
+        bvh.nodes.assign(nodes.size(), BVH::Node {});
         for (size_t i = 0; i < nodes.size(); ++i) {
             BVH::Node& n = bvh.nodes[i];
             n.left = nodes[i].left;
@@ -80,13 +80,20 @@ BvhConfig with_traversal(BvhTraversal traversal)
 std::string kind_name(TraceStepKind kind)
 {
     switch (kind) {
-    case TraceStepKind::RootTest: return "RootTest";
-    case TraceStepKind::Enter: return "Enter";
-    case TraceStepKind::Children: return "Children";
-    case TraceStepKind::Leaf: return "Leaf";
-    case TraceStepKind::Hit: return "Hit";
-    case TraceStepKind::Skip: return "Skip";
-    case TraceStepKind::Unknown: return "Unknown";
+    case TraceStepKind::RootTest:
+        return "RootTest";
+    case TraceStepKind::Enter:
+        return "Enter";
+    case TraceStepKind::Children:
+        return "Children";
+    case TraceStepKind::Leaf:
+        return "Leaf";
+    case TraceStepKind::Hit:
+        return "Hit";
+    case TraceStepKind::Skip:
+        return "Skip";
+    case TraceStepKind::Unknown:
+        return "Unknown";
     }
     return "?";
 }
@@ -112,14 +119,14 @@ struct FourPlates {
 FourPlates four_plates()
 {
     TriangleSoup soup;
-    for (const float z : {-8.0f, -6.0f, -4.0f, -2.0f})
+    for (const float z : { -8.0f, -6.0f, -4.0f, -2.0f })
         add_plate(soup, z);
     BVH bvh = hand_made(soup,
-                        {{1, 2, 0, 4}, {5, 6, 0, 2}, {3, 4, 2, 2}, {-1, -1, 2, 1}, {-1, -1, 3, 1}, {-1, -1, 0, 1},
-                         {-1, -1, 1, 1}},
-                        {0, 1, 2, 3});
+        { { 1, 2, 0, 4 }, { 5, 6, 0, 2 }, { 3, 4, 2, 2 }, { -1, -1, 2, 1 }, { -1, -1, 3, 1 }, { -1, -1, 0, 1 },
+            { -1, -1, 1, 1 } },
+        { 0, 1, 2, 3 });
     BvhTopology topology(bvh);
-    return {std::move(soup), std::move(bvh), std::move(topology)};
+    return { std::move(soup), std::move(bvh), std::move(topology) };
 }
 
 } // namespace
@@ -129,7 +136,7 @@ FourPlates four_plates()
 TEST(BvhTrace, StepsOfHandMadeTreeFollowTheNearerChildAndSkipBehindTheHit)
 {
     const FourPlates scene = four_plates();
-    const BvhTrace trace = cglib::jobs::trace_query(scene.bvh, scene.topology, BvhConfig{}, down_the_z_axis());
+    const BvhTrace trace = cglib::jobs::trace_query(scene.bvh, scene.topology, BvhConfig {}, down_the_z_axis());
     ASSERT_TRUE(trace.error.empty()) << trace.error;
     EXPECT_EQ(outline(trace), "Enter 0, Children 0, Enter 2, Children 2, Enter 4, Leaf 4, Hit 4, Skip 3, Skip 1, ");
     ASSERT_EQ(trace.steps.size(), 9u);
@@ -171,11 +178,11 @@ TEST(BvhTrace, StepsOfHandMadeTreeFollowTheNearerChildAndSkipBehindTheHit)
 TEST(BvhTrace, IterativeTraversalTestsTheRootAndOtherwiseTakesTheSameSteps)
 {
     const FourPlates scene = four_plates();
-    const BvhTrace trace =
-        cglib::jobs::trace_query(scene.bvh, scene.topology, with_traversal(BvhTraversal::Iterative), down_the_z_axis());
+    const BvhTrace trace = cglib::jobs::trace_query(
+        scene.bvh, scene.topology, with_traversal(BvhTraversal::Iterative), down_the_z_axis());
     ASSERT_TRUE(trace.error.empty()) << trace.error;
     EXPECT_EQ(outline(trace),
-              "RootTest 0, Enter 0, Children 0, Enter 2, Children 2, Enter 4, Leaf 4, Hit 4, Skip 3, Skip 1, ");
+        "RootTest 0, Enter 0, Children 0, Enter 2, Children 2, Enter 4, Leaf 4, Hit 4, Skip 3, Skip 1, ");
     EXPECT_NEAR(trace.steps[1].t_entry, 2.0f, 1e-4f) << "the root's entry distance is known";
     EXPECT_EQ(trace.counts.box_tests, 5);
     EXPECT_EQ(trace.counts.nodes_entered, 3);
@@ -187,12 +194,12 @@ TEST(BvhTrace, IterativeTraversalTestsTheRootAndOtherwiseTakesTheSameSteps)
 TEST(BvhTrace, OverlappingChildrenAreBothEnteredWhenTheFartherBeginsBeforeTheHit)
 {
     TriangleSoup soup;
-    add_plate(soup, -10.0f);     // 0: hit at t 10
+    add_plate(soup, -10.0f); // 0: hit at t 10
     add_plate(soup, -1.0f, 6.0f); // 1: beside the ray, stretches node 1's box to z -1
-    add_plate(soup, -3.0f);      // 2: hit at t 3
-    const BVH bvh = hand_made(soup, {{1, 2, 0, 3}, {-1, -1, 0, 2}, {-1, -1, 2, 1}}, {0, 1, 2});
+    add_plate(soup, -3.0f); // 2: hit at t 3
+    const BVH bvh = hand_made(soup, { { 1, 2, 0, 3 }, { -1, -1, 0, 2 }, { -1, -1, 2, 1 } }, { 0, 1, 2 });
     const BvhTopology topology(bvh);
-    for (const BvhTraversal traversal : {BvhTraversal::Recursive, BvhTraversal::Iterative}) {
+    for (const BvhTraversal traversal : { BvhTraversal::Recursive, BvhTraversal::Iterative }) {
         const BvhTrace trace = cglib::jobs::trace_query(bvh, topology, with_traversal(traversal), down_the_z_axis());
         ASSERT_TRUE(trace.error.empty()) << trace.error;
         EXPECT_EQ(outline(trace, false), "Enter 0, Children 0, Enter 1, Leaf 1, Hit 1, Enter 2, Leaf 2, Hit 2, ")
@@ -226,11 +233,13 @@ TEST(BvhTrace, StepsOfATraversalThatTestsEachBoxOnEntry)
             return left || right;
         }
     };
-    const BvhTrace trace = cglib::trace_ray(bvh, scene.topology, ray, [&](cglib::TraversalRecorder&, Intersection* isect) {
-        return Walk{bvh, ray}(isect, 0);
-    });
-    EXPECT_EQ(outline(trace), "RootTest 0, Enter 0, Children 0, Enter 1, Children 1, Enter 5, Leaf 5, Hit 5, Enter 6, "
-                              "Leaf 6, Hit 6, Enter 2, Children 2, Enter 3, Leaf 3, Hit 3, Enter 4, Leaf 4, Hit 4, ");
+    const BvhTrace trace
+        = cglib::trace_ray(bvh, scene.topology, ray, [&](cglib::TraversalRecorder&, Intersection* isect) {
+              return Walk { bvh, ray }(isect, 0);
+          });
+    EXPECT_EQ(outline(trace),
+        "RootTest 0, Enter 0, Children 0, Enter 1, Children 1, Enter 5, Leaf 5, Hit 5, Enter 6, "
+        "Leaf 6, Hit 6, Enter 2, Children 2, Enter 3, Leaf 3, Hit 3, Enter 4, Leaf 4, Hit 4, ");
     EXPECT_EQ(trace.steps.back().best_triangle, 3);
     EXPECT_EQ(trace.counts.box_tests, 7);
     EXPECT_EQ(trace.counts.nodes_entered, 7);
@@ -252,7 +261,7 @@ TEST(BvhTrace, OneLeafTreeAndUnimplementedTraversalAreTracedWithoutCrashing)
     Ray ray;
     ray.origin = glm::vec3(0.1f, 0.2f, 5.0f);
     ray.direction = glm::normalize(glm::vec3(-0.02f, -0.04f, -1.0f));
-    const BvhTrace leaf_trace = cglib::jobs::trace_query(one_leaf, topology, BvhConfig{}, ray);
+    const BvhTrace leaf_trace = cglib::jobs::trace_query(one_leaf, topology, BvhConfig {}, ray);
     EXPECT_TRUE(leaf_trace.error.empty()) << leaf_trace.error;
     ASSERT_GE(leaf_trace.steps.size(), 2u);
     EXPECT_EQ(leaf_trace.steps[0].kind, TraceStepKind::Enter);
@@ -260,9 +269,10 @@ TEST(BvhTrace, OneLeafTreeAndUnimplementedTraversalAreTracedWithoutCrashing)
     EXPECT_EQ(leaf_trace.steps[1].triangle_tests, 50);
     EXPECT_EQ(leaf_trace.counts.box_tests, 0);
 
-    const BvhTrace thrown = cglib::trace_ray(one_leaf, topology, ray, [](cglib::TraversalRecorder&, Intersection*) -> bool {
-        throw cglib::NotImplemented("2b", "BVH::intersect_recursive");
-    });
+    const BvhTrace thrown
+        = cglib::trace_ray(one_leaf, topology, ray, [](cglib::TraversalRecorder&, Intersection*) -> bool {
+              throw cglib::NotImplemented("2b", "BVH::intersect_recursive");
+          });
     EXPECT_EQ(thrown.error, "task 2b: BVH::intersect_recursive is not implemented yet");
     EXPECT_TRUE(thrown.steps.empty());
     EXPECT_FALSE(cglib::traversal_recording_active()) << "the recorder is removed after a throw too";
@@ -275,14 +285,14 @@ TEST(BvhTrace, OneLeafTreeAndUnimplementedTraversalAreTracedWithoutCrashing)
 // stops, where the recursion enters the root and finds both children missed.
 TEST(BvhTrace, RecursiveAndIterativeTracesAgreeOnMeshes)
 {
-    for (const TriangleSoup& soup : {random_triangles(400, 11), sphere(10, 20), grid(10)}) {
+    for (const TriangleSoup& soup : { random_triangles(400, 11), sphere(10, 20), grid(10) }) {
         const BVH bvh = make_bvh(soup);
         const BvhTopology topology(bvh);
         const std::vector<TestRay> rays = test_rays(soup, 400, 3);
         for (size_t r = 0; r < rays.size(); ++r) {
-            const BvhTrace recursive = cglib::jobs::trace_query(bvh, topology, BvhConfig{}, rays[r].ray);
-            const BvhTrace iterative =
-                cglib::jobs::trace_query(bvh, topology, with_traversal(BvhTraversal::Iterative), rays[r].ray);
+            const BvhTrace recursive = cglib::jobs::trace_query(bvh, topology, BvhConfig {}, rays[r].ray);
+            const BvhTrace iterative
+                = cglib::jobs::trace_query(bvh, topology, with_traversal(BvhTraversal::Iterative), rays[r].ray);
             ASSERT_FALSE(iterative.steps.empty()) << "ray " << r;
             if (!iterative.steps[0].box.hit) {
                 ASSERT_EQ(outline(recursive), "Enter 0, Children 0, ") << "ray " << r << " (" << rays[r].kind << ")";
@@ -316,8 +326,8 @@ TEST(BvhTrace, CountsEqualTheDebugViewAndTheTraversalCounters)
     long total_nodes = 0;
     for (int y = 0; y < camera.height(); ++y)
         for (int x = 0; x < camera.width(); ++x) {
-            const Ray ray = cglib::jobs::pixel_ray(camera, {x, y});
-            for (const BvhTraversal traversal : {BvhTraversal::Recursive, BvhTraversal::Iterative}) {
+            const Ray ray = cglib::jobs::pixel_ray(camera, { x, y });
+            for (const BvhTraversal traversal : { BvhTraversal::Recursive, BvhTraversal::Iterative }) {
                 const BvhTrace trace = cglib::jobs::trace_query(*bvh, topology, with_traversal(traversal), ray);
                 const cglib::AabbCountParts& parts = trace.aabb_count;
                 ASSERT_EQ(parts.total, int(frame.heat[size_t(y) * 48 + size_t(x)]))
@@ -344,8 +354,8 @@ TEST(BvhTrace, FrameNodeCountsAddUpTheTracesOfItsRays)
     const TriangleSoup soup = sphere(16, 32);
     const BVH bvh = make_bvh(soup);
     const BvhTopology topology(bvh);
-    const cglib::Camera camera({0.3f, 0.5f, 3.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, 50.0f, 40, 30);
-    for (const BvhTraversal traversal : {BvhTraversal::Recursive, BvhTraversal::Iterative}) {
+    const cglib::Camera camera({ 0.3f, 0.5f, 3.0f }, { 0.0f, 0.0f, 0.0f }, { 0.0f, 1.0f, 0.0f }, 50.0f, 40, 30);
+    for (const BvhTraversal traversal : { BvhTraversal::Recursive, BvhTraversal::Iterative }) {
         const BvhConfig config = with_traversal(traversal);
         const cglib::NodeCounts counts = cglib::jobs::frame_node_counts(bvh, config, camera, 3, 2);
         std::vector<std::uint64_t> expected(bvh.nodes.size(), 0);
@@ -353,8 +363,8 @@ TEST(BvhTrace, FrameNodeCountsAddUpTheTracesOfItsRays)
         for (int y = 0; y < 30; y += 3)
             for (int x = 0; x < 40; x += 3) {
                 ++rays;
-                const BvhTrace trace =
-                    cglib::jobs::trace_query(bvh, topology, config, cglib::jobs::pixel_ray(camera, {x, y}));
+                const BvhTrace trace
+                    = cglib::jobs::trace_query(bvh, topology, config, cglib::jobs::pixel_ray(camera, { x, y }));
                 for (const cglib::TraceEvent& event : trace.events)
                     if (event.kind == cglib::TraceEvent::Kind::BoxTest)
                         ++expected[size_t(event.node)];

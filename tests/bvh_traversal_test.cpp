@@ -34,10 +34,12 @@ const std::vector<NamedMesh>& meshes()
 {
     static const std::vector<NamedMesh> all = [] {
         auto shared = [](TriangleSoup soup) { return std::make_shared<const TriangleSoup>(std::move(soup)); };
-        return std::vector<NamedMesh>{
-            {"random 600", shared(random_triangles(600, 1))},     {"sphere 12x24", shared(sphere(12, 24))},
-            {"grid 12x12", shared(grid(12))},                     {"same centre 300", shared(same_centre(300, 2))},
-            {"degenerate 200", shared(degenerate(200, 3))},
+        return std::vector<NamedMesh> {
+            { "random 600", shared(random_triangles(600, 1)) },
+            { "sphere 12x24", shared(sphere(12, 24)) },
+            { "grid 12x12", shared(grid(12)) },
+            { "same centre 300", shared(same_centre(300, 2)) },
+            { "degenerate 200", shared(degenerate(200, 3)) },
         };
     }();
     return all;
@@ -64,13 +66,13 @@ const char* intersector_name(TriangleIntersector intersector)
 }
 
 // The trees of a mesh: SAH with leaves of at most 1 and 8 triangles.
-std::vector<std::pair<std::string, std::shared_ptr<const BVH>>> trees(const NamedMesh& mesh,
-                                                                     TriangleIntersector intersector)
+std::vector<std::pair<std::string, std::shared_ptr<const BVH>>> trees(
+    const NamedMesh& mesh, TriangleIntersector intersector)
 {
     std::vector<std::pair<std::string, std::shared_ptr<const BVH>>> result;
-    for (int leaf : {1, 8})
+    for (int leaf : { 1, 8 })
         result.emplace_back("SAH leaves <= " + std::to_string(leaf),
-                            std::make_shared<const BVH>(mesh.soup, cglib::sah_builder(leaf), intersector));
+            std::make_shared<const BVH>(mesh.soup, cglib::sah_builder(leaf), intersector));
     return result;
 }
 
@@ -84,8 +86,8 @@ void expect_equals_brute_force(int ray_count, std::vector<TriangleIntersector> i
         all.push_back(mesh);
     for (const NamedMesh& mesh : all) {
         // The stored meshes are larger: fewer rays keep the brute force's cost alike.
-        const bool stored = std::any_of(data_meshes().begin(), data_meshes().end(),
-                                        [&](const NamedMesh& m) { return m.name == mesh.name; });
+        const bool stored = std::any_of(
+            data_meshes().begin(), data_meshes().end(), [&](const NamedMesh& m) { return m.name == mesh.name; });
         const int count = stored ? ray_count / 4 : ray_count;
         const std::vector<TestRay> rays = rays_for(*mesh.soup, count, 17);
         for (TriangleIntersector intersector : intersectors) {
@@ -93,10 +95,10 @@ void expect_equals_brute_force(int ray_count, std::vector<TriangleIntersector> i
             std::vector<char> expected_hit(rays.size());
             for (size_t i = 0; i < rays.size(); ++i)
                 expected_hit[i] = brute_force(*mesh.soup, rays[i].ray, intersector, &expected[i]);
-            const auto bvhs =
-                stored ? std::vector<std::pair<std::string, std::shared_ptr<const BVH>>>{{"the reference's median tree",
-                                                                                         stored_bvh(mesh, intersector)}}
-                       : trees(mesh, intersector);
+            const auto bvhs = stored
+                ? std::vector<std::pair<std::string, std::shared_ptr<const BVH>>> { { "the reference's median tree",
+                    stored_bvh(mesh, intersector) } }
+                : trees(mesh, intersector);
             for (const auto& [tree, bvh] : bvhs) {
                 const std::string where = mesh.name + ", " + tree + ", " + intersector_name(intersector) + ": ";
                 int hits = 0;
@@ -104,7 +106,8 @@ void expect_equals_brute_force(int ray_count, std::vector<TriangleIntersector> i
                     Intersection isect;
                     const bool hit = query(*bvh, rays[i].ray, &isect);
                     hits += hit;
-                    ASSERT_TRUE(same_hit(*mesh.soup, intersector, rays[i].ray, expected_hit[i], expected[i], hit, isect))
+                    ASSERT_TRUE(
+                        same_hit(*mesh.soup, intersector, rays[i].ray, expected_hit[i], expected[i], hit, isect))
                         << where << describe(rays[i], int(i));
                 }
                 // The ray set must exercise both outcomes, or the comparison proves little.
@@ -117,40 +120,38 @@ void expect_equals_brute_force(int ray_count, std::vector<TriangleIntersector> i
     }
 }
 
-const std::vector<TriangleIntersector> both_intersectors = {TriangleIntersector::Watertight,
-                                                            TriangleIntersector::MollerTrumbore};
+const std::vector<TriangleIntersector> both_intersectors
+    = { TriangleIntersector::Watertight, TriangleIntersector::MollerTrumbore };
 
 } // namespace
 
 TEST(BvhTraversal, IterativeEqualsBruteForce)
 {
-    expect_equals_brute_force(rays_per_mesh, both_intersectors, [](const BVH& bvh, const Ray& ray, Intersection* isect) {
-        return cglib::intersect_nearest(bvh, ray, isect);
-    });
+    expect_equals_brute_force(rays_per_mesh, both_intersectors,
+        [](const BVH& bvh, const Ray& ray, Intersection* isect) { return cglib::intersect_nearest(bvh, ray, isect); });
 }
 
 TEST(BvhTraversal, FartherFirstFindsTheSameHits)
 {
-    expect_equals_brute_force(rays_per_mesh_other_queries, {TriangleIntersector::Watertight},
-                              [](const BVH& bvh, const Ray& ray, Intersection* isect) {
-                                  cglib::TraversalCounters counters;
-                                  return cglib::intersect_nearest(bvh, ray, isect, &counters,
-                                                                  cglib::ChildOrder::FartherFirst);
-                              });
+    expect_equals_brute_force(rays_per_mesh_other_queries, { TriangleIntersector::Watertight },
+        [](const BVH& bvh, const Ray& ray, Intersection* isect) {
+            cglib::TraversalCounters counters;
+            return cglib::intersect_nearest(bvh, ray, isect, &counters, cglib::ChildOrder::FartherFirst);
+        });
 }
 
 TEST(BvhTraversal, OccludedEqualsBruteForceAnyHit)
 {
     // A hit anywhere in [tmin, tmax] exists exactly when the brute force finds a nearest one.
-    expect_equals_brute_force(rays_per_mesh_other_queries, {TriangleIntersector::Watertight},
-                              [](const BVH& bvh, const Ray& ray, Intersection* isect) {
-                                  const bool occluded = cglib::intersect_any(bvh, ray);
-                                  Intersection nearest;
-                                  const bool hit = cglib::intersect_nearest(bvh, ray, &nearest);
-                                  EXPECT_EQ(occluded, hit);
-                                  *isect = nearest;
-                                  return occluded;
-                              });
+    expect_equals_brute_force(rays_per_mesh_other_queries, { TriangleIntersector::Watertight },
+        [](const BVH& bvh, const Ray& ray, Intersection* isect) {
+            const bool occluded = cglib::intersect_any(bvh, ray);
+            Intersection nearest;
+            const bool hit = cglib::intersect_nearest(bvh, ray, &nearest);
+            EXPECT_EQ(occluded, hit);
+            *isect = nearest;
+            return occluded;
+        });
 }
 
 TEST(BvhTraversal, NearerFirstVisitsFewerNodesThanFartherFirst)
@@ -158,9 +159,9 @@ TEST(BvhTraversal, NearerFirstVisitsFewerNodesThanFartherFirst)
     // On a closed surface seen from outside the far child is mostly behind the first hit,
     // so nearer-first skips it; over many rays it must visit clearly fewer nodes.
     const auto sphere_soup = std::make_shared<const TriangleSoup>(sphere(64, 128));
-    std::vector<std::pair<std::string, std::shared_ptr<const BVH>>> bvhs = {
-        {"sphere 64x128, SAH leaves <= 8", std::make_shared<const BVH>(sphere_soup, cglib::sah_builder(8))},
-        {"sphere 64x128, SAH leaves <= 1", std::make_shared<const BVH>(sphere_soup, cglib::sah_builder(1))}};
+    std::vector<std::pair<std::string, std::shared_ptr<const BVH>>> bvhs
+        = { { "sphere 64x128, SAH leaves <= 8", std::make_shared<const BVH>(sphere_soup, cglib::sah_builder(8)) },
+              { "sphere 64x128, SAH leaves <= 1", std::make_shared<const BVH>(sphere_soup, cglib::sah_builder(1)) } };
     for (const NamedMesh& mesh : data_meshes())
         if (mesh.name == "box")
             bvhs.emplace_back("box, the reference's median tree", stored_bvh(mesh));
@@ -249,12 +250,12 @@ namespace {
 // A ray-triangle hit in double precision: t and the three barycentric weights.
 struct ExactHit {
     double t = std::numeric_limits<double>::infinity();
-    double weights[3] = {0.0, 0.0, 0.0};
+    double weights[3] = { 0.0, 0.0, 0.0 };
     int triangle = -1;
 };
 
 bool exact_hit(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-               ExactHit* hit)
+    ExactHit* hit)
 {
     const glm::dvec3 e1 = b - a, e2 = c - a, p = glm::cross(d, e2);
     const double det = glm::dot(e1, p);
@@ -289,18 +290,17 @@ TEST(BvhTraversal, HitsAreInvariantUnderScalingAndTranslation)
     // hit or a miss more than 1e-4 of t away) the transformed scene must give the same
     // hit or miss and the same triangle.
     const std::vector<std::pair<std::string, TriangleSoup>> scenes = {
-        {"random 600", on_64th_grid(transformed(random_triangles(600, 21), 64.0f, glm::vec3(0.0f)))},
-        {"sphere 16x32", on_64th_grid(sphere(16, 32, glm::vec3(32.0f), 20.0f))},
+        { "random 600", on_64th_grid(transformed(random_triangles(600, 21), 64.0f, glm::vec3(0.0f))) },
+        { "sphere 16x32", on_64th_grid(sphere(16, 32, glm::vec3(32.0f), 20.0f)) },
     };
     struct Transform {
         const char* name;
         float scale;
         glm::vec3 offset;
     };
-    const Transform transforms[] = {{"identity", 1.0f, glm::vec3(0.0f)},
-                                    {"scaled by 1e-4", 1e-4f, glm::vec3(0.0f)},
-                                    {"scaled by 1e4", 1e4f, glm::vec3(0.0f)},
-                                    {"moved by 1e5", 1.0f, glm::vec3(1e5f, -1e5f, 1e5f)}};
+    const Transform transforms[]
+        = { { "identity", 1.0f, glm::vec3(0.0f) }, { "scaled by 1e-4", 1e-4f, glm::vec3(0.0f) },
+              { "scaled by 1e4", 1e4f, glm::vec3(0.0f) }, { "moved by 1e5", 1.0f, glm::vec3(1e5f, -1e5f, 1e5f) } };
     std::mt19937 rng(23);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     std::normal_distribution<float> normal(0.0f, 1.0f);
@@ -332,14 +332,15 @@ TEST(BvhTraversal, HitsAreInvariantUnderScalingAndTranslation)
             }
             expected[r] = nearest;
             const bool miss = nearest.triangle < 0;
-            const double min_weight = std::min({nearest.weights[0], nearest.weights[1], nearest.weights[2]});
+            const double min_weight = std::min({ nearest.weights[0], nearest.weights[1], nearest.weights[2] });
             clear[r] = miss || (min_weight >= 1e-4 && second.t - nearest.t > 1e-4 * nearest.t && nearest.t > 1e-3);
             clear_count += clear[r];
         }
         ASSERT_GT(clear_count, int(rays.size()) / 2) << scene_name << ": too few clear rays to prove anything";
         for (const Transform& transform : transforms) {
-            const auto moved = std::make_shared<const TriangleSoup>(transformed(scene, transform.scale, transform.offset));
-            for (int leaf : {1, 8})
+            const auto moved
+                = std::make_shared<const TriangleSoup>(transformed(scene, transform.scale, transform.offset));
+            for (int leaf : { 1, 8 })
                 for (TriangleIntersector intersector : both_intersectors) {
                     const BVH bvh(moved, cglib::sah_builder(leaf), intersector);
                     int hits = 0;
@@ -351,9 +352,9 @@ TEST(BvhTraversal, HitsAreInvariantUnderScalingAndTranslation)
                         Intersection isect;
                         const bool hit = cglib::intersect_nearest(bvh, ray, &isect);
                         hits += hit;
-                        const std::string where = scene_name + " " + transform.name + ", SAH leaves <= " +
-                                                  std::to_string(leaf) + ", " + intersector_name(intersector) +
-                                                  ": ray " + std::to_string(r);
+                        const std::string where = scene_name + " " + transform.name
+                            + ", SAH leaves <= " + std::to_string(leaf) + ", " + intersector_name(intersector)
+                            + ": ray " + std::to_string(r);
                         ASSERT_EQ(hit, expected[r].triangle >= 0) << where;
                         if (hit) {
                             ASSERT_EQ(isect.triangle, expected[r].triangle) << where;

@@ -23,7 +23,7 @@ double angle_degrees(const glm::vec3& a, const glm::vec3& b)
 
 TEST(Camera, CentreRayLooksAtTheTarget)
 {
-    const cglib::Camera camera({1, 2, 3}, {4, -2, 3}, {0, 1, 0}, 60.0f, 320, 200);
+    const cglib::Camera camera({ 1, 2, 3 }, { 4, -2, 3 }, { 0, 1, 0 }, 60.0f, 320, 200);
     const Ray ray = camera.ray(160.0f, 100.0f);
     EXPECT_EQ(ray.origin, glm::vec3(1, 2, 3));
     EXPECT_NEAR(angle_degrees(ray.direction, glm::vec3(3, -4, 0)), 0.0, 1e-3);
@@ -34,11 +34,12 @@ TEST(Camera, EdgeRaysSpanTheFieldOfView)
 {
     const float fov = 50.0f;
     const int w = 400, h = 300;
-    const cglib::Camera camera({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, fov, w, h);
-    EXPECT_NEAR(angle_degrees(camera.ray(w / 2.0f, 0.0f).direction, camera.ray(w / 2.0f, float(h)).direction), fov, 1e-3);
+    const cglib::Camera camera({ 0, 0, 0 }, { 0, 0, -1 }, { 0, 1, 0 }, fov, w, h);
+    EXPECT_NEAR(
+        angle_degrees(camera.ray(w / 2.0f, 0.0f).direction, camera.ray(w / 2.0f, float(h)).direction), fov, 1e-3);
     const double horizontal = 2.0 * std::atan(std::tan(fov / 2.0 * pi / 180.0) * w / h) * 180.0 / pi;
     EXPECT_NEAR(angle_degrees(camera.ray(0.0f, h / 2.0f).direction, camera.ray(float(w), h / 2.0f).direction),
-                horizontal, 1e-3);
+        horizontal, 1e-3);
     // Orientation: image top is +y, image right is +x for a camera looking down -z.
     EXPECT_GT(camera.ray(w / 2.0f, 0.0f).direction.y, 0.0f);
     EXPECT_GT(camera.ray(float(w), h / 2.0f).direction.x, 0.0f);
@@ -47,7 +48,7 @@ TEST(Camera, EdgeRaysSpanTheFieldOfView)
 TEST(Camera, FramingSeesEveryCornerOfTheBox)
 {
     const glm::vec3 lo(-120, 3, 40), hi(80, 50, 41);
-    for (auto [w, h] : {std::pair{1024, 768}, std::pair{200, 800}}) {
+    for (auto [w, h] : { std::pair { 1024, 768 }, std::pair { 200, 800 } }) {
         const cglib::Camera camera = cglib::Camera::framing(lo, hi, w, h);
         const glm::vec3 forward = glm::normalize(camera.target() - camera.eye());
         const glm::vec3 right = glm::normalize(glm::cross(forward, camera.up()));
@@ -58,8 +59,10 @@ TEST(Camera, FramingSeesEveryCornerOfTheBox)
             const glm::vec3 d = p - camera.eye();
             const double z = glm::dot(d, forward);
             ASSERT_GT(z, 0.0) << "corner " << corner << " behind the camera";
-            EXPECT_LE(std::abs(glm::dot(d, right)) / z, tan_h) << "corner " << corner << " outside left/right, " << w << "x" << h;
-            EXPECT_LE(std::abs(glm::dot(d, up)) / z, tan_v) << "corner " << corner << " outside top/bottom, " << w << "x" << h;
+            EXPECT_LE(std::abs(glm::dot(d, right)) / z, tan_h)
+                << "corner " << corner << " outside left/right, " << w << "x" << h;
+            EXPECT_LE(std::abs(glm::dot(d, up)) / z, tan_v)
+                << "corner " << corner << " outside top/bottom, " << w << "x" << h;
         }
     }
 }
@@ -91,7 +94,7 @@ TEST(Camera, BadParametersAreRejected)
 // point, and the depth is the distance along the viewing direction (checked in double).
 TEST(Camera, ProjectIsTheInverseOfRay)
 {
-    const cglib::Camera camera({1.5f, 2.0f, 7.0f}, {-0.5f, 1.0f, 0.25f}, {0.1f, 1.0f, 0.0f}, 55.0f, 333, 217);
+    const cglib::Camera camera({ 1.5f, 2.0f, 7.0f }, { -0.5f, 1.0f, 0.25f }, { 0.1f, 1.0f, 0.0f }, 55.0f, 333, 217);
     const glm::dvec3 eye(camera.eye());
     const glm::dvec3 forward = glm::normalize(glm::dvec3(camera.target()) - eye);
     for (int i = 0; i < 200; ++i) {

@@ -3,8 +3,8 @@
 #include "test_support.h"
 
 #include <cglib/core/complex_image.h>
-#include <cglib/core/spectrum_images.h>
 #include <cglib/core/image.h>
+#include <cglib/core/spectrum_images.h>
 
 #include <gtest/gtest.h>
 

@@ -19,10 +19,9 @@ using namespace sheet;
 
 TEST(CountAabbIntersections, EqualsDoublePrecisionSlabTest)
 {
-    std::vector<std::pair<std::string, std::shared_ptr<const BVH>>> bvhs = {
-        {"random 1000, SAH leaves <= 4",
-         std::make_shared<const BVH>(std::make_shared<const TriangleSoup>(cglib_test::random_triangles(1000, 9)),
-                                     cglib::sah_builder(4))}};
+    std::vector<std::pair<std::string, std::shared_ptr<const BVH>>> bvhs = { { "random 1000, SAH leaves <= 4",
+        std::make_shared<const BVH>(
+            std::make_shared<const TriangleSoup>(cglib_test::random_triangles(1000, 9)), cglib::sah_builder(4)) } };
     for (const NamedMesh& mesh : data_meshes())
         bvhs.emplace_back(mesh.name + ", the reference's median tree", stored_bvh(mesh));
     for (const auto& [name, bvh] : bvhs) {
@@ -59,5 +58,5 @@ TEST(CountAabbIntersections, EqualsDoublePrecisionSlabTest)
 TEST(CountAabbIntersections, EmptySoupCountsNothing)
 {
     const BVH bvh(std::make_shared<const TriangleSoup>(), cglib::sah_builder(4));
-    EXPECT_EQ(cglib::count_aabb_intersections(bvh, Ray{}), 0);
+    EXPECT_EQ(cglib::count_aabb_intersections(bvh, Ray {}), 0);
 }

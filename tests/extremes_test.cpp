@@ -23,26 +23,80 @@ void expect_within_bound()
 
 } // namespace
 
-TEST(GaussExtremes, SigmaFromTinyToHugeMatchesTheGaussian) { expect_within_bound(); }
-TEST(GaussExtremes, TwoDimensionalWeightsSumToOneWithinFloatRounding) { expect_within_bound(); }
-TEST(GaussExtremes, ConstantImageStaysConstantWithinTheFloatSums) { expect_within_bound(); }
-TEST(GaussExtremes, KernelWiderThanTheImageMatchesTheReference) { expect_within_bound(); }
-TEST(GaussExtremes, OneByOneAndPrimeSizesMatchTheReference) { expect_within_bound(); }
-TEST(GaussExtremes, ValuesNearFltMaxStayFiniteAndAccurate) { expect_within_bound(); }
-TEST(GaussExtremes, DenormalValuesKeepTheirAbsoluteAccuracy) { expect_within_bound(); }
+TEST(GaussExtremes, SigmaFromTinyToHugeMatchesTheGaussian)
+{
+    expect_within_bound();
+}
+TEST(GaussExtremes, TwoDimensionalWeightsSumToOneWithinFloatRounding)
+{
+    expect_within_bound();
+}
+TEST(GaussExtremes, ConstantImageStaysConstantWithinTheFloatSums)
+{
+    expect_within_bound();
+}
+TEST(GaussExtremes, KernelWiderThanTheImageMatchesTheReference)
+{
+    expect_within_bound();
+}
+TEST(GaussExtremes, OneByOneAndPrimeSizesMatchTheReference)
+{
+    expect_within_bound();
+}
+TEST(GaussExtremes, ValuesNearFltMaxStayFiniteAndAccurate)
+{
+    expect_within_bound();
+}
+TEST(GaussExtremes, DenormalValuesKeepTheirAbsoluteAccuracy)
+{
+    expect_within_bound();
+}
 
-TEST(FourierExtremes, OneByNAndNByOneMatchTheReference) { expect_within_bound(); }
-TEST(FourierExtremes, PrimeSizesMatchTheReference) { expect_within_bound(); }
-TEST(FourierExtremes, AmplitudesUpToFltMaxOverMNAreSafeForEveryMethod) { expect_within_bound(); }
-TEST(FourierExtremes, DoubleSumsKeepOutputsNearFltMax) { expect_within_bound(); }
-TEST(FourierExtremes, AmplitudesNearFltMinKeepTheirAccuracy) { expect_within_bound(); }
+TEST(FourierExtremes, OneByNAndNByOneMatchTheReference)
+{
+    expect_within_bound();
+}
+TEST(FourierExtremes, PrimeSizesMatchTheReference)
+{
+    expect_within_bound();
+}
+TEST(FourierExtremes, AmplitudesUpToFltMaxOverMNAreSafeForEveryMethod)
+{
+    expect_within_bound();
+}
+TEST(FourierExtremes, DoubleSumsKeepOutputsNearFltMax)
+{
+    expect_within_bound();
+}
+TEST(FourierExtremes, AmplitudesNearFltMinKeepTheirAccuracy)
+{
+    expect_within_bound();
+}
 
-TEST(BvhExtremes, SceneScaledBy1eMinus6HitsEqualBruteForce) { expect_within_bound(); }
-TEST(BvhExtremes, SceneScaledBy1e6HitsEqualBruteForce) { expect_within_bound(); }
-TEST(BvhExtremes, AxisParallelRaysHitEqualBruteForce) { expect_within_bound(); }
-TEST(BvhExtremes, RaysStartingOnASurfaceHitEqualBruteForce) { expect_within_bound(); }
-TEST(BvhExtremes, AllTrianglesDegenerateHitEqualBruteForce) { expect_within_bound(); }
-TEST(BvhExtremes, AllCentresEqualHitsEqualBruteForce) { expect_within_bound(); }
+TEST(BvhExtremes, SceneScaledBy1eMinus6HitsEqualBruteForce)
+{
+    expect_within_bound();
+}
+TEST(BvhExtremes, SceneScaledBy1e6HitsEqualBruteForce)
+{
+    expect_within_bound();
+}
+TEST(BvhExtremes, AxisParallelRaysHitEqualBruteForce)
+{
+    expect_within_bound();
+}
+TEST(BvhExtremes, RaysStartingOnASurfaceHitEqualBruteForce)
+{
+    expect_within_bound();
+}
+TEST(BvhExtremes, AllTrianglesDegenerateHitEqualBruteForce)
+{
+    expect_within_bound();
+}
+TEST(BvhExtremes, AllCentresEqualHitsEqualBruteForce)
+{
+    expect_within_bound();
+}
 
 // Every case with a bound is one of the tests above, and every test above is a case: a
 // case added to the job layer without its test (or the other way round) fails here.

@@ -39,7 +39,7 @@ ComplexImage random_complex(Size size, unsigned seed)
     std::uniform_real_distribution<float> value(-1.0f, 1.0f);
     ComplexImage data(size.width, size.height);
     for (auto& z : data.values)
-        z = {value(rng), value(rng)};
+        z = { value(rng), value(rng) };
     return data;
 }
 
@@ -79,10 +79,10 @@ TEST(FFT, AgreesWithTheSeparableDoubleTransform)
     // Powers of two, smooth sizes, primes up to the largest direct radix (13) and their
     // product 1001, and sizes with large prime factors that take Bluestein's path (17, 41,
     // 101, 211, 1021).
-    const Size sizes[] = {{1, 1},  {2, 1},   {1, 16},  {8, 4},    {12, 45},   {7, 11},  {13, 26},   {1001, 2},
-                          {17, 3}, {41, 11}, {101, 7}, {3, 211},  {1021, 2},  {64, 60}, {384, 384}};
+    const Size sizes[] = { { 1, 1 }, { 2, 1 }, { 1, 16 }, { 8, 4 }, { 12, 45 }, { 7, 11 }, { 13, 26 }, { 1001, 2 },
+        { 17, 3 }, { 41, 11 }, { 101, 7 }, { 3, 211 }, { 1021, 2 }, { 64, 60 }, { 384, 384 } };
     for (const Size& size : sizes)
-        for (Direction direction : {DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE}) {
+        for (Direction direction : { DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE }) {
             const ComplexImage x = random_complex(size, 10);
             const double error = relative_l2(fft(x, direction), grading::separable_transform(x, direction));
             EXPECT_LT(error, 1e-5) << "size " << name(size)
@@ -93,19 +93,19 @@ TEST(FFT, AgreesWithTheSeparableDoubleTransform)
 TEST(FFT, MatchesNaiveDoubleSum)
 {
     // Float arithmetic through log2(n) stages: a few float roundings, well below 1e-5.
-    const Size sizes[] = {{1, 1}, {1, 7}, {7, 1}, {3, 5}, {16, 9}, {17, 19}, {23, 4}};
+    const Size sizes[] = { { 1, 1 }, { 1, 7 }, { 7, 1 }, { 3, 5 }, { 16, 9 }, { 17, 19 }, { 23, 4 } };
     for (const Size& size : sizes) {
         const ComplexImage x = random_complex(size, 11);
-        const double error =
-            relative_l2(fft(x, DiscreteFourier2D::FORWARD), grading::naive_transform(x, DiscreteFourier2D::FORWARD));
+        const double error
+            = relative_l2(fft(x, DiscreteFourier2D::FORWARD), grading::naive_transform(x, DiscreteFourier2D::FORWARD));
         EXPECT_LT(error, 2e-6) << "size " << name(size);
     }
 }
 
 TEST(FFT, ForwardThenInverseIsIdentity)
 {
-    const Size sizes[] = {{1, 1},     {1, 7},     {7, 1},   {2, 2},   {3, 5},    {16, 16},
-                          {31, 17},   {127, 128}, {384, 384}, {707, 9}, {1021, 3}};
+    const Size sizes[] = { { 1, 1 }, { 1, 7 }, { 7, 1 }, { 2, 2 }, { 3, 5 }, { 16, 16 }, { 31, 17 }, { 127, 128 },
+        { 384, 384 }, { 707, 9 }, { 1021, 3 } };
     for (const Size& size : sizes) {
         const ComplexImage x = random_complex(size, 12);
         const ComplexImage back = fft(fft(x, DiscreteFourier2D::FORWARD), DiscreteFourier2D::INVERSE);
@@ -115,9 +115,9 @@ TEST(FFT, ForwardThenInverseIsIdentity)
 
 TEST(FFT, IsUnitaryParseval)
 {
-    const Size sizes[] = {{1, 7}, {3, 5}, {16, 16}, {31, 17}, {127, 128}, {101, 41}};
+    const Size sizes[] = { { 1, 7 }, { 3, 5 }, { 16, 16 }, { 31, 17 }, { 127, 128 }, { 101, 41 } };
     for (const Size& size : sizes)
-        for (Direction direction : {DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE}) {
+        for (Direction direction : { DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE }) {
             const ComplexImage x = random_complex(size, 7);
             const double before = energy(x);
             const double after = energy(fft(x, direction));
@@ -128,7 +128,7 @@ TEST(FFT, IsUnitaryParseval)
 TEST(FFT, IsLinear)
 {
     const std::complex<float> a(0.75f, -2.0f), b(-1.5f, 0.25f);
-    for (const Size& size : {Size{31, 17}, Size{12, 20}}) {
+    for (const Size& size : { Size { 31, 17 }, Size { 12, 20 } }) {
         const ComplexImage x = random_complex(size, 8), y = random_complex(size, 9);
         ComplexImage combined(size.width, size.height);
         for (size_t i = 0; i < combined.values.size(); ++i)
@@ -145,7 +145,7 @@ TEST(FFT, IsLinear)
 TEST(FFT, DeltaHasFlatAmplitudeAndLinearPhase)
 {
     // x = delta at (n0, m0): X(l, k) = e^{-2 pi i [m0 (k/M - 1/2) + n0 (l/N - 1/2)]} / sqrt(MN).
-    for (const Size& size : {Size{6, 4}, Size{7, 5}, Size{31, 17}}) {
+    for (const Size& size : { Size { 6, 4 }, Size { 7, 5 }, Size { 31, 17 } }) {
         const int M = size.height, N = size.width, n0 = N / 3, m0 = M - 1;
         ComplexImage x(N, M);
         x.at(n0, m0) = 1.0f;
@@ -162,7 +162,7 @@ TEST(FFT, DeltaHasFlatAmplitudeAndLinearPhase)
 
 TEST(FFT, ConstantLandsAtTheCentre)
 {
-    for (const Size& size : {Size{2, 2}, Size{8, 6}, Size{20, 14}}) {
+    for (const Size& size : { Size { 2, 2 }, Size { 8, 6 }, Size { 20, 14 } }) {
         const int M = size.height, N = size.width;
         ComplexImage x(N, M);
         for (auto& z : x.values)
@@ -211,7 +211,7 @@ TEST(FFT, PhasesStayExactForLongSignals)
     // a float angle, so only exactly reduced twiddle factors get every coefficient.
     const int M = 8191;
     const long long m0 = M - 1;
-    for (const Size& size : {Size{M, 1}, Size{1, M}}) {
+    for (const Size& size : { Size { M, 1 }, Size { 1, M } }) {
         ComplexImage x(size.width, size.height);
         x.values[static_cast<size_t>(m0)] = 1.0f;
         const ComplexImage X = fft(x, DiscreteFourier2D::FORWARD);
@@ -233,7 +233,7 @@ TEST(FFT, PhasesStayExactForLongSignals)
 
 TEST(FFT, ResultDoesNotDependOnTheThreadCount)
 {
-    const ComplexImage x = random_complex({37, 29}, 6);
+    const ComplexImage x = random_complex({ 37, 29 }, 6);
     cglib::set_thread_count(1);
     const ComplexImage one = fft(x, DiscreteFourier2D::INVERSE);
     cglib::set_thread_count(2);
@@ -293,7 +293,8 @@ TEST(Mystery, ReconstructionIsAGreyImageInTheUnitRange)
     const ComplexImage image = fft(load_mystery(), DiscreteFourier2D::INVERSE);
     for (size_t i = 0; i < image.values.size(); ++i)
         ASSERT_TRUE(image.values[i].real() > -1e-4f && image.values[i].real() < 1.0f + 1e-4f)
-            << "pixel (" << i % size_t(image.width) << ", " << i / size_t(image.width) << ") = " << image.values[i].real();
+            << "pixel (" << i % size_t(image.width) << ", " << i / size_t(image.width)
+            << ") = " << image.values[i].real();
 }
 
 TEST(Mystery, RealPartTransformsBackToTheSpectrum)

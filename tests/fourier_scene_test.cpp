@@ -1,8 +1,8 @@
 // The Fourier scene's pictures without a window: the cyclic phase colours and the
 // amplitude's adjustable scale.
 #include <cglib/core/complex_image.h>
-#include <cglib/core/spectrum_images.h>
 #include <cglib/core/image.h>
+#include <cglib/core/spectrum_images.h>
 #include <cglib/core/srgb8.h>
 #include <cglib/gui/fourier_scene.h>
 
@@ -30,7 +30,7 @@ ComplexImage phases(const std::vector<double>& angles)
 TEST(CyclicPhaseImage, MinusPiAndPlusPiMeet)
 {
     // Just inside -pi and +pi: the two ends of the phase range must show the same colour.
-    const Image image = cglib::gui::cyclic_phase_image(phases({-pi + 1e-6, pi - 1e-6}));
+    const Image image = cglib::gui::cyclic_phase_image(phases({ -pi + 1e-6, pi - 1e-6 }));
     for (int c = 0; c < 3; ++c)
         EXPECT_NEAR(image.pixel(0, 0)[c], image.pixel(1, 0)[c], 1e-5) << "channel " << c;
 }
@@ -51,7 +51,7 @@ TEST(CyclicPhaseImage, NeighbouringPhasesHaveNeighbouringColours)
 
 TEST(CyclicPhaseImage, DistinctPhasesHaveDistinctColours)
 {
-    const Image image = cglib::gui::cyclic_phase_image(phases({0.0, 2.0 * pi / 3.0, -2.0 * pi / 3.0}));
+    const Image image = cglib::gui::cyclic_phase_image(phases({ 0.0, 2.0 * pi / 3.0, -2.0 * pi / 3.0 }));
     for (int a = 0; a < 3; ++a)
         for (int b = a + 1; b < 3; ++b) {
             float difference = 0.0f;
@@ -64,9 +64,9 @@ TEST(CyclicPhaseImage, DistinctPhasesHaveDistinctColours)
 TEST(CyclicPhaseImage, ZeroAndNonFiniteCoefficientsShowPhaseZero)
 {
     ComplexImage spectrum(3, 1);
-    spectrum.values[0] = {1.0f, 0.0f};
-    spectrum.values[1] = {0.0f, 0.0f};
-    spectrum.values[2] = {std::numeric_limits<float>::quiet_NaN(), 1.0f};
+    spectrum.values[0] = { 1.0f, 0.0f };
+    spectrum.values[1] = { 0.0f, 0.0f };
+    spectrum.values[2] = { std::numeric_limits<float>::quiet_NaN(), 1.0f };
     const Image image = cglib::gui::cyclic_phase_image(spectrum);
     EXPECT_EQ(image.pixel(1, 0), image.pixel(0, 0));
     EXPECT_EQ(image.pixel(2, 0), image.pixel(0, 0));
@@ -85,7 +85,7 @@ TEST(AmplitudeImage, DecadesSetWhereBlackBegins)
     // Amplitudes 1, 0.1, 0.01: with 2 decades the smallest is black, the middle half grey;
     // with 1 decade the middle is black already. Grey levels are display (sRGB) units.
     ComplexImage spectrum(3, 1);
-    spectrum.values = {{1.0f, 0.0f}, {0.0f, 0.1f}, {-0.01f, 0.0f}};
+    spectrum.values = { { 1.0f, 0.0f }, { 0.0f, 0.1f }, { -0.01f, 0.0f } };
     const cglib::Srgb8Image two = cglib::to_srgb8(cglib::amplitude_image(spectrum, 2.0));
     EXPECT_EQ(two.rgba[0], 255);
     EXPECT_NEAR(two.rgba[4], 127.5, 0.51);
@@ -97,7 +97,7 @@ TEST(AmplitudeImage, DecadesSetWhereBlackBegins)
 TEST(AmplitudeImage, DefaultDecadesAreTheBatchScale)
 {
     ComplexImage spectrum(2, 1);
-    spectrum.values = {{3.0f, 4.0f}, {0.005f, 0.0f}};
+    spectrum.values = { { 3.0f, 4.0f }, { 0.005f, 0.0f } };
     const Image by_default = cglib::amplitude_image(spectrum);
     const Image explicit_scale = cglib::amplitude_image(spectrum, cglib::amplitude_decades);
     EXPECT_EQ(by_default.pixels(), explicit_scale.pixels());

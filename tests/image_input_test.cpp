@@ -32,7 +32,11 @@ using cglib_test::scratch_dir;
 class ScopedEnvironment
 {
 public:
-    ScopedEnvironment(const char* name, const std::string& value) : m_name(name) { ::setenv(name, value.c_str(), 1); }
+    ScopedEnvironment(const char* name, const std::string& value)
+        : m_name(name)
+    {
+        ::setenv(name, value.c_str(), 1);
+    }
     ~ScopedEnvironment() { ::unsetenv(m_name); }
     ScopedEnvironment(const ScopedEnvironment&) = delete;
     ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
@@ -98,7 +102,7 @@ std::set<std::size_t> cut_lengths(std::size_t size, std::size_t head = 64, std::
 
 std::string big_endian(std::uint32_t v)
 {
-    return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+    return { static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v) };
 }
 
 /// CRC-32 of PNG (ISO 3309), bit by bit.
@@ -122,8 +126,9 @@ std::string png_chunk(const std::string& type, const std::string& data)
 /// structure, so only the size can stop a reader before the pixel data.
 std::string png_claiming(std::uint32_t w, std::uint32_t h)
 {
-    return std::string("\x89PNG\r\n\x1a\n", 8) + png_chunk("IHDR", big_endian(w) + big_endian(h) + std::string("\x08\x06\0\0\0", 5)) +
-           png_chunk("IDAT", std::string("\x78\x9c\x03\0", 4)) + png_chunk("IEND", "");
+    return std::string("\x89PNG\r\n\x1a\n", 8)
+        + png_chunk("IHDR", big_endian(w) + big_endian(h) + std::string("\x08\x06\0\0\0", 5))
+        + png_chunk("IDAT", std::string("\x78\x9c\x03\0", 4)) + png_chunk("IEND", "");
 }
 
 } // namespace
@@ -138,8 +143,8 @@ TEST(ImageInput, PngCutAtAnyLengthGivesACleanError)
     const auto dir = scratch_dir();
     const std::string small = (dir / "small.png").string();
     noise_image(40, 30).save(small);
-    for (const auto& [source, w, h] : {std::tuple<std::string, int, int>{CGLIB_ASSETS_DIR "/astronaut.png", 512, 512},
-                                      {small, 40, 30}}) {
+    for (const auto& [source, w, h] :
+        { std::tuple<std::string, int, int> { CGLIB_ASSETS_DIR "/astronaut.png", 512, 512 }, { small, 40, 30 } }) {
         const std::string whole = read_bytes(source);
         ASSERT_GT(whole.size(), 1000u) << source;
         for (std::size_t n : cut_lengths(whole.size())) {
@@ -147,7 +152,8 @@ TEST(ImageInput, PngCutAtAnyLengthGivesACleanError)
             const std::string message = load_error(path, w, h);
             EXPECT_NE(message, "") << source << " cut to " << n << " bytes loaded";
             if (n >= 8) {
-                EXPECT_NE(message.find("truncated PNG"), std::string::npos) << source << " cut to " << n << ": " << message;
+                EXPECT_NE(message.find("truncated PNG"), std::string::npos)
+                    << source << " cut to " << n << ": " << message;
             }
         }
         EXPECT_EQ(load_error(write_bytes(dir / "whole.png", whole), w, h), "") << source;
@@ -174,8 +180,8 @@ TEST(ImageInput, PngWithDamagedDataGivesACleanErrorOrAnImage)
 
 TEST(ImageInput, EmptyFileOfEveryFormatGivesACleanError)
 {
-    for (const char* name : {"empty.png", "empty.jpg", "empty.exr", "empty.hdr", "empty.tga", "empty.pfm", "empty.bmp",
-                             "empty.cin", "empty"}) {
+    for (const char* name : { "empty.png", "empty.jpg", "empty.exr", "empty.hdr", "empty.tga", "empty.pfm", "empty.bmp",
+             "empty.cin", "empty" }) {
         SCOPED_TRACE(name);
         EXPECT_NE(load_error(write_bytes(scratch_dir() / name, ""), 0, 0), "");
     }
@@ -186,7 +192,7 @@ TEST(ImageInput, OtherFormatsCutAtAnyLengthGiveACleanErrorOrAnImage)
     // JPEG readers fill a cut image with grey and only warn, so a cut JPEG may load.
     const auto dir = scratch_dir();
     const Image image = noise_image(40, 30);
-    for (const char* name : {"small.jpg", "small.exr", "small.hdr", "small.tga", "small.pfm"}) {
+    for (const char* name : { "small.jpg", "small.exr", "small.hdr", "small.tga", "small.pfm" }) {
         SCOPED_TRACE(name);
         image.save((dir / name).string());
         const std::string whole = read_bytes(dir / name);
@@ -207,8 +213,8 @@ TEST(ImageInput, PngHeaderOfAHugeImageIsRefusedBeforeDecoding)
     const std::string path = write_bytes(scratch_dir() / "huge.png", png_claiming(30000, 30000));
     const std::uint64_t needed = std::uint64_t(30000) * 30000 * 32;
     const std::string expected = needed > cglib::physical_memory_bytes()
-                                     ? "decoding this 30000x30000 image of 4 channels needs 26.8 GiB, more than the"
-                                     : "image of 30000x30000 pixels exceeds the limit of 2^28 pixels";
+        ? "decoding this 30000x30000 image of 4 channels needs 26.8 GiB, more than the"
+        : "image of 30000x30000 pixels exceeds the limit of 2^28 pixels";
     const std::string message = load_error(path, 0, 0);
     EXPECT_NE(message.find(expected), std::string::npos) << message;
 }
@@ -221,8 +227,9 @@ TEST(ImageInput, PngAboveTheImageMemoryLimitIsRefused)
     {
         const ScopedEnvironment limit("CGLIB_MAX_IMAGE_BYTES", "2047K");
         EXPECT_EQ(load_error(path, 256, 256),
-                  path + ": decoding this 256x256 image of 4 channels needs 2.0 MiB, more than the 2.0 MiB that "
-                         "CGLIB_MAX_IMAGE_BYTES allows");
+            path
+                + ": decoding this 256x256 image of 4 channels needs 2.0 MiB, more than the 2.0 MiB that "
+                  "CGLIB_MAX_IMAGE_BYTES allows");
     }
     const ScopedEnvironment limit("CGLIB_MAX_IMAGE_BYTES", "2M");
     EXPECT_EQ(load_error(path, 256, 256), "");
@@ -231,9 +238,10 @@ TEST(ImageInput, PngAboveTheImageMemoryLimitIsRefused)
 TEST(ImageInput, PfmHeaderClaimingMoreThanTheFileHoldsIsRefused)
 {
     // 16384 x 16384 colour pixels would be 3 GiB of data, and 4 GiB as an Image.
-    const std::string path = write_bytes(scratch_dir() / "claims.pfm", "PF\n16384 16384\n-1\n" + std::string(4000, '\0'));
+    const std::string path
+        = write_bytes(scratch_dir() / "claims.pfm", "PF\n16384 16384\n-1\n" + std::string(4000, '\0'));
     EXPECT_NE(load_error(path, 0, 0).find("truncated PFM data: expected 3221225472 bytes of pixels, found 4000"),
-              std::string::npos);
+        std::string::npos);
 }
 
 TEST(ImageInput, PfmAboveTheImageMemoryLimitIsRefused)
@@ -243,8 +251,10 @@ TEST(ImageInput, PfmAboveTheImageMemoryLimitIsRefused)
     noise_image(256, 256).save(path);
     {
         const ScopedEnvironment limit("CGLIB_MAX_IMAGE_BYTES", "1791K");
-        EXPECT_EQ(load_error(path, 256, 256), path + ": decoding this 256x256 PFM image needs 1.8 MiB, more than the "
-                                                     "1.7 MiB that CGLIB_MAX_IMAGE_BYTES allows");
+        EXPECT_EQ(load_error(path, 256, 256),
+            path
+                + ": decoding this 256x256 PFM image needs 1.8 MiB, more than the "
+                  "1.7 MiB that CGLIB_MAX_IMAGE_BYTES allows");
     }
     const ScopedEnvironment limit("CGLIB_MAX_IMAGE_BYTES", "1792K");
     EXPECT_EQ(load_error(path, 256, 256), "");
@@ -269,12 +279,12 @@ TEST(ImageInput, FormatsOutsideTheVettedOnesAreRefused)
 {
     // OpenImageIO writes BMP and TIFF, but cglib reads only the formats it checks.
     const auto dir = scratch_dir();
-    for (const char* name : {"a.bmp", "a.tif"}) {
+    for (const char* name : { "a.bmp", "a.tif" }) {
         SCOPED_TRACE(name);
         const std::string path = (dir / name).string();
         noise_image(5, 4).save(path);
         EXPECT_NE(load_error(path, 5, 4).find("not an image file cglib reads"), std::string::npos);
     }
     EXPECT_NE(load_error(write_bytes(dir / "text.png", "not an image"), 0, 0).find("not an image file cglib reads"),
-              std::string::npos);
+        std::string::npos);
 }

@@ -28,7 +28,8 @@ int floor_mod(long long c, int n)
     return static_cast<int>(r < 0 ? r + n : r);
 }
 
-const int probe_coordinates[] = {INT_MIN, INT_MIN + 1, -1000003, -14, -7, -6, -1, 0, 1, 5, 6, 7, 13, 1000003, INT_MAX - 1, INT_MAX};
+const int probe_coordinates[]
+    = { INT_MIN, INT_MIN + 1, -1000003, -14, -7, -6, -1, 0, 1, 5, 6, 7, 13, 1000003, INT_MAX - 1, INT_MAX };
 
 } // namespace
 
@@ -130,7 +131,7 @@ TEST(ImageFile, FloatFormatsKeepFloatsExactly)
     for (glm::vec4& p : image.pixels())
         p = glm::vec4(value(random), value(random), value(random), 1.0f);
     const auto dir = cglib_test::scratch_dir();
-    for (const char* name : {"floats.exr", "floats.pfm"}) {
+    for (const char* name : { "floats.exr", "floats.pfm" }) {
         const auto path = (dir / name).string();
         image.save(path);
         const Image back = Image::load(path);
@@ -149,7 +150,7 @@ TEST(ImageFile, OtherFormatsRoundTrip)
     const auto dir = cglib_test::scratch_dir();
     // TGA stores 8-bit sRGB: half a code step is at most 0.5/255 * 2.4 (the steepest slope
     // of the sRGB decode) = 0.0047 in linear. HDR's RGBE keeps 8 mantissa bits: 1/256 of 1.
-    for (const auto& [name, tolerance] : {std::pair{"a.tga", 0.0048f}, {"a.hdr", 0.004f}}) {
+    for (const auto& [name, tolerance] : { std::pair { "a.tga", 0.0048f }, { "a.hdr", 0.004f } }) {
         const auto path = (dir / name).string();
         image.save(path);
         const Image back = Image::load(path);
@@ -210,5 +211,5 @@ TEST(ImageFile, SaveLeavesNoTemporaryFile)
 {
     const auto dir = cglib_test::scratch_dir();
     Image(3, 3).save((dir / "done.png").string());
-    EXPECT_EQ(cglib_test::files_in(dir), std::vector<std::string>{"done.png"});
+    EXPECT_EQ(cglib_test::files_in(dir), std::vector<std::string> { "done.png" });
 }

@@ -36,7 +36,8 @@ using cglib_test::scratch_dir;
 class ScopedEnvironment
 {
 public:
-    ScopedEnvironment(const char* name, const std::string& value) : m_name(name)
+    ScopedEnvironment(const char* name, const std::string& value)
+        : m_name(name)
     {
         if (const char* old = std::getenv(name))
             m_old = old;
@@ -67,8 +68,8 @@ std::string make_fifo(const std::filesystem::path& path)
 /// contains `problem`. A load that blocks on the named pipe `fifo` fails the test after
 /// 20 seconds instead of hanging it: a writer then opens the pipe, which lets the blocked
 /// reader go on.
-void expect_refused_at_once(const std::function<void()>& load, const std::string& fifo, const std::string& subject,
-                            const std::string& problem)
+void expect_refused_at_once(
+    const std::function<void()>& load, const std::string& fifo, const std::string& subject, const std::string& problem)
 {
     auto result = std::async(std::launch::async, [&]() -> std::string {
         try {
@@ -170,7 +171,7 @@ TEST(InputFile, ImageMemoryLimitIsThePhysicalMemoryUnlessLowered)
         EXPECT_EQ(cglib::image_memory_limit(), 1u << 20);
         EXPECT_EQ(cglib::image_memory_problem("x", 1u << 20), "");
         EXPECT_EQ(cglib::image_memory_problem("a 1x1 image", (1u << 20) + 1),
-                  "decoding a 1x1 image needs 1.0 MiB, more than the 1.0 MiB that CGLIB_MAX_IMAGE_BYTES allows");
+            "decoding a 1x1 image needs 1.0 MiB, more than the 1.0 MiB that CGLIB_MAX_IMAGE_BYTES allows");
     }
     {
         // The variable can only lower the limit.
@@ -191,7 +192,7 @@ TEST(InputFile, ByteCountsTakeBinaryUnits)
     EXPECT_EQ(cglib::parse_byte_count("N", "5GB"), std::uint64_t(5) << 30);
     EXPECT_EQ(cglib::parse_byte_count("N", "1T"), std::uint64_t(1) << 40);
     EXPECT_EQ(cglib::parse_byte_count("N", "18446744073709551615"), UINT64_MAX);
-    for (const char* bad : {"", "G", "-1", "1.5G", "1 G", "1X", "1GG", "18446744073709551616", "17179869184G"}) {
+    for (const char* bad : { "", "G", "-1", "1.5G", "1 G", "1X", "1GG", "18446744073709551616", "17179869184G" }) {
         SCOPED_TRACE(bad);
         try {
             cglib::parse_byte_count("CGLIB_X", bad);
@@ -217,7 +218,7 @@ TEST(InputFile, BytesAreDescribedInBinaryUnits)
 
 TEST(InputFile, ImageLoadRefusesANamedPipeAtOnce)
 {
-    for (const char* name : {"pipe.png", "pipe.pfm", "pipe.jpg", "pipe"}) {
+    for (const char* name : { "pipe.png", "pipe.pfm", "pipe.jpg", "pipe" }) {
         SCOPED_TRACE(name);
         const std::string fifo = make_fifo(scratch_dir() / name);
         expect_refused_at_once([&] { Image::load(fifo); }, fifo, fifo, "is a named pipe, not a regular file");
@@ -241,7 +242,7 @@ TEST(InputFile, ImageLoadRefusesFoldersAndDevices)
 
 TEST(InputFile, SceneLoaderRefusesANamedPipeAtOnce)
 {
-    for (const char* name : {"pipe.gltf", "pipe.glb"}) {
+    for (const char* name : { "pipe.gltf", "pipe.glb" }) {
         SCOPED_TRACE(name);
         const std::string fifo = make_fifo(scratch_dir() / name);
         expect_refused_at_once([&] { cglib::load_scene(fifo); }, fifo, fifo, "is a named pipe, not a regular file");
@@ -254,12 +255,15 @@ TEST(InputFile, SceneLoaderRefusesABufferThatIsNotARegularFile)
     const auto dir = scratch_dir();
     const std::string fifo = make_fifo(dir / "pipe.bin");
     std::filesystem::create_directories(dir / "folder.bin");
-    for (const auto& [uri, problem] : {std::pair<std::string, std::string>{"pipe.bin", "it is a named pipe, not a regular file"},
-                                       {"folder.bin", "it is a folder, not a regular file"}}) {
+    for (const auto& [uri, problem] :
+        { std::pair<std::string, std::string> { "pipe.bin", "it is a named pipe, not a regular file" },
+            { "folder.bin", "it is a folder, not a regular file" } }) {
         SCOPED_TRACE(uri);
-        const std::string scene = write_file(dir / "scene.gltf", R"({"asset": {"version": "2.0"},
-          "buffers": [{"byteLength": 72, "uri": ")" + uri + R"("}]})");
-        expect_refused_at_once([&] { cglib::load_scene(scene); }, fifo, scene,
-                               "refused the external URI '" + uri + "': " + problem);
+        const std::string scene = write_file(dir / "scene.gltf",
+            R"({"asset": {"version": "2.0"},
+          "buffers": [{"byteLength": 72, "uri": ")"
+                + uri + R"("}]})");
+        expect_refused_at_once(
+            [&] { cglib::load_scene(scene); }, fifo, scene, "refused the external URI '" + uri + "': " + problem);
     }
 }

@@ -54,7 +54,7 @@ TEST(InspectorOnSkeleton, UnbuiltTreeSaysTask2aIsMissing)
 {
     const auto soup = std::make_shared<const TriangleSoup>(random_triangles(40, 1));
     try {
-        cglib::jobs::build_bvh(soup, cglib::jobs::BvhConfig{});
+        cglib::jobs::build_bvh(soup, cglib::jobs::BvhConfig {});
         FAIL() << "the skeleton's build_bvh should throw";
     } catch (const cglib::NotImplemented& error) {
         EXPECT_EQ(error.task(), "2a");
@@ -65,7 +65,8 @@ TEST(InspectorOnSkeleton, TraceOfTheUnimplementedTraversalSaysTask2bIsMissing)
 {
     const BVH bvh(std::make_shared<const TriangleSoup>(random_triangles(100, 2)), [](BVH& b) { split(b, 0); });
     const cglib::BvhTopology topology(bvh);
-    const cglib::BvhTrace trace = cglib::jobs::trace_query(bvh, topology, cglib::jobs::BvhConfig{}, towards_the_soup());
+    const cglib::BvhTrace trace
+        = cglib::jobs::trace_query(bvh, topology, cglib::jobs::BvhConfig {}, towards_the_soup());
     EXPECT_EQ(trace.error, "task 2b: BVH::intersect_recursive is not implemented yet");
     EXPECT_EQ(cglib::describe_trace(trace).front(), "the traversal threw: " + trace.error);
     EXPECT_FALSE(cglib::traversal_recording_active());
@@ -79,7 +80,8 @@ TEST(InspectorOnSkeleton, OneLeafTreeIsTracedByTheGivenLeafCode)
             b.nodes[0].aabb.extend(b.triangle_aabb(t));
     });
     const cglib::BvhTopology topology(bvh);
-    const cglib::BvhTrace trace = cglib::jobs::trace_query(bvh, topology, cglib::jobs::BvhConfig{}, towards_the_soup());
+    const cglib::BvhTrace trace
+        = cglib::jobs::trace_query(bvh, topology, cglib::jobs::BvhConfig {}, towards_the_soup());
     EXPECT_TRUE(trace.error.empty()) << trace.error;
     ASSERT_EQ(trace.counts.leaves, 1);
     EXPECT_EQ(trace.counts.triangle_tests, 30);
@@ -88,9 +90,9 @@ TEST(InspectorOnSkeleton, OneLeafTreeIsTracedByTheGivenLeafCode)
 TEST(InspectorOnSkeleton, FrameCountsRethrowWhatIsMissing)
 {
     const BVH bvh(std::make_shared<const TriangleSoup>(random_triangles(100, 4)), [](BVH& b) { split(b, 0); });
-    const cglib::Camera camera({0.0f, 0.0f, 5.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, 60.0f, 16, 12);
+    const cglib::Camera camera({ 0.0f, 0.0f, 5.0f }, { 0.0f, 0.0f, 0.0f }, { 0.0f, 1.0f, 0.0f }, 60.0f, 16, 12);
     try {
-        cglib::jobs::frame_node_counts(bvh, cglib::jobs::BvhConfig{}, camera, 1, 2);
+        cglib::jobs::frame_node_counts(bvh, cglib::jobs::BvhConfig {}, camera, 1, 2);
         FAIL() << "the skeleton's traversal should throw";
     } catch (const cglib::NotImplemented& error) {
         EXPECT_EQ(error.task(), "2b");

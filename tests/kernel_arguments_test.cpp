@@ -12,8 +12,8 @@
 
 TEST(KernelArguments, RejectsBadSigma)
 {
-    for (float sigma : {-1.0f, -1e-30f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
-                        -std::numeric_limits<float>::infinity()})
+    for (float sigma : { -1.0f, -1e-30f, std::numeric_limits<float>::quiet_NaN(),
+             std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity() })
         EXPECT_THROW(cglib::check_gaussian_kernel_arguments(3, sigma), std::invalid_argument) << "sigma " << sigma;
     EXPECT_NO_THROW(cglib::check_gaussian_kernel_arguments(3, 0.0f));
     EXPECT_NO_THROW(cglib::check_gaussian_kernel_arguments(3, std::numeric_limits<float>::max()));
@@ -21,7 +21,7 @@ TEST(KernelArguments, RejectsBadSigma)
 
 TEST(KernelArguments, RejectsEvenZeroAndNegativeSizes)
 {
-    for (int size : {0, 2, 4, 48, -1, -3, std::numeric_limits<int>::min()}) {
+    for (int size : { 0, 2, 4, 48, -1, -3, std::numeric_limits<int>::min() }) {
         EXPECT_THROW(cglib::check_gaussian_kernel_arguments(size, 1.0f), std::invalid_argument) << "size " << size;
         EXPECT_THROW(cglib::check_kernel_2d(std::vector<float>(1), size), std::invalid_argument) << "size " << size;
     }

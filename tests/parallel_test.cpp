@@ -29,8 +29,8 @@ std::vector<int> visits(int n, int threads, int chunk)
 
 TEST(ParallelFor, EveryIndexExactlyOnceForEveryThreadAndChunkCount)
 {
-    for (int threads : {1, 2, 3, 8})
-        for (int chunk : {1, 2, 7, 1000}) {
+    for (int threads : { 1, 2, 3, 8 })
+        for (int chunk : { 1, 2, 7, 1000 }) {
             const std::vector<int> counts = visits(101, threads, chunk);
             for (size_t i = 0; i < counts.size(); ++i)
                 ASSERT_EQ(counts[i], 1) << "index " << i << " with " << threads << " threads, chunk " << chunk;
@@ -39,7 +39,7 @@ TEST(ParallelFor, EveryIndexExactlyOnceForEveryThreadAndChunkCount)
 
 TEST(ParallelFor, EmptyAndReversedRangesRunNothing)
 {
-    std::atomic<int> calls{0};
+    std::atomic<int> calls { 0 };
     EXPECT_EQ(cglib::parallel_for(5, 5, 2, 1, [&](int) { ++calls; }), 0);
     EXPECT_EQ(cglib::parallel_for(5, 3, 2, 1, [&](int) { ++calls; }), 0);
     EXPECT_EQ(calls.load(), 0);
@@ -58,7 +58,7 @@ TEST(ParallelFor, UsesSeveralThreadsWhenAsked)
 {
     std::mutex mutex;
     std::set<std::thread::id> seen;
-    std::atomic<int> arrived{0};
+    std::atomic<int> arrived { 0 };
     // Each of the first two indices waits (bounded) until the other has started, so two
     // threads must be running them at once.
     cglib::parallel_for(0, 2, 2, 1, [&](int) {
@@ -73,7 +73,7 @@ TEST(ParallelFor, UsesSeveralThreadsWhenAsked)
 
 TEST(ParallelFor, RangeEndingAtIntMaxDoesNotOverflow)
 {
-    std::atomic<int> calls{0};
+    std::atomic<int> calls { 0 };
     cglib::parallel_for(INT_MAX - 10, INT_MAX, 3, 4, [&](int i) {
         EXPECT_GE(i, INT_MAX - 10);
         ++calls;
@@ -83,15 +83,15 @@ TEST(ParallelFor, RangeEndingAtIntMaxDoesNotOverflow)
 
 TEST(ParallelFor, FirstExceptionIsRethrownAfterAllThreadsStopped)
 {
-    std::atomic<int> running{0};
+    std::atomic<int> running { 0 };
     EXPECT_THROW(cglib::parallel_for(0, 1000, 2, 1,
-                                     [&](int i) {
-                                         ++running;
-                                         if (i == 10)
-                                             throw std::runtime_error("index 10");
-                                         --running;
-                                     }),
-                 std::runtime_error);
+                     [&](int i) {
+                         ++running;
+                         if (i == 10)
+                             throw std::runtime_error("index 10");
+                         --running;
+                     }),
+        std::runtime_error);
     EXPECT_EQ(running.load(), 1); // every body but the throwing one finished before the rethrow
 }
 

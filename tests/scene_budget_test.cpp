@@ -52,7 +52,7 @@ std::uint64_t bytes_read_by_process()
 // The triangle (0,0,0), (1,0,0), (0,1,0): 36 bytes of float positions.
 std::string triangle_bytes()
 {
-    const float v[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    const float v[9] = { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
     return std::string(reinterpret_cast<const char*>(v), sizeof v);
 }
 
@@ -61,17 +61,19 @@ std::string triangle_bytes()
 std::string scene_json(const std::string& extra_buffers = "", const std::string& extra = "")
 {
     return R"({"asset": {"version": "2.0"},
-      "buffers": [{"byteLength": 36, "uri": "triangle.bin"})" + extra_buffers + R"(],
+      "buffers": [{"byteLength": 36, "uri": "triangle.bin"})"
+        + extra_buffers + R"(],
       "bufferViews": [{"buffer": 0, "byteLength": 36}],
       "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
-      "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}])" + extra + "}";
+      "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}])"
+        + extra + "}";
 }
 
 /// load_scene(path, options) must throw "PATH: ..." containing `problem`, having read less
 /// than a mebibyte.
-void expect_refused_without_reading(const std::string& path, const cglib::SceneLoadOptions& options,
-                                    const std::string& problem)
+void expect_refused_without_reading(
+    const std::string& path, const cglib::SceneLoadOptions& options, const std::string& problem)
 {
     const std::uint64_t before = bytes_read_by_process();
     try {
@@ -89,7 +91,11 @@ void expect_refused_without_reading(const std::string& path, const cglib::SceneL
 class ScopedEnvironment
 {
 public:
-    ScopedEnvironment(const char* name, const std::string& value) : m_name(name) { ::setenv(name, value.c_str(), 1); }
+    ScopedEnvironment(const char* name, const std::string& value)
+        : m_name(name)
+    {
+        ::setenv(name, value.c_str(), 1);
+    }
     ~ScopedEnvironment() { ::unsetenv(m_name); }
     ScopedEnvironment(const ScopedEnvironment&) = delete;
     ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
@@ -107,13 +113,13 @@ TEST(SceneBudget, BufferBeyondTheDefaultLimitIsRefusedBeforeReading)
     const auto dir = scratch_dir();
     write_file(dir / "triangle.bin", triangle_bytes());
     make_sparse_file(dir / "huge.bin", std::uint64_t(3) << 30);
-    const std::string path =
-        write_file(dir / "scene.gltf", scene_json(R"(, {"byteLength": 3221225472, "uri": "huge.bin"})"));
+    const std::string path
+        = write_file(dir / "scene.gltf", scene_json(R"(, {"byteLength": 3221225472, "uri": "huge.bin"})"));
     expect_refused_without_reading(path, {},
-                                   "the file and the 2 external buffers it declares come to 3.0 GiB (the largest, "
-                                   "'huge.bin', 3.0 GiB), more than the limit of 2.0 GiB (2147483648 bytes) of what "
-                                   "a scene may make cglib read; raise it with SceneLoadOptions::max_bytes or the "
-                                   "environment variable CGLIB_MAX_SCENE_BYTES");
+        "the file and the 2 external buffers it declares come to 3.0 GiB (the largest, "
+        "'huge.bin', 3.0 GiB), more than the limit of 2.0 GiB (2147483648 bytes) of what "
+        "a scene may make cglib read; raise it with SceneLoadOptions::max_bytes or the "
+        "environment variable CGLIB_MAX_SCENE_BYTES");
 }
 
 TEST(SceneBudget, LoweredLimitRefusesA300MegabyteBuffer)
@@ -121,7 +127,8 @@ TEST(SceneBudget, LoweredLimitRefusesA300MegabyteBuffer)
     const auto dir = scratch_dir();
     write_file(dir / "triangle.bin", triangle_bytes());
     make_sparse_file(dir / "big.bin", 300u << 20);
-    const std::string path = write_file(dir / "scene.gltf", scene_json(R"(, {"byteLength": 314572800, "uri": "big.bin"})"));
+    const std::string path
+        = write_file(dir / "scene.gltf", scene_json(R"(, {"byteLength": 314572800, "uri": "big.bin"})"));
     cglib::SceneLoadOptions options;
     options.max_bytes = 64u << 20;
     expect_refused_without_reading(path, options, "more than the limit of 64.0 MiB (67108864 bytes)");
@@ -141,7 +148,8 @@ TEST(SceneBudget, TheLimitCountsTheFileAndEveryBufferToTheByte)
     const auto dir = scratch_dir();
     write_file(dir / "triangle.bin", triangle_bytes());
     write_file(dir / "second.bin", std::string(1000, '\0'));
-    const std::string path = write_file(dir / "scene.gltf", scene_json(R"(, {"byteLength": 1000, "uri": "second.bin"})"));
+    const std::string path
+        = write_file(dir / "scene.gltf", scene_json(R"(, {"byteLength": 1000, "uri": "second.bin"})"));
     const std::uint64_t total = std::filesystem::file_size(path) + 36 + 1000;
     cglib::SceneLoadOptions options;
     options.max_bytes = total;
@@ -160,8 +168,8 @@ TEST(SceneBudget, BufferWhoseSizeIsNotItsByteLengthIsRefusedBeforeReading)
     make_sparse_file(dir / "triangle.bin", 300u << 20);
     const std::string path = write_file(dir / "scene.gltf", scene_json());
     expect_refused_without_reading(path, {},
-                                   "refused the external URI 'triangle.bin': size mismatch: the file is 314572800 "
-                                   "bytes, but the buffer's byteLength is 36");
+        "refused the external URI 'triangle.bin': size mismatch: the file is 314572800 "
+        "bytes, but the buffer's byteLength is 36");
 }
 
 TEST(SceneBudget, BuffersFoundThroughEscapesInTheJsonAreCounted)
@@ -170,7 +178,8 @@ TEST(SceneBudget, BuffersFoundThroughEscapesInTheJsonAreCounted)
     const auto dir = scratch_dir();
     write_file(dir / "triangle.bin", triangle_bytes());
     make_sparse_file(dir / "huge.bin", 300u << 20);
-    const std::string path = write_file(dir / "scene.gltf", scene_json(R"(, {"uri": "h\u0075ge%2Ebin", "byteLength": 314572800})"));
+    const std::string path
+        = write_file(dir / "scene.gltf", scene_json(R"(, {"uri": "h\u0075ge%2Ebin", "byteLength": 314572800})"));
     cglib::SceneLoadOptions options;
     options.max_bytes = 64u << 20;
     expect_refused_without_reading(path, options, "(the largest, 'huge.bin', 300.0 MiB)");
@@ -218,7 +227,7 @@ TEST(SceneBudget, MalformedLimitInTheEnvironmentIsAnError)
 TEST(SceneBudget, ShippedScenesLoadWithinTheDefaultLimit)
 {
     ::unsetenv("CGLIB_MAX_SCENE_BYTES");
-    for (const char* name : {"small_room.glb", "hall.glb"}) {
+    for (const char* name : { "small_room.glb", "hall.glb" }) {
         SCOPED_TRACE(name);
         const cglib::SceneFile scene = cglib::load_scene(std::string(CGLIB_ASSETS_DIR "/scenes/") + name);
         EXPECT_GT(scene.soup.num_triangles(), 0u);

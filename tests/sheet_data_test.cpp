@@ -42,7 +42,8 @@ TEST(SheetData, RegeneratingGivesTheCommittedBytes)
     EXPECT_GT(made.size(), 50u);
     for (const std::string& name : made) {
         if (!shipped.count(name)) {
-            ADD_FAILURE() << name << " is made but not committed: run build/<preset>/tools/make_sheet_data tests/sheet/data";
+            ADD_FAILURE() << name
+                          << " is made but not committed: run build/<preset>/tools/make_sheet_data tests/sheet/data";
             continue;
         }
         EXPECT_TRUE(bytes(dir / name) == bytes(committed / name))

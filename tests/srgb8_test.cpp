@@ -81,9 +81,8 @@ TEST(Srgb8, EncodingIsTheSearchOfTheBoundaries)
     std::vector<float> boundaries;
     for (int code = 1; code < 256; ++code)
         boundaries.push_back(float(reference_decode((code - 0.5 - 1e-4) / 255.0)));
-    const auto search = [&](float v) {
-        return int(std::upper_bound(boundaries.begin(), boundaries.end(), v) - boundaries.begin());
-    };
+    const auto search
+        = [&](float v) { return int(std::upper_bound(boundaries.begin(), boundaries.end(), v) - boundaries.begin()); };
     std::vector<float> values;
     for (std::uint32_t bits = 0; bits <= 0x3f800000u; bits += 1u << 16)
         for (std::uint32_t near = std::max(bits, 2u) - 2; near <= bits + 2; ++near) {
@@ -144,7 +143,8 @@ TEST(Srgb8, ImageConversionKeepsLayoutAndRoundTrips)
     ASSERT_EQ(back.width, 411);
     ASSERT_EQ(back.height, 3);
     for (size_t i = 0; i < bytes.rgba.size(); ++i)
-        ASSERT_EQ(back.rgba[i], bytes.rgba[i]) << "pixel " << (i / 4) % 411 << ", " << i / 4 / 411 << " channel " << i % 4;
+        ASSERT_EQ(back.rgba[i], bytes.rgba[i])
+            << "pixel " << (i / 4) % 411 << ", " << i / 4 / 411 << " channel " << i % 4;
 }
 
 TEST(Srgb8, PartialRowsLeaveTheOthers)
@@ -190,7 +190,8 @@ TEST(Srgb8, WrongByteCountIsRejected)
 TEST(Srgb8, ImageConversionEqualsTheEncodingOfEachValue)
 {
     const float inf = std::numeric_limits<float>::infinity();
-    const float special[] = {0.0f, -0.0f, 1.0f, 0.5f, -1.0f, inf, -inf, std::nanf(""), 1e-30f, 0.9999999f, 1.0000001f};
+    const float special[]
+        = { 0.0f, -0.0f, 1.0f, 0.5f, -1.0f, inf, -inf, std::nanf(""), 1e-30f, 0.9999999f, 1.0000001f };
     Image image(97, 13);
     std::mt19937 random(5);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);

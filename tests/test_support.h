@@ -14,8 +14,8 @@ namespace cglib_test {
 inline std::filesystem::path scratch_dir()
 {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::filesystem::path dir = std::filesystem::path(CGLIB_TEST_SCRATCH_DIR) /
-                                (std::string(info->test_suite_name()) + "." + info->name());
+    std::filesystem::path dir
+        = std::filesystem::path(CGLIB_TEST_SCRATCH_DIR) / (std::string(info->test_suite_name()) + "." + info->name());
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;

@@ -37,7 +37,8 @@ fs::path quick_run()
 {
     const fs::path dir = fs::path(CGLIB_TRADEOFFS_DIR) / "tradeoffs";
     if (!fs::exists(dir / "report.md")) {
-        const auto result = cglib_test::run_cg("--tradeoffs --quick --output-dir '" + std::string(CGLIB_TRADEOFFS_DIR) + "'");
+        const auto result
+            = cglib_test::run_cg("--tradeoffs --quick --output-dir '" + std::string(CGLIB_TRADEOFFS_DIR) + "'");
         EXPECT_EQ(result.exit_code, 0) << result.output;
     }
     return dir;
@@ -96,13 +97,13 @@ Csv read_csv(const fs::path& path)
     return csv;
 }
 
-const char* const studies[] = {"gauss_kernel_size", "gauss_methods", "gauss_accumulation", "fourier",
-                               "bvh_builders",      "bvh_intersectors", "threads",          "extremes"};
+const char* const studies[] = { "gauss_kernel_size", "gauss_methods", "gauss_accumulation", "fourier", "bvh_builders",
+    "bvh_intersectors", "threads", "extremes" };
 
 std::shared_ptr<const TriangleSoup> hall()
 {
-    static const auto soup = std::make_shared<const TriangleSoup>(
-        jobs::load_bvh_scene(cglib::asset_path("scenes/hall.glb")).soup);
+    static const auto soup
+        = std::make_shared<const TriangleSoup>(jobs::load_bvh_scene(cglib::asset_path("scenes/hall.glb")).soup);
     return soup;
 }
 
@@ -141,8 +142,8 @@ TEST(TradeoffsReport, ClosingNoteRecommendsASettingForEveryJob)
     const std::string report = text_of(quick_run() / "report.md");
     const size_t note = report.find("## Closing note");
     ASSERT_NE(note, std::string::npos);
-    for (const char* job : {"Kernel size:", "2D or separable:", "Float or double sums:", "Fourier:", "Builder:",
-                            "Intersector:", "Threads:"})
+    for (const char* job : { "Kernel size:", "2D or separable:", "Float or double sums:", "Fourier:", "Builder:",
+             "Intersector:", "Threads:" })
         EXPECT_NE(report.find(job, note), std::string::npos) << job << " has no recommendation";
 }
 
@@ -173,8 +174,8 @@ TEST(TradeoffsCsv, DftErrorsEqualADirectComputation)
         if (method == "fft" || double(w) * h > 2000 || (w > 1 && h > 1 && w > 16))
             continue; // the naive sum is O(M^2 N^2): 16x16 and the lines
         const ComplexImage spectrum = jobs::fourier_study_signal(w, h);
-        const ComplexImage result = DiscreteFourier2D::transform(
-            spectrum, DiscreteFourier2D::INVERSE, method == "dft float" ? DiscreteFourier2D::FLOAT : DiscreteFourier2D::DOUBLE);
+        const ComplexImage result = DiscreteFourier2D::transform(spectrum, DiscreteFourier2D::INVERSE,
+            method == "dft float" ? DiscreteFourier2D::FLOAT : DiscreteFourier2D::DOUBLE);
         // Equation (2) summed term by term in double: row k of M = h, column l of N = w.
         double difference = 0.0, norm = 0.0;
         for (int k = 0; k < h; ++k)
@@ -224,8 +225,8 @@ TEST(TradeoffsCsv, GaussKernelErrorOfTheSheetsFirstSettingEqualsADirectComputati
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x)
             for (int i = -r; i <= r; ++i)
-                rows[size_t(y) * size + x] +=
-                    g[size_t(i + r)] / sum * glm::dvec4(crop.pixel(std::clamp(x + i, 0, size - 1), y));
+                rows[size_t(y) * size + x]
+                    += g[size_t(i + r)] / sum * glm::dvec4(crop.pixel(std::clamp(x + i, 0, size - 1), y));
     double largest = 0.0;
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
@@ -247,8 +248,8 @@ TEST(TradeoffsCsv, ExtremesHoldAndEqualTheirMeasurement)
             EXPECT_EQ(csv.rows[i].at("holds"), "yes") << csv.rows[i].at("test") << ": " << csv.rows[i].at("detail");
         }
     }
-    for (const char* name : {"GaussExtremes.TwoDimensionalWeightsSumToOneWithinFloatRounding",
-                             "BvhExtremes.AllCentresEqualHitsEqualBruteForce"}) {
+    for (const char* name : { "GaussExtremes.TwoDimensionalWeightsSumToOneWithinFloatRounding",
+             "BvhExtremes.AllCentresEqualHitsEqualBruteForce" }) {
         size_t row = csv.rows.size();
         for (size_t i = 0; i < csv.rows.size(); ++i)
             if (csv.rows[i].at("test") == name)

@@ -41,7 +41,8 @@ BothHits both(const Ray& ray, glm::vec3 a, glm::vec3 b, glm::vec3 c)
 {
     BothHits h;
     h.mt = cglib::intersect_moller_trumbore(ray, a, b, c, ray.tmin, ray.tmax, &h.mt_hit);
-    h.watertight = cglib::intersect_watertight(cglib::WatertightRay(ray), a, b, c, ray.tmin, ray.tmax, &h.watertight_hit);
+    h.watertight
+        = cglib::intersect_watertight(cglib::WatertightRay(ray), a, b, c, ray.tmin, ray.tmax, &h.watertight_hit);
     return h;
 }
 
@@ -62,11 +63,11 @@ TEST(TriangleIntersection, HitGivesDistanceAndBarycentrics)
     Ray ray;
     ray.origin = glm::vec3(0.25f, 0.5f, 2.0f);
     ray.direction = glm::vec3(0.0f, 0.0f, -1.0f);
-    for (bool flipped : {false, true}) {
+    for (bool flipped : { false, true }) {
         const BothHits h = flipped ? both(ray, v0, v2, v1) : both(ray, v0, v1, v2);
         ASSERT_TRUE(h.mt) << "flipped " << flipped;
         ASSERT_TRUE(h.watertight) << "flipped " << flipped;
-        for (const cglib::TriangleHit& hit : {h.mt_hit, h.watertight_hit}) {
+        for (const cglib::TriangleHit& hit : { h.mt_hit, h.watertight_hit }) {
             EXPECT_FLOAT_EQ(hit.t, 2.0f);
             EXPECT_FLOAT_EQ(flipped ? hit.v : hit.u, 0.25f);
             EXPECT_FLOAT_EQ(flipped ? hit.u : hit.v, 0.5f);
@@ -102,8 +103,8 @@ TEST(TriangleIntersection, RespectsTheInterval)
 
 TEST(TriangleIntersection, MissesOutsideTheTriangle)
 {
-    for (const glm::vec3 target : {glm::vec3(0.6f, 0.6f, 0.0f), glm::vec3(-0.01f, 0.5f, 0.0f), glm::vec3(0.5f, -0.01f, 0.0f),
-                                   glm::vec3(2.0f, 0.0f, 0.0f)}) {
+    for (const glm::vec3 target : { glm::vec3(0.6f, 0.6f, 0.0f), glm::vec3(-0.01f, 0.5f, 0.0f),
+             glm::vec3(0.5f, -0.01f, 0.0f), glm::vec3(2.0f, 0.0f, 0.0f) }) {
         const BothHits h = both(ray_to(glm::vec3(0.1f, 0.2f, 3.0f), target), v0, v1, v2);
         EXPECT_FALSE(h.mt) << target.x << ", " << target.y;
         EXPECT_FALSE(h.watertight) << target.x << ", " << target.y;
@@ -122,11 +123,11 @@ TEST(TriangleIntersection, DegenerateAndNonFiniteTrianglesNeverHit)
         glm::vec3 a, b, c;
     };
     const Case cases[] = {
-        {"point", p, p, p},
-        {"segment through the ray", glm::vec3(0, 0, 0), glm::vec3(0.5f, 0.5f, 0), glm::vec3(1, 1, 0)},
-        {"NaN vertex", v0, glm::vec3(nan, 0, 0), v2},
-        {"infinite vertex", v0, glm::vec3(inf, 0, 0), v2},
-        {"all NaN", glm::vec3(nan), glm::vec3(nan), glm::vec3(nan)},
+        { "point", p, p, p },
+        { "segment through the ray", glm::vec3(0, 0, 0), glm::vec3(0.5f, 0.5f, 0), glm::vec3(1, 1, 0) },
+        { "NaN vertex", v0, glm::vec3(nan, 0, 0), v2 },
+        { "infinite vertex", v0, glm::vec3(inf, 0, 0), v2 },
+        { "all NaN", glm::vec3(nan), glm::vec3(nan), glm::vec3(nan) },
     };
     for (const Case& c : cases) {
         const BothHits h = both(ray, c.a, c.b, c.c);
@@ -185,7 +186,8 @@ TEST(TriangleIntersection, WatertightNeverMissesSharedEdgesAndVerticesFromInside
         const std::string where = std::string(s == 0.0f ? "vertex" : "edge") + " ray " + std::to_string(i);
         ASSERT_TRUE(watertight_hit) << where << ": the watertight test let a ray out of the closed mesh";
         Intersection isect;
-        ASSERT_TRUE(cglib::intersect_nearest(watertight_bvh, ray, &isect)) << where << ": the BVH lost the watertight hit";
+        ASSERT_TRUE(cglib::intersect_nearest(watertight_bvh, ray, &isect))
+            << where << ": the BVH lost the watertight hit";
         ASSERT_TRUE(cglib::intersect_any(watertight_bvh, ray)) << where;
         ++rays;
         mt_misses += !mt_hit;
@@ -239,12 +241,21 @@ namespace {
 
 using LongVec = std::array<long double, 3>;
 
-LongVec long_vec(glm::vec3 p) { return {p.x, p.y, p.z}; }
-LongVec operator-(const LongVec& a, const LongVec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-long double dot(const LongVec& a, const LongVec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+LongVec long_vec(glm::vec3 p)
+{
+    return { p.x, p.y, p.z };
+}
+LongVec operator-(const LongVec& a, const LongVec& b)
+{
+    return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
+long double dot(const LongVec& a, const LongVec& b)
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 LongVec cross(const LongVec& a, const LongVec& b)
 {
-    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
 }
 
 // The reference hit: the ray's parameter at the triangle's plane, t = n.(v0 - o) / n.d with
@@ -263,7 +274,7 @@ ReferenceHit reference_hit(const Ray& ray, glm::vec3 a, glm::vec3 b, glm::vec3 c
     ReferenceHit r;
     r.t = dot(n, p0 - o) / dot(n, d);
     // The hit point relative to v0 is q = u e1 + v e2; q x e2 = u n and e1 x q = v n.
-    const LongVec q = {o[0] + r.t * d[0] - p0[0], o[1] + r.t * d[1] - p0[1], o[2] + r.t * d[2] - p0[2]};
+    const LongVec q = { o[0] + r.t * d[0] - p0[0], o[1] + r.t * d[1] - p0[1], o[2] + r.t * d[2] - p0[2] };
     r.u = dot(cross(q, e2), n) / dot(n, n);
     r.v = dot(cross(e1, q), n) / dot(n, n);
     return r;
@@ -286,9 +297,8 @@ ReferenceHit clamped_to_triangle(ReferenceHit r)
 std::string describe(const Ray& ray)
 {
     char text[200];
-    std::snprintf(text, sizeof text, "ray (%.9g, %.9g, %.9g) + t (%.9g, %.9g, %.9g), t in [%.9g, %.9g]",
-                  ray.origin.x, ray.origin.y, ray.origin.z, ray.direction.x, ray.direction.y, ray.direction.z,
-                  ray.tmin, ray.tmax);
+    std::snprintf(text, sizeof text, "ray (%.9g, %.9g, %.9g) + t (%.9g, %.9g, %.9g), t in [%.9g, %.9g]", ray.origin.x,
+        ray.origin.y, ray.origin.z, ray.direction.x, ray.direction.y, ray.direction.z, ray.tmin, ray.tmax);
     return text;
 }
 
@@ -296,15 +306,16 @@ std::string describe(glm::vec3 a, glm::vec3 b, glm::vec3 c)
 {
     char text[240];
     std::snprintf(text, sizeof text, "triangle (%.9g, %.9g, %.9g) (%.9g, %.9g, %.9g) (%.9g, %.9g, %.9g)", a.x, a.y, a.z,
-                  b.x, b.y, b.z, c.x, c.y, c.z);
+        b.x, b.y, b.z, c.x, c.y, c.z);
     return text;
 }
 
 std::string describe(const cglib::TriangleHit& hit, const ReferenceHit& want)
 {
     char text[200];
-    std::snprintf(text, sizeof text, "got t = %.9g, (u, v) = (%.9g, %.9g); reference t = %.12Lg, (u, v) = (%.12Lg, %.12Lg)",
-                  hit.t, hit.u, hit.v, want.t, want.u, want.v);
+    std::snprintf(text, sizeof text,
+        "got t = %.9g, (u, v) = (%.9g, %.9g); reference t = %.12Lg, (u, v) = (%.12Lg, %.12Lg)", hit.t, hit.u, hit.v,
+        want.t, want.u, want.v);
     return text;
 }
 
@@ -343,9 +354,9 @@ std::vector<Triangle> sliver_mesh(unsigned seed)
     using DVec = glm::dvec3;
     std::vector<Triangle> mesh;
     auto add = [&](DVec p, DVec q, DVec r) {
-        const glm::vec3 v[3] = {glm::vec3(p), glm::vec3(q), glm::vec3(r)};
+        const glm::vec3 v[3] = { glm::vec3(p), glm::vec3(q), glm::vec3(r) };
         const size_t k = mesh.size() % 3;
-        mesh.push_back({v[k], v[(k + 1) % 3], v[(k + 2) % 3]});
+        mesh.push_back({ v[k], v[(k + 1) % 3], v[(k + 2) % 3] });
     };
     for (int group = 0; group < 30; ++group) {
         // A random orthonormal frame (x, y) of the group's plane.
@@ -443,9 +454,8 @@ TEST(TriangleIntersection, WatertightDistanceIsAccurateOnSliverTriangles)
             const ReferenceHit want = clamped_to_triangle(exact);
             outside += want.u != exact.u || want.v != exact.v;
             const HitError e = hit_error(hit, want);
-            const std::string where = "ray " + std::to_string(i) + ", " + describe(ray) + ", triangle " +
-                                      std::to_string(k) + " " + describe(tri.a, tri.b, tri.c) + ": " +
-                                      describe(hit, want);
+            const std::string where = "ray " + std::to_string(i) + ", " + describe(ray) + ", triangle "
+                + std::to_string(k) + " " + describe(tri.a, tri.b, tri.c) + ": " + describe(hit, want);
             worst_t.update(e.t, where);
             worst_barycentric.update(e.barycentric, where);
         }
@@ -464,7 +474,7 @@ namespace {
 // A needle 1.4 long and 0.001 wide in the plane x = z, and a ray 16 units away that meets
 // it at 0.00046 radians, at (u, v) = (0.4, 0.35). The paper's t = (u az + v bz + w cz) /
 // (u + v + w) comes out 4.8e-5 too small here, and v as 0.3505.
-const Triangle needle = {glm::vec3(0.0f, 0.0f, 0.0f), glm::vec3(1.0f, 0.001f, 1.0f), glm::vec3(1.0f, 0.0f, 1.0f)};
+const Triangle needle = { glm::vec3(0.0f, 0.0f, 0.0f), glm::vec3(1.0f, 0.001f, 1.0f), glm::vec3(1.0f, 0.0f, 1.0f) };
 
 Ray needle_ray()
 {
@@ -480,8 +490,8 @@ TEST(TriangleIntersection, WatertightDistanceIsAccurateOnAGrazingNeedle)
 {
     const Ray ray = needle_ray();
     cglib::TriangleHit hit;
-    ASSERT_TRUE(cglib::intersect_watertight(cglib::WatertightRay(ray), needle.a, needle.b, needle.c, ray.tmin,
-                                            ray.tmax, &hit))
+    ASSERT_TRUE(
+        cglib::intersect_watertight(cglib::WatertightRay(ray), needle.a, needle.b, needle.c, ray.tmin, ray.tmax, &hit))
         << describe(ray) << " missed the " << describe(needle.a, needle.b, needle.c);
     const ReferenceHit want = reference_hit(ray, needle.a, needle.b, needle.c);
     // The reference itself, against the construction: target - origin is exact in float,
@@ -506,9 +516,12 @@ struct Case {
     bool check_moller_trumbore; // not on the grazing needle, where its t is off by 1e-5
 };
 
-std::string describe(const Case& c) { return c.name + ": " + describe(c.ray) + ", " + describe(c.tri.a, c.tri.b, c.tri.c); }
+std::string describe(const Case& c)
+{
+    return c.name + ": " + describe(c.ray) + ", " + describe(c.tri.a, c.tri.b, c.tri.c);
+}
 
-const Triangle tilted = {glm::vec3(0.3f, -0.2f, 0.9f), glm::vec3(1.7f, 0.4f, -0.3f), glm::vec3(-0.6f, 1.3f, 0.2f)};
+const Triangle tilted = { glm::vec3(0.3f, -0.2f, 0.9f), glm::vec3(1.7f, 0.4f, -0.3f), glm::vec3(-0.6f, 1.3f, 0.2f) };
 
 // Rays that hit well inside the triangle: the unit triangle from straight above, a tilted
 // triangle from an oblique direction, and the grazing needle.
@@ -518,11 +531,10 @@ std::vector<Case> inside_cases()
     Ray down;
     down.origin = glm::vec3(0.25f, 0.5f, 2.0f);
     down.direction = glm::vec3(0.0f, 0.0f, -1.0f);
-    cases.push_back({"unit triangle from above", down, {v0, v1, v2}, true});
-    cases.push_back({"tilted triangle, oblique ray",
-                     ray_to(glm::vec3(2.5f, 3.1f, 4.2f), 0.2f * tilted.a + 0.3f * tilted.b + 0.5f * tilted.c), tilted,
-                     true});
-    cases.push_back({"grazing needle", needle_ray(), needle, false});
+    cases.push_back({ "unit triangle from above", down, { v0, v1, v2 }, true });
+    cases.push_back({ "tilted triangle, oblique ray",
+        ray_to(glm::vec3(2.5f, 3.1f, 4.2f), 0.2f * tilted.a + 0.3f * tilted.b + 0.5f * tilted.c), tilted, true });
+    cases.push_back({ "grazing needle", needle_ray(), needle, false });
     return cases;
 }
 
@@ -536,7 +548,7 @@ Case scaled(const Case& c, float scale)
     s.name = c.name + factor;
     s.ray.origin *= scale;
     s.ray.direction *= scale;
-    s.tri = {c.tri.a * scale, c.tri.b * scale, c.tri.c * scale};
+    s.tri = { c.tri.a * scale, c.tri.b * scale, c.tri.c * scale };
     return s;
 }
 
@@ -546,8 +558,8 @@ void expect_accurate_hits(const Case& c)
 {
     const ReferenceHit want = clamped_to_triangle(reference_hit(c.ray, c.tri.a, c.tri.b, c.tri.c));
     cglib::TriangleHit hit;
-    if (cglib::intersect_watertight(cglib::WatertightRay(c.ray), c.tri.a, c.tri.b, c.tri.c, c.ray.tmin, c.ray.tmax,
-                                    &hit)) {
+    if (cglib::intersect_watertight(
+            cglib::WatertightRay(c.ray), c.tri.a, c.tri.b, c.tri.c, c.ray.tmin, c.ray.tmax, &hit)) {
         const HitError e = hit_error(hit, want);
         EXPECT_LE(e.t, float_ulp) << "watertight t, " << describe(c) << ": " << describe(hit, want);
         EXPECT_LE(e.barycentric, float_ulp) << "watertight (u, v), " << describe(c) << ": " << describe(hit, want);
@@ -572,7 +584,7 @@ TEST(TriangleIntersection, TinyAndHugeTrianglesHitAccurately)
     // The inside cases with all coordinates multiplied by 1e-6 and 1e6 (rounded, so each is
     // compared with its own reference).
     for (const Case& c : inside_cases())
-        for (float scale : {1e-6f, 1e6f})
+        for (float scale : { 1e-6f, 1e6f })
             expect_accurate_hits(scaled(c, scale));
 }
 
@@ -582,14 +594,14 @@ TEST(TriangleIntersection, ScalingByAPowerOfTwoChangesNothing)
     // ratios of products of the same degree in numerator and denominator: the results
     // are the same bits.
     for (const Case& c : inside_cases())
-        for (float scale : {0x1p-20f, 0x1p20f}) {
+        for (float scale : { 0x1p-20f, 0x1p20f }) {
             const Case s = scaled(c, scale);
             cglib::TriangleHit want, got;
-            ASSERT_TRUE(cglib::intersect_watertight(cglib::WatertightRay(c.ray), c.tri.a, c.tri.b, c.tri.c, 0.0f,
-                                                    c.ray.tmax, &want))
+            ASSERT_TRUE(cglib::intersect_watertight(
+                cglib::WatertightRay(c.ray), c.tri.a, c.tri.b, c.tri.c, 0.0f, c.ray.tmax, &want))
                 << describe(c);
-            ASSERT_TRUE(cglib::intersect_watertight(cglib::WatertightRay(s.ray), s.tri.a, s.tri.b, s.tri.c, 0.0f,
-                                                    s.ray.tmax, &got))
+            ASSERT_TRUE(cglib::intersect_watertight(
+                cglib::WatertightRay(s.ray), s.tri.a, s.tri.b, s.tri.c, 0.0f, s.ray.tmax, &got))
                 << describe(s);
             EXPECT_EQ(got.t, want.t) << "watertight, " << describe(s);
             EXPECT_EQ(got.u, want.u) << "watertight, " << describe(s);
@@ -633,7 +645,7 @@ TEST(TriangleIntersection, AxisParallelRaysWithSignedZeros)
     // barycentrics exactly. On its edges (u = 0, and u + v = 1) the watertight test hits;
     // outside, both miss. The tilted triangle at its point (0.3, 0.5) against the reference.
     for (int axis = 0; axis < 3; ++axis)
-        for (float sign : {1.0f, -1.0f})
+        for (float sign : { 1.0f, -1.0f })
             for (int zeros = 0; zeros < 4; ++zeros) {
                 const glm::vec3 a = embedded(axis, 0, 0, 0), b = embedded(axis, 1, 0, 0), c = embedded(axis, 0, 1, 0);
                 Ray ray;
@@ -643,12 +655,12 @@ TEST(TriangleIntersection, AxisParallelRaysWithSignedZeros)
                 const BothHits h = both(ray, a, b, c);
                 ASSERT_TRUE(h.mt) << where;
                 ASSERT_TRUE(h.watertight) << where;
-                for (const cglib::TriangleHit& hit : {h.mt_hit, h.watertight_hit}) {
+                for (const cglib::TriangleHit& hit : { h.mt_hit, h.watertight_hit }) {
                     EXPECT_EQ(hit.t, 2.0f) << where;
                     EXPECT_EQ(hit.u, 0.25f) << where;
                     EXPECT_EQ(hit.v, 0.5f) << where;
                 }
-                for (const glm::vec2 edge : {glm::vec2(0.0f, 0.5f), glm::vec2(0.5f, 0.5f)}) {
+                for (const glm::vec2 edge : { glm::vec2(0.0f, 0.5f), glm::vec2(0.5f, 0.5f) }) {
                     ray.origin = embedded(axis, edge.x, edge.y, -2.0f * sign);
                     const BothHits e = both(ray, a, b, c);
                     ASSERT_TRUE(e.watertight) << "on the edge, " << describe(ray) << ", " << describe(a, b, c);
@@ -665,8 +677,7 @@ TEST(TriangleIntersection, AxisParallelRaysWithSignedZeros)
                 oblique.name = "axis-parallel ray at the tilted triangle";
                 oblique.tri = tilted;
                 oblique.ray.direction = ray.direction;
-                oblique.ray.origin =
-                    0.2f * tilted.a + 0.3f * tilted.b + 0.5f * tilted.c - 3.0f * ray.direction;
+                oblique.ray.origin = 0.2f * tilted.a + 0.3f * tilted.b + 0.5f * tilted.c - 3.0f * ray.direction;
                 oblique.check_moller_trumbore = true;
                 expect_accurate_hits(oblique);
             }
@@ -678,10 +689,11 @@ TEST(TriangleIntersection, RayStartingOnTheSurfaceHitsItAtZeroUnlessTminIsPositi
     // (exactly in the float coordinates) hits the triangle at t = 0 when tmin = 0, whichever
     // side it leaves to, and misses it with any tmin > 0. Two such planes: z = 0 and
     // x + y + z = 1 (the origin (0.25, 0.25, 0.5) is exactly on it).
-    const Triangle flat = {v0, v1, v2}, slanted = {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)};
-    const std::pair<Triangle, glm::vec3> on_plane[] = {{flat, glm::vec3(0.25f, 0.25f, 0.0f)},
-                                                       {slanted, glm::vec3(0.25f, 0.25f, 0.5f)}};
-    const glm::vec3 directions[] = {glm::vec3(0, 0, 1), glm::vec3(0, 0, -1), glm::vec3(1, 2, 3), glm::vec3(-1, 2, -3)};
+    const Triangle flat = { v0, v1, v2 }, slanted = { glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1) };
+    const std::pair<Triangle, glm::vec3> on_plane[]
+        = { { flat, glm::vec3(0.25f, 0.25f, 0.0f) }, { slanted, glm::vec3(0.25f, 0.25f, 0.5f) } };
+    const glm::vec3 directions[]
+        = { glm::vec3(0, 0, 1), glm::vec3(0, 0, -1), glm::vec3(1, 2, 3), glm::vec3(-1, 2, -3) };
     for (const auto& [tri, origin] : on_plane)
         for (const glm::vec3& direction : directions) {
             Ray ray;
@@ -728,7 +740,8 @@ TEST(TriangleIntersection, RayStartingOnTheSurfaceHitsItAtZeroUnlessTminIsPositi
         ASSERT_LE(std::abs(off_plane), rounding) << where << ": the origin is off the plane by " << off_plane;
         const double along_normal = glm::dot(glm::dvec3(ray.direction), normal);
         cglib::TriangleHit hit;
-        if (cglib::intersect_watertight(cglib::WatertightRay(ray), tilted.a, tilted.b, tilted.c, 0.0f, ray.tmax, &hit)) {
+        if (cglib::intersect_watertight(
+                cglib::WatertightRay(ray), tilted.a, tilted.b, tilted.c, 0.0f, ray.tmax, &hit)) {
             ++again;
             EXPECT_LE(hit.t * std::abs(along_normal), rounding)
                 << where << ": hit again at t " << hit.t << ", a step along the normal of "
@@ -736,8 +749,8 @@ TEST(TriangleIntersection, RayStartingOnTheSurfaceHitsItAtZeroUnlessTminIsPositi
         }
         Ray pushed = ray;
         pushed.origin += float(along_normal > 0 ? push : -push) * glm::vec3(normal);
-        EXPECT_FALSE(cglib::intersect_watertight(cglib::WatertightRay(pushed), tilted.a, tilted.b, tilted.c, 0.0f,
-                                                 pushed.tmax, &hit))
+        EXPECT_FALSE(cglib::intersect_watertight(
+            cglib::WatertightRay(pushed), tilted.a, tilted.b, tilted.c, 0.0f, pushed.tmax, &hit))
             << where << ": an origin pushed off by " << push << " along the normal still hits, at t " << hit.t;
     }
     std::cout << "[ report   ] " << again << " of " << rays
@@ -752,7 +765,7 @@ TEST(TriangleIntersection, WatertightHitsTrianglesWithHugeAndTinyCoordinates)
     // Trumbore's determinant overflows or underflows likewise; its hits are only reported.
     int mt_hits = 0, cases = 0;
     for (const Case& c : inside_cases())
-        for (float scale : {1e30f, 1e-30f}) {
+        for (float scale : { 1e30f, 1e-30f }) {
             Case s = scaled(c, scale);
             s.check_moller_trumbore = false;
             expect_accurate_hits(s);
@@ -764,7 +777,7 @@ TEST(TriangleIntersection, WatertightHitsTrianglesWithHugeAndTinyCoordinates)
               << " rays at triangles scaled by 1e30 and 1e-30\n";
 
     // And the grid of shared edges at both scales: no ray slips through.
-    for (float scale : {1e30f, 1e-30f}) {
+    for (float scale : { 1e30f, 1e-30f }) {
         const TriangleSoup soup = transformed(grid(8), scale, glm::vec3(0.0f));
         std::mt19937 rng(53);
         std::uniform_real_distribution<float> unit(0.0f, 1.0f);

@@ -5,8 +5,8 @@
 #include "test_support.h"
 
 #include <cglib/core/complex_image.h>
-#include <cglib/core/spectrum_images.h>
 #include <cglib/core/image.h>
+#include <cglib/core/spectrum_images.h>
 #include <cglib/core/srgb8.h>
 #include <cglib/gui/fourier_scene.h>
 
@@ -31,10 +31,10 @@ cglib_test::CommandResult run_in_window(const std::string& cg_arguments)
     // An authority file of our own: without one, xvfb-run makes a temporary folder and,
     // when a command ends quickly, sometimes fails to remove it (exit status 5).
     const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    const std::string auth_file = std::string(CGLIB_TEST_SCRATCH_DIR) + "/xvfb." + test->test_suite_name() + "." +
-                                  test->name() + ".auth";
-    const std::string command = std::string("'") + CGLIB_XVFB_RUN + "' -a -f '" + auth_file + "' -s '" + xvfb_screen +
-                                "' '" + CGLIB_CG_PATH + "' " + cg_arguments;
+    const std::string auth_file
+        = std::string(CGLIB_TEST_SCRATCH_DIR) + "/xvfb." + test->test_suite_name() + "." + test->name() + ".auth";
+    const std::string command = std::string("'") + CGLIB_XVFB_RUN + "' -a -f '" + auth_file + "' -s '" + xvfb_screen
+        + "' '" + CGLIB_CG_PATH + "' " + cg_arguments;
     return cglib_test::run_command(command);
 }
 
@@ -108,14 +108,15 @@ void expect_shows(const fs::path& dir, const std::string& viewer_arguments, cons
 }
 
 // The batch job for one filter setting, and the viewer showing `image` for it.
-void expect_gauss_shows_batch(const std::string& image, const std::string& setting_arguments,
-                              const std::string& reference_name)
+void expect_gauss_shows_batch(
+    const std::string& image, const std::string& setting_arguments, const std::string& reference_name)
 {
     const fs::path dir = cglib_test::scratch_dir();
-    const cglib_test::CommandResult batch =
-        cglib_test::run_cg("--gauss " + setting_arguments + " --output-dir " + quoted(dir / "batch"));
+    const cglib_test::CommandResult batch
+        = cglib_test::run_cg("--gauss " + setting_arguments + " --output-dir " + quoted(dir / "batch"));
     ASSERT_EQ(batch.exit_code, 0) << batch.output;
-    expect_shows(dir, "--viewer-scene Gauss --viewer-image " + image + " " + setting_arguments, dir / "batch" / reference_name);
+    expect_shows(
+        dir, "--viewer-scene Gauss --viewer-image " + image + " " + setting_arguments, dir / "batch" / reference_name);
 }
 
 } // namespace
@@ -145,7 +146,7 @@ TEST(GaussScreenshot, OddWidthImageIsShownWithoutSkew)
     std::mt19937 random(7);
     for (glm::vec4& p : image.pixels())
         p = glm::vec4(cglib::srgb8_to_linear(std::uint8_t(random())), cglib::srgb8_to_linear(std::uint8_t(random())),
-                      cglib::srgb8_to_linear(std::uint8_t(random())), 1.0f);
+            cglib::srgb8_to_linear(std::uint8_t(random())), 1.0f);
     const fs::path dir = cglib_test::scratch_dir();
     const fs::path input = dir / "odd.png";
     image.save(input.string());
@@ -155,8 +156,9 @@ TEST(GaussScreenshot, OddWidthImageIsShownWithoutSkew)
 TEST(ViewerWindow, BadInputFileExitsOneAndWritesNoScreenshot)
 {
     const fs::path dir = cglib_test::scratch_dir();
-    const cglib_test::CommandResult result =
-        run_in_window("--viewer-scene Gauss --viewer-image original --image-file /nonexistent/photo.png --screenshot " + quoted(dir / "shot.png"));
+    const cglib_test::CommandResult result
+        = run_in_window("--viewer-scene Gauss --viewer-image original --image-file /nonexistent/photo.png --screenshot "
+            + quoted(dir / "shot.png"));
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_NE(result.output.find("/nonexistent/photo.png"), std::string::npos) << result.output;
     EXPECT_TRUE(cglib_test::files_in(dir).empty());
@@ -176,8 +178,8 @@ TEST(FourierScreenshot, ReconstructionAndAmplitudeEqualBatch)
 TEST(FourierScreenshot, AmplitudeWithOtherDecadesAndPhaseInColour)
 {
     const fs::path dir = cglib_test::scratch_dir();
-    const ComplexImage spectrum =
-        Image::image_to_complex(Image::load((fs::path(CGLIB_ASSETS_DIR) / "mystery.pfm").string()), Image::SPECTRUM);
+    const ComplexImage spectrum
+        = Image::image_to_complex(Image::load((fs::path(CGLIB_ASSETS_DIR) / "mystery.pfm").string()), Image::SPECTRUM);
     cglib::amplitude_image(spectrum, 2.5).save((dir / "amplitude.png").string());
     cglib::gui::cyclic_phase_image(spectrum).save((dir / "phase.png").string());
     expect_shows(dir, "--viewer-scene Fourier --viewer-image amplitude --decades 2.5", dir / "amplitude.png");
@@ -191,12 +193,11 @@ void expect_bvh_shows_batch(const std::string& mode, const std::string& argument
 {
     const fs::path dir = cglib_test::scratch_dir();
     const std::string scene = quoted(fs::path(CGLIB_ASSETS_DIR) / "scenes" / "small_room.glb");
-    const cglib_test::CommandResult batch =
-        cglib_test::run_cg("--bvh --scene-file " + scene + " --mode " + mode + " " + arguments + " --output-dir " +
-                           quoted(dir / "batch"));
+    const cglib_test::CommandResult batch = cglib_test::run_cg(
+        "--bvh --scene-file " + scene + " --mode " + mode + " " + arguments + " --output-dir " + quoted(dir / "batch"));
     ASSERT_EQ(batch.exit_code, 0) << batch.output;
     expect_shows(dir, "--viewer-scene BVH --scene-file " + scene + " --viewer-image " + mode + " " + arguments,
-                 dir / "batch" / ("bvh_" + mode + ".png"));
+        dir / "batch" / ("bvh_" + mode + ".png"));
 }
 
 } // namespace
@@ -224,8 +225,9 @@ TEST(BvhScreenshot, GivenCameraEqualsBatch)
 TEST(ViewerWindow, BadSceneFileExitsOneAndWritesNoScreenshot)
 {
     const fs::path dir = cglib_test::scratch_dir();
-    const cglib_test::CommandResult result =
-        run_in_window("--viewer-scene BVH --viewer-image shaded --scene-file /nonexistent/hall.glb --screenshot " + quoted(dir / "shot.png"));
+    const cglib_test::CommandResult result
+        = run_in_window("--viewer-scene BVH --viewer-image shaded --scene-file /nonexistent/hall.glb --screenshot "
+            + quoted(dir / "shot.png"));
     EXPECT_EQ(result.exit_code, 1) << result.output;
     EXPECT_NE(result.output.find("/nonexistent/hall.glb"), std::string::npos) << result.output;
     EXPECT_TRUE(cglib_test::files_in(dir).empty());
@@ -241,12 +243,12 @@ void expect_inspection_shows_batch(const std::string& mode, const std::string& a
     const fs::path dir = cglib_test::scratch_dir();
     const std::string scene = "--scene-file " + quoted(fs::path(CGLIB_ASSETS_DIR) / "scenes" / "small_room.glb");
     const std::string name = "inspect_" + pixel.substr(0, pixel.find(',')) + "_" + pixel.substr(pixel.find(',') + 1);
-    const cglib_test::CommandResult batch = cglib_test::run_cg("--bvh " + scene + " --mode " + mode + " " + arguments +
-                                                               " --inspect " + pixel + " --output-dir " + quoted(dir / "batch"));
+    const cglib_test::CommandResult batch = cglib_test::run_cg("--bvh " + scene + " --mode " + mode + " " + arguments
+        + " --inspect " + pixel + " --output-dir " + quoted(dir / "batch"));
     ASSERT_EQ(batch.exit_code, 0) << batch.output;
-    EXPECT_EQ(cglib_test::files_in(dir / "batch"), (std::vector<std::string>{name + ".png", name + ".txt"}));
-    const cglib_test::CommandResult plain = cglib_test::run_cg("--bvh " + scene + " --mode " + mode + " " + arguments +
-                                                               " --output-dir " + quoted(dir / "plain"));
+    EXPECT_EQ(cglib_test::files_in(dir / "batch"), (std::vector<std::string> { name + ".png", name + ".txt" }));
+    const cglib_test::CommandResult plain = cglib_test::run_cg(
+        "--bvh " + scene + " --mode " + mode + " " + arguments + " --output-dir " + quoted(dir / "plain"));
     ASSERT_EQ(plain.exit_code, 0) << plain.output;
     const cglib::Srgb8Image inspected = png_bytes(dir / "batch" / (name + ".png"));
     const cglib::Srgb8Image render = png_bytes(dir / "plain" / ("bvh_" + mode + ".png"));
@@ -255,8 +257,9 @@ void expect_inspection_shows_batch(const std::string& mode, const std::string& a
     for (size_t i = 0; i < inspected.rgba.size(); i += 4)
         drawn += !rgb_equal(&inspected.rgba[i], &render.rgba[i]);
     EXPECT_GT(drawn, 1000u) << "the inspection draws over the render";
-    expect_shows(dir, "--viewer-scene BVH " + scene + " --viewer-image " + mode + " " + arguments + " --inspect " + pixel,
-                 dir / "batch" / (name + ".png"));
+    expect_shows(dir,
+        "--viewer-scene BVH " + scene + " --viewer-image " + mode + " " + arguments + " --inspect " + pixel,
+        dir / "batch" / (name + ".png"));
 }
 
 } // namespace
@@ -268,6 +271,6 @@ TEST(InspectorScreenshot, ShadedInspectionEqualsBatch)
 
 TEST(InspectorScreenshot, IterativeTraversalOverHeatmapEqualsBatch)
 {
-    expect_inspection_shows_batch("aabb_intersection_count", "--resolution 360x250 --traversal iterative --builder sah",
-                                  "300,40");
+    expect_inspection_shows_batch(
+        "aabb_intersection_count", "--resolution 360x250 --traversal iterative --builder sah", "300,40");
 }

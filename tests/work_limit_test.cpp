@@ -20,7 +20,11 @@ namespace jobs = cglib::jobs;
 class ScopedEnvironment
 {
 public:
-    ScopedEnvironment(const char* name, const std::string& value) : m_name(name) { ::setenv(name, value.c_str(), 1); }
+    ScopedEnvironment(const char* name, const std::string& value)
+        : m_name(name)
+    {
+        ::setenv(name, value.c_str(), 1);
+    }
     ~ScopedEnvironment() { ::unsetenv(m_name); }
     ScopedEnvironment(const ScopedEnvironment&) = delete;
     ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
@@ -81,7 +85,7 @@ TEST(WorkLimit, EnvironmentSetsTheLimitAndTheDefaultHoldsWithoutIt)
 
 TEST(WorkLimit, MalformedEnvironmentIsAnErrorNamingIt)
 {
-    for (const char* text : {"lots", "0", "-3", "nan", "1e400", "5e10x", " "}) {
+    for (const char* text : { "lots", "0", "-3", "nan", "1e400", "5e10x", " " }) {
         const ScopedEnvironment limit("CGLIB_MAX_WORK", text);
         try {
             jobs::max_work();
@@ -92,7 +96,7 @@ TEST(WorkLimit, MalformedEnvironmentIsAnErrorNamingIt)
         }
         EXPECT_NE(jobs::work_limit_problem(text), "") << text;
     }
-    for (const char* text : {"1", "2e10", "7.5E3", "inf"})
+    for (const char* text : { "1", "2e10", "7.5E3", "inf" })
         EXPECT_EQ(jobs::work_limit_problem(text), "") << text;
 }
 
@@ -113,7 +117,7 @@ TEST(WorkLimit, SuggestedLimitIsNeverBelowTheEstimateAndAtMostTenPercentAbove)
     const ScopedEnvironment limit("CGLIB_MAX_WORK", "1");
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> exponent(0.5, 15.0);
-    std::vector<double> estimates = {2.0, 999.5, 999999.4, 1e6, 1e6 + 1.0, 9.96e12, 9.999999e9, 3.000003e12};
+    std::vector<double> estimates = { 2.0, 999.5, 999999.4, 1e6, 1e6 + 1.0, 9.96e12, 9.999999e9, 3.000003e12 };
     for (int i = 0; i < 2000; ++i)
         estimates.push_back(std::pow(10.0, exponent(rng)));
     for (double units : estimates) {
@@ -133,7 +137,7 @@ TEST(WorkLimit, DefaultPassesTheSheetsJobsAndRefusesTheIssuesExamples)
     EXPECT_LT(jobs::fourier_work(451, 300, jobs::FourierMethod::DFT), limit / 20);
     EXPECT_LT(render_job_work(1024, 768, 15), limit / 5);
     // The issue's examples, far above it.
-    EXPECT_GT(gauss_job_work(8192, 8192, {{10.0f, 49}}), 5 * limit);
+    EXPECT_GT(gauss_job_work(8192, 8192, { { 10.0f, 49 } }), 5 * limit);
     EXPECT_GT(jobs::fourier_work(1000000, 1, jobs::FourierMethod::DFT), 100 * limit);
     EXPECT_GT(render_job_work(16384, 16384, 15), 20 * limit);
     // ... and the fast methods' work on them stays below it.
@@ -143,8 +147,8 @@ TEST(WorkLimit, DefaultPassesTheSheetsJobsAndRefusesTheIssuesExamples)
 TEST(WorkLimit, EstimatesCountEveryStep)
 {
     // Pixels x taps; M N (M + N) terms; rays x levels, a shadow ray per pixel in Shaded.
-    EXPECT_EQ(jobs::gauss_work(7, 5, {1.0f, 3}, jobs::GaussMethod::Filter2D), 7 * 5 * 9 * jobs::filter_tap_units);
-    EXPECT_EQ(jobs::gauss_work(7, 5, {1.0f, 3}, jobs::GaussMethod::Separable), 7 * 5 * 6 * jobs::filter_tap_units);
+    EXPECT_EQ(jobs::gauss_work(7, 5, { 1.0f, 3 }, jobs::GaussMethod::Filter2D), 7 * 5 * 9 * jobs::filter_tap_units);
+    EXPECT_EQ(jobs::gauss_work(7, 5, { 1.0f, 3 }, jobs::GaussMethod::Separable), 7 * 5 * 6 * jobs::filter_tap_units);
     EXPECT_EQ(jobs::fourier_work(7, 5, jobs::FourierMethod::DFT), 5 * 7 * 12 * jobs::dft_term_units);
     EXPECT_EQ(jobs::render_work(7, 5, cglib::RenderMode::Normals, 3), 35 * 4 * jobs::ray_level_units);
     EXPECT_EQ(jobs::render_work(7, 5, cglib::RenderMode::Shaded, 3), 2 * 35 * 4 * jobs::ray_level_units);
@@ -170,7 +174,8 @@ TEST(WorkLimit, MemoryBeyondTheLimitIsRefusedNamingWhatAndTheLimit)
         jobs::check_memory("big.png: filtering", jobs::image_bytes(512, 512));
         ADD_FAILURE() << "4 MiB passed a limit of 1 MiB";
     } catch (const std::runtime_error& error) {
-        EXPECT_STREQ(error.what(), "big.png: filtering needs about 4.0 MiB of memory, more than the 1.0 MiB that "
-                                   "CGLIB_MAX_IMAGE_BYTES allows");
+        EXPECT_STREQ(error.what(),
+            "big.png: filtering needs about 4.0 MiB of memory, more than the 1.0 MiB that "
+            "CGLIB_MAX_IMAGE_BYTES allows");
     }
 }

@@ -23,9 +23,21 @@ namespace {
 
 // Files and folders (with everything below them) of the package, as in this tree.
 const std::vector<std::string> shipped = {
-    ".clang-format",   ".editorconfig", "CMakeLists.txt", "CMakePresets.json", "Kompilieren.txt", "vcpkg.json",
-    "04_bvh/CMakeLists.txt", "04_bvh/main.cpp", "04_bvh/console_report.h", "04_bvh/console_report.cpp",
-    "assets",          "assignment_images/.gitkeep",      "cglib",             "cmake",           "tests/sheet",
+    ".clang-format",
+    ".editorconfig",
+    "CMakeLists.txt",
+    "CMakePresets.json",
+    "Kompilieren.txt",
+    "vcpkg.json",
+    "04_bvh/CMakeLists.txt",
+    "04_bvh/main.cpp",
+    "04_bvh/console_report.h",
+    "04_bvh/console_report.cpp",
+    "assets",
+    "assignment_images/.gitkeep",
+    "cglib",
+    "cmake",
+    "tests/sheet",
     "tools/setup.sh",
 };
 
@@ -34,17 +46,14 @@ const std::vector<std::string> shipped = {
 // and cg --tradeoffs with its extremes, which compare them with the sheet's functions and
 // hold references that answer tasks 1 and 3 (a double Gaussian, a long double DFT).
 const std::set<std::string> instructors_only = {
-    "cglib/include/cglib/core/fft.h",         "cglib/src/fft.cpp",
-    "cglib/include/cglib/rt/bvh_sah_builder.h", "cglib/src/bvh_sah_builder.cpp",
-    "cglib/include/cglib/rt/bvh_traversal.h",   "cglib/src/bvh_traversal.cpp",
+    "cglib/include/cglib/core/fft.h", "cglib/src/fft.cpp", "cglib/include/cglib/rt/bvh_sah_builder.h",
+    "cglib/src/bvh_sah_builder.cpp", "cglib/include/cglib/rt/bvh_traversal.h", "cglib/src/bvh_traversal.cpp",
     "cglib/include/cglib/jobs/tradeoffs_job.h", "cglib/include/cglib/jobs/extremes.h",
-    "cglib/src/jobs/tradeoffs_bvh.cpp",         "cglib/src/jobs/tradeoffs_fourier.cpp",
-    "cglib/src/jobs/tradeoffs_gauss.cpp",       "cglib/src/jobs/tradeoffs_job.cpp",
-    "cglib/src/jobs/tradeoffs_report.cpp",      "cglib/src/jobs/tradeoffs_mesh.h",
-    "cglib/src/jobs/tradeoffs_support.h",       "cglib/src/jobs/extremes.cpp",
-    "cglib/src/jobs/extremes_bvh.cpp",          "cglib/src/jobs/extremes_fourier.cpp",
-    "cglib/src/jobs/extremes_gauss.cpp",        "cglib/src/jobs/extremes_cases.h",
-    "cglib/src/jobs/gauss_reference.h",         "cglib/src/jobs/fourier_reference.h",
+    "cglib/src/jobs/tradeoffs_bvh.cpp", "cglib/src/jobs/tradeoffs_fourier.cpp", "cglib/src/jobs/tradeoffs_gauss.cpp",
+    "cglib/src/jobs/tradeoffs_job.cpp", "cglib/src/jobs/tradeoffs_report.cpp", "cglib/src/jobs/tradeoffs_mesh.h",
+    "cglib/src/jobs/tradeoffs_support.h", "cglib/src/jobs/extremes.cpp", "cglib/src/jobs/extremes_bvh.cpp",
+    "cglib/src/jobs/extremes_fourier.cpp", "cglib/src/jobs/extremes_gauss.cpp", "cglib/src/jobs/extremes_cases.h",
+    "cglib/src/jobs/gauss_reference.h", "cglib/src/jobs/fourier_reference.h",
     "cmake/CglibEdition.cmake", // written below
 };
 
@@ -115,9 +124,9 @@ int main(int argc, char** argv)
         const fs::path reference = source_root / "04_bvh/exercise_04.cpp";
         write(output / "04_bvh/exercise_04.cpp", cglib_tools::make_skeleton(read(reference), reference.string()));
         write(output / "cmake/CglibEdition.cmake",
-              "# The students' package: the framework without the instructors' parts (the instructors'\n"
-              "# tree says ON here).\n"
-              "set(CGLIB_INSTRUCTOR_EDITION OFF)\n");
+            "# The students' package: the framework without the instructors' parts (the instructors'\n"
+            "# tree says ON here).\n"
+            "set(CGLIB_INSTRUCTOR_EDITION OFF)\n");
         write(output / "README.md", read(source_root / "tools/handout/README.md"));
     } catch (const std::exception& error) {
         std::cerr << "make_handout: " << error.what() << "\n";

@@ -54,7 +54,7 @@ struct Mesh {
         normals.push_back(n);
         return static_cast<std::uint32_t>(positions.size() - 1);
     }
-    void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) { indices.insert(indices.end(), {a, b, c}); }
+    void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) { indices.insert(indices.end(), { a, b, c }); }
 };
 
 /// A flat grid of nu x nv quads over the parallelogram origin + s * u + t * v (s, t in
@@ -88,12 +88,12 @@ void add_box(Mesh& mesh, const glm::vec3& lo, const glm::vec3& hi, int n, bool i
     };
     // Outward-facing: cross(u, v) points away from the box.
     const Face faces[6] = {
-        {lo, z, y},                       // -x
-        {lo + x, y, z},                   // +x
-        {lo, x, z},                       // -y
-        {lo + y, z, x},                   // +y
-        {lo, y, x},                       // -z
-        {lo + z, x, y},                   // +z
+        { lo, z, y }, // -x
+        { lo + x, y, z }, // +x
+        { lo, x, z }, // -y
+        { lo + y, z, x }, // +y
+        { lo, y, x }, // -z
+        { lo + z, x, y }, // +z
     };
     for (const Face& f : faces)
         if (inwards)
@@ -119,7 +119,7 @@ void add_revolution(Mesh& mesh, const glm::vec3& base, int segments, int rings, 
             const float phi = 2.0f * pi * float(i) / float(segments);
             const glm::vec3 radial(std::cos(phi), 0.0f, -std::sin(phi));
             mesh.add_vertex(base + rh.x * radial + glm::vec3(0, rh.y, 0),
-                            glm::normalize(profile_normal.x * radial + glm::vec3(0, profile_normal.y, 0)));
+                glm::normalize(profile_normal.x * radial + glm::vec3(0, profile_normal.y, 0)));
         }
     }
     const auto seg = static_cast<std::uint32_t>(segments);
@@ -135,11 +135,11 @@ void add_revolution(Mesh& mesh, const glm::vec3& base, int segments, int rings, 
 Mesh icosphere(int levels)
 {
     const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
-    std::vector<glm::vec3> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                                {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-    std::vector<std::array<std::uint32_t, 3>> faces = {
-        {0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-        {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+    std::vector<glm::vec3> p = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 }, { 0, -1, t }, { 0, 1, t },
+        { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 }, { -t, 0, 1 } };
+    std::vector<std::array<std::uint32_t, 3>> faces = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 },
+        { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 },
+        { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
     for (glm::vec3& v : p)
         v = glm::normalize(v);
     for (int level = 0; level < levels; ++level) {
@@ -154,15 +154,15 @@ Mesh icosphere(int levels)
                     return m[2];
             p.push_back(glm::normalize(p[a] + p[b]));
             const auto index = static_cast<std::uint32_t>(p.size() - 1);
-            midpoints.push_back({a, b, index});
+            midpoints.push_back({ a, b, index });
             return index;
         };
         for (const auto& f : faces) {
             const std::uint32_t ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
-            finer.push_back({f[0], ab, ca});
-            finer.push_back({f[1], bc, ab});
-            finer.push_back({f[2], ca, bc});
-            finer.push_back({ab, bc, ca});
+            finer.push_back({ f[0], ab, ca });
+            finer.push_back({ f[1], bc, ab });
+            finer.push_back({ f[2], ca, bc });
+            finer.push_back({ ab, bc, ca });
         }
         faces = finer;
     }
@@ -272,9 +272,13 @@ Mesh torus_knot(int p, int q, double big_r, double small_r, float tube, int leng
 }
 
 /// A small deterministic generator (xorshift64*), the same on every platform.
-class Random {
+class Random
+{
 public:
-    explicit Random(std::uint64_t seed) : m_state(seed) {}
+    explicit Random(std::uint64_t seed)
+        : m_state(seed)
+    {
+    }
     /// Uniform in [lo, hi).
     float uniform(float lo, float hi)
     {
@@ -294,7 +298,8 @@ private:
 // =========================================================================================
 
 /// Collects meshes, materials and nodes into one tinygltf model with a single buffer.
-class GltfBuilder {
+class GltfBuilder
+{
 public:
     GltfBuilder()
     {
@@ -309,7 +314,7 @@ public:
     {
         tinygltf::Material material;
         material.name = name;
-        material.pbrMetallicRoughness.baseColorFactor = {base_color.r, base_color.g, base_color.b, 1.0};
+        material.pbrMetallicRoughness.baseColorFactor = { base_color.r, base_color.g, base_color.b, 1.0 };
         material.pbrMetallicRoughness.metallicFactor = 0.0;
         material.pbrMetallicRoughness.roughnessFactor = 0.8;
         m_model.materials.push_back(material);
@@ -335,25 +340,25 @@ public:
     }
 
     /// A root node showing `mesh` with a TRS transform.
-    void add_node(const std::string& name, int mesh, const glm::vec3& translation, const glm::quat& rotation = {1, 0, 0, 0},
-                  float uniform_scale = 1.0f)
+    void add_node(const std::string& name, int mesh, const glm::vec3& translation,
+        const glm::quat& rotation = { 1, 0, 0, 0 }, float uniform_scale = 1.0f)
     {
         tinygltf::Node node;
         node.name = name;
         node.mesh = mesh;
         if (translation != glm::vec3(0.0f))
-            node.translation = {translation.x, translation.y, translation.z};
+            node.translation = { translation.x, translation.y, translation.z };
         if (rotation != glm::quat(1, 0, 0, 0))
-            node.rotation = {rotation.x, rotation.y, rotation.z, rotation.w};
+            node.rotation = { rotation.x, rotation.y, rotation.z, rotation.w };
         if (uniform_scale != 1.0f)
-            node.scale = {uniform_scale, uniform_scale, uniform_scale};
+            node.scale = { uniform_scale, uniform_scale, uniform_scale };
         add_root(node);
     }
 
     /// A root node holding a perspective camera at `eye` looking at `target`, given by its
     /// camera-to-world matrix.
     void add_camera(const std::string& name, const glm::vec3& eye, const glm::vec3& target, float vertical_fov_degrees,
-                    float aspect)
+        float aspect)
     {
         tinygltf::Camera camera;
         camera.type = "perspective";
@@ -419,8 +424,8 @@ private:
                 lo = glm::min(lo, v);
                 hi = glm::max(hi, v);
             }
-            accessor.minValues = {lo.x, lo.y, lo.z};
-            accessor.maxValues = {hi.x, hi.y, hi.z};
+            accessor.minValues = { lo.x, lo.y, lo.z };
+            accessor.maxValues = { hi.x, hi.y, hi.z };
         }
         m_model.accessors.push_back(accessor);
         return static_cast<int>(m_model.accessors.size() - 1);
@@ -468,28 +473,28 @@ constexpr float column_height = 8.0f;
 std::string make_hall()
 {
     GltfBuilder gltf;
-    const int floor_material = gltf.add_material("floor", {0.72f, 0.62f, 0.48f});
-    const int wall_material = gltf.add_material("walls", {0.70f, 0.40f, 0.30f});
-    const int column_material = gltf.add_material("columns", {0.85f, 0.85f, 0.80f});
-    const int arch_material = gltf.add_material("arches", {0.80f, 0.60f, 0.25f});
-    const int beam_material = gltf.add_material("beams", {0.45f, 0.35f, 0.30f});
-    const int crate_material = gltf.add_material("crates", {0.45f, 0.30f, 0.15f});
-    const int pot_material = gltf.add_material("pots", {0.20f, 0.45f, 0.70f});
-    const int sculpture_material = gltf.add_material("sculpture", {0.95f, 0.70f, 0.15f});
-    const int pedestal_material = gltf.add_material("pedestal", {0.30f, 0.30f, 0.35f});
+    const int floor_material = gltf.add_material("floor", { 0.72f, 0.62f, 0.48f });
+    const int wall_material = gltf.add_material("walls", { 0.70f, 0.40f, 0.30f });
+    const int column_material = gltf.add_material("columns", { 0.85f, 0.85f, 0.80f });
+    const int arch_material = gltf.add_material("arches", { 0.80f, 0.60f, 0.25f });
+    const int beam_material = gltf.add_material("beams", { 0.45f, 0.35f, 0.30f });
+    const int crate_material = gltf.add_material("crates", { 0.45f, 0.30f, 0.15f });
+    const int pot_material = gltf.add_material("pots", { 0.20f, 0.45f, 0.70f });
+    const int sculpture_material = gltf.add_material("sculpture", { 0.95f, 0.70f, 0.15f });
+    const int pedestal_material = gltf.add_material("pedestal", { 0.30f, 0.30f, 0.35f });
 
     // Floor: 0.5 m tiles. Walls: 1 m panels facing into the hall.
     Mesh floor;
-    add_grid(floor, {-hall_half_length, 0, hall_half_width}, {2 * hall_half_length, 0, 0}, {0, 0, -2 * hall_half_width},
-             72, 32);
+    add_grid(floor, { -hall_half_length, 0, hall_half_width }, { 2 * hall_half_length, 0, 0 },
+        { 0, 0, -2 * hall_half_width }, 72, 32);
     Mesh walls;
     const float l = hall_half_length, w = hall_half_width, h = hall_height;
-    add_grid(walls, {-l, 0, -w}, {2 * l, 0, 0}, {0, h, 0}, 36, 14); // back wall (z = -w), facing +z
-    add_grid(walls, {l, 0, w}, {-2 * l, 0, 0}, {0, h, 0}, 36, 14);  // front wall (z = +w), facing -z
-    add_grid(walls, {-l, 0, w}, {0, 0, -2 * w}, {0, h, 0}, 16, 14); // west wall (x = -l), facing +x
-    add_grid(walls, {l, 0, -w}, {0, 0, 2 * w}, {0, h, 0}, 16, 14);  // east wall (x = +l), facing -x
-    gltf.add_node("floor", gltf.add_mesh("floor", {{&floor, floor_material}}), glm::vec3(0.0f));
-    gltf.add_node("walls", gltf.add_mesh("walls", {{&walls, wall_material}}), glm::vec3(0.0f));
+    add_grid(walls, { -l, 0, -w }, { 2 * l, 0, 0 }, { 0, h, 0 }, 36, 14); // back wall (z = -w), facing +z
+    add_grid(walls, { l, 0, w }, { -2 * l, 0, 0 }, { 0, h, 0 }, 36, 14); // front wall (z = +w), facing -z
+    add_grid(walls, { -l, 0, w }, { 0, 0, -2 * w }, { 0, h, 0 }, 16, 14); // west wall (x = -l), facing +x
+    add_grid(walls, { l, 0, -w }, { 0, 0, 2 * w }, { 0, h, 0 }, 16, 14); // east wall (x = +l), facing -x
+    gltf.add_node("floor", gltf.add_mesh("floor", { { &floor, floor_material } }), glm::vec3(0.0f));
+    gltf.add_node("walls", gltf.add_mesh("walls", { { &walls, wall_material } }), glm::vec3(0.0f));
 
     // One column (plinth, base moulding, tapering shaft, capital, abacus), instanced 24
     // times. The turned parts share 48 segments, and each ring where two of them meet is
@@ -501,40 +506,40 @@ std::string make_hall()
     const float shaft_y = moulding_y + moulding_height;
     const float shaft_height = column_height - 2.0f * shaft_y;
     const float capital_y = shaft_y + shaft_height;
-    add_box(column, {-0.6f, 0.0f, -0.6f}, {0.6f, moulding_y, 0.6f}, 1);
-    add_revolution(column, {0, moulding_y, 0}, segments, 12, [=](float t) {
+    add_box(column, { -0.6f, 0.0f, -0.6f }, { 0.6f, moulding_y, 0.6f }, 1);
+    add_revolution(column, { 0, moulding_y, 0 }, segments, 12, [=](float t) {
         const float bulge = (t == 0.0f || t == 1.0f) ? 0.0f : 0.12f * std::sin(pi * t);
         return glm::vec2(shaft_bottom_radius + bulge, moulding_height * t);
     });
-    add_revolution(column, {0, shaft_y, 0}, segments, 32, [=](float t) {
-        const float r = t == 1.0f ? shaft_top_radius : shaft_bottom_radius + (shaft_top_radius - shaft_bottom_radius) * t;
+    add_revolution(column, { 0, shaft_y, 0 }, segments, 32, [=](float t) {
+        const float r
+            = t == 1.0f ? shaft_top_radius : shaft_bottom_radius + (shaft_top_radius - shaft_bottom_radius) * t;
         return glm::vec2(r, shaft_height * t);
     });
-    add_revolution(column, {0, capital_y, 0}, segments, 12, [=](float t) {
-        return glm::vec2(shaft_top_radius + 0.2f * t * t, capital_height * t);
-    });
-    add_box(column, {-0.65f, capital_y + capital_height, -0.65f}, {0.65f, column_height, 0.65f}, 1);
+    add_revolution(column, { 0, capital_y, 0 }, segments, 12,
+        [=](float t) { return glm::vec2(shaft_top_radius + 0.2f * t * t, capital_height * t); });
+    add_box(column, { -0.65f, capital_y + capital_height, -0.65f }, { 0.65f, column_height, 0.65f }, 1);
 
     // Arches spring from the abacus of one column to the next.
     const Mesh one_arch = arch(column_spacing / 2.0f - 0.45f, column_spacing / 2.0f, 0.9f, 48);
     // A beam over each arcade: a few huge triangles beside many small ones.
     Mesh beams;
-    for (float z : {-column_row_z, column_row_z})
-        add_box(beams, {-l + 0.5f, column_height + column_spacing / 2.0f, z - 0.45f},
-                {l - 0.5f, column_height + column_spacing / 2.0f + 0.8f, z + 0.45f}, 1);
+    for (float z : { -column_row_z, column_row_z })
+        add_box(beams, { -l + 0.5f, column_height + column_spacing / 2.0f, z - 0.45f },
+            { l - 0.5f, column_height + column_spacing / 2.0f + 0.8f, z + 0.45f }, 1);
 
-    const int column_mesh = gltf.add_mesh("column", {{&column, column_material}});
-    const int arch_mesh = gltf.add_mesh("arch", {{&one_arch, arch_material}});
-    gltf.add_node("beams", gltf.add_mesh("beams", {{&beams, beam_material}}), glm::vec3(0.0f));
+    const int column_mesh = gltf.add_mesh("column", { { &column, column_material } });
+    const int arch_mesh = gltf.add_mesh("arch", { { &one_arch, arch_material } });
+    gltf.add_node("beams", gltf.add_mesh("beams", { { &beams, beam_material } }), glm::vec3(0.0f));
     const float first_x = -column_spacing * float(columns_per_row - 1) / 2.0f;
-    for (float z : {-column_row_z, column_row_z})
+    for (float z : { -column_row_z, column_row_z })
         for (int i = 0; i < columns_per_row; ++i) {
             const float x = first_x + column_spacing * float(i);
             const std::string side = z < 0 ? "north" : "south";
-            gltf.add_node("column " + side + " " + std::to_string(i), column_mesh, {x, 0, z});
+            gltf.add_node("column " + side + " " + std::to_string(i), column_mesh, { x, 0, z });
             if (i + 1 < columns_per_row)
                 gltf.add_node("arch " + side + " " + std::to_string(i), arch_mesh,
-                              {x + column_spacing / 2.0f, column_height, z});
+                    { x + column_spacing / 2.0f, column_height, z });
         }
 
     // Clutter: crates in the side aisles, baked into one mesh, and pots (one icosphere
@@ -545,11 +550,11 @@ std::string make_hall()
         const float size = random.uniform(0.3f, 0.8f);
         const float x = random.uniform(-l + 1.0f, l - 1.0f);
         const float z = (i % 2 == 0 ? 1.0f : -1.0f) * random.uniform(5.0f, w - 0.6f);
-        add_box(crates, {x - size / 2, 0.0f, z - size / 2}, {x + size / 2, size, z + size / 2}, 2);
+        add_box(crates, { x - size / 2, 0.0f, z - size / 2 }, { x + size / 2, size, z + size / 2 }, 2);
     }
-    gltf.add_node("crates", gltf.add_mesh("crates", {{&crates, crate_material}}), glm::vec3(0.0f));
+    gltf.add_node("crates", gltf.add_mesh("crates", { { &crates, crate_material } }), glm::vec3(0.0f));
     const Mesh pot = icosphere(2);
-    const int pot_mesh = gltf.add_mesh("pot", {{&pot, pot_material}});
+    const int pot_mesh = gltf.add_mesh("pot", { { &pot, pot_material } });
     for (int i = 0; i < 80; ++i) {
         const float radius = random.uniform(0.12f, 0.3f);
         // One draw a statement: the order in which a call's arguments are evaluated is
@@ -564,15 +569,15 @@ std::string make_hall()
 
     // The sculpture: a trefoil (2, 3) torus knot on a pedestal in the middle of the hall.
     Mesh pedestal;
-    add_box(pedestal, {-1.2f, 0.0f, -1.2f}, {1.2f, 1.0f, 1.2f}, 1);
+    add_box(pedestal, { -1.2f, 0.0f, -1.2f }, { 1.2f, 1.0f, 1.2f }, 1);
     const Mesh knot = torus_knot(2, 3, 1.2, 0.6, 0.25f, 916, 48);
-    gltf.add_node("pedestal", gltf.add_mesh("pedestal", {{&pedestal, pedestal_material}}), glm::vec3(0.0f));
+    gltf.add_node("pedestal", gltf.add_mesh("pedestal", { { &pedestal, pedestal_material } }), glm::vec3(0.0f));
     // Stood upright (its ring turned into the yz plane) to face the camera.
-    gltf.add_node("sculpture", gltf.add_mesh("sculpture", {{&knot, sculpture_material}}), {0.0f, 3.1f, 0.0f},
-                  glm::angleAxis(pi / 2.0f, glm::vec3(0, 0, 1)));
+    gltf.add_node("sculpture", gltf.add_mesh("sculpture", { { &knot, sculpture_material } }), { 0.0f, 3.1f, 0.0f },
+        glm::angleAxis(pi / 2.0f, glm::vec3(0, 0, 1)));
 
     // The camera stands at the west end and looks down the hall's long axis.
-    gltf.add_camera("down the hall", {-l + 1.5f, 3.0f, 0.0f}, {l, 2.2f, 0.0f}, 55.0f, 4.0f / 3.0f);
+    gltf.add_camera("down the hall", { -l + 1.5f, 3.0f, 0.0f }, { l, 2.2f, 0.0f }, 55.0f, 4.0f / 3.0f);
     return gltf.glb();
 }
 
@@ -586,41 +591,42 @@ std::string make_hall()
 std::string make_small_room()
 {
     GltfBuilder gltf;
-    const int floor_material = gltf.add_material("floor", {0.60f, 0.55f, 0.45f});
-    const int wall_material = gltf.add_material("walls", {0.75f, 0.75f, 0.70f});
-    const int ceiling_material = gltf.add_material("ceiling", {0.90f, 0.90f, 0.90f});
-    const int table_material = gltf.add_material("table", {0.50f, 0.30f, 0.15f});
-    const int ball_material = gltf.add_material("ball", {0.80f, 0.15f, 0.10f});
-    const int pillar_material = gltf.add_material("pillar", {0.20f, 0.40f, 0.75f});
+    const int floor_material = gltf.add_material("floor", { 0.60f, 0.55f, 0.45f });
+    const int wall_material = gltf.add_material("walls", { 0.75f, 0.75f, 0.70f });
+    const int ceiling_material = gltf.add_material("ceiling", { 0.90f, 0.90f, 0.90f });
+    const int table_material = gltf.add_material("table", { 0.50f, 0.30f, 0.15f });
+    const int ball_material = gltf.add_material("ball", { 0.80f, 0.15f, 0.10f });
+    const int pillar_material = gltf.add_material("pillar", { 0.20f, 0.40f, 0.75f });
 
     // All coordinates are multiples of 0.25 m, exact in float, so the faces meet exactly.
     const glm::vec3 lo(-3.0f, 0.0f, -2.5f), hi(3.0f, 3.0f, 2.5f);
     const glm::vec3 d = hi - lo;
     Mesh floor, ceiling, walls;
-    add_grid(floor, lo, {0, 0, d.z}, {d.x, 0, 0}, 4, 4);                  // facing +y
-    add_grid(ceiling, {lo.x, hi.y, lo.z}, {d.x, 0, 0}, {0, 0, d.z}, 4, 4); // facing -y
-    add_grid(walls, lo, {d.x, 0, 0}, {0, d.y, 0}, 4, 4);                  // z = lo.z, facing +z
-    add_grid(walls, {lo.x, lo.y, hi.z}, {0, d.y, 0}, {d.x, 0, 0}, 4, 4);  // z = hi.z, facing -z
-    add_grid(walls, lo, {0, d.y, 0}, {0, 0, d.z}, 4, 4);                  // x = lo.x, facing +x
-    add_grid(walls, {hi.x, lo.y, lo.z}, {0, 0, d.z}, {0, d.y, 0}, 4, 4);  // x = hi.x, facing -x
+    add_grid(floor, lo, { 0, 0, d.z }, { d.x, 0, 0 }, 4, 4); // facing +y
+    add_grid(ceiling, { lo.x, hi.y, lo.z }, { d.x, 0, 0 }, { 0, 0, d.z }, 4, 4); // facing -y
+    add_grid(walls, lo, { d.x, 0, 0 }, { 0, d.y, 0 }, 4, 4); // z = lo.z, facing +z
+    add_grid(walls, { lo.x, lo.y, hi.z }, { 0, d.y, 0 }, { d.x, 0, 0 }, 4, 4); // z = hi.z, facing -z
+    add_grid(walls, lo, { 0, d.y, 0 }, { 0, 0, d.z }, 4, 4); // x = lo.x, facing +x
+    add_grid(walls, { hi.x, lo.y, lo.z }, { 0, 0, d.z }, { 0, d.y, 0 }, 4, 4); // x = hi.x, facing -x
     gltf.add_node("room",
-                  gltf.add_mesh("room", {{&floor, floor_material}, {&walls, wall_material}, {&ceiling, ceiling_material}}),
-                  glm::vec3(0.0f));
+        gltf.add_mesh(
+            "room", { { &floor, floor_material }, { &walls, wall_material }, { &ceiling, ceiling_material } }),
+        glm::vec3(0.0f));
 
     Mesh table;
-    add_box(table, {-1.0f, 0.7f, -0.6f}, {1.0f, 0.8f, 0.6f}, 1);
-    for (float x : {-0.9f, 0.8f})
-        for (float z : {-0.5f, 0.4f})
-            add_box(table, {x, 0.0f, z}, {x + 0.1f, 0.7f, z + 0.1f}, 1);
+    add_box(table, { -1.0f, 0.7f, -0.6f }, { 1.0f, 0.8f, 0.6f }, 1);
+    for (float x : { -0.9f, 0.8f })
+        for (float z : { -0.5f, 0.4f })
+            add_box(table, { x, 0.0f, z }, { x + 0.1f, 0.7f, z + 0.1f }, 1);
     Mesh ball;
-    append(ball, icosphere(1), {0.0f, 1.1f, 0.0f}, 0.3f);
+    append(ball, icosphere(1), { 0.0f, 1.1f, 0.0f }, 0.3f);
     Mesh pillar;
-    add_revolution(pillar, {0.0f, 0.0f, 0.0f}, 16, 1, [](float t) { return glm::vec2(0.25f, 3.0f * t); });
-    gltf.add_node("table", gltf.add_mesh("table", {{&table, table_material}}), {0.5f, 0.0f, -1.0f});
-    gltf.add_node("ball", gltf.add_mesh("ball", {{&ball, ball_material}}), {0.5f, 0.0f, -1.0f});
-    gltf.add_node("pillar", gltf.add_mesh("pillar", {{&pillar, pillar_material}}), {-2.0f, 0.0f, -1.5f});
+    add_revolution(pillar, { 0.0f, 0.0f, 0.0f }, 16, 1, [](float t) { return glm::vec2(0.25f, 3.0f * t); });
+    gltf.add_node("table", gltf.add_mesh("table", { { &table, table_material } }), { 0.5f, 0.0f, -1.0f });
+    gltf.add_node("ball", gltf.add_mesh("ball", { { &ball, ball_material } }), { 0.5f, 0.0f, -1.0f });
+    gltf.add_node("pillar", gltf.add_mesh("pillar", { { &pillar, pillar_material } }), { -2.0f, 0.0f, -1.5f });
 
-    gltf.add_camera("inside", {2.2f, 1.6f, 1.9f}, {-0.5f, 0.9f, -1.0f}, 60.0f, 4.0f / 3.0f);
+    gltf.add_camera("inside", { 2.2f, 1.6f, 1.9f }, { -0.5f, 0.9f, -1.0f }, 60.0f, 4.0f / 3.0f);
     return gltf.glb();
 }
 

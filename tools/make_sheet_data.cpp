@@ -69,16 +69,16 @@ void write_kernels(const std::string& folder)
         const std::string arguments = "(" + std::to_string(c.size) + ", " + number(c.sigma) + ")";
         {
             DataFile file(folder, sheet::kernel_file(c, 1),
-                          "Task 1a: Image::create_gaussian_kernel_1d" + arguments +
-                              " of the reference solution, one weight a line");
+                "Task 1a: Image::create_gaussian_kernel_1d" + arguments
+                    + " of the reference solution, one weight a line");
             for (float w : Image::create_gaussian_kernel_1d(c.size, c.sigma)) {
                 file.value(w, true);
                 file.end_row();
             }
         }
         DataFile file(folder, sheet::kernel_file(c, 2),
-                      "Task 1a: Image::create_gaussian_kernel_2d" + arguments +
-                          " of the reference solution, one row of weights a line");
+            "Task 1a: Image::create_gaussian_kernel_2d" + arguments
+                + " of the reference solution, one row of weights a line");
         const std::vector<float> k = Image::create_gaussian_kernel_2d(c.size, c.sigma);
         for (int j = 0; j < c.size; ++j) {
             for (int i = 0; i < c.size; ++i)
@@ -107,29 +107,28 @@ void write_filters(const std::string& folder)
     for (const sheet::FilterKernel& kernel : sheet::filter_kernels_2d(folder))
         for (Image::WrapMode mode : sheet::all_wrap_modes)
             write_image(folder, sheet::filter_file("filter", kernel, mode),
-                        std::string("Task 1b: Image::filter with the ") + kernel.name + " kernel, " +
-                            sheet::wrap_name(mode) + layout,
-                        image.filter(kernel.weights, kernel.size, mode));
+                std::string("Task 1b: Image::filter with the ") + kernel.name + " kernel, " + sheet::wrap_name(mode)
+                    + layout,
+                image.filter(kernel.weights, kernel.size, mode));
     for (const sheet::FilterKernel& kernel : sheet::filter_kernels_1d(folder))
         for (Image::WrapMode mode : sheet::all_wrap_modes)
             write_image(folder, sheet::filter_file("separable", kernel, mode),
-                        std::string("Task 1c: Image::filter_separable with the ") + kernel.name + " kernel, " +
-                            sheet::wrap_name(mode) + layout,
-                        image.filter_separable(kernel.weights, mode));
+                std::string("Task 1c: Image::filter_separable with the ") + kernel.name + " kernel, "
+                    + sheet::wrap_name(mode) + layout,
+                image.filter_separable(kernel.weights, mode));
 }
 
 void write_transforms(const std::string& folder)
 {
     for (const sheet::DftSize& size : sheet::dft_sizes())
-        for (DiscreteFourier2D::Direction direction : {DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE}) {
-            const ComplexImage result =
-                DiscreteFourier2D::transform(sheet::dft_input(size.width, size.height), direction);
+        for (DiscreteFourier2D::Direction direction : { DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE }) {
+            const ComplexImage result
+                = DiscreteFourier2D::transform(sheet::dft_input(size.width, size.height), direction);
             DataFile file(folder, sheet::dft_file(size, direction),
-                          std::string("Bonus: DiscreteFourier2D::transform(") +
-                              (direction == DiscreteFourier2D::FORWARD ? "FORWARD" : "INVERSE") +
-                              ", DOUBLE) of sheet::dft_input(" + std::to_string(size.width) + ", " +
-                              std::to_string(size.height) +
-                              ") by the reference solution, one row a line, each number re im");
+                std::string("Bonus: DiscreteFourier2D::transform(")
+                    + (direction == DiscreteFourier2D::FORWARD ? "FORWARD" : "INVERSE")
+                    + ", DOUBLE) of sheet::dft_input(" + std::to_string(size.width) + ", " + std::to_string(size.height)
+                    + ") by the reference solution, one row a line, each number re im");
             for (int y = 0; y < result.height; ++y) {
                 for (int x = 0; x < result.width; ++x) {
                     file.value(result.at(x, y).real(), x == 0);
@@ -146,9 +145,9 @@ void write_trees(const std::string& folder)
         const BVH bvh(mesh.soup, [](BVH& b) { b.build_bvh(0, 0); });
         {
             DataFile file(folder, sheet::tree_nodes_file(mesh.name),
-                          "Task 2a: BVH::nodes of the reference solution's median build of the mesh '" + mesh.name +
-                              "' (sheet::data_meshes), one node a line: aabb.min x y z, aabb.max x y z, left, right, "
-                              "triangle_idx, num_triangles");
+                "Task 2a: BVH::nodes of the reference solution's median build of the mesh '" + mesh.name
+                    + "' (sheet::data_meshes), one node a line: aabb.min x y z, aabb.max x y z, left, right, "
+                      "triangle_idx, num_triangles");
             for (const BVH::Node& node : bvh.nodes) {
                 for (int a = 0; a < 3; ++a)
                     file.value(node.aabb.min[a], a == 0);
@@ -162,8 +161,8 @@ void write_trees(const std::string& folder)
             }
         }
         DataFile file(folder, sheet::tree_indices_file(mesh.name),
-                      "Task 2a: BVH::triangle_indices of the reference solution's median build of the mesh '" +
-                          mesh.name + "', one index a line");
+            "Task 2a: BVH::triangle_indices of the reference solution's median build of the mesh '" + mesh.name
+                + "', one index a line");
         for (int index : bvh.triangle_indices) {
             file.integer(index, true);
             file.end_row();

@@ -15,6 +15,7 @@ packages=(
 if grep -q "CGLIB_INSTRUCTOR_EDITION ON" cmake/CglibEdition.cmake; then
   packages+=(
     clang-14 libclang-rt-14-dev                          # the second compiler, its sanitizers, libFuzzer
+    clang-format-14                                      # the layout check
     libbenchmark-dev                                     # benchmarks
     libembree-dev libopencv-dev libfftw3-dev             # peers in the benchmarks
     xvfb xauth                                           # the viewer's tests in a real window

@@ -62,8 +62,8 @@ std::string make_skeleton(const std::string& text, const std::string& name)
         ++line_number;
         if (is_marker(line, "// BEGIN SOLUTION", &indent)) {
             if (in_solution)
-                throw FilterError(where(name, line_number) + "BEGIN SOLUTION inside the block of line " +
-                                  std::to_string(begin_line));
+                throw FilterError(
+                    where(name, line_number) + "BEGIN SOLUTION inside the block of line " + std::to_string(begin_line));
             in_solution = true;
             block_has_skeleton = false;
             begin_line = line_number;
@@ -113,15 +113,15 @@ std::string strip_instructor_blocks(const std::string& text, const std::string& 
         ++line_number;
         const std::string d = directive(line, &rest);
         if (d == "if" || d == "ifdef" || d == "ifndef") {
-            const bool instructors = d == "if" && rest.find_first_not_of(" \t") != std::string::npos &&
-                                     rest.substr(rest.find_first_not_of(" \t")).rfind("CGLIB_INSTRUCTOR_EDITION", 0) == 0 &&
-                                     rest.find_first_of("&|!<>=") == std::string::npos;
+            const bool instructors = d == "if" && rest.find_first_not_of(" \t") != std::string::npos
+                && rest.substr(rest.find_first_not_of(" \t")).rfind("CGLIB_INSTRUCTOR_EDITION", 0) == 0
+                && rest.find_first_of("&|!<>=") == std::string::npos;
             if (instructors) {
                 begin_line = line_number;
-                open.push_back({true, true});
+                open.push_back({ true, true });
                 continue;
             }
-            open.push_back({false, false});
+            open.push_back({ false, false });
         } else if (d == "else" && !open.empty() && open.back().instructors) {
             open.back().dropping = false;
             continue;

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# Builds the Release configuration (g++ 12) and the ASan+UBSan configuration (clang 14),
-# with warnings in the project's own code as errors, and runs the whole test suite in each;
-# repeats the sandbox tests; then fuzzes the image, PFM and glTF readers for 60 s each
-# under ASan+UBSan (fuzz/run.sh).
+# Checks the sources' layout; builds the Release configuration (g++ 12) and the ASan+UBSan
+# configuration (clang 14), with warnings in the project's own code as errors, and runs the
+# whole test suite in each; repeats the sandbox tests; then fuzzes the image, PFM and glTF
+# readers for 60 s each under ASan+UBSan (fuzz/run.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# The tree's layout is its .clang-format; the graded submissions stay as their authors wrote them.
+echo "== format"
+git ls-files -z '*.cpp' '*.h' ':!tests/grading/submissions/' | xargs -0 clang-format-14 --dry-run -Werror
 for preset in release asan; do
   echo "== $preset"
   cmake --preset "$preset" -DCGLIB_WARNINGS_AS_ERRORS=ON >/dev/null

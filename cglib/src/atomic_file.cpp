@@ -12,11 +12,11 @@ namespace cglib {
 
 std::string temporary_path_for(const std::string& path)
 {
-    static std::atomic<unsigned> counter{0};
+    static std::atomic<unsigned> counter { 0 };
     const std::filesystem::path target(path);
     std::filesystem::path temporary = target.parent_path();
-    temporary /= "." + target.stem().string() + ".tmp" + std::to_string(platform::process_id()) + "-" +
-                 std::to_string(counter.fetch_add(1)) + target.extension().string();
+    temporary /= "." + target.stem().string() + ".tmp" + std::to_string(platform::process_id()) + "-"
+        + std::to_string(counter.fetch_add(1)) + target.extension().string();
     return temporary.string();
 }
 

@@ -18,7 +18,8 @@
 using cglib::is_finite;
 
 BVH::BVH(std::shared_ptr<const TriangleSoup> soup, const Builder& build, cglib::TriangleIntersector intersector)
-    : m_soup(std::move(soup)), m_intersector(intersector)
+    : m_soup(std::move(soup))
+    , m_intersector(intersector)
 {
     if (!m_soup)
         throw std::invalid_argument("BVH: no triangle soup");
@@ -44,14 +45,15 @@ BVH::BVH(std::shared_ptr<const TriangleSoup> soup, const Builder& build, cglib::
     m_leaf_triangles.reserve(triangle_indices.size());
     for (const int index : triangle_indices) {
         const std::size_t t = static_cast<std::size_t>(index);
-        m_leaf_triangles.push_back({m_soup->vertices[3 * t], m_soup->vertices[3 * t + 1], m_soup->vertices[3 * t + 2]});
+        m_leaf_triangles.push_back(
+            { m_soup->vertices[3 * t], m_soup->vertices[3 * t + 1], m_soup->vertices[3 * t + 2] });
     }
 }
 
 void BVH::throw_not_a_triangle(int triangle) const
 {
-    throw std::out_of_range("BVH: " + std::to_string(triangle) + " is not a triangle number (the soup has " +
-                            std::to_string(m_triangle_centers.size()) + " triangles)");
+    throw std::out_of_range("BVH: " + std::to_string(triangle) + " is not a triangle number (the soup has "
+        + std::to_string(m_triangle_centers.size()) + " triangles)");
 }
 
 void BVH::prepare_triangles()
@@ -87,17 +89,17 @@ void BVH::check_tree() const
 {
     const std::size_t count = m_soup->num_triangles();
     if (triangle_indices.size() != count)
-        throw std::logic_error("BVH: triangle_indices holds " + std::to_string(triangle_indices.size()) +
-                               " entries after the build, the soup has " + std::to_string(count) + " triangles");
+        throw std::logic_error("BVH: triangle_indices holds " + std::to_string(triangle_indices.size())
+            + " entries after the build, the soup has " + std::to_string(count) + " triangles");
     std::vector<bool> seen(count, false);
     for (std::size_t i = 0; i < count; ++i) {
         const int t = triangle_indices[i];
         if (t < 0 || static_cast<std::size_t>(t) >= count)
-            throw std::logic_error("BVH: triangle_indices[" + std::to_string(i) + "] = " + std::to_string(t) +
-                                   " is not a triangle number (0 to " + std::to_string(count - 1) + ")");
+            throw std::logic_error("BVH: triangle_indices[" + std::to_string(i) + "] = " + std::to_string(t)
+                + " is not a triangle number (0 to " + std::to_string(count - 1) + ")");
         if (seen[static_cast<std::size_t>(t)])
-            throw std::logic_error("BVH: triangle " + std::to_string(t) + " appears twice in triangle_indices (again at " +
-                                   std::to_string(i) + ")");
+            throw std::logic_error("BVH: triangle " + std::to_string(t)
+                + " appears twice in triangle_indices (again at " + std::to_string(i) + ")");
         seen[static_cast<std::size_t>(t)] = true;
     }
     if (count > 0 && nodes.empty())
@@ -116,13 +118,13 @@ void BVH::check_tree() const
         if (reached[static_cast<std::size_t>(index)]++)
             throw std::logic_error(name + " is reached twice (the nodes do not form a tree)");
         if ((node.left < 0) != (node.right < 0))
-            throw std::logic_error(name + " has one child (left " + std::to_string(node.left) + ", right " +
-                                   std::to_string(node.right) + ")");
-        if (node.left >= node_count || node.right >= node_count || (node.left < 0 && node.left != -1) ||
-            (node.right < 0 && node.right != -1))
+            throw std::logic_error(name + " has one child (left " + std::to_string(node.left) + ", right "
+                + std::to_string(node.right) + ")");
+        if (node.left >= node_count || node.right >= node_count || (node.left < 0 && node.left != -1)
+            || (node.right < 0 && node.right != -1))
             throw std::logic_error(name + " has a child index outside [0, " + std::to_string(node_count) + ")");
-        if (node.triangle_idx < 0 || node.num_triangles < 0 ||
-            node.triangle_idx > static_cast<int>(triangle_indices.size()) - node.num_triangles)
+        if (node.triangle_idx < 0 || node.num_triangles < 0
+            || node.triangle_idx > static_cast<int>(triangle_indices.size()) - node.num_triangles)
             throw std::logic_error(name + " has the triangle range outside triangle_indices");
         if (depth >= max_depth)
             throw std::logic_error(name + " is deeper than " + std::to_string(max_depth) + " levels");
@@ -147,11 +149,11 @@ bool BVH::intersect_leaf(const Node& leaf, const Ray& ray, Intersection* isect) 
         const LeafTriangle& tri = m_leaf_triangles[static_cast<std::size_t>(i)];
         const float limit = found ? isect->t : t_max;
         const bool hits = use_watertight
-                              ? cglib::intersect_watertight(watertight, tri.v0, tri.v1, tri.v2, ray.tmin, limit, &hit)
-                              : cglib::intersect_moller_trumbore(ray, tri.v0, tri.v1, tri.v2, ray.tmin, limit, &hit);
+            ? cglib::intersect_watertight(watertight, tri.v0, tri.v1, tri.v2, ray.tmin, limit, &hit)
+            : cglib::intersect_moller_trumbore(ray, tri.v0, tri.v1, tri.v2, ray.tmin, limit, &hit);
         if (hits) {
             found = true;
-            *isect = {hit.t, triangle_indices[static_cast<std::size_t>(i)], hit.u, hit.v};
+            *isect = { hit.t, triangle_indices[static_cast<std::size_t>(i)], hit.u, hit.v };
         }
     }
     // The ray inspector records the sheet's traversal here and in AABB::intersect.

@@ -20,15 +20,18 @@ namespace cglib {
 // The overlay
 // =========================================================================================
 
-Overlay::Overlay(int width, int height) : m_layer(width, height) {}
+Overlay::Overlay(int width, int height)
+    : m_layer(width, height)
+{
+}
 
 void Overlay::clear()
 {
     if (m_end_row > m_first_row) {
         const std::size_t width = static_cast<std::size_t>(m_layer.width());
         std::fill(m_layer.pixels().begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(m_first_row) * width),
-                  m_layer.pixels().begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(m_end_row) * width),
-                  glm::vec4(0.0f));
+            m_layer.pixels().begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(m_end_row) * width),
+            glm::vec4(0.0f));
     }
     m_first_row = m_end_row = 0;
 }
@@ -41,16 +44,16 @@ void Overlay::copy_from(const Overlay& other)
     const std::size_t w = static_cast<std::size_t>(width());
     const auto from = other.m_layer.pixels().begin();
     std::copy(from + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(other.m_first_row) * w),
-              from + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(other.m_end_row) * w),
-              m_layer.pixels().begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(other.m_first_row) * w));
+        from + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(other.m_end_row) * w),
+        m_layer.pixels().begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(other.m_first_row) * w));
     m_first_row = other.m_first_row;
     m_end_row = other.m_end_row;
 }
 
 void Overlay::paint(int x, int y, const glm::vec3& colour, float alpha)
 {
-    if (static_cast<unsigned>(x) >= static_cast<unsigned>(m_layer.width()) ||
-        static_cast<unsigned>(y) >= static_cast<unsigned>(m_layer.height()))
+    if (static_cast<unsigned>(x) >= static_cast<unsigned>(m_layer.width())
+        || static_cast<unsigned>(y) >= static_cast<unsigned>(m_layer.height()))
         return;
     glm::vec4& p = m_layer.pixel(x, y);
     p = glm::vec4(colour * alpha, alpha) + p * (1.0f - alpha);
@@ -66,8 +69,8 @@ void Overlay::paint(int x, int y, const glm::vec3& colour, float alpha)
 void composite(const Overlay& overlay, Image& picture, int first_row, int end_row)
 {
     const int width = std::min(overlay.width(), picture.width());
-    first_row = std::max({first_row, overlay.first_row(), 0});
-    end_row = std::min({end_row, overlay.end_row(), picture.height(), overlay.height()});
+    first_row = std::max({ first_row, overlay.first_row(), 0 });
+    end_row = std::min({ end_row, overlay.end_row(), picture.height(), overlay.height() });
     for (int y = first_row; y < end_row; ++y) {
         const glm::vec4* layer = &overlay.layer().pixel(0, y);
         glm::vec4* out = &picture.pixel(0, y);
@@ -97,8 +100,8 @@ bool clip_to_rectangle(glm::dvec2& a, glm::dvec2& b, const glm::dvec2& lo, const
 {
     double s0 = 0.0, s1 = 1.0;
     const glm::dvec2 d = b - a;
-    const double p[4] = {-d.x, d.x, -d.y, d.y};
-    const double q[4] = {a.x - lo.x, hi.x - a.x, a.y - lo.y, hi.y - a.y};
+    const double p[4] = { -d.x, d.x, -d.y, d.y };
+    const double q[4] = { a.x - lo.x, hi.x - a.x, a.y - lo.y, hi.y - a.y };
     for (int i = 0; i < 4; ++i) {
         if (p[i] == 0.0) {
             if (q[i] < 0.0)
@@ -175,7 +178,7 @@ void draw_line(Overlay& overlay, glm::vec2 a, glm::vec2 b, const glm::vec3& colo
 }
 
 void draw_segment(Overlay& overlay, const Camera& camera, const glm::vec3& a, const glm::vec3& b,
-                  const glm::vec3& colour, int thickness)
+    const glm::vec3& colour, int thickness)
 {
     if (!finite(a) || !finite(b))
         return;
@@ -200,29 +203,32 @@ void draw_box(Overlay& overlay, const Camera& camera, const AABB& box, const glm
         return;
     glm::vec3 corner[8];
     for (int i = 0; i < 8; ++i)
-        corner[i] = glm::vec3(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z);
+        corner[i]
+            = glm::vec3(i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z);
     // The edges join corners that differ in one coordinate (one bit of their number).
     for (int i = 0; i < 8; ++i)
-        for (const int bit : {1, 2, 4})
+        for (const int bit : { 1, 2, 4 })
             if (!(i & bit))
                 draw_segment(overlay, camera, corner[i], corner[i | bit], colour, thickness);
 }
 
 void draw_triangle(Overlay& overlay, const Camera& camera, const glm::vec3& v0, const glm::vec3& v1,
-                   const glm::vec3& v2, const glm::vec3& colour, float fill)
+    const glm::vec3& v2, const glm::vec3& colour, float fill)
 {
     if (fill > 0.0f && finite(v0) && finite(v1) && finite(v2)) {
-        const glm::vec3 p[3] = {camera.project(v0), camera.project(v1), camera.project(v2)};
+        const glm::vec3 p[3] = { camera.project(v0), camera.project(v1), camera.project(v2) };
         const double near = near_depth(p[0].z, std::max(p[1].z, p[2].z));
         if (p[0].z > near && p[1].z > near && p[2].z > near) {
             const auto edge = [](const glm::vec3& a, const glm::vec3& b, double x, double y) {
                 return (double(b.x) - a.x) * (y - a.y) - (double(b.y) - a.y) * (x - a.x);
             };
             const double area = edge(p[0], p[1], p[2].x, p[2].y);
-            const int x_lo = std::max(0, static_cast<int>(std::floor(std::min({p[0].x, p[1].x, p[2].x}))));
-            const int x_hi = std::min(overlay.width() - 1, static_cast<int>(std::floor(std::max({p[0].x, p[1].x, p[2].x}))));
-            const int y_lo = std::max(0, static_cast<int>(std::floor(std::min({p[0].y, p[1].y, p[2].y}))));
-            const int y_hi = std::min(overlay.height() - 1, static_cast<int>(std::floor(std::max({p[0].y, p[1].y, p[2].y}))));
+            const int x_lo = std::max(0, static_cast<int>(std::floor(std::min({ p[0].x, p[1].x, p[2].x }))));
+            const int x_hi
+                = std::min(overlay.width() - 1, static_cast<int>(std::floor(std::max({ p[0].x, p[1].x, p[2].x }))));
+            const int y_lo = std::max(0, static_cast<int>(std::floor(std::min({ p[0].y, p[1].y, p[2].y }))));
+            const int y_hi
+                = std::min(overlay.height() - 1, static_cast<int>(std::floor(std::max({ p[0].y, p[1].y, p[2].y }))));
             if (area != 0.0)
                 for (int y = y_lo; y <= y_hi; ++y)
                     for (int x = x_lo; x <= x_hi; ++x) {
@@ -249,7 +255,7 @@ void draw_marker(Overlay& overlay, const Camera& camera, const glm::vec3& point,
         return;
     const glm::vec2 c(std::floor(p.x) + 0.5f, std::floor(p.y) + 0.5f);
     const float arm = 6.0f;
-    for (const auto& [width, shade] : {std::pair<int, glm::vec3>{3, glm::vec3(0.0f)}, {1, colour}}) {
+    for (const auto& [width, shade] : { std::pair<int, glm::vec3> { 3, glm::vec3(0.0f) }, { 1, colour } }) {
         draw_line(overlay, c - glm::vec2(arm, 0.0f), c + glm::vec2(arm, 0.0f), shade, width);
         draw_line(overlay, c - glm::vec2(0.0f, arm), c + glm::vec2(0.0f, arm), shade, width);
     }
@@ -263,8 +269,8 @@ namespace {
 
 glm::vec3 from_srgb(int r, int g, int b)
 {
-    return glm::vec3(srgb8_to_linear(std::uint8_t(r)), srgb8_to_linear(std::uint8_t(g)),
-                     srgb8_to_linear(std::uint8_t(b)));
+    return glm::vec3(
+        srgb8_to_linear(std::uint8_t(r)), srgb8_to_linear(std::uint8_t(g)), srgb8_to_linear(std::uint8_t(b)));
 }
 
 } // namespace
@@ -272,9 +278,9 @@ glm::vec3 from_srgb(int r, int g, int b)
 glm::vec3 depth_colour(int depth)
 {
     // Eight hues that stay apart from each other and from the shaded scene's greys.
-    static const glm::vec3 palette[8] = {from_srgb(255, 90, 54),  from_srgb(255, 210, 60), from_srgb(90, 210, 90),
-                                         from_srgb(60, 200, 255), from_srgb(110, 130, 255), from_srgb(190, 100, 255),
-                                         from_srgb(255, 100, 200), from_srgb(235, 235, 235)};
+    static const glm::vec3 palette[8]
+        = { from_srgb(255, 90, 54), from_srgb(255, 210, 60), from_srgb(90, 210, 90), from_srgb(60, 200, 255),
+              from_srgb(110, 130, 255), from_srgb(190, 100, 255), from_srgb(255, 100, 200), from_srgb(235, 235, 235) };
     return palette[static_cast<std::size_t>(((depth % 8) + 8) % 8)];
 }
 
@@ -307,8 +313,12 @@ void draw_trace(Overlay& overlay, const Camera& camera, const BVH& bvh, const Bv
             if (current)
                 draw_box(overlay, camera, node_box(step.node), depth_colour(0), thickness);
             break;
-        case TraceStepKind::Enter: draw_box(overlay, camera, node_box(step.node), depth_colour(step.depth), thickness); break;
-        case TraceStepKind::Skip: draw_box(overlay, camera, node_box(step.node), grey, thickness); break;
+        case TraceStepKind::Enter:
+            draw_box(overlay, camera, node_box(step.node), depth_colour(step.depth), thickness);
+            break;
+        case TraceStepKind::Skip:
+            draw_box(overlay, camera, node_box(step.node), grey, thickness);
+            break;
         case TraceStepKind::Children:
             if (current) {
                 const BVH::Node& node = bvh.nodes.at(static_cast<std::size_t>(step.node));
@@ -328,7 +338,8 @@ void draw_trace(Overlay& overlay, const Camera& camera, const BVH& bvh, const Bv
                 draw_triangle(overlay, camera, v[0], v[1], v[2], hit, current ? 0.6f : 0.35f);
             }
             break;
-        case TraceStepKind::Unknown: break;
+        case TraceStepKind::Unknown:
+            break;
         }
     }
     const TraceStep& last = trace.steps[static_cast<std::size_t>(end)];
@@ -337,7 +348,7 @@ void draw_trace(Overlay& overlay, const Camera& camera, const BVH& bvh, const Bv
 }
 
 void draw_nodes(Overlay& overlay, const Camera& camera, const BVH& bvh, const std::vector<int>& nodes,
-                const std::function<glm::vec3(int node)>& colour, int selected)
+    const std::function<glm::vec3(int node)>& colour, int selected)
 {
     for (const int node : nodes)
         draw_box(overlay, camera, bvh.nodes.at(static_cast<std::size_t>(node)).aabb, colour(node));

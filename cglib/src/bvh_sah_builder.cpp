@@ -74,7 +74,7 @@ void build_node(BVH& bvh, int max_leaf, int node_idx, int depth)
                 ++bin.count;
             }
             // right_cost[i]: area times count of bins i+1 .. end.
-            std::array<double, bin_count> right_cost{};
+            std::array<double, bin_count> right_cost {};
             AABB right;
             int right_count = 0;
             for (int i = bin_count - 1; i > 0; --i) {
@@ -89,8 +89,8 @@ void build_node(BVH& bvh, int max_leaf, int node_idx, int depth)
                 left_count += bins[static_cast<size_t>(i)].count;
                 if (left_count == 0 || left_count == count)
                     continue;
-                const double cost =
-                    traversal_cost + (left.surface_area() * left_count + right_cost[static_cast<size_t>(i)]) / node_area;
+                const double cost = traversal_cost
+                    + (left.surface_area() * left_count + right_cost[static_cast<size_t>(i)]) / node_area;
                 if (cost < best_cost) {
                     best_cost = cost;
                     best_axis = axis;
@@ -107,9 +107,8 @@ void build_node(BVH& bvh, int max_leaf, int node_idx, int depth)
     if (best_axis >= 0) {
         const float lo_axis = lo[best_axis];
         const float scale = bin_count / (hi[best_axis] - lo[best_axis]);
-        const auto middle = std::partition(begin, end, [&](int t) {
-            return bin_of(bvh.triangle_center(t)[best_axis], lo_axis, scale) <= best_bin;
-        });
+        const auto middle = std::partition(
+            begin, end, [&](int t) { return bin_of(bvh.triangle_center(t)[best_axis], lo_axis, scale) <= best_bin; });
         left_count = static_cast<int>(middle - begin);
     }
     if (left_count == 0 || left_count == count) {
@@ -119,7 +118,7 @@ void build_node(BVH& bvh, int max_leaf, int node_idx, int depth)
         const int axis = !(extent.x >= extent.y && extent.x >= extent.z) ? (extent.y >= extent.z ? 1 : 2) : 0;
         left_count = count / 2;
         std::nth_element(begin, begin + left_count, end,
-                         [&](int a, int b) { return bvh.triangle_center(a)[axis] < bvh.triangle_center(b)[axis]; });
+            [&](int a, int b) { return bvh.triangle_center(a)[axis] < bvh.triangle_center(b)[axis]; });
     }
 
     const int left = static_cast<int>(nodes.size());
@@ -139,9 +138,8 @@ void build_node(BVH& bvh, int max_leaf, int node_idx, int depth)
 void check_leaf_size(int max_triangles_in_leaf)
 {
     if (max_triangles_in_leaf < min_sah_leaf_size || max_triangles_in_leaf > max_sah_leaf_size)
-        throw std::invalid_argument("SAH builder: the leaf size must be in [" + std::to_string(min_sah_leaf_size) +
-                                    ", " + std::to_string(max_sah_leaf_size) + "], got " +
-                                    std::to_string(max_triangles_in_leaf));
+        throw std::invalid_argument("SAH builder: the leaf size must be in [" + std::to_string(min_sah_leaf_size) + ", "
+            + std::to_string(max_sah_leaf_size) + "], got " + std::to_string(max_triangles_in_leaf));
 }
 
 } // namespace

@@ -37,8 +37,8 @@ BvhStatistics bvh_statistics(const BVH& bvh)
         }
     }
     const std::size_t triangles = bvh.triangle_indices.size();
-    const double bytes = double(bvh.nodes.size() * sizeof(BVH::Node)) + double(triangles * sizeof(int)) +
-                         double(triangles * (sizeof(AABB) + sizeof(glm::vec3) + sizeof(BVH::LeafTriangle)));
+    const double bytes = double(bvh.nodes.size() * sizeof(BVH::Node)) + double(triangles * sizeof(int))
+        + double(triangles * (sizeof(AABB) + sizeof(glm::vec3) + sizeof(BVH::LeafTriangle)));
     s.bytes_per_triangle = s.triangles > 0 ? bytes / s.triangles : 0.0;
     return s;
 }

@@ -20,7 +20,7 @@ BvhTopology::BvhTopology(const BVH& bvh)
     post_order.reserve(count);
     // Depth first with an explicit stack (a student's tree may be deep); a node is written
     // to post_order when it is taken the second time, after its children.
-    std::vector<std::pair<int, bool>> stack{{0, false}};
+    std::vector<std::pair<int, bool>> stack { { 0, false } };
     while (!stack.empty()) {
         const auto [index, children_done] = stack.back();
         stack.pop_back();
@@ -33,7 +33,7 @@ BvhTopology::BvhTopology(const BVH& bvh)
             continue;
         }
         stack.emplace_back(index, true);
-        for (const int child : {node.right, node.left}) {
+        for (const int child : { node.right, node.left }) {
             parent[static_cast<std::size_t>(child)] = index;
             depth[static_cast<std::size_t>(child)] = depth[static_cast<std::size_t>(index)] + 1;
             stack.emplace_back(child, false);
@@ -100,7 +100,8 @@ NodeSplit infer_split(const BVH& bvh, int node_index)
             best_gap = relative;
             split.axis = a;
             split.clean = true;
-            split.position = left_first ? 0.5f * left_hi[a] + 0.5f * right_lo[a] : 0.5f * right_hi[a] + 0.5f * left_lo[a];
+            split.position
+                = left_first ? 0.5f * left_hi[a] + 0.5f * right_lo[a] : 0.5f * right_hi[a] + 0.5f * left_lo[a];
         }
     }
     if (split.clean)
@@ -126,7 +127,7 @@ double subtree_sah_cost(const BVH& bvh, int node_index)
         return 0.0;
     double cost = 0.0;
     // The subtree's nodes: those that have node_index on their path to the root.
-    std::vector<int> stack{node_index};
+    std::vector<int> stack { node_index };
     while (!stack.empty()) {
         const BVH::Node& node = bvh.nodes[static_cast<std::size_t>(stack.back())];
         stack.pop_back();

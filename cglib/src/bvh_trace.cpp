@@ -2,13 +2,13 @@
 // inferring the steps · describing a step · tracing a ray
 #include <cglib/rt/bvh_trace.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <cstddef>
-#include <algorithm>
-#include <cstdint>
 #include <exception>
 #include <type_traits>
 #include <utility>
@@ -20,7 +20,8 @@ namespace {
 #if defined(__GNUC__)
 __attribute__((format(printf, 1, 2)))
 #endif
-std::string format(const char* pattern, ...)
+std::string
+format(const char* pattern, ...)
 {
     char buffer[256];
     std::va_list arguments;
@@ -52,7 +53,9 @@ void NodeCounts::add(const NodeCounts& other)
 }
 
 TraversalRecorder::TraversalRecorder(const BVH& bvh, Mode mode, std::size_t capacity)
-    : m_bvh(bvh), m_mode(mode), m_words(new std::uint64_t[detail::entry_words * std::max<std::size_t>(capacity, 1)])
+    : m_bvh(bvh)
+    , m_mode(mode)
+    , m_words(new std::uint64_t[detail::entry_words * std::max<std::size_t>(capacity, 1)])
 {
     // The words are left uninitialised: a trace touches only the few pages it writes.
     m_record.words = m_words.get();
@@ -122,7 +125,7 @@ TraceEvent TraversalRecorder::decode(const std::uint64_t* entry) const
     event.t_entry = bits_float(entry[2]);
     // The box as tested, to match a copy (whose address is none of the nodes'): its bytes.
     static_assert(sizeof(AABB) == 3 * sizeof(std::uint64_t) && std::is_trivially_copyable_v<AABB>,
-                  "the hook copies a box as 24 bytes");
+        "the hook copies a box as 24 bytes");
     std::memcpy(static_cast<void*>(&event.box), entry + 3, sizeof(AABB));
     return event;
 }
@@ -165,7 +168,8 @@ void TraversalRecorder::finish_ray()
     m_record.count = 0;
 }
 
-RecorderScope::RecorderScope(TraversalRecorder& recorder) : m_previous(detail::thread_record)
+RecorderScope::RecorderScope(TraversalRecorder& recorder)
+    : m_previous(detail::thread_record)
 {
     detail::thread_record = &recorder.record();
 }
@@ -183,8 +187,8 @@ void record_leaf_test(TraversalRecord& record, const BVH::Node& leaf, bool found
     if (n < record.capacity) {
         std::uint64_t* w = record.words + entry_words * n;
         w[0] = reinterpret_cast<std::uintptr_t>(&leaf);
-        w[1] = static_cast<std::uint32_t>(leaf.triangle_idx) |
-               std::uint64_t(static_cast<std::uint32_t>(std::max(leaf.num_triangles, 0))) << 32;
+        w[1] = static_cast<std::uint32_t>(leaf.triangle_idx)
+            | std::uint64_t(static_cast<std::uint32_t>(std::max(leaf.num_triangles, 0))) << 32;
         w[2] = (std::uint64_t(found) | leaf_entry << 1) << 32;
         w[3] = float_bits(best.t) | std::uint64_t(static_cast<std::uint32_t>(best.triangle)) << 32;
     }
@@ -210,8 +214,11 @@ class StepInference
 {
 public:
     StepInference(const BVH& bvh, const BvhTopology& topology, BvhTrace& trace)
-        : m_bvh(bvh), m_topology(topology), m_trace(trace), m_entered(bvh.nodes.size(), 0),
-          m_tested(bvh.nodes.size(), 0)
+        : m_bvh(bvh)
+        , m_topology(topology)
+        , m_trace(trace)
+        , m_entered(bvh.nodes.size(), 0)
+        , m_tested(bvh.nodes.size(), 0)
     {
     }
 
@@ -254,7 +261,7 @@ private:
     {
         if (!m_path.empty()) {
             const BVH::Node& current = node(m_path.back().node);
-            for (const int child : {current.left, current.right})
+            for (const int child : { current.left, current.right })
                 if (child >= 0 && same_box(node(child).aabb, box))
                     return child;
         }
@@ -266,10 +273,12 @@ private:
     // A leaf passed as a copy: the leaf with that triangle range.
     int match_leaf(const TraceEvent& event) const
     {
-        if (event.triangle_idx < 0 || static_cast<std::size_t>(event.triangle_idx) >= m_topology.leaf_of_position.size())
+        if (event.triangle_idx < 0
+            || static_cast<std::size_t>(event.triangle_idx) >= m_topology.leaf_of_position.size())
             return -1;
         const int leaf = m_topology.leaf_of_position[static_cast<std::size_t>(event.triangle_idx)];
-        if (leaf >= 0 && node(leaf).triangle_idx == event.triangle_idx && node(leaf).num_triangles == event.num_triangles)
+        if (leaf >= 0 && node(leaf).triangle_idx == event.triangle_idx
+            && node(leaf).num_triangles == event.num_triangles)
             return leaf;
         return -1;
     }
@@ -279,7 +288,7 @@ private:
         ++m_trace.counts.box_tests;
         m_trace.counts.boxes_hit += event.hit ? 1 : 0;
         const int tested = event.node >= 0 ? event.node : match_box(event.box);
-        const BoxResult result{true, event.hit, event.hit ? event.t_entry : no_distance};
+        const BoxResult result { true, event.hit, event.hit ? event.t_entry : no_distance };
         if (tested < 0) {
             ++m_trace.counts.unknown_boxes;
             TraceStep step;
@@ -397,7 +406,7 @@ private:
         if (n.left < 0)
             return;
         tell_children(visit);
-        const std::pair<int, const BoxResult*> children[] = {{n.left, &visit.left}, {n.right, &visit.right}};
+        const std::pair<int, const BoxResult*> children[] = { { n.left, &visit.left }, { n.right, &visit.right } };
         for (const auto& [child, test] : children) {
             const bool entered = child == n.left ? visit.left_entered : visit.right_entered;
             if (!test->tested || !test->hit || entered)
@@ -481,14 +490,15 @@ std::string describe_step(const TraceStep& step, const BVH& bvh)
     case TraceStepKind::RootTest:
         return step.box.hit ? "root box hit, entry at t " + distance(step.box.t_entry) : "root box missed: no hit";
     case TraceStepKind::Enter:
-        return format("enter node %d (depth %d), ", step.node, step.depth) +
-               (std::isnan(step.t_entry) ? std::string("its box not tested") : "entry at t " + distance(step.t_entry));
+        return format("enter node %d (depth %d), ", step.node, step.depth)
+            + (std::isnan(step.t_entry) ? std::string("its box not tested") : "entry at t " + distance(step.t_entry));
     case TraceStepKind::Children: {
         const BVH::Node& node = bvh.nodes.at(static_cast<std::size_t>(step.node));
         std::string text = format("node %d: ", step.node);
         if (step.left.hit && step.right.hit) {
             const bool left_nearer = step.left.t_entry <= step.right.t_entry;
-            text += "both children hit, " + child_text(node.left, step.left) + ", " + child_text(node.right, step.right);
+            text
+                += "both children hit, " + child_text(node.left, step.left) + ", " + child_text(node.right, step.right);
             if (step.first >= 0) {
                 const bool first_nearer = (step.first == node.left) == left_nearer;
                 text += format("; %d first", step.first) + (first_nearer ? " (the nearer)" : " (the farther!)");
@@ -505,19 +515,19 @@ std::string describe_step(const TraceStep& step, const BVH& bvh)
     case TraceStepKind::Leaf:
         if (step.node < 0)
             return format("leaf (a copy, no node's range): %d triangle tests", step.triangle_tests);
-        return format("leaf %d: %d triangle test%s", step.node, step.triangle_tests, step.triangle_tests == 1 ? "" : "s");
+        return format(
+            "leaf %d: %d triangle test%s", step.node, step.triangle_tests, step.triangle_tests == 1 ? "" : "s");
     case TraceStepKind::Hit:
         return format("nearer hit: triangle %d at t ", step.best_triangle) + distance(step.best_t);
     case TraceStepKind::Skip:
         if (step.behind_hit)
             return format("skip node %d: its box begins at t %s, behind the hit at t %s", step.node,
-                          distance(step.t_entry).c_str(), distance(step.best_t).c_str());
+                distance(step.t_entry).c_str(), distance(step.best_t).c_str());
         return format("node %d was hit at t %s but never entered, though the nearest hit is at t %s!", step.node,
-                      distance(step.t_entry).c_str(),
-                      std::isinf(step.best_t) ? "infinity" : distance(step.best_t).c_str());
+            distance(step.t_entry).c_str(), std::isinf(step.best_t) ? "infinity" : distance(step.best_t).c_str());
     case TraceStepKind::Unknown:
-        return std::string("a box that is no node's (a copy?) ") +
-               (step.box.hit ? "hit at t " + distance(step.box.t_entry) : std::string("missed"));
+        return std::string("a box that is no node's (a copy?) ")
+            + (step.box.hit ? "hit at t " + distance(step.box.t_entry) : std::string("missed"));
     }
     return "?";
 }
@@ -535,12 +545,12 @@ std::vector<std::string> describe_trace(const BvhTrace& trace)
         lines.push_back("note: " + note);
     const TraceCounts& c = trace.counts;
     lines.push_back(format("%d nodes entered, %d box tests (%d hit), %d leaves with %d triangle tests, %d skipped",
-                           c.nodes_entered, c.box_tests, c.boxes_hit, c.leaves, c.triangle_tests, c.skipped));
+        c.nodes_entered, c.box_tests, c.boxes_hit, c.leaves, c.triangle_tests, c.skipped));
     if (c.unknown_boxes > 0)
         lines.push_back(format("%d box tests of boxes that are no node's", c.unknown_boxes));
     const AabbCountParts& a = trace.aabb_count;
     lines.push_back(format("AABB Intersection Count: %d = %d entered + %d tested, not entered + %d never tested",
-                           a.total, a.entered, a.passed, a.untested));
+        a.total, a.entered, a.passed, a.untested));
     return lines;
 }
 
@@ -568,7 +578,7 @@ BvhTrace trace_ray(const BVH& bvh, const BvhTopology& topology, const Ray& ray, 
 
     if (trace.dropped > 0)
         trace.notes.push_back(format("the traversal made %llu tests more than the %zu recorded",
-                                     static_cast<unsigned long long>(trace.dropped), trace.events.size()));
+            static_cast<unsigned long long>(trace.dropped), trace.events.size()));
     if (!trace.error.empty())
         return trace;
     if (trace.counts.box_tests == 0 && trace.counts.leaves > 0 && bvh.nodes.size() > 1)
@@ -580,9 +590,8 @@ BvhTrace trace_ray(const BVH& bvh, const BvhTopology& topology, const Ray& ray, 
     const int leaf_triangle = trace.steps.empty() ? -1 : trace.steps.back().best_triangle;
     if (trace.hit != leaves_found || (trace.hit && trace.nearest.triangle != leaf_triangle))
         trace.notes.push_back(format("the query answered %s, the leaf tests found %s",
-                                           trace.hit ? format("triangle %d", trace.nearest.triangle).c_str()
-                                                     : "no hit",
-                                           leaves_found ? format("triangle %d", leaf_triangle).c_str() : "none"));
+            trace.hit ? format("triangle %d", trace.nearest.triangle).c_str() : "no hit",
+            leaves_found ? format("triangle %d", leaf_triangle).c_str() : "none"));
     return trace;
 }
 

@@ -34,7 +34,7 @@ struct StackEntry {
 // recorder, which is told every box test (its leaf tests are told by `test_leaf`).
 template <bool Counting, bool Recording, class LeafTest>
 bool traverse(const BVH& bvh, const Ray& ray, const LeafTest& test_leaf, TraversalCounters* counters, ChildOrder order,
-              bool any_hit, TraversalRecorder* recorder = nullptr)
+    bool any_hit, TraversalRecorder* recorder = nullptr)
 {
     const std::vector<Node>& nodes = bvh.nodes;
     if (nodes.empty() || !is_valid_query(ray))
@@ -71,9 +71,10 @@ bool traverse(const BVH& bvh, const Ray& ray, const LeafTest& test_leaf, Travers
             }
         } else {
             float t_left = 0.0f, t_right = 0.0f;
-            const bool hit_left = nodes[static_cast<size_t>(node.left)].aabb.intersect(slabs, ray.tmin, t_best, &t_left);
-            const bool hit_right =
-                nodes[static_cast<size_t>(node.right)].aabb.intersect(slabs, ray.tmin, t_best, &t_right);
+            const bool hit_left
+                = nodes[static_cast<size_t>(node.left)].aabb.intersect(slabs, ray.tmin, t_best, &t_left);
+            const bool hit_right
+                = nodes[static_cast<size_t>(node.right)].aabb.intersect(slabs, ray.tmin, t_best, &t_right);
             if (Counting)
                 counters->box_tests += 2;
             if (Recording) {
@@ -90,10 +91,10 @@ bool traverse(const BVH& bvh, const Ray& ray, const LeafTest& test_leaf, Travers
                 if (!hit_right) {
                     index = node.left;
                 } else if ((t_left <= t_right) == nearer_first) {
-                    stack[size++] = {node.right, t_right};
+                    stack[size++] = { node.right, t_right };
                     index = node.left;
                 } else {
-                    stack[size++] = {node.left, t_left};
+                    stack[size++] = { node.left, t_left };
                     index = node.right;
                 }
                 continue;
@@ -121,8 +122,7 @@ bool traverse(const BVH& bvh, const Ray& ray, const LeafTest& test_leaf, Travers
 struct WatertightTest {
     WatertightRay ray;
     float tmin;
-    bool operator()(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2, float t_max,
-                    TriangleHit* hit) const
+    bool operator()(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2, float t_max, TriangleHit* hit) const
     {
         return intersect_watertight(ray, v0, v1, v2, tmin, t_max, hit);
     }
@@ -130,8 +130,7 @@ struct WatertightTest {
 
 struct MollerTrumboreTest {
     const Ray& ray;
-    bool operator()(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2, float t_max,
-                    TriangleHit* hit) const
+    bool operator()(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2, float t_max, TriangleHit* hit) const
     {
         return intersect_moller_trumbore(ray, v0, v1, v2, ray.tmin, t_max, hit);
     }
@@ -139,7 +138,7 @@ struct MollerTrumboreTest {
 
 template <class TriangleTest>
 bool nearest_hit(const BVH& bvh, const Ray& ray, const TriangleTest& test, Intersection* nearest,
-                 TraversalCounters* counters, ChildOrder order, TraversalRecorder* recorder = nullptr)
+    TraversalCounters* counters, ChildOrder order, TraversalRecorder* recorder = nullptr)
 {
     const std::vector<LeafTriangle>& triangles = bvh.leaf_triangles();
     // The leaf loop records the position in triangle_indices; it is mapped to the soup's
@@ -151,11 +150,11 @@ bool nearest_hit(const BVH& bvh, const Ray& ray, const TriangleTest& test, Inter
             const LeafTriangle& tri = triangles[static_cast<size_t>(i)];
             if (test(tri.v0, tri.v1, tri.v2, t_max, &hit)) {
                 t_max = hit.t;
-                *nearest = {hit.t, i, hit.u, hit.v};
+                *nearest = { hit.t, i, hit.u, hit.v };
                 hit_any = true;
             }
         }
-        return LeafResult{hit_any, t_max};
+        return LeafResult { hit_any, t_max };
     };
     // The recorder is told each leaf's result with the triangle as the soup numbers it.
     const auto recorded_leaf = [&](const Node& leaf, float t_max) {
@@ -166,16 +165,15 @@ bool nearest_hit(const BVH& bvh, const Ray& ray, const TriangleTest& test, Inter
         recorder->leaf_test(leaf, result.hit, best);
         return result;
     };
-    const bool found = recorder   ? traverse<false, true>(bvh, ray, recorded_leaf, nullptr, order, false, recorder)
-                       : counters ? traverse<true, false>(bvh, ray, test_leaf, counters, order, false)
-                                  : traverse<false, false>(bvh, ray, test_leaf, nullptr, order, false);
+    const bool found = recorder ? traverse<false, true>(bvh, ray, recorded_leaf, nullptr, order, false, recorder)
+        : counters              ? traverse<true, false>(bvh, ray, test_leaf, counters, order, false)
+                                : traverse<false, false>(bvh, ray, test_leaf, nullptr, order, false);
     if (found)
         nearest->triangle = bvh.triangle_indices[static_cast<size_t>(nearest->triangle)];
     return found;
 }
 
-template <class TriangleTest>
-bool any_hit(const BVH& bvh, const Ray& ray, const TriangleTest& test)
+template <class TriangleTest> bool any_hit(const BVH& bvh, const Ray& ray, const TriangleTest& test)
 {
     const std::vector<LeafTriangle>& triangles = bvh.leaf_triangles();
     const auto test_leaf = [&](const Node& leaf, float t_max) {
@@ -183,9 +181,9 @@ bool any_hit(const BVH& bvh, const Ray& ray, const TriangleTest& test)
         for (int i = leaf.triangle_idx, end = leaf.triangle_idx + leaf.num_triangles; i < end; ++i) {
             const LeafTriangle& tri = triangles[static_cast<size_t>(i)];
             if (test(tri.v0, tri.v1, tri.v2, t_max, &hit))
-                return LeafResult{true, hit.t};
+                return LeafResult { true, hit.t };
         }
-        return LeafResult{false, t_max};
+        return LeafResult { false, t_max };
     };
     return traverse<false, false>(bvh, ray, test_leaf, nullptr, ChildOrder::NearerFirst, true);
 }
@@ -197,27 +195,25 @@ bool intersect_nearest(const BVH& bvh, const Ray& ray, Intersection* isect)
     return intersect_nearest(bvh, ray, isect, nullptr, ChildOrder::NearerFirst);
 }
 
-bool intersect_nearest(const BVH& bvh, const Ray& ray, Intersection* isect, TraversalCounters* counters,
-                       ChildOrder order)
+bool intersect_nearest(
+    const BVH& bvh, const Ray& ray, Intersection* isect, TraversalCounters* counters, ChildOrder order)
 {
     Intersection nearest;
-    const bool found =
-        bvh.intersector() == TriangleIntersector::Watertight
-            ? nearest_hit(bvh, ray, WatertightTest{WatertightRay(ray), ray.tmin}, &nearest, counters, order)
-            : nearest_hit(bvh, ray, MollerTrumboreTest{ray}, &nearest, counters, order);
+    const bool found = bvh.intersector() == TriangleIntersector::Watertight
+        ? nearest_hit(bvh, ray, WatertightTest { WatertightRay(ray), ray.tmin }, &nearest, counters, order)
+        : nearest_hit(bvh, ray, MollerTrumboreTest { ray }, &nearest, counters, order);
     if (found)
         *isect = nearest;
     return found;
 }
 
-bool intersect_nearest(const BVH& bvh, const Ray& ray, Intersection* isect, TraversalRecorder& recorder,
-                       ChildOrder order)
+bool intersect_nearest(
+    const BVH& bvh, const Ray& ray, Intersection* isect, TraversalRecorder& recorder, ChildOrder order)
 {
     Intersection nearest;
     const bool found = bvh.intersector() == TriangleIntersector::Watertight
-                           ? nearest_hit(bvh, ray, WatertightTest{WatertightRay(ray), ray.tmin}, &nearest, nullptr,
-                                         order, &recorder)
-                           : nearest_hit(bvh, ray, MollerTrumboreTest{ray}, &nearest, nullptr, order, &recorder);
+        ? nearest_hit(bvh, ray, WatertightTest { WatertightRay(ray), ray.tmin }, &nearest, nullptr, order, &recorder)
+        : nearest_hit(bvh, ray, MollerTrumboreTest { ray }, &nearest, nullptr, order, &recorder);
     if (found)
         *isect = nearest;
     return found;
@@ -226,8 +222,8 @@ bool intersect_nearest(const BVH& bvh, const Ray& ray, Intersection* isect, Trav
 bool intersect_any(const BVH& bvh, const Ray& ray)
 {
     return bvh.intersector() == TriangleIntersector::Watertight
-               ? any_hit(bvh, ray, WatertightTest{WatertightRay(ray), ray.tmin})
-               : any_hit(bvh, ray, MollerTrumboreTest{ray});
+        ? any_hit(bvh, ray, WatertightTest { WatertightRay(ray), ray.tmin })
+        : any_hit(bvh, ray, MollerTrumboreTest { ray });
 }
 
 } // namespace cglib

@@ -20,8 +20,8 @@ bool finite(const glm::vec3& v)
 void check_resolution(int width, int height)
 {
     if (width < 1 || height < 1)
-        throw std::invalid_argument("camera: resolution must be at least 1x1, got " + std::to_string(width) + "x" +
-                                    std::to_string(height));
+        throw std::invalid_argument(
+            "camera: resolution must be at least 1x1, got " + std::to_string(width) + "x" + std::to_string(height));
 }
 
 } // namespace
@@ -32,16 +32,20 @@ Camera::Camera(const CameraView& view, int width, int height)
 }
 
 Camera::Camera(const glm::vec3& eye, const glm::vec3& target, const glm::vec3& up, float vertical_fov_degrees,
-               int width, int height)
-    : m_eye(eye), m_target(target), m_up(up), m_vertical_fov_degrees(vertical_fov_degrees), m_width(width),
-      m_height(height)
+    int width, int height)
+    : m_eye(eye)
+    , m_target(target)
+    , m_up(up)
+    , m_vertical_fov_degrees(vertical_fov_degrees)
+    , m_width(width)
+    , m_height(height)
 {
     if (!finite(eye) || !finite(target) || !finite(up))
         throw std::invalid_argument("camera: eye, target and up must be finite");
     check_resolution(width, height);
     if (!(vertical_fov_degrees > 0.0f && vertical_fov_degrees < 180.0f))
-        throw std::invalid_argument("camera: vertical field of view must be in (0, 180) degrees, got " +
-                                    std::to_string(vertical_fov_degrees));
+        throw std::invalid_argument(
+            "camera: vertical field of view must be in (0, 180) degrees, got " + std::to_string(vertical_fov_degrees));
     // Double precision: an eye and target far from the origin but close together must still
     // give a clean direction.
     const glm::dvec3 forward = glm::dvec3(target) - glm::dvec3(eye);
@@ -107,7 +111,7 @@ glm::vec3 Camera::project(const glm::vec3& point) const
     const double sx = glm::dot(d, right) / (z * glm::dot(right, right));
     const double sy = glm::dot(d, down) / (z * glm::dot(down, down));
     return glm::vec3(static_cast<float>((sx + 1.0) * 0.5 * m_width), static_cast<float>((sy + 1.0) * 0.5 * m_height),
-                     static_cast<float>(z));
+        static_cast<float>(z));
 }
 
 } // namespace cglib

@@ -34,6 +34,6 @@ const std::complex<float>& ComplexImage::at(int x, int y) const
 void ComplexImage::check_size() const
 {
     if (width < 0 || height < 0 || values.size() != static_cast<size_t>(width) * static_cast<size_t>(height))
-        throw std::invalid_argument("complex image of " + std::to_string(width) + "x" + std::to_string(height) +
-                                    " holds " + std::to_string(values.size()) + " numbers instead of width * height");
+        throw std::invalid_argument("complex image of " + std::to_string(width) + "x" + std::to_string(height)
+            + " holds " + std::to_string(values.size()) + " numbers instead of width * height");
 }

@@ -97,8 +97,7 @@ struct Stage {
 };
 
 // Multiplies the `count` numbers at (re, im) by (wr, wi) and stores them at (out_re, out_im).
-void store_rotated(
-    const float* re, const float* im, float wr, float wi, float* out_re, float* out_im, int count)
+void store_rotated(const float* re, const float* im, float wr, float wi, float* out_re, float* out_im, int count)
 {
     for (int t = 0; t < count; ++t) {
         const float a = re[t], b = im[t];
@@ -111,9 +110,9 @@ void store_rotated(
 // its own parameter marked restrict: a stage reads one buffer and writes the other
 // (Stockham ping-pong), and only restrict parameters let the compiler vectorise these
 // loops without run-time overlap checks, of which it allows only a few per loop.
-void butterflies_2(const float* CGLIB_RESTRICT a0r, const float* CGLIB_RESTRICT a0i,
-    const float* CGLIB_RESTRICT a1r, const float* CGLIB_RESTRICT a1i, float* CGLIB_RESTRICT y0r,
-    float* CGLIB_RESTRICT y0i, float* CGLIB_RESTRICT y1r, float* CGLIB_RESTRICT y1i, float w1r, float w1i, int count)
+void butterflies_2(const float* CGLIB_RESTRICT a0r, const float* CGLIB_RESTRICT a0i, const float* CGLIB_RESTRICT a1r,
+    const float* CGLIB_RESTRICT a1i, float* CGLIB_RESTRICT y0r, float* CGLIB_RESTRICT y0i, float* CGLIB_RESTRICT y1r,
+    float* CGLIB_RESTRICT y1i, float w1r, float w1i, int count)
 {
     for (int t = 0; t < count; ++t) {
         const float sr = a0r[t] + a1r[t], si = a0i[t] + a1i[t];
@@ -130,12 +129,11 @@ struct Twiddles3 {
     float w1r, w1i, w2r, w2i, w3r, w3i;
 };
 
-void butterflies_4(const float* CGLIB_RESTRICT a0r, const float* CGLIB_RESTRICT a0i,
-    const float* CGLIB_RESTRICT a1r, const float* CGLIB_RESTRICT a1i, const float* CGLIB_RESTRICT a2r,
-    const float* CGLIB_RESTRICT a2i, const float* CGLIB_RESTRICT a3r, const float* CGLIB_RESTRICT a3i,
-    float* CGLIB_RESTRICT y0r, float* CGLIB_RESTRICT y0i, float* CGLIB_RESTRICT y1r, float* CGLIB_RESTRICT y1i,
-    float* CGLIB_RESTRICT y2r, float* CGLIB_RESTRICT y2i, float* CGLIB_RESTRICT y3r, float* CGLIB_RESTRICT y3i,
-    Twiddles3 w, float sign, int count)
+void butterflies_4(const float* CGLIB_RESTRICT a0r, const float* CGLIB_RESTRICT a0i, const float* CGLIB_RESTRICT a1r,
+    const float* CGLIB_RESTRICT a1i, const float* CGLIB_RESTRICT a2r, const float* CGLIB_RESTRICT a2i,
+    const float* CGLIB_RESTRICT a3r, const float* CGLIB_RESTRICT a3i, float* CGLIB_RESTRICT y0r,
+    float* CGLIB_RESTRICT y0i, float* CGLIB_RESTRICT y1r, float* CGLIB_RESTRICT y1i, float* CGLIB_RESTRICT y2r,
+    float* CGLIB_RESTRICT y2i, float* CGLIB_RESTRICT y3r, float* CGLIB_RESTRICT y3i, Twiddles3 w, float sign, int count)
 {
     for (int t = 0; t < count; ++t) {
         const float s02r = a0r[t] + a2r[t], s02i = a0i[t] + a2i[t];
@@ -162,10 +160,10 @@ struct Twiddles2 {
     float w1r, w1i, w2r, w2i;
 };
 
-void butterflies_3(const float* CGLIB_RESTRICT a0r, const float* CGLIB_RESTRICT a0i,
-    const float* CGLIB_RESTRICT a1r, const float* CGLIB_RESTRICT a1i, const float* CGLIB_RESTRICT a2r,
-    const float* CGLIB_RESTRICT a2i, float* CGLIB_RESTRICT y0r, float* CGLIB_RESTRICT y0i, float* CGLIB_RESTRICT y1r,
-    float* CGLIB_RESTRICT y1i, float* CGLIB_RESTRICT y2r, float* CGLIB_RESTRICT y2i, Twiddles2 w, float sign, int count)
+void butterflies_3(const float* CGLIB_RESTRICT a0r, const float* CGLIB_RESTRICT a0i, const float* CGLIB_RESTRICT a1r,
+    const float* CGLIB_RESTRICT a1i, const float* CGLIB_RESTRICT a2r, const float* CGLIB_RESTRICT a2i,
+    float* CGLIB_RESTRICT y0r, float* CGLIB_RESTRICT y0i, float* CGLIB_RESTRICT y1r, float* CGLIB_RESTRICT y1i,
+    float* CGLIB_RESTRICT y2r, float* CGLIB_RESTRICT y2i, Twiddles2 w, float sign, int count)
 {
     const float h = sign * static_cast<float>(std::sqrt(3.0) / 2.0); // Im e^{sign 2 pi i / 3}
     for (int t = 0; t < count; ++t) {

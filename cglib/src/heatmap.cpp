@@ -27,7 +27,7 @@ double tick_step(double max_value, bool integer_ticks)
     // Walk the 1-2-5 sequence up from a power of ten below max / 5.
     double decade = std::pow(10.0, std::floor(std::log10(max_value / 5.0)));
     for (;;) {
-        for (double mantissa : {1.0, 2.0, 5.0}) {
+        for (double mantissa : { 1.0, 2.0, 5.0 }) {
             const double step = mantissa * decade;
             if (integer_ticks && step < 1.0)
                 continue;
@@ -87,8 +87,8 @@ Image heatmap_image(const std::vector<float>& values, int width, int height, con
     if (width < 0 || height < 0)
         throw std::invalid_argument("heatmap: negative size " + std::to_string(width) + "x" + std::to_string(height));
     if (values.size() != static_cast<size_t>(width) * static_cast<size_t>(height))
-        throw std::invalid_argument("heatmap: " + std::to_string(values.size()) + " values for a " +
-                                    std::to_string(width) + "x" + std::to_string(height) + " image");
+        throw std::invalid_argument("heatmap: " + std::to_string(values.size()) + " values for a "
+            + std::to_string(width) + "x" + std::to_string(height) + " image");
     check_max_value(legend.max_value);
     for (char c : legend.title)
         glyph_rows(c); // throws for a character the font lacks
@@ -143,7 +143,8 @@ double value_quantile(const std::vector<float>& values, double quantile)
             finite.push_back(v);
     if (finite.empty())
         return 0.0;
-    const size_t k = std::min(finite.size() - 1, static_cast<size_t>(quantile * static_cast<double>(finite.size() - 1) + 0.5));
+    const size_t k
+        = std::min(finite.size() - 1, static_cast<size_t>(quantile * static_cast<double>(finite.size() - 1) + 0.5));
     std::nth_element(finite.begin(), finite.begin() + static_cast<std::ptrdiff_t>(k), finite.end());
     return finite[k];
 }

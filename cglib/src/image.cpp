@@ -25,12 +25,12 @@ int clamp_coordinate(int c, int size)
 Image::Image(int width, int height)
 {
     if (width < 0 || height < 0)
-        throw std::invalid_argument("image size must not be negative, got " +
-                                    std::to_string(width) + "x" + std::to_string(height));
+        throw std::invalid_argument(
+            "image size must not be negative, got " + std::to_string(width) + "x" + std::to_string(height));
     const auto count = static_cast<unsigned long long>(width) * static_cast<unsigned long long>(height);
     if (count > std::numeric_limits<size_t>::max() / sizeof(glm::vec4))
-        throw std::invalid_argument("image size " + std::to_string(width) + "x" +
-                                    std::to_string(height) + " is too large");
+        throw std::invalid_argument(
+            "image size " + std::to_string(width) + "x" + std::to_string(height) + " is too large");
     m_width = width;
     m_height = height;
     m_pixels.assign(static_cast<size_t>(count), glm::vec4(0.0f));

@@ -14,7 +14,7 @@ namespace cglib::image_io_module {
 struct Pixels {
     int width = 0, height = 0, channels = 0;
     bool integer_format = false; ///< stored as integers (8-bit PNG, ...): colour is sRGB
-    int alpha_channel = -1;      ///< as the file declares it; -1 if none
+    int alpha_channel = -1; ///< as the file declares it; -1 if none
     std::vector<float> data;
 };
 
@@ -34,7 +34,7 @@ struct Functions {
     /// Writes `pixels` (8-bit codes or floats, `channels` per pixel, alpha the last one if
     /// `has_alpha`) into `file` in the format of `path`'s extension.
     std::string (*write)(const std::string& path, const std::string& file, int width, int height, int channels,
-                         bool has_alpha, bool eight_bit, const void* pixels);
+        bool has_alpha, bool eight_bit, const void* pixels);
 };
 
 } // namespace cglib::image_io_module

@@ -14,8 +14,8 @@ using cglib::image_io_module::Pixels;
 
 bool is_integer_format(OIIO::TypeDesc type)
 {
-    return type.basetype != OIIO::TypeDesc::FLOAT && type.basetype != OIIO::TypeDesc::HALF &&
-           type.basetype != OIIO::TypeDesc::DOUBLE;
+    return type.basetype != OIIO::TypeDesc::FLOAT && type.basetype != OIIO::TypeDesc::HALF
+        && type.basetype != OIIO::TypeDesc::DOUBLE;
 }
 
 std::string one_line(std::string text)
@@ -40,7 +40,8 @@ try {
     // cglib never checks (the Cineon reader leaks memory on a short file, for one).
     auto input = OIIO::ImageInput::create(format);
     if (!input)
-        return std::string("cannot read image: OpenImageIO has no ") + format + " reader: " + oiio_error("unknown format");
+        return std::string("cannot read image: OpenImageIO has no ") + format
+            + " reader: " + oiio_error("unknown format");
     // PNG and TGA store colour unassociated with alpha; without this OpenImageIO would
     // multiply colour by alpha while reading, so a save and a load would not meet.
     OIIO::ImageSpec config;
@@ -83,8 +84,8 @@ try {
     return std::string("cannot write this format: ") + e.what();
 }
 
-std::string write(const std::string& path, const std::string& file, int width, int height, int channels,
-                  bool has_alpha, bool eight_bit, const void* pixels)
+std::string write(const std::string& path, const std::string& file, int width, int height, int channels, bool has_alpha,
+    bool eight_bit, const void* pixels)
 try {
     auto output = OIIO::ImageOutput::create(path);
     if (!output)
@@ -106,7 +107,7 @@ try {
     return std::string("cannot write pixels: ") + e.what();
 }
 
-const cglib::image_io_module::Functions functions = {&read, &check_writable, &write};
+const cglib::image_io_module::Functions functions = { &read, &check_writable, &write };
 
 } // namespace
 

@@ -59,8 +59,9 @@ std::uint64_t physical_memory_bytes()
 #if defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
     const long pages = ::sysconf(_SC_PHYS_PAGES);
     const long page_size = ::sysconf(_SC_PAGESIZE);
-    if (pages > 0 && page_size > 0 &&
-        static_cast<std::uint64_t>(pages) <= std::numeric_limits<std::uint64_t>::max() / static_cast<std::uint64_t>(page_size))
+    if (pages > 0 && page_size > 0
+        && static_cast<std::uint64_t>(pages)
+            <= std::numeric_limits<std::uint64_t>::max() / static_cast<std::uint64_t>(page_size))
         return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page_size);
 #endif
     return 0; // unknown: only the readers' own size limits apply
@@ -83,16 +84,16 @@ std::string image_memory_problem(const std::string& what, std::uint64_t bytes)
     if (limit == 0 || bytes <= limit)
         return "";
     const bool lowered = limit != physical_memory_bytes();
-    return "decoding " + what + " needs " + describe_bytes(bytes) + ", more than " +
-           (lowered ? "the " + describe_bytes(limit) + " that CGLIB_MAX_IMAGE_BYTES allows"
-                    : "the " + describe_bytes(limit) + " of memory this machine has");
+    return "decoding " + what + " needs " + describe_bytes(bytes) + ", more than "
+        + (lowered ? "the " + describe_bytes(limit) + " that CGLIB_MAX_IMAGE_BYTES allows"
+                   : "the " + describe_bytes(limit) + " of memory this machine has");
 }
 
 std::uint64_t parse_byte_count(const std::string& name, const std::string& text)
 {
     auto malformed = [&]() {
-        return std::runtime_error(name + ": '" + text +
-                                  "' is not a byte count (digits, optionally followed by K, M, G or T)");
+        return std::runtime_error(
+            name + ": '" + text + "' is not a byte count (digits, optionally followed by K, M, G or T)");
     };
     std::size_t digits = 0;
     std::uint64_t value = 0;
@@ -126,7 +127,7 @@ std::string describe_bytes(std::uint64_t bytes)
 {
     if (bytes < 1024)
         return std::to_string(bytes) + " bytes";
-    const char* units[] = {"KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+    const char* units[] = { "KiB", "MiB", "GiB", "TiB", "PiB", "EiB" };
     double value = static_cast<double>(bytes) / 1024.0;
     int unit = 0;
     while (value >= 1024.0 && unit < 5) {

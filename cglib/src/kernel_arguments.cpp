@@ -35,8 +35,8 @@ void check_kernel_2d(const std::vector<float>& kernel, int kernel_size)
     const auto expected = static_cast<size_t>(kernel_size) * static_cast<size_t>(kernel_size);
     if (kernel.size() != expected) {
         std::ostringstream message;
-        message << "a " << kernel_size << "x" << kernel_size << " kernel needs " << expected
-                << " weights, got " << kernel.size();
+        message << "a " << kernel_size << "x" << kernel_size << " kernel needs " << expected << " weights, got "
+                << kernel.size();
         throw std::invalid_argument(message.str());
     }
 }

@@ -19,7 +19,7 @@ int hardware_threads()
     return n == 0 ? 1 : static_cast<int>(n);
 }
 
-std::atomic<int> g_thread_count{0}; // 0: hardware default
+std::atomic<int> g_thread_count { 0 }; // 0: hardware default
 
 } // namespace
 
@@ -63,10 +63,10 @@ int parallel_for(int begin, int end, int threads, int chunk, const std::function
 
     // 64 bits: the counter runs past `end` by up to a chunk per thread, which must not
     // overflow for a range that ends near INT_MAX.
-    std::atomic<long long> next{begin};
+    std::atomic<long long> next { begin };
     std::exception_ptr first_error;
     std::mutex error_mutex;
-    std::atomic<bool> failed{false};
+    std::atomic<bool> failed { false };
 
     auto worker = [&] {
         try {

@@ -27,8 +27,7 @@ void ProgressReporter::add(std::int64_t units)
     // A compare-exchange loop rather than fetch_add, so that done() never exceeds the total
     // even if a caller over-reports.
     std::int64_t current = m_done.load(std::memory_order_relaxed);
-    while (!m_done.compare_exchange_weak(current, std::min(m_total, current + units), std::memory_order_relaxed)) {
-    }
+    while (!m_done.compare_exchange_weak(current, std::min(m_total, current + units), std::memory_order_relaxed)) { }
 }
 
 double ProgressReporter::fraction() const
@@ -57,16 +56,16 @@ std::string progress_bar(const ProgressReporter& progress, int bar_width)
         throw std::invalid_argument("progress_bar: bar width must be >= 1, got " + std::to_string(bar_width));
     const double fraction = progress.fraction();
     const int filled = std::clamp(static_cast<int>(fraction * bar_width), 0, bar_width);
-    std::string line = "[" + std::string(static_cast<size_t>(filled), '#') +
-                       std::string(static_cast<size_t>(bar_width - filled), ' ') + "]";
+    std::string line = "[" + std::string(static_cast<size_t>(filled), '#')
+        + std::string(static_cast<size_t>(bar_width - filled), ' ') + "]";
     char numbers[96];
     const double remaining = progress.remaining_seconds();
     if (remaining < 0.0)
-        std::snprintf(numbers, sizeof numbers, " %3d%%  %.1f s", static_cast<int>(fraction * 100.0),
-                      progress.elapsed_seconds());
+        std::snprintf(
+            numbers, sizeof numbers, " %3d%%  %.1f s", static_cast<int>(fraction * 100.0), progress.elapsed_seconds());
     else
         std::snprintf(numbers, sizeof numbers, " %3d%%  %.1f s, %.1f s left", static_cast<int>(fraction * 100.0),
-                      progress.elapsed_seconds(), remaining);
+            progress.elapsed_seconds(), remaining);
     return line + numbers;
 }
 

@@ -57,7 +57,8 @@ SurfacePoint surface_point(const TriangleSoup& soup, const Ray& ray, const Inter
 
     glm::vec3 shading = geometric;
     if (soup.normals.size() == soup.vertices.size()) {
-        const glm::vec3 interpolated = b0 * soup.normals[3 * t] + b1 * soup.normals[3 * t + 1] + b2 * soup.normals[3 * t + 2];
+        const glm::vec3 interpolated
+            = b0 * soup.normals[3 * t] + b1 * soup.normals[3 * t + 1] + b2 * soup.normals[3 * t + 2];
         if (usable_normal(interpolated))
             shading = glm::normalize(interpolated);
     }
@@ -108,7 +109,7 @@ glm::vec3 shade_diffuse(const SurfacePoint& surface, const glm::vec3& light, flo
 glm::vec3 normal_color(const SurfacePoint& surface)
 {
     const glm::vec3 display = 0.5f * (surface.shading_normal + 1.0f);
-    return {srgb_to_linear(display.x), srgb_to_linear(display.y), srgb_to_linear(display.z)};
+    return { srgb_to_linear(display.x), srgb_to_linear(display.y), srgb_to_linear(display.z) };
 }
 
 } // namespace cglib

@@ -26,10 +26,9 @@ constexpr double half_code_tolerance = 1e-4;
 const std::array<float, 255>& code_thresholds()
 {
     static const std::array<float, 255> thresholds = [] {
-        std::array<float, 255> t{};
+        std::array<float, 255> t {};
         for (int b = 1; b <= 255; ++b)
-            t[static_cast<size_t>(b - 1)] =
-                static_cast<float>(srgb_to_linear((b - 0.5 - half_code_tolerance) / 255.0));
+            t[static_cast<size_t>(b - 1)] = static_cast<float>(srgb_to_linear((b - 0.5 - half_code_tolerance) / 255.0));
         return t;
     }();
     return thresholds;
@@ -38,7 +37,7 @@ const std::array<float, 255>& code_thresholds()
 const std::array<float, 256>& code_values()
 {
     static const std::array<float, 256> values = [] {
-        std::array<float, 256> v{};
+        std::array<float, 256> v {};
         for (int b = 0; b < 256; ++b)
             v[static_cast<size_t>(b)] = static_cast<float>(srgb_to_linear(b / 255.0));
         return v;
@@ -146,14 +145,15 @@ Srgb8Image to_srgb8(const Image& image)
 
 Image from_srgb8(const Srgb8Image& image)
 {
-    if (image.width < 0 || image.height < 0 ||
-        image.rgba.size() != static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4)
-        throw std::invalid_argument("from_srgb8: " + std::to_string(image.rgba.size()) + " bytes do not hold " +
-                                    std::to_string(image.width) + "x" + std::to_string(image.height) + " RGBA pixels");
+    if (image.width < 0 || image.height < 0
+        || image.rgba.size() != static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4)
+        throw std::invalid_argument("from_srgb8: " + std::to_string(image.rgba.size()) + " bytes do not hold "
+            + std::to_string(image.width) + "x" + std::to_string(image.height) + " RGBA pixels");
     Image result(image.width, image.height);
     for (size_t i = 0; i < result.pixels().size(); ++i) {
         const std::uint8_t* p = &image.rgba[i * 4];
-        result.pixels()[i] = glm::vec4(srgb8_to_linear(p[0]), srgb8_to_linear(p[1]), srgb8_to_linear(p[2]), p[3] / 255.0f);
+        result.pixels()[i]
+            = glm::vec4(srgb8_to_linear(p[0]), srgb8_to_linear(p[1]), srgb8_to_linear(p[2]), p[3] / 255.0f);
     }
     return result;
 }

@@ -29,9 +29,10 @@ inline std::vector<std::complex<double>> naive_transform(const ComplexImage& in,
                     // (1): exponent -2 pi i [m (k/M - 1/2) + n (l/N - 1/2)]; (2): +2 pi i
                     // [k (m/M - 1/2) + l (n/N - 1/2)], input and output index swapped.
                     const double phase = direction == DiscreteFourier2D::FORWARD
-                                             ? m * (double(k) / M - 0.5) + n * (double(l) / N - 0.5)
-                                             : k * (double(m) / M - 0.5) + l * (double(n) / N - 0.5);
-                    sum += std::complex<double>(in.values[size_t(m) * N + n]) * std::polar(1.0, sign * 2.0 * dft_pi * phase);
+                        ? m * (double(k) / M - 0.5) + n * (double(l) / N - 0.5)
+                        : k * (double(m) / M - 0.5) + l * (double(n) / N - 0.5);
+                    sum += std::complex<double>(in.values[size_t(m) * N + n])
+                        * std::polar(1.0, sign * 2.0 * dft_pi * phase);
                 }
             out[size_t(k) * N + l] = sum / std::sqrt(double(M) * N);
         }
@@ -40,8 +41,8 @@ inline std::vector<std::complex<double>> naive_transform(const ComplexImage& in,
 
 // The same sums, separably (rows, then columns) in double, with each phase reduced modulo a
 // full turn in integers: O(MN (M + N)), for the mystery's 451 x 300.
-inline std::vector<std::complex<double>> separable_transform(const ComplexImage& in,
-                                                             DiscreteFourier2D::Direction direction)
+inline std::vector<std::complex<double>> separable_transform(
+    const ComplexImage& in, DiscreteFourier2D::Direction direction)
 {
     const int M = in.height, N = in.width;
     const double sign = direction == DiscreteFourier2D::FORWARD ? -1.0 : 1.0;

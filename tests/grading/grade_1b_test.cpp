@@ -17,12 +17,12 @@ using namespace grading;
 namespace {
 
 ::testing::AssertionResult matches(const std::string& what, const Image& result, const Image& image,
-                                   const std::vector<float>& kernel, int size, Image::WrapMode mode)
+    const std::vector<float>& kernel, int size, Image::WrapMode mode)
 {
-    const std::vector<glm::dvec4> expected =
-        reference_filter(image, std::vector<double>(kernel.begin(), kernel.end()), size, mode);
-    const double tolerance = filter_2d_bound(size, l1_norm(kernel), max_abs(image)) +
-                             gamma_double(1LL * size * size) * l1_norm(kernel) * max_abs(image);
+    const std::vector<glm::dvec4> expected
+        = reference_filter(image, std::vector<double>(kernel.begin(), kernel.end()), size, mode);
+    const double tolerance = filter_2d_bound(size, l1_norm(kernel), max_abs(image))
+        + gamma_double(1LL * size * size) * l1_norm(kernel) * max_abs(image);
     return image_matches(
         what, result, image.width(), image.height(),
         [&](int x, int y, int c) { return expected[size_t(y) * size_t(image.width()) + size_t(x)][c]; },
@@ -37,9 +37,8 @@ TEST(Grade1b, MatchesTheDoubleReference)
         for (Image::WrapMode mode : all_wrap_modes) {
             const Image image = random_image(c.width, c.height, 7u + unsigned(c.width) * 31u + unsigned(c.height));
             const std::vector<float> kernel = gaussian_2d(c.kernel_size, c.sigma);
-            const std::string what = std::to_string(c.width) + "x" + std::to_string(c.height) + " image, " +
-                                     std::to_string(c.kernel_size) + "x" + std::to_string(c.kernel_size) +
-                                     " Gaussian, " + wrap_name(mode);
+            const std::string what = std::to_string(c.width) + "x" + std::to_string(c.height) + " image, "
+                + std::to_string(c.kernel_size) + "x" + std::to_string(c.kernel_size) + " Gaussian, " + wrap_name(mode);
             ASSERT_TRUE(matches(what, image.filter(kernel, c.kernel_size, mode), image, kernel, c.kernel_size, mode));
         }
 }
@@ -48,10 +47,10 @@ TEST(Grade1b, AsymmetricKernelIsAppliedAsDocumented)
 {
     // out(x, y) = sum kernel[j * size + i] in(x + i - r, y + j - r): a transposed or mirrored
     // index shows with nine different weights.
-    const std::vector<float> kernel = {0.01f, 0.02f, 0.03f, 0.04f, 0.05f, 0.06f, 0.07f, 0.08f, 0.64f};
+    const std::vector<float> kernel = { 0.01f, 0.02f, 0.03f, 0.04f, 0.05f, 0.06f, 0.07f, 0.08f, 0.64f };
     for (Image::WrapMode mode : all_wrap_modes) {
         const Image image = random_image(11, 7, 21);
         ASSERT_TRUE(matches(std::string("11x7 image, asymmetric 3x3 kernel, ") + wrap_name(mode),
-                            image.filter(kernel, 3, mode), image, kernel, 3, mode));
+            image.filter(kernel, 3, mode), image, kernel, 3, mode));
     }
 }

@@ -18,7 +18,7 @@ using namespace grading;
 namespace {
 
 ::testing::AssertionResult matches(const std::string& what, const Image& result, const Image& image,
-                                   const std::vector<float>& kernel, Image::WrapMode mode)
+    const std::vector<float>& kernel, Image::WrapMode mode)
 {
     const int size = int(kernel.size());
     std::vector<double> outer(size_t(size) * size);
@@ -27,8 +27,8 @@ namespace {
             outer[size_t(j * size + i)] = double(kernel[size_t(i)]) * double(kernel[size_t(j)]);
     const std::vector<glm::dvec4> expected = reference_filter(image, outer, size, mode);
     const double w = l1_norm(kernel);
-    const double tolerance = filter_separable_bound(size, w, max_abs(image)) +
-                             gamma_double(1LL * size * size) * w * w * max_abs(image);
+    const double tolerance
+        = filter_separable_bound(size, w, max_abs(image)) + gamma_double(1LL * size * size) * w * w * max_abs(image);
     return image_matches(
         what, result, image.width(), image.height(),
         [&](int x, int y, int c) { return expected[size_t(y) * size_t(image.width()) + size_t(x)][c]; },
@@ -43,18 +43,18 @@ TEST(Grade1c, MatchesTheDoubleReference)
         for (Image::WrapMode mode : all_wrap_modes) {
             const Image image = random_image(c.width, c.height, 11u + unsigned(c.width) * 17u + unsigned(c.height));
             const std::vector<float> kernel = gaussian_1d(c.kernel_size, c.sigma);
-            const std::string what = std::to_string(c.width) + "x" + std::to_string(c.height) + " image, " +
-                                     std::to_string(c.kernel_size) + "-tap Gaussian, " + wrap_name(mode);
+            const std::string what = std::to_string(c.width) + "x" + std::to_string(c.height) + " image, "
+                + std::to_string(c.kernel_size) + "-tap Gaussian, " + wrap_name(mode);
             ASSERT_TRUE(matches(what, image.filter_separable(kernel, mode), image, kernel, mode));
         }
 }
 
 TEST(Grade1c, AsymmetricKernelIsAppliedAsDocumented)
 {
-    const std::vector<float> kernel = {0.1f, 0.2f, 0.3f, 0.15f, 0.25f};
+    const std::vector<float> kernel = { 0.1f, 0.2f, 0.3f, 0.15f, 0.25f };
     for (Image::WrapMode mode : all_wrap_modes) {
         const Image image = random_image(11, 7, 22);
         ASSERT_TRUE(matches(std::string("11x7 image, asymmetric 5-tap kernel, ") + wrap_name(mode),
-                            image.filter_separable(kernel, mode), image, kernel, mode));
+            image.filter_separable(kernel, mode), image, kernel, mode));
     }
 }

@@ -46,12 +46,12 @@ TEST(Grade2b, NearerChildFirst)
     // that order equal entry distances the other way.
     std::vector<NamedTree> trees;
     const auto sphere = std::make_shared<const TriangleSoup>(cglib_test::sphere(64, 128));
-    for (int leaf : {4, 8})
-        trees.push_back({"sphere 64x128, SAH leaves <= " + std::to_string(leaf),
-                         std::make_shared<const BVH>(sphere, cglib::sah_builder(leaf))});
+    for (int leaf : { 4, 8 })
+        trees.push_back({ "sphere 64x128, SAH leaves <= " + std::to_string(leaf),
+            std::make_shared<const BVH>(sphere, cglib::sah_builder(leaf)) });
     for (const NamedMesh& mesh : data_meshes())
         if (mesh.name == "box" || mesh.name == "layers") // closed or stacked: the far child is mostly hidden
-            trees.push_back({mesh.name + ", the reference's median tree", stored_bvh(mesh)});
+            trees.push_back({ mesh.name + ", the reference's median tree", stored_bvh(mesh) });
     for (const NamedTree& tree : trees) {
         const std::vector<TestRay> rays = cglib_test::test_rays(tree.bvh->soup(), 20000, 5);
         cglib::TraversalCounters nearer, farther;
@@ -77,8 +77,8 @@ TEST(Grade2b, NearerChildFirst)
             << "; farther child first: " << farther.triangle_tests << ", " << ratio_of(farther.triangle_tests)
             << " times). "
             << (tested * 2 >= nearer.triangle_tests + farther.triangle_tests
-                    ? "That is as many as descending into the farther child first: "
-                    : "")
+                       ? "That is as many as descending into the farther child first: "
+                       : "")
             << "descend into the child whose box the ray enters first, and into the other only if its box begins "
                "before the nearest hit found so far";
         // The ray set must make the order matter, or the comparison proves nothing.
@@ -89,20 +89,20 @@ TEST(Grade2b, NearerChildFirst)
 TEST(Grade2b, FindsTheNearestHitOnSahTrees)
 {
     const std::vector<std::pair<std::string, TriangleSoup>> meshes = {
-        {"random 600", cglib_test::random_triangles(600, 1)},
-        {"sphere 12x24", cglib_test::sphere(12, 24)},
-        {"grid 12x12", cglib_test::grid(12)},
-        {"same centre 300", cglib_test::same_centre(300, 2)},
-        {"degenerate 200", cglib_test::degenerate(200, 3)},
+        { "random 600", cglib_test::random_triangles(600, 1) },
+        { "sphere 12x24", cglib_test::sphere(12, 24) },
+        { "grid 12x12", cglib_test::grid(12) },
+        { "same centre 300", cglib_test::same_centre(300, 2) },
+        { "degenerate 200", cglib_test::degenerate(200, 3) },
     };
     for (const auto& [name, mesh] : meshes) {
         const auto soup = std::make_shared<const TriangleSoup>(mesh);
         const std::vector<TestRay> rays = cglib_test::test_rays(*soup, 3000, 17);
-        for (TriangleIntersector intersector : {TriangleIntersector::Watertight, TriangleIntersector::MollerTrumbore})
-            for (int leaf : {1, 4}) {
+        for (TriangleIntersector intersector : { TriangleIntersector::Watertight, TriangleIntersector::MollerTrumbore })
+            for (int leaf : { 1, 4 }) {
                 const BVH bvh(soup, cglib::sah_builder(leaf), intersector);
-                const std::string where = name + ", SAH leaves <= " + std::to_string(leaf) + ", " +
-                                          (intersector == TriangleIntersector::Watertight ? "watertight" : "Moller-Trumbore");
+                const std::string where = name + ", SAH leaves <= " + std::to_string(leaf) + ", "
+                    + (intersector == TriangleIntersector::Watertight ? "watertight" : "Moller-Trumbore");
                 for (size_t i = 0; i < rays.size(); ++i) {
                     Intersection expected, isect;
                     const bool expected_hit = brute_force(*soup, rays[i].ray, intersector, &expected);

@@ -35,32 +35,33 @@ ComplexImage random_complex(int width, int height, unsigned seed)
     for (auto& z : data.values) {
         const float re = value(rng);
         const float im = value(rng);
-        z = {re, im};
+        z = { re, im };
     }
     return data;
 }
 
 std::string name(int width, int height, Direction direction, Accumulation accumulation)
 {
-    return std::to_string(width) + "x" + std::to_string(height) +
-           (direction == DiscreteFourier2D::FORWARD ? ", forward" : ", inverse") +
-           (accumulation == DiscreteFourier2D::DOUBLE ? ", double sums" : ", float sums");
+    return std::to_string(width) + "x" + std::to_string(height)
+        + (direction == DiscreteFourier2D::FORWARD ? ", forward" : ", inverse")
+        + (accumulation == DiscreteFourier2D::DOUBLE ? ", double sums" : ", float sums");
 }
 
 } // namespace
 
 TEST(GradeBonus, MatchesTheNaiveDoubleSum)
 {
-    const int sizes[][2] = {{1, 1}, {1, 7}, {7, 1}, {2, 2}, {3, 5}, {8, 6}, {13, 11}, {16, 9}};
+    const int sizes[][2] = { { 1, 1 }, { 1, 7 }, { 7, 1 }, { 2, 2 }, { 3, 5 }, { 8, 6 }, { 13, 11 }, { 16, 9 } };
     for (const auto& size : sizes)
-        for (Direction direction : {DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE})
-            for (Accumulation accumulation : {DiscreteFourier2D::DOUBLE, DiscreteFourier2D::FLOAT}) {
+        for (Direction direction : { DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE })
+            for (Accumulation accumulation : { DiscreteFourier2D::DOUBLE, DiscreteFourier2D::FLOAT }) {
                 const ComplexImage x = random_complex(size[0], size[1], 4);
                 const std::vector<std::complex<double>> expected = naive_transform(x, direction);
-                ASSERT_TRUE(complex_matches(name(size[0], size[1], direction, accumulation),
-                                            DiscreteFourier2D::transform(x, direction, accumulation), size[0], size[1],
-                                            [&](int l, int k) { return expected[size_t(k) * size[0] + l]; },
-                                            dft_bound(size[0], size[1], accumulation) * l2_norm(x)));
+                ASSERT_TRUE(complex_matches(
+                    name(size[0], size[1], direction, accumulation),
+                    DiscreteFourier2D::transform(x, direction, accumulation), size[0], size[1],
+                    [&](int l, int k) { return expected[size_t(k) * size[0] + l]; },
+                    dft_bound(size[0], size[1], accumulation) * l2_norm(x)));
             }
 }
 
@@ -77,15 +78,15 @@ TEST(GradeBonus, PhasesStayExactForLongSignals)
     const struct {
         std::pair<int, int> size;
         Accumulation accumulation;
-    } cases[] = {{{M, 1}, DiscreteFourier2D::DOUBLE}, {{1, M}, DiscreteFourier2D::FLOAT}};
+    } cases[] = { { { M, 1 }, DiscreteFourier2D::DOUBLE }, { { 1, M }, DiscreteFourier2D::FLOAT } };
     for (const auto& [size, accumulation] : cases) {
         ComplexImage x(size.first, size.second);
         x.values[size_t(m0)] = 1.0f;
         const double amplitude = 1.0 / std::sqrt(double(M));
         const double tolerance = dft_coefficient_bound_1d(M, accumulation, 1.0, amplitude);
         ASSERT_TRUE(complex_matches(
-            name(size.first, size.second, DiscreteFourier2D::FORWARD, accumulation) + ", a delta at " +
-                std::to_string(m0),
+            name(size.first, size.second, DiscreteFourier2D::FORWARD, accumulation) + ", a delta at "
+                + std::to_string(m0),
             DiscreteFourier2D::transform(x, DiscreteFourier2D::FORWARD, accumulation), size.first, size.second,
             [&](int u, int v) {
                 const long long k = u + v; // one of them is 0
@@ -101,14 +102,14 @@ TEST(GradeBonus, ReconstructsTheMysteryImage)
 {
     // What cg --fourier shows: the inverse of assets/mystery.pfm with the default (double)
     // sums, against the separable transform in double.
-    const ComplexImage spectrum = Image::image_to_complex(
-        Image::load(std::string(CGLIB_GRADING_ASSETS_DIR) + "/mystery.pfm"), Image::SPECTRUM);
+    const ComplexImage spectrum
+        = Image::image_to_complex(Image::load(std::string(CGLIB_GRADING_ASSETS_DIR) + "/mystery.pfm"), Image::SPECTRUM);
     const std::vector<std::complex<double>> expected = separable_transform(spectrum, DiscreteFourier2D::INVERSE);
     const int w = spectrum.width, h = spectrum.height;
-    ASSERT_TRUE(complex_matches(name(w, h, DiscreteFourier2D::INVERSE, DiscreteFourier2D::DOUBLE) + ", mystery.pfm",
-                                DiscreteFourier2D::transform(spectrum), w, h,
-                                [&](int x, int y) { return expected[size_t(y) * w + x]; },
-                                (dft_bound(w, h, DiscreteFourier2D::DOUBLE) + 1e3 * double_u) * l2_norm(spectrum)));
+    ASSERT_TRUE(complex_matches(
+        name(w, h, DiscreteFourier2D::INVERSE, DiscreteFourier2D::DOUBLE) + ", mystery.pfm",
+        DiscreteFourier2D::transform(spectrum), w, h, [&](int x, int y) { return expected[size_t(y) * w + x]; },
+        (dft_bound(w, h, DiscreteFourier2D::DOUBLE) + 1e3 * double_u) * l2_norm(spectrum)));
 }
 
 TEST(GradeBonus, LargeSizesRoundTrip)
@@ -116,19 +117,17 @@ TEST(GradeBonus, LargeSizesRoundTrip)
     const struct {
         std::pair<int, int> size;
         Accumulation accumulation;
-    } cases[] = {{{384, 384}, DiscreteFourier2D::DOUBLE},
-                 {{1021, 3}, DiscreteFourier2D::DOUBLE},
-                 {{1021, 3}, DiscreteFourier2D::FLOAT}};
+    } cases[] = { { { 384, 384 }, DiscreteFourier2D::DOUBLE }, { { 1021, 3 }, DiscreteFourier2D::DOUBLE },
+        { { 1021, 3 }, DiscreteFourier2D::FLOAT } };
     for (const auto& [size, accumulation] : cases) {
         const ComplexImage x = random_complex(size.first, size.second, 1);
-        const ComplexImage back = DiscreteFourier2D::transform(
-            DiscreteFourier2D::transform(x, DiscreteFourier2D::FORWARD, accumulation), DiscreteFourier2D::INVERSE,
-            accumulation);
+        const ComplexImage back
+            = DiscreteFourier2D::transform(DiscreteFourier2D::transform(x, DiscreteFourier2D::FORWARD, accumulation),
+                DiscreteFourier2D::INVERSE, accumulation);
         const double e = dft_bound(size.first, size.second, accumulation);
-        ASSERT_TRUE(complex_matches(name(size.first, size.second, DiscreteFourier2D::FORWARD, accumulation) +
-                                        " then inverse",
-                                    back, size.first, size.second,
-                                    [&](int u, int v) { return std::complex<double>(x.at(u, v)); },
-                                    (2.0 * e + e * e) * l2_norm(x)));
+        ASSERT_TRUE(complex_matches(
+            name(size.first, size.second, DiscreteFourier2D::FORWARD, accumulation) + " then inverse", back, size.first,
+            size.second, [&](int u, int v) { return std::complex<double>(x.at(u, v)); },
+            (2.0 * e + e * e) * l2_norm(x)));
     }
 }

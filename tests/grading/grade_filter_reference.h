@@ -29,16 +29,19 @@ inline long long source_index(long long c, long long n, Image::WrapMode mode)
     if (c >= 0 && c < n)
         return c;
     switch (mode) {
-    case Image::ZERO: return -1;
-    case Image::CLAMP: return c < 0 ? 0 : n - 1;
-    case Image::REPEAT: return ((c % n) + n) % n;
+    case Image::ZERO:
+        return -1;
+    case Image::CLAMP:
+        return c < 0 ? 0 : n - 1;
+    case Image::REPEAT:
+        return ((c % n) + n) % n;
     }
     return -1;
 }
 
 /// out(x, y) = sum k(i, j) in(x + i - r, y + j - r) in double, the weights as given.
-inline std::vector<glm::dvec4> reference_filter(const Image& image, const std::vector<double>& kernel, int size,
-                                                Image::WrapMode mode)
+inline std::vector<glm::dvec4> reference_filter(
+    const Image& image, const std::vector<double>& kernel, int size, Image::WrapMode mode)
 {
     const int r = size / 2;
     std::vector<glm::dvec4> out(image.pixels().size(), glm::dvec4(0.0));
@@ -96,8 +99,16 @@ struct FilterCase {
     float sigma;
 };
 const FilterCase filter_cases[] = {
-    {1, 1, 1, 1.0f},   {1, 1, 9, 2.0f},    {1, 13, 5, 1.0f}, {13, 1, 5, 1.0f},  {7, 5, 3, 1.0f},
-    {31, 17, 9, 5.0f}, {13, 7, 49, 10.0f}, {3, 2, 21, 4.0f}, {37, 41, 7, 1.5f}, {64, 48, 9, 5.0f},
+    { 1, 1, 1, 1.0f },
+    { 1, 1, 9, 2.0f },
+    { 1, 13, 5, 1.0f },
+    { 13, 1, 5, 1.0f },
+    { 7, 5, 3, 1.0f },
+    { 31, 17, 9, 5.0f },
+    { 13, 7, 49, 10.0f },
+    { 3, 2, 21, 4.0f },
+    { 37, 41, 7, 1.5f },
+    { 64, 48, 9, 5.0f },
 };
 
 } // namespace grading

@@ -22,11 +22,11 @@ const fs::path out_dir = CGLIB_GRADER_OUT_DIR;
 
 const std::map<std::string, double>& task_points()
 {
-    static const std::map<std::string, double> points = {{"1a", 4}, {"1b", 2}, {"1c", 2},
-                                                         {"2a", 6}, {"2b", 6}, {"bonus", 8}};
+    static const std::map<std::string, double> points
+        = { { "1a", 4 }, { "1b", 2 }, { "1c", 2 }, { "2a", 6 }, { "2b", 6 }, { "bonus", 8 } };
     return points;
 }
-const char* const tasks[] = {"1a", "1b", "1c", "2a", "2b", "bonus"};
+const char* const tasks[] = { "1a", "1b", "1c", "2a", "2b", "bonus" };
 
 std::string read_text(const fs::path& path)
 {
@@ -131,8 +131,8 @@ void expect_every_point(const std::string& name)
     const Row& r = row(name);
     for (const char* task : tasks)
         EXPECT_EQ(r.points.at(task), task_points().at(task))
-            << name << ": task " << task << " earned " << r.points.at(task) << " of " << task_points().at(task)
-            << "\n" << report_of(name);
+            << name << ": task " << task << " earned " << r.points.at(task) << " of " << task_points().at(task) << "\n"
+            << report_of(name);
     EXPECT_EQ(r.sheet_total, 28.0) << name;
     EXPECT_TRUE(r.passed) << name;
 }
@@ -146,7 +146,8 @@ void expect_loss_in_own_task(const std::string& name)
     const double expected = loses == "all" ? 0.0 : task_points().at(task) - std::stod(loses);
     EXPECT_NEAR(r.points.at(task), expected, 1e-9)
         << name << " should lose " << loses << " of task " << task << "'s " << task_points().at(task)
-        << " points, it earned " << r.points.at(task) << "\n" << report_of(name);
+        << " points, it earned " << r.points.at(task) << "\n"
+        << report_of(name);
     for (const char* other : tasks) {
         if (other != task) {
             EXPECT_EQ(r.points.at(other), task_points().at(other))

@@ -16,7 +16,7 @@ struct Task {
     const char* name;
     double points;
     const char* label;
-    const char* sheet_suite;   ///< "Task1a": tests/sheet/task1a_test.cpp
+    const char* sheet_suite; ///< "Task1a": tests/sheet/task1a_test.cpp
     const char* grading_suite; ///< "Grade1a": tests/grading/grade_1a_test.cpp
 };
 

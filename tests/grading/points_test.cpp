@@ -28,13 +28,17 @@ const std::map<std::string, Programs>& programs()
 {
     static const std::map<std::string, Programs> all = [] {
         const std::map<std::string, const char*> grading_programs = {
-            {"1a", CGLIB_GRADING_PROGRAM_1a}, {"1b", CGLIB_GRADING_PROGRAM_1b}, {"1c", CGLIB_GRADING_PROGRAM_1c},
-            {"2a", CGLIB_GRADING_PROGRAM_2a}, {"2b", CGLIB_GRADING_PROGRAM_2b}, {"bonus", CGLIB_GRADING_PROGRAM_bonus},
+            { "1a", CGLIB_GRADING_PROGRAM_1a },
+            { "1b", CGLIB_GRADING_PROGRAM_1b },
+            { "1c", CGLIB_GRADING_PROGRAM_1c },
+            { "2a", CGLIB_GRADING_PROGRAM_2a },
+            { "2b", CGLIB_GRADING_PROGRAM_2b },
+            { "bonus", CGLIB_GRADING_PROGRAM_bonus },
         };
         std::map<std::string, Programs> result;
         for (const grading::Task& task : grading::tasks())
-            result[task.name] = {std::string("--gtest_filter=") + task.sheet_suite + ".*",
-                                 grading_programs.at(task.name)};
+            result[task.name]
+                = { std::string("--gtest_filter=") + task.sheet_suite + ".*", grading_programs.at(task.name) };
         return result;
     }();
     return all;
@@ -43,8 +47,8 @@ const std::map<std::string, Programs>& programs()
 // The tests a GoogleTest program lists ("Suite.Name"), with `arguments` added.
 std::vector<std::string> listed_tests(const std::string& program, const std::string& arguments = "")
 {
-    const cglib_test::CommandResult result =
-        cglib_test::run_command("'" + program + "' --gtest_list_tests " + arguments);
+    const cglib_test::CommandResult result
+        = cglib_test::run_command("'" + program + "' --gtest_list_tests " + arguments);
     EXPECT_EQ(result.exit_code, 0) << program << ":\n" << result.output;
     std::vector<std::string> tests;
     std::istringstream lines(result.output);
@@ -75,16 +79,16 @@ TEST(Points, EveryTestOfTheProgramsIsInTheTableOnce)
         EXPECT_FALSE(sheet.empty()) << CGLIB_SHEET_PROGRAM << " lists no tests of task " << task;
         const std::set<std::string> in_grading(graded.begin(), graded.end());
         for (const std::string& test : sheet)
-            EXPECT_TRUE(in_grading.count(test)) << test << " of " << CGLIB_SHEET_PROGRAM << " is not in "
-                                                << program.grading;
+            EXPECT_TRUE(in_grading.count(test))
+                << test << " of " << CGLIB_SHEET_PROGRAM << " is not in " << program.grading;
         for (const std::string& test : graded) {
             seen.insert(test);
             const auto found = task_of.find(test);
             if (found == task_of.end())
                 ADD_FAILURE() << test << " (" << program.grading << ") is not in the points table (points.cpp)";
             else
-                EXPECT_EQ(found->second, task) << test << " is run for task " << task << " but counts for task "
-                                               << found->second;
+                EXPECT_EQ(found->second, task)
+                    << test << " is run for task " << task << " but counts for task " << found->second;
         }
     }
     for (const grading::Check& check : grading::checks())
@@ -126,8 +130,8 @@ TEST(Points, FilterSelectsExactlyTheTasksTests)
         std::vector<std::string> expected;
         for (const grading::Check& check : grading::checks_of(task))
             expected.push_back(check.test);
-        std::vector<std::string> selected =
-            listed_tests(program.grading, "'--gtest_filter=" + grading::gtest_filter(task) + "'");
+        std::vector<std::string> selected
+            = listed_tests(program.grading, "'--gtest_filter=" + grading::gtest_filter(task) + "'");
         std::sort(expected.begin(), expected.end());
         std::sort(selected.begin(), selected.end());
         EXPECT_EQ(selected, expected) << "task " << task;

@@ -24,14 +24,14 @@ using Accumulation = DiscreteFourier2D::Accumulation;
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
-const Accumulation both_accumulations[] = {DiscreteFourier2D::DOUBLE, DiscreteFourier2D::FLOAT};
-const Direction both_directions[] = {DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE};
+const Accumulation both_accumulations[] = { DiscreteFourier2D::DOUBLE, DiscreteFourier2D::FLOAT };
+const Direction both_directions[] = { DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE };
 
 std::string name(int width, int height, Direction direction, Accumulation accumulation)
 {
-    return std::to_string(width) + "x" + std::to_string(height) +
-           (direction == DiscreteFourier2D::FORWARD ? ", forward" : ", inverse") +
-           (accumulation == DiscreteFourier2D::DOUBLE ? ", double sums" : ", float sums");
+    return std::to_string(width) + "x" + std::to_string(height)
+        + (direction == DiscreteFourier2D::FORWARD ? ", forward" : ", inverse")
+        + (accumulation == DiscreteFourier2D::DOUBLE ? ", double sums" : ", float sums");
 }
 
 ComplexImage random_complex(int width, int height, unsigned seed)
@@ -42,7 +42,7 @@ ComplexImage random_complex(int width, int height, unsigned seed)
     for (auto& z : data.values) {
         const float re = value(rng);
         const float im = value(rng);
-        z = {re, im};
+        z = { re, im };
     }
     return data;
 }
@@ -53,7 +53,8 @@ std::complex<double> at(const ComplexImage& image, int x, int y)
 }
 
 // The sizes of the round trips: degenerate, odd, prime, square, not square.
-const int round_trip_sizes[][2] = {{1, 1}, {1, 7}, {7, 1}, {2, 2}, {3, 5}, {16, 16}, {31, 17}, {127, 128}};
+const int round_trip_sizes[][2]
+    = { { 1, 1 }, { 1, 7 }, { 7, 1 }, { 2, 2 }, { 3, 5 }, { 16, 16 }, { 31, 17 }, { 127, 128 } };
 
 } // namespace
 
@@ -64,16 +65,16 @@ TEST(Bonus, MatchesTheReferenceTransforms)
     for (const DftSize& size : dft_sizes()) {
         const ComplexImage input = dft_input(size.width, size.height);
         for (Direction direction : both_directions) {
-            const ComplexImage expected =
-                stored_complex(data_dir(), dft_file(size, direction), size.width, size.height);
+            const ComplexImage expected
+                = stored_complex(data_dir(), dft_file(size, direction), size.width, size.height);
             for (Accumulation accumulation : both_accumulations) {
-                const double tolerance = (dft_bound(size.width, size.height, accumulation) +
-                                          dft_bound(size.width, size.height, DiscreteFourier2D::DOUBLE)) *
-                                         l2_norm(input);
-                ASSERT_TRUE(complex_matches(name(size.width, size.height, direction, accumulation),
-                                            DiscreteFourier2D::transform(input, direction, accumulation), size.width,
-                                            size.height, [&](int x, int y) { return at(expected, x, y); },
-                                            tolerance));
+                const double tolerance = (dft_bound(size.width, size.height, accumulation)
+                                             + dft_bound(size.width, size.height, DiscreteFourier2D::DOUBLE))
+                    * l2_norm(input);
+                ASSERT_TRUE(complex_matches(
+                    name(size.width, size.height, direction, accumulation),
+                    DiscreteFourier2D::transform(input, direction, accumulation), size.width, size.height,
+                    [&](int x, int y) { return at(expected, x, y); }, tolerance));
             }
         }
     }
@@ -88,10 +89,9 @@ TEST(Bonus, ForwardThenInverseIsIdentity)
                 DiscreteFourier2D::transform(x, DiscreteFourier2D::FORWARD, accumulation), DiscreteFourier2D::INVERSE,
                 accumulation);
             const double e = dft_bound(size[0], size[1], accumulation);
-            ASSERT_TRUE(complex_matches(name(size[0], size[1], DiscreteFourier2D::FORWARD, accumulation) +
-                                            " then inverse",
-                                        back, size[0], size[1], [&](int u, int v) { return at(x, u, v); },
-                                        (2.0 * e + e * e) * l2_norm(x)));
+            ASSERT_TRUE(complex_matches(
+                name(size[0], size[1], DiscreteFourier2D::FORWARD, accumulation) + " then inverse", back, size[0],
+                size[1], [&](int u, int v) { return at(x, u, v); }, (2.0 * e + e * e) * l2_norm(x)));
         }
 }
 
@@ -104,22 +104,22 @@ TEST(Bonus, InverseThenForwardIsIdentity)
                 DiscreteFourier2D::transform(x, DiscreteFourier2D::INVERSE, accumulation), DiscreteFourier2D::FORWARD,
                 accumulation);
             const double e = dft_bound(size[0], size[1], accumulation);
-            ASSERT_TRUE(complex_matches(name(size[0], size[1], DiscreteFourier2D::INVERSE, accumulation) +
-                                            " then forward",
-                                        back, size[0], size[1], [&](int u, int v) { return at(x, u, v); },
-                                        (2.0 * e + e * e) * l2_norm(x)));
+            ASSERT_TRUE(complex_matches(
+                name(size[0], size[1], DiscreteFourier2D::INVERSE, accumulation) + " then forward", back, size[0],
+                size[1], [&](int u, int v) { return at(x, u, v); }, (2.0 * e + e * e) * l2_norm(x)));
         }
 }
 
 TEST(Bonus, KeepsTheEnergy)
 {
     // Parseval: |X|_2 = |x|_2 exactly, so the energies' ratio is within (1 +- e)^2.
-    const int sizes[][2] = {{1, 7}, {3, 5}, {16, 16}, {31, 17}, {101, 41}};
+    const int sizes[][2] = { { 1, 7 }, { 3, 5 }, { 16, 16 }, { 31, 17 }, { 101, 41 } };
     for (const auto& size : sizes)
         for (Direction direction : both_directions)
             for (Accumulation accumulation : both_accumulations) {
                 const ComplexImage x = random_complex(size[0], size[1], 7);
-                const double before = l2_norm(x), after = l2_norm(DiscreteFourier2D::transform(x, direction, accumulation));
+                const double before = l2_norm(x),
+                             after = l2_norm(DiscreteFourier2D::transform(x, direction, accumulation));
                 const double e = dft_bound(size[0], size[1], accumulation);
                 const double ratio = (after * after) / (before * before);
                 EXPECT_LE(std::abs(ratio - 1.0), 2.0 * e + e * e)
@@ -133,23 +133,24 @@ TEST(Bonus, IsLinear)
     // Inputs on a grid of 1/64 and dyadic factors: a x + b y is exact in float, a T(x) +
     // b T(y) is formed in double, and each transform is within its bound.
     const std::complex<double> a(0.75, -2.0), b(-1.5, 0.25);
-    for (const auto& size : {std::pair{31, 17}, std::pair{12, 20}}) {
+    for (const auto& size : { std::pair { 31, 17 }, std::pair { 12, 20 } }) {
         const auto [w, h] = size;
         ComplexImage x(w, h), y(w, h), combined(w, h);
         for (int i = 0; i < w * h; ++i) {
-            x.values[size_t(i)] = {float((i * 37) % 129 - 64) / 64.0f, float((i * 11) % 65 - 32) / 64.0f};
-            y.values[size_t(i)] = {float((i * 53) % 97 - 48) / 64.0f, float((i * 29) % 81 - 40) / 64.0f};
-            combined.values[size_t(i)] =
-                std::complex<float>(a * std::complex<double>(x.values[size_t(i)]) + b * std::complex<double>(y.values[size_t(i)]));
+            x.values[size_t(i)] = { float((i * 37) % 129 - 64) / 64.0f, float((i * 11) % 65 - 32) / 64.0f };
+            y.values[size_t(i)] = { float((i * 53) % 97 - 48) / 64.0f, float((i * 29) % 81 - 40) / 64.0f };
+            combined.values[size_t(i)] = std::complex<float>(
+                a * std::complex<double>(x.values[size_t(i)]) + b * std::complex<double>(y.values[size_t(i)]));
         }
         for (Direction direction : both_directions) {
             const ComplexImage tx = DiscreteFourier2D::transform(x, direction);
             const ComplexImage ty = DiscreteFourier2D::transform(y, direction);
             const double e = dft_bound(w, h, DiscreteFourier2D::DOUBLE);
             const double tolerance = e * (l2_norm(combined) + std::abs(a) * l2_norm(x) + std::abs(b) * l2_norm(y));
-            ASSERT_TRUE(complex_matches(name(w, h, direction, DiscreteFourier2D::DOUBLE) + ", T(a x + b y)",
-                                        DiscreteFourier2D::transform(combined, direction), w, h,
-                                        [&](int u, int v) { return a * at(tx, u, v) + b * at(ty, u, v); }, tolerance));
+            ASSERT_TRUE(complex_matches(
+                name(w, h, direction, DiscreteFourier2D::DOUBLE) + ", T(a x + b y)",
+                DiscreteFourier2D::transform(combined, direction), w, h,
+                [&](int u, int v) { return a * at(tx, u, v) + b * at(ty, u, v); }, tolerance));
         }
     }
 }
@@ -157,13 +158,14 @@ TEST(Bonus, IsLinear)
 TEST(Bonus, DeltaHasFlatAmplitudeAndLinearPhase)
 {
     // x = delta at (n0, m0): X(l, k) = e^{-2 pi i [m0 (k/M - 1/2) + n0 (l/N - 1/2)]} / sqrt(MN).
-    for (const auto& size : {std::pair{6, 4}, std::pair{7, 5}, std::pair{31, 17}, std::pair{1, 9}, std::pair{9, 1}}) {
+    for (const auto& size :
+        { std::pair { 6, 4 }, std::pair { 7, 5 }, std::pair { 31, 17 }, std::pair { 1, 9 }, std::pair { 9, 1 } }) {
         const int N = size.first, M = size.second, n0 = N / 3, m0 = M - 1;
         ComplexImage x(N, M);
         x.at(n0, m0) = 1.0f;
         ASSERT_TRUE(complex_matches(
-            name(N, M, DiscreteFourier2D::FORWARD, DiscreteFourier2D::DOUBLE) + ", a delta at (" + std::to_string(n0) +
-                ", " + std::to_string(m0) + ")",
+            name(N, M, DiscreteFourier2D::FORWARD, DiscreteFourier2D::DOUBLE) + ", a delta at (" + std::to_string(n0)
+                + ", " + std::to_string(m0) + ")",
             DiscreteFourier2D::transform(x, DiscreteFourier2D::FORWARD), N, M,
             [&](int l, int k) {
                 const double phase = -2.0 * pi * (m0 * (double(k) / M - 0.5) + n0 * (double(l) / N - 0.5));
@@ -176,7 +178,7 @@ TEST(Bonus, DeltaHasFlatAmplitudeAndLinearPhase)
 TEST(Bonus, ConstantLandsAtTheCentre)
 {
     // For even sizes the centred transform puts a constant c at (N/2, M/2) as c sqrt(MN).
-    for (const auto& size : {std::pair{2, 2}, std::pair{8, 6}, std::pair{20, 14}}) {
+    for (const auto& size : { std::pair { 2, 2 }, std::pair { 8, 6 }, std::pair { 20, 14 } }) {
         const int N = size.first, M = size.second;
         ComplexImage x(N, M);
         for (auto& z : x.values)
@@ -196,11 +198,11 @@ TEST(Bonus, CentreCoefficientInvertsToAConstant)
     X.at(N / 2, M / 2) = std::complex<float>(float(std::sqrt(double(M) * N)), 0.0f);
     // The input coefficient is sqrt(60) rounded to float: the constant is that over sqrt(60).
     const double constant = double(X.at(N / 2, M / 2).real()) / std::sqrt(double(M) * N);
-    ASSERT_TRUE(complex_matches(name(N, M, DiscreteFourier2D::INVERSE, DiscreteFourier2D::DOUBLE) +
-                                    ", sqrt(60) at the centre",
-                                DiscreteFourier2D::transform(X, DiscreteFourier2D::INVERSE), N, M,
-                                [&](int, int) { return std::complex<double>(constant, 0.0); },
-                                dft_bound(N, M, DiscreteFourier2D::DOUBLE) * l2_norm(X)));
+    ASSERT_TRUE(complex_matches(
+        name(N, M, DiscreteFourier2D::INVERSE, DiscreteFourier2D::DOUBLE) + ", sqrt(60) at the centre",
+        DiscreteFourier2D::transform(X, DiscreteFourier2D::INVERSE), N, M,
+        [&](int, int) { return std::complex<double>(constant, 0.0); },
+        dft_bound(N, M, DiscreteFourier2D::DOUBLE) * l2_norm(X)));
 }
 
 TEST(Bonus, CosineLandsOnTwoMirroredPeaks)
@@ -228,8 +230,9 @@ TEST(Bonus, DefaultDirectionIsTheInverse)
     const ComplexImage x = random_complex(5, 4, 3);
     const ComplexImage by_default = DiscreteFourier2D::transform(x);
     const ComplexImage inverse = DiscreteFourier2D::transform(x, DiscreteFourier2D::INVERSE, DiscreteFourier2D::DOUBLE);
-    ASSERT_TRUE(complex_matches("transform(x) and transform(x, INVERSE, DOUBLE)", by_default, 5, 4,
-                                [&](int u, int v) { return at(inverse, u, v); }, 0.0));
+    ASSERT_TRUE(complex_matches(
+        "transform(x) and transform(x, INVERSE, DOUBLE)", by_default, 5, 4,
+        [&](int u, int v) { return at(inverse, u, v); }, 0.0));
 }
 
 TEST(Bonus, EmptyInputGivesEmptyOutput)

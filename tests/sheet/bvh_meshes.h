@@ -21,8 +21,7 @@ namespace cglib_test {
 /// arguments are evaluated is unspecified (g++ takes them right to left, clang left to
 /// right), so `glm::vec3(draw(), draw(), draw())` would give other meshes and rays with
 /// another compiler. z, y, x: the order in which g++ made the sets the tests were written with.
-template <class Draw>
-auto draw_vec3(Draw&& draw)
+template <class Draw> auto draw_vec3(Draw&& draw)
 {
     using Scalar = decltype(draw());
     const Scalar z = draw();
@@ -33,14 +32,14 @@ auto draw_vec3(Draw&& draw)
 
 inline void add_triangle(TriangleSoup& soup, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c)
 {
-    soup.vertices.insert(soup.vertices.end(), {a, b, c});
+    soup.vertices.insert(soup.vertices.end(), { a, b, c });
     const glm::vec3 n = glm::cross(b - a, c - a);
     const float length = glm::length(n);
     const glm::vec3 normal = length > 0.0f && std::isfinite(length) ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
-    soup.normals.insert(soup.normals.end(), {normal, normal, normal});
+    soup.normals.insert(soup.normals.end(), { normal, normal, normal });
     soup.material_ids.push_back(0);
     if (soup.materials.empty())
-        soup.materials.push_back(Material{});
+        soup.materials.push_back(Material {});
 }
 
 /// `count` triangles with random vertices around random centres in [0, 1]^3, of sizes
@@ -71,8 +70,10 @@ inline TriangleSoup sphere(int rings, int segments, glm::vec3 centre = glm::vec3
     for (int r = 0; r <= rings; ++r)
         for (int s = 0; s < segments; ++s) {
             const double theta = pi * r / rings, phi = 2.0 * pi * s / segments;
-            at(r, s) = centre + radius * glm::vec3(float(std::sin(theta) * std::cos(phi)),
-                                                   float(std::sin(theta) * std::sin(phi)), float(std::cos(theta)));
+            at(r, s) = centre
+                + radius
+                    * glm::vec3(float(std::sin(theta) * std::cos(phi)), float(std::sin(theta) * std::sin(phi)),
+                        float(std::cos(theta)));
         }
     // The poles as single points, so that the fans close exactly.
     for (int s = 0; s < segments; ++s) {
@@ -156,7 +157,7 @@ inline std::pair<glm::vec3, glm::vec3> bounds(const TriangleSoup& soup)
             lo = glm::min(lo, v);
             hi = glm::max(hi, v);
         }
-    return {lo, hi};
+    return { lo, hi };
 }
 
 /// A ray with a label saying how it was made, for failure messages.
@@ -179,9 +180,7 @@ inline std::vector<TestRay> test_rays(const TriangleSoup& soup, int count, unsig
     std::normal_distribution<float> normal(0.0f, 1.0f);
     const auto [lo, hi] = bounds(soup);
     const glm::vec3 size = glm::max(hi - lo, glm::vec3(1e-3f) * glm::max(glm::abs(lo), glm::abs(hi)));
-    auto random_in = [&](glm::vec3 a, glm::vec3 b) {
-        return a + (b - a) * draw_vec3([&] { return unit(rng); });
-    };
+    auto random_in = [&](glm::vec3 a, glm::vec3 b) { return a + (b - a) * draw_vec3([&] { return unit(rng); }); };
     auto random_direction = [&] {
         glm::vec3 d;
         do
@@ -232,7 +231,7 @@ inline std::vector<TestRay> test_rays(const TriangleSoup& soup, int count, unsig
             kind = "grazing";
         }
         }
-        rays.push_back({ray, kind});
+        rays.push_back({ ray, kind });
     }
     return rays;
 }

@@ -93,8 +93,8 @@ KernelBounds kernel_bounds(int size, float sigma, int dimensions, const std::vec
     bounds.relative = normalised_bounds(a2, w2);
     for (int j = 0; j < size; ++j)
         for (int i = 0; i < size; ++i) {
-            const double outer =
-                (1.0 + rel1[static_cast<size_t>(i)]) * (1.0 + rel1[static_cast<size_t>(j)]) * (1.0 + float_u) - 1.0;
+            const double outer
+                = (1.0 + rel1[static_cast<size_t>(i)]) * (1.0 + rel1[static_cast<size_t>(j)]) * (1.0 + float_u) - 1.0;
             double& bound = bounds.relative[static_cast<size_t>(j * size + i)];
             bound = std::max(bound, outer);
         }
@@ -212,7 +212,15 @@ std::vector<float> read_values(const std::string& dir, const std::string& name)
 const std::vector<KernelCase>& kernel_cases()
 {
     static const std::vector<KernelCase> cases = {
-        {3, 1.0f}, {1, 1.0f}, {7, 0.0f}, {7, 1e-30f}, {5, 1e30f}, {9, 0.5f}, {5, 1.0f}, {9, 2.0f}, {17, 4.0f},
+        { 3, 1.0f },
+        { 1, 1.0f },
+        { 7, 0.0f },
+        { 7, 1e-30f },
+        { 5, 1e30f },
+        { 9, 0.5f },
+        { 5, 1.0f },
+        { 9, 2.0f },
+        { 17, 4.0f },
     };
     return cases;
 }
@@ -229,8 +237,8 @@ std::vector<float> stored_kernel(const std::string& dir, const KernelCase& c, in
     const std::vector<float> kernel = read_values(dir, kernel_file(c, dimensions));
     const size_t expected = dimensions == 1 ? size_t(c.size) : size_t(c.size) * size_t(c.size);
     if (kernel.size() != expected)
-        throw std::runtime_error(dir + "/" + kernel_file(c, dimensions) + ": " + std::to_string(kernel.size()) +
-                                 " weights instead of " + std::to_string(expected));
+        throw std::runtime_error(dir + "/" + kernel_file(c, dimensions) + ": " + std::to_string(kernel.size())
+            + " weights instead of " + std::to_string(expected));
     return kernel;
 }
 
@@ -246,29 +254,29 @@ Image test_image()
 
 namespace {
 
-const KernelCase gauss5 = {5, 1.0f}, gauss17 = {17, 4.0f};
+const KernelCase gauss5 = { 5, 1.0f }, gauss17 = { 17, 4.0f };
 
 } // namespace
 
 std::vector<FilterKernel> filter_kernels_2d(const std::string& dir)
 {
-    FilterKernel asymmetric3{"asymmetric3", 3, {0.01f, 0.02f, 0.03f, 0.04f, 0.05f, 0.06f, 0.07f, 0.08f, 0.64f}};
-    FilterKernel asymmetric9{"asymmetric9", 9, {}};
+    FilterKernel asymmetric3 { "asymmetric3", 3, { 0.01f, 0.02f, 0.03f, 0.04f, 0.05f, 0.06f, 0.07f, 0.08f, 0.64f } };
+    FilterKernel asymmetric9 { "asymmetric9", 9, {} };
     for (int j = 0; j < 9; ++j)
         for (int i = 0; i < 9; ++i)
             asymmetric9.weights.push_back(float(1 + i + 9 * j) / 4096.0f);
-    return {asymmetric3, asymmetric9, {"gauss5", gauss5.size, stored_kernel(dir, gauss5, 2)},
-            {"gauss17", gauss17.size, stored_kernel(dir, gauss17, 2)}};
+    return { asymmetric3, asymmetric9, { "gauss5", gauss5.size, stored_kernel(dir, gauss5, 2) },
+        { "gauss17", gauss17.size, stored_kernel(dir, gauss17, 2) } };
 }
 
 std::vector<FilterKernel> filter_kernels_1d(const std::string& dir)
 {
-    FilterKernel asymmetric3{"asymmetric3", 3, {0.125f, 0.25f, 0.625f}};
-    FilterKernel asymmetric9{"asymmetric9", 9, {}};
+    FilterKernel asymmetric3 { "asymmetric3", 3, { 0.125f, 0.25f, 0.625f } };
+    FilterKernel asymmetric9 { "asymmetric9", 9, {} };
     for (int i = 0; i < 9; ++i)
         asymmetric9.weights.push_back(float(1 + i) / 64.0f);
-    return {asymmetric3, asymmetric9, {"gauss5", gauss5.size, stored_kernel(dir, gauss5, 1)},
-            {"gauss17", gauss17.size, stored_kernel(dir, gauss17, 1)}};
+    return { asymmetric3, asymmetric9, { "gauss5", gauss5.size, stored_kernel(dir, gauss5, 1) },
+        { "gauss17", gauss17.size, stored_kernel(dir, gauss17, 1) } };
 }
 
 const char* wrap_name(Image::WrapMode mode)
@@ -285,13 +293,13 @@ Image stored_image(const std::string& dir, const std::string& name, int width, i
 {
     const std::vector<std::vector<float>> rows = read_rows(dir, name);
     if (rows.size() != size_t(height))
-        throw std::runtime_error(dir + "/" + name + ": " + std::to_string(rows.size()) + " rows instead of " +
-                                 std::to_string(height));
+        throw std::runtime_error(
+            dir + "/" + name + ": " + std::to_string(rows.size()) + " rows instead of " + std::to_string(height));
     Image image(width, height);
     for (int y = 0; y < height; ++y) {
         if (rows[size_t(y)].size() != size_t(4 * width))
-            throw std::runtime_error(dir + "/" + name + ": row " + std::to_string(y) + " does not hold " +
-                                     std::to_string(width) + " pixels");
+            throw std::runtime_error(dir + "/" + name + ": row " + std::to_string(y) + " does not hold "
+                + std::to_string(width) + " pixels");
         for (int x = 0; x < width; ++x)
             for (int c = 0; c < 4; ++c)
                 image.pixel(x, y)[c] = rows[size_t(y)][size_t(4 * x + c)];
@@ -300,7 +308,7 @@ Image stored_image(const std::string& dir, const std::string& name, int width, i
 }
 
 ::testing::AssertionResult image_matches(const std::string& what, const Image& actual, int width, int height,
-                                         const PixelValue& expected, const PixelValue& tolerance)
+    const PixelValue& expected, const PixelValue& tolerance)
 {
     if (actual.width() != width || actual.height() != height)
         return ::testing::AssertionFailure() << what << ": the result is " << actual.width() << "x" << actual.height()
@@ -323,14 +331,14 @@ Image stored_image(const std::string& dir, const std::string& name, int width, i
         return ::testing::AssertionSuccess();
     std::ostringstream out;
     out.precision(9);
-    out << what << ": pixel (" << wx << ", " << wy << ") channel " << "rgba"[wc] << " is " << actual.pixel(wx, wy)[wc]
-        << ", expected " << expected(wx, wy, wc) << " (float rounding allows " << tolerance(wx, wy, wc)
-        << "; the pixel furthest beyond its tolerance)";
+    out << what << ": pixel (" << wx << ", " << wy << ") channel "
+        << "rgba"[wc] << " is " << actual.pixel(wx, wy)[wc] << ", expected " << expected(wx, wy, wc)
+        << " (float rounding allows " << tolerance(wx, wy, wc) << "; the pixel furthest beyond its tolerance)";
     return ::testing::AssertionFailure() << out.str();
 }
 
-::testing::AssertionResult image_matches(const std::string& what, const Image& actual, const Image& expected,
-                                         double tolerance)
+::testing::AssertionResult image_matches(
+    const std::string& what, const Image& actual, const Image& expected, double tolerance)
 {
     return image_matches(
         what, actual, expected.width(), expected.height(),
@@ -360,7 +368,7 @@ double max_abs(const Image& image)
 
 const std::vector<DftSize>& dft_sizes()
 {
-    static const std::vector<DftSize> sizes = {{1, 5}, {5, 1}, {3, 2}, {7, 4}};
+    static const std::vector<DftSize> sizes = { { 1, 5 }, { 5, 1 }, { 3, 2 }, { 7, 4 } };
     return sizes;
 }
 
@@ -369,29 +377,30 @@ ComplexImage dft_input(int width, int height)
     ComplexImage input(width, height);
     for (int m = 0; m < height; ++m)
         for (int n = 0; n < width; ++n)
-            input.at(n, m) = {float((3 * m + 5 * n + m * n) % 16 - 7) / 8.0f, float((2 * m + 7 * n) % 11 - 5) / 16.0f};
+            input.at(n, m)
+                = { float((3 * m + 5 * n + m * n) % 16 - 7) / 8.0f, float((2 * m + 7 * n) % 11 - 5) / 16.0f };
     return input;
 }
 
 std::string dft_file(const DftSize& size, DiscreteFourier2D::Direction direction)
 {
-    return std::string("dft/") + (direction == DiscreteFourier2D::FORWARD ? "forward_" : "inverse_") +
-           std::to_string(size.width) + "x" + std::to_string(size.height) + ".txt";
+    return std::string("dft/") + (direction == DiscreteFourier2D::FORWARD ? "forward_" : "inverse_")
+        + std::to_string(size.width) + "x" + std::to_string(size.height) + ".txt";
 }
 
 ComplexImage stored_complex(const std::string& dir, const std::string& name, int width, int height)
 {
     const std::vector<std::vector<float>> rows = read_rows(dir, name);
     if (rows.size() != size_t(height))
-        throw std::runtime_error(dir + "/" + name + ": " + std::to_string(rows.size()) + " rows instead of " +
-                                 std::to_string(height));
+        throw std::runtime_error(
+            dir + "/" + name + ": " + std::to_string(rows.size()) + " rows instead of " + std::to_string(height));
     ComplexImage image(width, height);
     for (int y = 0; y < height; ++y) {
         if (rows[size_t(y)].size() != size_t(2 * width))
-            throw std::runtime_error(dir + "/" + name + ": row " + std::to_string(y) + " does not hold " +
-                                     std::to_string(width) + " complex numbers");
+            throw std::runtime_error(dir + "/" + name + ": row " + std::to_string(y) + " does not hold "
+                + std::to_string(width) + " complex numbers");
         for (int x = 0; x < width; ++x)
-            image.at(x, y) = {rows[size_t(y)][size_t(2 * x)], rows[size_t(y)][size_t(2 * x + 1)]};
+            image.at(x, y) = { rows[size_t(y)][size_t(2 * x)], rows[size_t(y)][size_t(2 * x + 1)] };
     }
     return image;
 }
@@ -405,13 +414,12 @@ double l2_norm(const ComplexImage& image)
 }
 
 ::testing::AssertionResult complex_matches(const std::string& what, const ComplexImage& actual, int width, int height,
-                                           const std::function<std::complex<double>(int x, int y)>& expected,
-                                           double tolerance)
+    const std::function<std::complex<double>(int x, int y)>& expected, double tolerance)
 {
     if (actual.width != width || actual.height != height || actual.values.size() != size_t(width) * size_t(height))
-        return ::testing::AssertionFailure() << what << ": the result is " << actual.width << "x" << actual.height
-                                             << " with " << actual.values.size() << " values, the input " << width
-                                             << "x" << height;
+        return ::testing::AssertionFailure()
+            << what << ": the result is " << actual.width << "x" << actual.height << " with " << actual.values.size()
+            << " values, the input " << width << "x" << height;
     double worst = -1.0;
     int wx = 0, wy = 0;
     for (int y = 0; y < height; ++y)
@@ -482,21 +490,21 @@ TriangleSoup box_surface()
     TriangleSoup soup;
     for (int a = 0; a < ny; ++a)
         for (int b = 0; b < nz; ++b)
-            for (float x : {0.0f, float(nx)}) {
+            for (float x : { 0.0f, float(nx) }) {
                 const float y = float(a), z = float(b);
-                add_quad(soup, {x, y, z}, {x, y + 1, z}, {x, y + 1, z + 1}, {x, y, z + 1});
+                add_quad(soup, { x, y, z }, { x, y + 1, z }, { x, y + 1, z + 1 }, { x, y, z + 1 });
             }
     for (int a = 0; a < nx; ++a)
         for (int b = 0; b < nz; ++b)
-            for (float y : {0.0f, float(ny)}) {
+            for (float y : { 0.0f, float(ny) }) {
                 const float x = float(a), z = float(b);
-                add_quad(soup, {x, y, z}, {x + 1, y, z}, {x + 1, y, z + 1}, {x, y, z + 1});
+                add_quad(soup, { x, y, z }, { x + 1, y, z }, { x + 1, y, z + 1 }, { x, y, z + 1 });
             }
     for (int a = 0; a < nx; ++a)
         for (int b = 0; b < ny; ++b)
-            for (float z : {0.0f, float(nz)}) {
+            for (float z : { 0.0f, float(nz) }) {
                 const float x = float(a), y = float(b);
-                add_quad(soup, {x, y, z}, {x + 1, y, z}, {x + 1, y + 1, z}, {x, y + 1, z});
+                add_quad(soup, { x, y, z }, { x + 1, y, z }, { x + 1, y + 1, z }, { x, y + 1, z });
             }
     return soup;
 }
@@ -508,7 +516,7 @@ TriangleSoup layers()
         for (int y = 0; y < 8; ++y)
             for (int x = 0; x < 8; ++x) {
                 const float z = float(layer), fx = float(x), fy = float(y);
-                add_quad(soup, {fx, fy, z}, {fx + 1, fy, z}, {fx + 1, fy + 1, z}, {fx, fy + 1, z});
+                add_quad(soup, { fx, fy, z }, { fx + 1, fy, z }, { fx + 1, fy + 1, z }, { fx, fy + 1, z });
             }
     return soup;
 }
@@ -533,8 +541,8 @@ namespace {
 TriangleSoup with_non_finite_vertices(TriangleSoup soup, unsigned seed)
 {
     std::mt19937 rng(seed);
-    const float bad[] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
-                         -std::numeric_limits<float>::infinity()};
+    const float bad[] = { std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+        -std::numeric_limits<float>::infinity() };
     for (size_t v = 0; v < soup.vertices.size(); ++v)
         if (rng() % 10 == 0)
             soup.vertices[v][static_cast<int>(rng() % 3)] = bad[rng() % 3];
@@ -549,29 +557,29 @@ const std::vector<NamedMesh>& build_meshes()
     static const std::vector<NamedMesh> all = [] {
         auto shared = [](TriangleSoup soup) { return std::make_shared<const TriangleSoup>(std::move(soup)); };
         std::vector<NamedMesh> m = {
-            {"empty", shared(TriangleSoup{})},
-            {"one triangle", shared(random_triangles(1, 1))},
-            {"eight triangles", shared(random_triangles(8, 2))},
-            {"nine triangles", shared(random_triangles(9, 3))},
-            {"random 20000", shared(random_triangles(20000, 4))},
-            {"sphere 64x128", shared(sphere(64, 128))},
-            {"grid 64x64", shared(grid(64))},
-            {"same centre 10000", shared(same_centre(10000, 5))},
-            {"degenerate 5000", shared(degenerate(5000, 6))},
-            {"random 3000 scaled 1e30", shared(transformed(random_triangles(3000, 7), 1e30f, glm::vec3(0.0f)))},
-            {"random 3000 scaled 1e-30", shared(transformed(random_triangles(3000, 8), 1e-30f, glm::vec3(0.0f)))},
-            {"random 3000 moved by 1e6",
-             shared(transformed(random_triangles(3000, 9), 1.0f, glm::vec3(1e6f, -1e6f, 1e6f)))},
-            {"random 3000 with NaN and inf", shared(with_non_finite_vertices(random_triangles(3000, 10), 11))},
+            { "empty", shared(TriangleSoup {}) },
+            { "one triangle", shared(random_triangles(1, 1)) },
+            { "eight triangles", shared(random_triangles(8, 2)) },
+            { "nine triangles", shared(random_triangles(9, 3)) },
+            { "random 20000", shared(random_triangles(20000, 4)) },
+            { "sphere 64x128", shared(sphere(64, 128)) },
+            { "grid 64x64", shared(grid(64)) },
+            { "same centre 10000", shared(same_centre(10000, 5)) },
+            { "degenerate 5000", shared(degenerate(5000, 6)) },
+            { "random 3000 scaled 1e30", shared(transformed(random_triangles(3000, 7), 1e30f, glm::vec3(0.0f))) },
+            { "random 3000 scaled 1e-30", shared(transformed(random_triangles(3000, 8), 1e-30f, glm::vec3(0.0f))) },
+            { "random 3000 moved by 1e6",
+                shared(transformed(random_triangles(3000, 9), 1.0f, glm::vec3(1e6f, -1e6f, 1e6f))) },
+            { "random 3000 with NaN and inf", shared(with_non_finite_vertices(random_triangles(3000, 10), 11)) },
         };
         TriangleSoup extreme;
         const float big = std::numeric_limits<float>::max(), tiny = std::numeric_limits<float>::denorm_min();
         for (int i = 0; i < 50; ++i) {
             const float s = float(i + 1) / 50.0f;
             add_triangle(extreme, glm::vec3(-big * s, 0.0f, 0.0f), glm::vec3(big * s, tiny * float(i), 0.0f),
-                         glm::vec3(0.0f, big, -big));
+                glm::vec3(0.0f, big, -big));
         }
-        m.push_back({"near FLT_MAX and subnormal", shared(extreme)});
+        m.push_back({ "near FLT_MAX and subnormal", shared(extreme) });
         for (const NamedMesh& mesh : data_meshes())
             m.push_back(mesh);
         return m;
@@ -583,9 +591,12 @@ const std::vector<NamedMesh>& data_meshes()
 {
     static const std::vector<NamedMesh> meshes = [] {
         auto shared = [](TriangleSoup soup) { return std::make_shared<const TriangleSoup>(std::move(soup)); };
-        return std::vector<NamedMesh>{
-            {"random800", shared(random800())},     {"box", shared(box_surface())}, {"grid16", shared(cglib_test::grid(16))},
-            {"layers", shared(layers())}, {"same_centre300", shared(same_centre300())},
+        return std::vector<NamedMesh> {
+            { "random800", shared(random800()) },
+            { "box", shared(box_surface()) },
+            { "grid16", shared(cglib_test::grid(16)) },
+            { "layers", shared(layers()) },
+            { "same_centre300", shared(same_centre300()) },
         };
     }();
     return meshes;
@@ -639,9 +650,9 @@ std::shared_ptr<const BVH> stored_bvh(const NamedMesh& mesh, cglib::TriangleInte
         for (int i = node.triangle_idx; i < node.triangle_idx + node.num_triangles; ++i)
             box.extend(bvh->triangle_aabb(bvh->triangle_indices[size_t(i)]));
         if (box.min != node.aabb.min || box.max != node.aabb.max)
-            throw std::runtime_error(data_dir() + "/" + tree_nodes_file(mesh.name) + ": the box of node " +
-                                     std::to_string(n) + " is not that of its triangles: the data does not belong to " +
-                                     "the mesh '" + mesh.name + "' as sheet_support.cpp makes it");
+            throw std::runtime_error(data_dir() + "/" + tree_nodes_file(mesh.name) + ": the box of node "
+                + std::to_string(n) + " is not that of its triangles: the data does not belong to " + "the mesh '"
+                + mesh.name + "' as sheet_support.cpp makes it");
     }
     return bvh;
 }
@@ -706,8 +717,8 @@ float centre_along(const TriangleSoup& soup, int triangle, int axis)
     const glm::vec3* v = &soup.vertices[3 * size_t(triangle)];
     if (!finite(v[0]) || !finite(v[1]) || !finite(v[2]))
         return std::numeric_limits<float>::infinity();
-    const float lo = std::min({v[0][axis], v[1][axis], v[2][axis]});
-    const float hi = std::max({v[0][axis], v[1][axis], v[2][axis]});
+    const float lo = std::min({ v[0][axis], v[1][axis], v[2][axis] });
+    const float hi = std::max({ v[0][axis], v[1][axis], v[2][axis] });
     return 0.5f * lo + 0.5f * hi;
 }
 
@@ -737,11 +748,11 @@ AssertionResult boxes_are_smallest_padded(const BVH& bvh)
         }
         for (int a = 0; a < 3; ++a)
             if (node.aabb.min[a] != expected.min[a] || node.aabb.max[a] != expected.max[a])
-                return AssertionFailure() << node_name(n) << " (" << node.num_triangles << " triangles from "
-                                          << node.triangle_idx << "): box [" << node.aabb.min[a] << ", "
-                                          << node.aabb.max[a] << "] on axis " << "XYZ"[a]
-                                          << ", the padded box of its triangles is [" << expected.min[a] << ", "
-                                          << expected.max[a] << "]";
+                return AssertionFailure()
+                    << node_name(n) << " (" << node.num_triangles << " triangles from " << node.triangle_idx
+                    << "): box [" << node.aabb.min[a] << ", " << node.aabb.max[a] << "] on axis "
+                    << "XYZ"[a] << ", the padded box of its triangles is [" << expected.min[a] << ", "
+                    << expected.max[a] << "]";
     }
     return AssertionSuccess();
 }
@@ -855,7 +866,8 @@ AssertionResult indices_are_a_permutation(const BVH& bvh)
         if (t < 0 || size_t(t) >= count)
             return AssertionFailure() << "triangle_indices[" << i << "] = " << t << " is not a triangle number";
         if (seen[size_t(t)])
-            return AssertionFailure() << "triangle " << t << " appears twice in triangle_indices (again at " << i << ")";
+            return AssertionFailure() << "triangle " << t << " appears twice in triangle_indices (again at " << i
+                                      << ")";
         seen[size_t(t)] = 1;
     }
     return AssertionSuccess();
@@ -887,9 +899,9 @@ AssertionResult split_along_xyz_by_depth(const BVH& bvh)
         }
         if (!(left_max <= right_min))
             return AssertionFailure() << node_name(n) << " at depth " << depth[n] << " is not split along "
-                                      << "XYZ"[axis] << ": triangle " << left_triangle << " of its left child has the centre "
-                                      << left_max << ", triangle " << right_triangle << " of its right child "
-                                      << right_min;
+                                      << "XYZ"[axis] << ": triangle " << left_triangle
+                                      << " of its left child has the centre " << left_max << ", triangle "
+                                      << right_triangle << " of its right child " << right_min;
     }
     return AssertionSuccess();
 }
@@ -913,18 +925,17 @@ AssertionResult left_child_holds_half(const BVH& bvh)
 AssertionResult all_invariants(const BVH& bvh, int leaf_limit, bool median)
 {
     // The structure first: the later checks follow child indices.
-    for (const AssertionResult& result :
-         {indices_are_a_permutation(bvh), root_holds_all_triangles(bvh), children_both_valid_or_both_minus_one(bvh),
-          ranges_are_contiguous_and_leaves_tile_the_indices(bvh)})
+    for (const AssertionResult& result : { indices_are_a_permutation(bvh), root_holds_all_triangles(bvh),
+             children_both_valid_or_both_minus_one(bvh), ranges_are_contiguous_and_leaves_tile_the_indices(bvh) })
         if (!result)
             return result;
     for (const AssertionResult& result :
-         {split_where_due(bvh, leaf_limit), inner_nodes_hold_their_childrens_triangles(bvh),
-          boxes_are_smallest_padded(bvh), leaves_hold_at_most(bvh, leaf_limit), leaves_hold_at_least_one(bvh)})
+        { split_where_due(bvh, leaf_limit), inner_nodes_hold_their_childrens_triangles(bvh),
+            boxes_are_smallest_padded(bvh), leaves_hold_at_most(bvh, leaf_limit), leaves_hold_at_least_one(bvh) })
         if (!result)
             return result;
     if (median)
-        for (const AssertionResult& result : {split_along_xyz_by_depth(bvh), left_child_holds_half(bvh)})
+        for (const AssertionResult& result : { split_along_xyz_by_depth(bvh), left_child_holds_half(bvh) })
             if (!result)
                 return result;
     return AssertionSuccess();
@@ -935,7 +946,7 @@ AssertionResult all_invariants(const BVH& bvh, int leaf_limit, bool median)
 // =========================================================================================
 
 bool brute_force(const TriangleSoup& soup, const Ray& ray, cglib::TriangleIntersector intersector, Intersection* isect,
-                 float t_limit, const std::vector<int>* triangles)
+    float t_limit, const std::vector<int>* triangles)
 {
     const cglib::WatertightRay watertight(ray);
     bool found = false;
@@ -946,25 +957,26 @@ bool brute_force(const TriangleSoup& soup, const Ray& ray, cglib::TriangleInters
         const glm::vec3* v = &soup.vertices[3 * t];
         cglib::TriangleHit hit;
         const bool hits = intersector == cglib::TriangleIntersector::Watertight
-                              ? cglib::intersect_watertight(watertight, v[0], v[1], v[2], ray.tmin, t_max, &hit)
-                              : cglib::intersect_moller_trumbore(ray, v[0], v[1], v[2], ray.tmin, t_max, &hit);
+            ? cglib::intersect_watertight(watertight, v[0], v[1], v[2], ray.tmin, t_max, &hit)
+            : cglib::intersect_moller_trumbore(ray, v[0], v[1], v[2], ray.tmin, t_max, &hit);
         if (hits && (!found || hit.t < t_max)) {
             found = true;
             t_max = hit.t;
-            *isect = {hit.t, static_cast<int>(t), hit.u, hit.v};
+            *isect = { hit.t, static_cast<int>(t), hit.u, hit.v };
         }
     }
     return found;
 }
 
 ::testing::AssertionResult same_hit(const TriangleSoup& soup, cglib::TriangleIntersector intersector, const Ray& ray,
-                                    bool expected_hit, const Intersection& expected, bool hit, const Intersection& isect)
+    bool expected_hit, const Intersection& expected, bool hit, const Intersection& isect)
 {
     if (hit != expected_hit) {
         if (hit)
             return AssertionFailure() << "a hit of triangle " << isect.triangle << " at t " << isect.t
                                       << ", but the ray hits no triangle (or none nearer than the given limit)";
-        return AssertionFailure() << "no hit, but the ray hits triangle " << expected.triangle << " at t " << expected.t;
+        return AssertionFailure() << "no hit, but the ray hits triangle " << expected.triangle << " at t "
+                                  << expected.t;
     }
     if (!hit)
         return AssertionSuccess();
@@ -980,13 +992,14 @@ bool brute_force(const TriangleSoup& soup, const Ray& ray, cglib::TriangleInters
     // Another triangle: a tie, if its own test hits it at the reported t, no nearer and not
     // farther than tie_margin from the nearest hit.
     Intersection own;
-    const std::vector<int> only = {isect.triangle};
+    const std::vector<int> only = { isect.triangle };
     if (!brute_force(soup, ray, intersector, &own, std::numeric_limits<float>::infinity(), &only) || own.t != isect.t)
         return AssertionFailure() << "triangle " << isect.triangle << " at t " << isect.t
                                   << ", but that triangle's own test does not hit it there";
     if (isect.t < expected.t || isect.t - expected.t > tie_margin * expected.t)
         return AssertionFailure() << "triangle " << isect.triangle << " at t " << isect.t
-                                  << ", but the nearest hit is triangle " << expected.triangle << " at t " << expected.t;
+                                  << ", but the nearest hit is triangle " << expected.triangle << " at t "
+                                  << expected.t;
     return AssertionSuccess();
 }
 
@@ -1001,7 +1014,8 @@ std::string describe(const cglib_test::TestRay& test, int index)
 }
 
 LeafCounting::LeafCounting(const BVH& bvh)
-    : m_recorder(bvh, cglib::TraversalRecorder::Mode::NodeCounts), m_scope(m_recorder)
+    : m_recorder(bvh, cglib::TraversalRecorder::Mode::NodeCounts)
+    , m_scope(m_recorder)
 {
 }
 

@@ -90,8 +90,7 @@ double filter_separable_bound(int taps, double weight_l1, double max_pixel);
 double dft_bound(int width, int height, DiscreteFourier2D::Accumulation accumulation);
 /// The sharper bound for one coefficient of a 1D transform of length n (an 1 x n or n x 1
 /// input): |X'_k - X_k| <= (E |x|_1 + 2u |X_k| sqrt(n)) / sqrt(n).
-double dft_coefficient_bound_1d(int n, DiscreteFourier2D::Accumulation accumulation, double l1_norm,
-                                double magnitude);
+double dft_coefficient_bound_1d(int n, DiscreteFourier2D::Accumulation accumulation, double l1_norm, double magnitude);
 
 // =========================================================================================
 // Data files
@@ -145,7 +144,7 @@ std::vector<FilterKernel> filter_kernels_2d(const std::string& dir);
 /// The 1D kernels of task 1c, named alike.
 std::vector<FilterKernel> filter_kernels_1d(const std::string& dir);
 
-const Image::WrapMode all_wrap_modes[] = {Image::ZERO, Image::CLAMP, Image::REPEAT};
+const Image::WrapMode all_wrap_modes[] = { Image::ZERO, Image::CLAMP, Image::REPEAT };
 const char* wrap_name(Image::WrapMode mode);
 /// "filter/filter_gauss5_CLAMP.txt", "filter/separable_gauss5_CLAMP.txt".
 std::string filter_file(const std::string& function, const FilterKernel& kernel, Image::WrapMode mode);
@@ -157,9 +156,9 @@ Image stored_image(const std::string& dir, const std::string& name, int width, i
 /// both values and the tolerance. `what` starts the message ("gauss5, CLAMP").
 using PixelValue = std::function<double(int x, int y, int channel)>;
 ::testing::AssertionResult image_matches(const std::string& what, const Image& actual, int width, int height,
-                                         const PixelValue& expected, const PixelValue& tolerance);
-::testing::AssertionResult image_matches(const std::string& what, const Image& actual, const Image& expected,
-                                         double tolerance);
+    const PixelValue& expected, const PixelValue& tolerance);
+::testing::AssertionResult image_matches(
+    const std::string& what, const Image& actual, const Image& expected, double tolerance);
 
 /// sum |w| and max |pixel| over all channels, for the bounds.
 double l1_norm(const std::vector<float>& weights);
@@ -187,8 +186,7 @@ double l2_norm(const ComplexImage& image);
 /// `tolerance` of `expected(x, y)`; else names the worst coefficient, both values and the
 /// tolerance.
 ::testing::AssertionResult complex_matches(const std::string& what, const ComplexImage& actual, int width, int height,
-                                           const std::function<std::complex<double>(int x, int y)>& expected,
-                                           double tolerance);
+    const std::function<std::complex<double>(int x, int y)>& expected, double tolerance);
 
 // =========================================================================================
 // Task 2: meshes, stored trees, invariants, brute force
@@ -226,8 +224,8 @@ StoredTree read_tree(const std::string& dir, const std::string& mesh);
 BVH::Builder copy_tree(StoredTree tree);
 /// The BVH of a stored mesh with its stored reference tree. Throws std::runtime_error if a
 /// node's box is not the padded box of its triangles (the data does not belong to the mesh).
-std::shared_ptr<const BVH> stored_bvh(const NamedMesh& mesh,
-                                      cglib::TriangleIntersector intersector = cglib::TriangleIntersector::Watertight);
+std::shared_ptr<const BVH> stored_bvh(
+    const NamedMesh& mesh, cglib::TriangleIntersector intersector = cglib::TriangleIntersector::Watertight);
 
 /// A BVH over `soup` built by `builder`, or the message of what the build threw (for
 /// instance "task 2a: BVH::build_bvh is not implemented yet").
@@ -265,7 +263,7 @@ float centre_along(const TriangleSoup& soup, int triangle, int axis);
 /// The nearest hit over all triangles of `soup` (or those listed in `triangles`) with the
 /// same ray-triangle test the BVH's leaves use, nearer than `t_limit`; false if none.
 bool brute_force(const TriangleSoup& soup, const Ray& ray, cglib::TriangleIntersector intersector, Intersection* isect,
-                 float t_limit = std::numeric_limits<float>::infinity(), const std::vector<int>* triangles = nullptr);
+    float t_limit = std::numeric_limits<float>::infinity(), const std::vector<int>* triangles = nullptr);
 /// Where a ray passes through an edge or vertex that two triangles share, both are hit at
 /// the same point in exact arithmetic, but each test rounds its own t, and the Moller-Trumbore
 /// test (not watertight) may even report a hit just outside a triangle, beyond the padded box
@@ -278,7 +276,7 @@ constexpr float tie_margin = 0x1p-18f;
 /// `expected`): the same hit or miss, and the same triangle with the same t, u, v, or
 /// another triangle that its own test hits at the reported t, a tie (see tie_margin).
 ::testing::AssertionResult same_hit(const TriangleSoup& soup, cglib::TriangleIntersector intersector, const Ray& ray,
-                                    bool expected_hit, const Intersection& expected, bool hit, const Intersection& isect);
+    bool expected_hit, const Intersection& expected, bool hit, const Intersection& isect);
 /// "grazing ray 17 origin (..) direction (..) t in [.., ..]" for failure messages.
 std::string describe(const cglib_test::TestRay& ray, int index);
 

@@ -38,13 +38,14 @@ std::string weight_name(int index, int size, int dimensions)
 
 std::vector<float> kernel(int size, float sigma, int dimensions)
 {
-    return dimensions == 1 ? Image::create_gaussian_kernel_1d(size, sigma) : Image::create_gaussian_kernel_2d(size, sigma);
+    return dimensions == 1 ? Image::create_gaussian_kernel_1d(size, sigma)
+                           : Image::create_gaussian_kernel_2d(size, sigma);
 }
 
 // Sigmas from 1e-30 to 1e30, a factor of 10 apart, and the extremes of float.
 std::vector<float> extreme_sigmas()
 {
-    std::vector<float> sigmas = {0.0f, std::numeric_limits<float>::denorm_min(), FLT_MIN, FLT_MAX};
+    std::vector<float> sigmas = { 0.0f, std::numeric_limits<float>::denorm_min(), FLT_MIN, FLT_MAX };
     for (int e = -30; e <= 30; ++e)
         sigmas.push_back(static_cast<float>(std::pow(10.0, e)));
     return sigmas;
@@ -81,8 +82,8 @@ void expect_sums_to_one(int dimensions, int size_step_after_21)
                 sum += k[i];
             }
             const double bound = kernel_sum_bound(size, dimensions);
-            ASSERT_LE(std::abs(sum - 1.0), bound)
-                << where(size, sigma) << ": the weights sum to " << sum << " (float rounding allows 1 +- " << bound << ")";
+            ASSERT_LE(std::abs(sum - 1.0), bound) << where(size, sigma) << ": the weights sum to " << sum
+                                                  << " (float rounding allows 1 +- " << bound << ")";
         }
 }
 
@@ -93,17 +94,17 @@ TEST(Task1a, OneDimensionalMatchesTheSheet)
     // The sheet gives size 3, sigma 1 to three decimals: each weight within 0.0005.
     const std::vector<float> k = Image::create_gaussian_kernel_1d(3, 1.0f);
     ASSERT_EQ(k.size(), 3u);
-    const double sheet[] = {0.274, 0.452, 0.274};
+    const double sheet[] = { 0.274, 0.452, 0.274 };
     for (int i = 0; i < 3; ++i)
-        EXPECT_NEAR(k[size_t(i)], sheet[i], 0.0005) << "weight " << i << " is " << k[size_t(i)] << ", the sheet's "
-                                                    << sheet[i];
+        EXPECT_NEAR(k[size_t(i)], sheet[i], 0.0005)
+            << "weight " << i << " is " << k[size_t(i)] << ", the sheet's " << sheet[i];
 }
 
 TEST(Task1a, TwoDimensionalMatchesTheSheet)
 {
     const std::vector<float> k = Image::create_gaussian_kernel_2d(3, 1.0f);
     ASSERT_EQ(k.size(), 9u);
-    const double sheet[] = {0.075, 0.124, 0.075, 0.124, 0.204, 0.124, 0.075, 0.124, 0.075};
+    const double sheet[] = { 0.075, 0.124, 0.075, 0.124, 0.204, 0.124, 0.075, 0.124, 0.075 };
     for (int i = 0; i < 9; ++i)
         EXPECT_NEAR(k[size_t(i)], sheet[i], 0.0005)
             << weight_name(i, 3, 2) << " is " << k[size_t(i)] << ", the sheet's " << sheet[i];
@@ -133,8 +134,8 @@ TEST(Task1a, IsSymmetricAboutTheCentre)
 {
     // x and -x (and, in 2D, x and y swapped) give the same exponent in any float arithmetic,
     // and every weight is divided by the same sum: symmetry holds exactly.
-    for (float sigma : {0.3f, 1.0f, 5.0f, 10.0f, 1e4f})
-        for (int size : {1, 3, 9, 49, 201}) {
+    for (float sigma : { 0.3f, 1.0f, 5.0f, 10.0f, 1e4f })
+        for (int size : { 1, 3, 9, 49, 201 }) {
             const std::vector<float> k = Image::create_gaussian_kernel_1d(size, sigma);
             ASSERT_EQ(k.size(), size_t(size)) << where(size, sigma);
             for (int i = 0; i < size; ++i)
@@ -149,9 +150,8 @@ TEST(Task1a, IsSymmetricAboutTheCentre)
                         << where(size, sigma) << ": weight (" << x << ", " << y << ") differs from its mirror in x";
                     ASSERT_EQ(w, k2[size_t((size - 1 - y) * size + x)])
                         << where(size, sigma) << ": weight (" << x << ", " << y << ") differs from its mirror in y";
-                    ASSERT_EQ(w, k2[size_t(x * size + y)])
-                        << where(size, sigma) << ": weight (" << x << ", " << y << ") differs from weight (" << y
-                        << ", " << x << ")";
+                    ASSERT_EQ(w, k2[size_t(x * size + y)]) << where(size, sigma) << ": weight (" << x << ", " << y
+                                                           << ") differs from weight (" << y << ", " << x << ")";
                 }
         }
 }
@@ -161,8 +161,8 @@ TEST(Task1a, TwoDimensionalIsTheOuterProductOfOneDimensional)
     // Both kernels lie within their float bounds of the exact Gaussian, which is the outer
     // product: weight (x, y) of the 2D kernel and k[x] k[y] (in double, exact) differ by at
     // most the sum of those bounds.
-    for (float sigma : {0.0f, 1e-30f, 0.7f, 5.0f, 10.0f, 1e30f})
-        for (int size : {1, 3, 9, 49}) {
+    for (float sigma : { 0.0f, 1e-30f, 0.7f, 5.0f, 10.0f, 1e30f })
+        for (int size : { 1, 3, 9, 49 }) {
             const std::vector<float> k1 = Image::create_gaussian_kernel_1d(size, sigma);
             const std::vector<float> k2 = Image::create_gaussian_kernel_2d(size, sigma);
             ASSERT_EQ(k1.size(), size_t(size)) << where(size, sigma);
@@ -176,9 +176,8 @@ TEST(Task1a, TwoDimensionalIsTheOuterProductOfOneDimensional)
             for (int y = 0; y < size; ++y)
                 for (int x = 0; x < size; ++x) {
                     const double product = double(k1[size_t(x)]) * double(k1[size_t(y)]);
-                    const double relative =
-                        b2.relative[size_t(y * size + x)] +
-                        ((1.0 + b1.relative[size_t(x)]) * (1.0 + b1.relative[size_t(y)]) - 1.0);
+                    const double relative = b2.relative[size_t(y * size + x)]
+                        + ((1.0 + b1.relative[size_t(x)]) * (1.0 + b1.relative[size_t(y)]) - 1.0);
                     const double tolerance = weight_tolerance(product, relative, b2.absolute) / 2.0 + b1.absolute;
                     ASSERT_LE(std::abs(double(k2[size_t(y * size + x)]) - product), tolerance)
                         << where(size, sigma) << ": weight (" << x << ", " << y << ") is " << k2[size_t(y * size + x)]
@@ -190,42 +189,42 @@ TEST(Task1a, TwoDimensionalIsTheOuterProductOfOneDimensional)
 
 TEST(Task1a, SigmaZeroIsTheUnitImpulse)
 {
-    for (int size : {1, 3, 7, 49}) {
+    for (int size : { 1, 3, 7, 49 }) {
         std::vector<float> impulse(size_t(size), 0.0f);
         impulse[size_t(size / 2)] = 1.0f;
         EXPECT_EQ(Image::create_gaussian_kernel_1d(size, 0.0f), impulse) << "size " << size;
         const std::vector<float> k2 = Image::create_gaussian_kernel_2d(size, 0.0f);
         ASSERT_EQ(k2.size(), size_t(size) * size) << "size " << size;
         for (int i = 0; i < size * size; ++i)
-            ASSERT_EQ(k2[size_t(i)], i == size * size / 2 ? 1.0f : 0.0f) << "size " << size << ": "
-                                                                       << weight_name(i, size, 2);
+            ASSERT_EQ(k2[size_t(i)], i == size * size / 2 ? 1.0f : 0.0f)
+                << "size " << size << ": " << weight_name(i, size, 2);
     }
 }
 
 TEST(Task1a, TinySigmaIsAnExactImpulse)
 {
     // sigma^2 underflows in float, and exp(-x^2 / (2 sigma^2)) is 0 for x != 0 even in double.
-    for (float sigma : {1e-30f, FLT_MIN, std::numeric_limits<float>::denorm_min()}) {
+    for (float sigma : { 1e-30f, FLT_MIN, std::numeric_limits<float>::denorm_min() }) {
         const std::vector<float> k = Image::create_gaussian_kernel_1d(9, sigma);
-        EXPECT_EQ(k, (std::vector<float>{0, 0, 0, 0, 1, 0, 0, 0, 0})) << where(9, sigma);
+        EXPECT_EQ(k, (std::vector<float> { 0, 0, 0, 0, 1, 0, 0, 0, 0 })) << where(9, sigma);
         const std::vector<float> k2 = Image::create_gaussian_kernel_2d(9, sigma);
         ASSERT_EQ(k2.size(), 81u) << where(9, sigma);
         for (int i = 0; i < 81; ++i)
-            ASSERT_EQ(k2[size_t(i)], i == 40 ? 1.0f : 0.0f) << where(9, sigma) << ": " << weight_name(i, 9, 2) << " is "
-                                                            << k2[size_t(i)];
+            ASSERT_EQ(k2[size_t(i)], i == 40 ? 1.0f : 0.0f)
+                << where(9, sigma) << ": " << weight_name(i, 9, 2) << " is " << k2[size_t(i)];
     }
 }
 
 TEST(Task1a, HugeSigmaGivesEqualWeights)
 {
     // exp(-x^2 / (2 sigma^2)) is exactly 1 for every tap, so all weights are 1 / n.
-    for (float sigma : {1e30f, FLT_MAX})
-        for (int size : {3, 49, 201}) {
+    for (float sigma : { 1e30f, FLT_MAX })
+        for (int size : { 3, 49, 201 }) {
             const std::vector<float> k = Image::create_gaussian_kernel_1d(size, sigma);
             ASSERT_EQ(k.size(), size_t(size)) << where(size, sigma);
             for (int i = 0; i < size; ++i)
-                ASSERT_EQ(k[size_t(i)], k[0]) << where(size, sigma) << ": weight " << i << " is " << k[size_t(i)]
-                                              << ", weight 0 " << k[0];
+                ASSERT_EQ(k[size_t(i)], k[0])
+                    << where(size, sigma) << ": weight " << i << " is " << k[size_t(i)] << ", weight 0 " << k[0];
             const std::vector<float> k2 = Image::create_gaussian_kernel_2d(size, sigma);
             ASSERT_EQ(k2.size(), size_t(size) * size) << where(size, sigma);
             for (size_t i = 0; i < k2.size(); ++i)
@@ -236,7 +235,7 @@ TEST(Task1a, HugeSigmaGivesEqualWeights)
 
 TEST(Task1a, WeightsDecreaseAwayFromTheCentre)
 {
-    for (float sigma : {0.5f, 1.0f, 5.0f, 10.0f}) {
+    for (float sigma : { 0.5f, 1.0f, 5.0f, 10.0f }) {
         const std::vector<float> k = Image::create_gaussian_kernel_1d(49, sigma);
         ASSERT_EQ(k.size(), 49u) << where(49, sigma);
         for (int i = 25; i < 49; ++i)

@@ -21,8 +21,8 @@ namespace {
 
 std::string what(const FilterKernel& kernel, Image::WrapMode mode)
 {
-    return kernel.name + " kernel (" + std::to_string(kernel.size) + "x" + std::to_string(kernel.size) + "), " +
-           wrap_name(mode);
+    return kernel.name + " kernel (" + std::to_string(kernel.size) + "x" + std::to_string(kernel.size) + "), "
+        + wrap_name(mode);
 }
 
 Image constant_image(int width, int height, const glm::vec4& value)
@@ -41,11 +41,11 @@ TEST(Task1b, MatchesTheReferenceOutputs)
     const Image image = test_image();
     for (const FilterKernel& kernel : filter_kernels_2d(data_dir()))
         for (Image::WrapMode mode : all_wrap_modes) {
-            const Image expected =
-                stored_image(data_dir(), filter_file("filter", kernel, mode), image.width(), image.height());
+            const Image expected
+                = stored_image(data_dir(), filter_file("filter", kernel, mode), image.width(), image.height());
             const double tolerance = 2.0 * filter_2d_bound(kernel.size, l1_norm(kernel.weights), max_abs(image));
-            ASSERT_TRUE(image_matches(what(kernel, mode), image.filter(kernel.weights, kernel.size, mode), expected,
-                                      tolerance));
+            ASSERT_TRUE(image_matches(
+                what(kernel, mode), image.filter(kernel.weights, kernel.size, mode), expected, tolerance));
         }
 }
 
@@ -77,19 +77,21 @@ TEST(Task1b, ConstantImageStaysConstantUnderClampAndRepeat)
 {
     // Every tap reads the constant c, so every pixel is c sum w, within gamma(n) W c.
     const glm::vec4 value(0.25f, 0.5f, 0.75f, 1.0f);
-    const int sizes[][2] = {{7, 5}, {1, 1}, {1, 13}, {13, 1}, {2, 3}};
+    const int sizes[][2] = { { 7, 5 }, { 1, 1 }, { 1, 13 }, { 13, 1 }, { 2, 3 } };
     for (const FilterKernel& kernel : filter_kernels_2d(data_dir()))
         for (const auto& size : sizes)
-            for (Image::WrapMode mode : {Image::CLAMP, Image::REPEAT}) {
+            for (Image::WrapMode mode : { Image::CLAMP, Image::REPEAT }) {
                 double sum = 0.0;
                 for (float w : kernel.weights)
                     sum += w;
                 const Image result = constant_image(size[0], size[1], value).filter(kernel.weights, kernel.size, mode);
-                const std::string name = what(kernel, mode) + ", constant " + std::to_string(size[0]) + "x" +
-                                         std::to_string(size[1]) + " image";
+                const std::string name = what(kernel, mode) + ", constant " + std::to_string(size[0]) + "x"
+                    + std::to_string(size[1]) + " image";
                 ASSERT_TRUE(image_matches(
                     name, result, size[0], size[1], [&](int, int, int ch) { return sum * value[ch]; },
-                    [&](int, int, int ch) { return filter_2d_bound(kernel.size, l1_norm(kernel.weights), value[ch]); }));
+                    [&](int, int, int ch) {
+                        return filter_2d_bound(kernel.size, l1_norm(kernel.weights), value[ch]);
+                    }));
             }
 }
 
@@ -97,7 +99,7 @@ TEST(Task1b, ZeroKeepsTheKernelWeightInsideTheImage)
 {
     // An image of ones under ZERO: each pixel is the sum of the weights whose taps fall
     // inside the image, within gamma(n) of that sum.
-    const int sizes[][2] = {{20, 15}, {7, 5}, {5, 3}, {1, 1}};
+    const int sizes[][2] = { { 20, 15 }, { 7, 5 }, { 5, 3 }, { 1, 1 } };
     for (const FilterKernel& kernel : filter_kernels_2d(data_dir()))
         for (const auto& size : sizes) {
             const int w = size[0], h = size[1], r = kernel.size / 2;
@@ -121,13 +123,13 @@ TEST(Task1b, ImpulseKernelReturnsTheImage)
 {
     // 1 times a pixel plus zeros is exact.
     const Image image = test_image();
-    for (int size : {1, 5, 11})
+    for (int size : { 1, 5, 11 })
         for (Image::WrapMode mode : all_wrap_modes) {
             std::vector<float> kernel(size_t(size) * size, 0.0f);
             kernel[kernel.size() / 2] = 1.0f;
-            ASSERT_TRUE(image_matches("impulse kernel " + std::to_string(size) + "x" + std::to_string(size) + ", " +
-                                          wrap_name(mode),
-                                      image.filter(kernel, size, mode), image, 0.0));
+            ASSERT_TRUE(image_matches(
+                "impulse kernel " + std::to_string(size) + "x" + std::to_string(size) + ", " + wrap_name(mode),
+                image.filter(kernel, size, mode), image, 0.0));
         }
 }
 
@@ -157,7 +159,7 @@ TEST(Task1b, RepeatCommutesWithCyclicShifts)
 
 TEST(Task1b, EmptyImageGivesEmptyResult)
 {
-    const std::vector<float> kernel = {0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+    const std::vector<float> kernel = { 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 0.0f };
     for (Image::WrapMode mode : all_wrap_modes)
         EXPECT_TRUE(Image().filter(kernel, 3, mode).empty()) << wrap_name(mode);
 }

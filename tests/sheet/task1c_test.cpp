@@ -43,11 +43,11 @@ TEST(Task1c, MatchesTheReferenceOutputs)
     const Image image = test_image();
     for (const FilterKernel& kernel : filter_kernels_1d(data_dir()))
         for (Image::WrapMode mode : all_wrap_modes) {
-            const Image expected =
-                stored_image(data_dir(), filter_file("separable", kernel, mode), image.width(), image.height());
+            const Image expected
+                = stored_image(data_dir(), filter_file("separable", kernel, mode), image.width(), image.height());
             const double tolerance = 2.0 * filter_separable_bound(kernel.size, l1_norm(kernel.weights), max_abs(image));
-            ASSERT_TRUE(image_matches(what(kernel, mode), image.filter_separable(kernel.weights, mode), expected,
-                                      tolerance));
+            ASSERT_TRUE(
+                image_matches(what(kernel, mode), image.filter_separable(kernel.weights, mode), expected, tolerance));
         }
 }
 
@@ -79,16 +79,16 @@ TEST(Task1c, ConstantImageStaysConstantUnderClampAndRepeat)
 {
     // Every pixel is c (sum w)^2, within (2 gamma(k) + gamma(k)^2) W^2 c.
     const glm::vec4 value(0.25f, 0.5f, 0.75f, 1.0f);
-    const int sizes[][2] = {{7, 5}, {1, 1}, {1, 13}, {13, 1}, {2, 3}};
+    const int sizes[][2] = { { 7, 5 }, { 1, 1 }, { 1, 13 }, { 13, 1 }, { 2, 3 } };
     for (const FilterKernel& kernel : filter_kernels_1d(data_dir()))
         for (const auto& size : sizes)
-            for (Image::WrapMode mode : {Image::CLAMP, Image::REPEAT}) {
+            for (Image::WrapMode mode : { Image::CLAMP, Image::REPEAT }) {
                 double sum = 0.0;
                 for (float w : kernel.weights)
                     sum += w;
                 const Image result = constant_image(size[0], size[1], value).filter_separable(kernel.weights, mode);
-                const std::string name = what(kernel, mode) + ", constant " + std::to_string(size[0]) + "x" +
-                                         std::to_string(size[1]) + " image";
+                const std::string name = what(kernel, mode) + ", constant " + std::to_string(size[0]) + "x"
+                    + std::to_string(size[1]) + " image";
                 ASSERT_TRUE(image_matches(
                     name, result, size[0], size[1], [&](int, int, int ch) { return sum * sum * value[ch]; },
                     [&](int, int, int ch) {
@@ -101,7 +101,7 @@ TEST(Task1c, ZeroKeepsTheKernelWeightInsideTheImage)
 {
     // An image of ones under ZERO: pixel (x, y) is the weight of the taps inside the image
     // along x times that along y, within (2 gamma(k) + gamma(k)^2) of that product.
-    const int sizes[][2] = {{20, 15}, {7, 5}, {5, 3}, {1, 1}};
+    const int sizes[][2] = { { 20, 15 }, { 7, 5 }, { 5, 3 }, { 1, 1 } };
     for (const FilterKernel& kernel : filter_kernels_1d(data_dir()))
         for (const auto& size : sizes) {
             const int w = size[0], h = size[1], r = kernel.size / 2;
@@ -124,12 +124,12 @@ TEST(Task1c, ZeroKeepsTheKernelWeightInsideTheImage)
 TEST(Task1c, ImpulseKernelReturnsTheImage)
 {
     const Image image = test_image();
-    for (int size : {1, 5, 11})
+    for (int size : { 1, 5, 11 })
         for (Image::WrapMode mode : all_wrap_modes) {
             std::vector<float> kernel(size_t(size), 0.0f);
             kernel[kernel.size() / 2] = 1.0f;
             ASSERT_TRUE(image_matches("impulse kernel of " + std::to_string(size) + " taps, " + wrap_name(mode),
-                                      image.filter_separable(kernel, mode), image, 0.0));
+                image.filter_separable(kernel, mode), image, 0.0));
         }
 }
 
@@ -156,7 +156,7 @@ TEST(Task1c, RepeatCommutesWithCyclicShifts)
 
 TEST(Task1c, EmptyImageGivesEmptyResult)
 {
-    const std::vector<float> kernel = {0.25f, 0.5f, 0.25f};
+    const std::vector<float> kernel = { 0.25f, 0.5f, 0.25f };
     for (Image::WrapMode mode : all_wrap_modes)
         EXPECT_TRUE(Image().filter_separable(kernel, mode).empty()) << wrap_name(mode);
 }

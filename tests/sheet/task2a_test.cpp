@@ -35,8 +35,7 @@ const BuildResult& built(const NamedMesh& mesh)
 }
 
 // Runs `check` on the build of every mesh, after the checks it relies on.
-template <class Check>
-void expect_on_every_mesh(const Check& check, bool needs_structure = true)
+template <class Check> void expect_on_every_mesh(const Check& check, bool needs_structure = true)
 {
     for (const NamedMesh& mesh : build_meshes()) {
         const BuildResult& build = built(mesh);
@@ -136,7 +135,8 @@ TEST(Task2a, NonFiniteTrianglesGoLast)
         else
             add_triangle(soup, glm::vec3(x, 0, 0), glm::vec3(nan, 0, 0), glm::vec3(x, 1, 0));
     }
-    const BuildResult build = try_build(std::make_shared<const TriangleSoup>(soup), [](BVH& bvh) { bvh.build_bvh(0, 0); });
+    const BuildResult build
+        = try_build(std::make_shared<const TriangleSoup>(soup), [](BVH& bvh) { bvh.build_bvh(0, 0); });
     if (!build.bvh) {
         FAIL() << "the build threw: " << build.error;
     }
@@ -158,15 +158,15 @@ TEST(Task2a, ReorderOrdersItsRangeAlongTheAxis)
             continue;
         BVH bvh(mesh.soup, [](BVH&) {});
         const int size = static_cast<int>(bvh.triangle_indices.size());
-        std::vector<std::pair<int, int>> ranges = {{0, size}};
+        std::vector<std::pair<int, int>> ranges = { { 0, size } };
         for (int n = 1; n <= 40 && n <= size; ++n)
             ranges.emplace_back((n * 7919) % (size - n + 1), n);
         for (const auto& [first, count] : ranges)
             for (int axis = 0; axis < 3; ++axis) {
                 const std::vector<int> before = bvh.triangle_indices;
                 const int half = bvh.reorder_triangles_median(first, count, axis);
-                const std::string where = mesh.name + ": range [" + std::to_string(first) + ", " +
-                                          std::to_string(first + count) + ") along " + "XYZ"[axis];
+                const std::string where = mesh.name + ": range [" + std::to_string(first) + ", "
+                    + std::to_string(first + count) + ") along " + "XYZ"[axis];
                 ASSERT_EQ(half, count / 2) << where << ": the size of the first part";
                 std::vector<int> a(before.begin() + first, before.begin() + first + count);
                 std::vector<int> b(bvh.triangle_indices.begin() + first, bvh.triangle_indices.begin() + first + count);
@@ -192,9 +192,9 @@ TEST(Task2a, ReorderOrdersItsRangeAlongTheAxis)
                         second_triangle = t;
                     }
                 }
-                ASSERT_LE(first_max, second_min) << where << ": triangle " << first_triangle
-                                                 << " of the first part has the centre " << first_max << ", triangle "
-                                                 << second_triangle << " of the second part " << second_min;
+                ASSERT_LE(first_max, second_min)
+                    << where << ": triangle " << first_triangle << " of the first part has the centre " << first_max
+                    << ", triangle " << second_triangle << " of the second part " << second_min;
             }
     }
 }

@@ -50,7 +50,8 @@ const std::vector<Case>& cases()
         unsigned seed = 1;
         for (const NamedMesh& mesh : data_meshes()) {
             const std::vector<TestRay> rays = cglib_test::test_rays(*mesh.soup, rays_per_mesh, seed++);
-            for (TriangleIntersector intersector : {TriangleIntersector::Watertight, TriangleIntersector::MollerTrumbore}) {
+            for (TriangleIntersector intersector :
+                { TriangleIntersector::Watertight, TriangleIntersector::MollerTrumbore }) {
                 Case c;
                 c.name = mesh.name + ", " + intersector_name(intersector);
                 c.soup = mesh.soup.get();
@@ -131,10 +132,10 @@ TEST(Task2b, FindsOnlyHitsNearerThanTheGivenOne)
             ASSERT_TRUE(same_hit(*c.soup, c.intersector, c.rays[i].ray, expected_hit, expected, hit, isect))
                 << c.name << ": " << describe(c.rays[i], int(i)) << ", given a hit at t " << given.t;
             if (!hit) {
-                ASSERT_EQ(isect.t, given.t) << c.name << ": " << describe(c.rays[i], int(i))
-                                            << ": no nearer hit, but isect->t changed";
-                ASSERT_EQ(isect.triangle, given.triangle) << c.name << ": " << describe(c.rays[i], int(i))
-                                                          << ": no nearer hit, but isect->triangle changed";
+                ASSERT_EQ(isect.t, given.t)
+                    << c.name << ": " << describe(c.rays[i], int(i)) << ": no nearer hit, but isect->t changed";
+                ASSERT_EQ(isect.triangle, given.triangle)
+                    << c.name << ": " << describe(c.rays[i], int(i)) << ": no nearer hit, but isect->triangle changed";
             }
         }
     }
@@ -153,11 +154,11 @@ TEST(Task2b, SearchesOnlyTheSubtreeOfTheGivenNode)
         for (int start : starts) {
             const BVH::Node& node = bvh.nodes[size_t(start)];
             const std::vector<int> triangles(bvh.triangle_indices.begin() + node.triangle_idx,
-                                             bvh.triangle_indices.begin() + node.triangle_idx + node.num_triangles);
+                bvh.triangle_indices.begin() + node.triangle_idx + node.num_triangles);
             for (size_t i = 0; i < c.rays.size(); i += 4) {
                 Intersection expected, isect;
                 const bool expected_hit = brute_force(*c.soup, c.rays[i].ray, c.intersector, &expected,
-                                                      std::numeric_limits<float>::infinity(), &triangles);
+                    std::numeric_limits<float>::infinity(), &triangles);
                 const bool hit = recursive(bvh, c.rays[i].ray, &isect, start);
                 ASSERT_TRUE(same_hit(*c.soup, c.intersector, c.rays[i].ray, expected_hit, expected, hit, isect))
                     << c.name << ": from node " << start << " (" << node.num_triangles << " triangles), "
@@ -179,14 +180,14 @@ struct TwoLeaves {
 TwoLeaves two_leaves(bool upper_left)
 {
     TriangleSoup soup;
-    for (float z : {0.0f, -2.0f}) {
-        cglib_test::add_triangle(soup, {0, 0, z}, {1, 0, z}, {1, 1, z});
-        cglib_test::add_triangle(soup, {0, 0, z}, {1, 1, z}, {0, 1, z});
+    for (float z : { 0.0f, -2.0f }) {
+        cglib_test::add_triangle(soup, { 0, 0, z }, { 1, 0, z }, { 1, 1, z });
+        cglib_test::add_triangle(soup, { 0, 0, z }, { 1, 1, z }, { 0, 1, z });
     }
     const int upper = upper_left ? 1 : 2, lower = upper_left ? 2 : 1;
     auto builder = [=](BVH& bvh) {
-        bvh.nodes.assign(3, BVH::Node{});
-        bvh.triangle_indices = upper_left ? std::vector<int>{0, 1, 2, 3} : std::vector<int>{2, 3, 0, 1};
+        bvh.nodes.assign(3, BVH::Node {});
+        bvh.triangle_indices = upper_left ? std::vector<int> { 0, 1, 2, 3 } : std::vector<int> { 2, 3, 0, 1 };
         bvh.nodes[0].left = 1;
         bvh.nodes[0].right = 2;
         bvh.nodes[0].num_triangles = 4;
@@ -197,7 +198,7 @@ TwoLeaves two_leaves(bool upper_left)
             for (int i = node.triangle_idx; i < node.triangle_idx + node.num_triangles; ++i)
                 node.aabb.extend(bvh.triangle_aabb(bvh.triangle_indices[size_t(i)]));
     };
-    return {std::make_shared<const BVH>(std::make_shared<const TriangleSoup>(soup), builder), upper, lower};
+    return { std::make_shared<const BVH>(std::make_shared<const TriangleSoup>(soup), builder), upper, lower };
 }
 
 } // namespace
@@ -206,16 +207,16 @@ TEST(Task2b, DescendsIntoTheNearerChildFirst)
 {
     // A ray that meets both squares hits the nearer one first; the farther child's box
     // begins behind that hit, so only the nearer leaf may be tested.
-    for (bool upper_left : {true, false})
-        for (float direction : {-1.0f, 1.0f}) {
+    for (bool upper_left : { true, false })
+        for (float direction : { -1.0f, 1.0f }) {
             const TwoLeaves tree = two_leaves(upper_left);
             Ray ray;
             ray.origin = glm::vec3(0.3f, 0.6f, direction < 0 ? 5.0f : -7.0f);
             ray.direction = glm::vec3(0.0f, 0.0f, direction);
             const bool from_above = direction < 0;
-            const std::string where = std::string("the square at z = 0 is the ") + (upper_left ? "left" : "right") +
-                                      " child, the ray comes from " + (from_above ? "above" : "below") +
-                                      " and meets the square at z = " + (from_above ? "0" : "-2") + " first";
+            const std::string where = std::string("the square at z = 0 is the ") + (upper_left ? "left" : "right")
+                + " child, the ray comes from " + (from_above ? "above" : "below")
+                + " and meets the square at z = " + (from_above ? "0" : "-2") + " first";
             Intersection isect;
             LeafCounting counting(*tree.bvh);
             const bool hit = recursive(*tree.bvh, ray, &isect);
@@ -236,10 +237,10 @@ TEST(Task2b, SearchesTheFartherChildWhenItsBoxBeginsBeforeTheHit)
     // z = -4) is entered first, but its hit (z = -3) lies behind the start of the other
     // child's box, whose triangle (z = -1) is nearer.
     TriangleSoup soup;
-    cglib_test::add_triangle(soup, {0, 0, 0}, {4, 0, -4}, {0, 4, 0});  // z = -x
-    cglib_test::add_triangle(soup, {2, 0, -1}, {4, 0, -1}, {3, 4, -1}); // z = -1
+    cglib_test::add_triangle(soup, { 0, 0, 0 }, { 4, 0, -4 }, { 0, 4, 0 }); // z = -x
+    cglib_test::add_triangle(soup, { 2, 0, -1 }, { 4, 0, -1 }, { 3, 4, -1 }); // z = -1
     auto builder = [](BVH& bvh) {
-        bvh.nodes.assign(3, BVH::Node{});
+        bvh.nodes.assign(3, BVH::Node {});
         bvh.nodes[0].left = 1;
         bvh.nodes[0].right = 2;
         bvh.nodes[0].num_triangles = 2;

@@ -49,15 +49,24 @@ int main(int argc, char** argv)
     double test_seconds = 180.0;
 
     CLI::App app("grade: grades submitted exercise_04.cpp files by the sheet's points and rules");
-    app.add_option("submissions", submissions, "the submitted files")->required()->check(CLI::ExistingFile)->type_name("SUBMISSION.cpp");
+    app.add_option("submissions", submissions, "the submitted files")
+        ->required()
+        ->check(CLI::ExistingFile)
+        ->type_name("SUBMISSION.cpp");
     app.add_option("--json", json, "also write the results as JSON (see README.md, Grading)")->type_name("FILE");
     app.add_option("--csv", csv, "also write one row per submission as CSV")->type_name("FILE");
     app.add_flag("--similarity", similarity, "compare the submissions with each other beyond the skeleton (sim_c++)");
-    app.add_option("--similarity-threshold", threshold, "report pairs with at least this share in common, in percent (default 30)")->type_name("PERCENT");
-    app.add_option("--work-dir", work_dir, "where each submission is built (default: grade-work/ in this build)")->type_name("DIR");
+    app.add_option("--similarity-threshold", threshold,
+           "report pairs with at least this share in common, in percent (default 30)")
+        ->type_name("PERCENT");
+    app.add_option("--work-dir", work_dir, "where each submission is built (default: grade-work/ in this build)")
+        ->type_name("DIR");
     app.add_flag("--keep", keep, "keep the work folder for a closer look");
-    app.add_option("--build-seconds", settings.build_seconds, "the limit for the median build of the Sponza-sized scene (the sheet's: 120)")->type_name("S");
-    app.add_option("--test-seconds", test_seconds, "wall-clock limit of each task's tests (default 180)")->type_name("S");
+    app.add_option("--build-seconds", settings.build_seconds,
+           "the limit for the median build of the Sponza-sized scene (the sheet's: 120)")
+        ->type_name("S");
+    app.add_option("--test-seconds", test_seconds, "wall-clock limit of each task's tests (default 180)")
+        ->type_name("S");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

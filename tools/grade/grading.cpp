@@ -28,12 +28,16 @@ const std::vector<Task>& sheet_tasks()
     // are the report's.
     static const std::vector<Task> tasks = [] {
         const std::map<std::string, std::string> titles = {
-            {"1a", "1a Gaussian kernels"}, {"1b", "1b 2D filter"},     {"1c", "1c separable filter"},
-            {"2a", "2a BVH build"},        {"2b", "2b BVH traversal"}, {"bonus", "3 Fourier (bonus)"},
+            { "1a", "1a Gaussian kernels" },
+            { "1b", "1b 2D filter" },
+            { "1c", "1c separable filter" },
+            { "2a", "2a BVH build" },
+            { "2b", "2b BVH traversal" },
+            { "bonus", "3 Fourier (bonus)" },
         };
         std::vector<Task> result;
         for (const grading::Task& task : grading::tasks())
-            result.push_back({task.name, titles.at(task.name), task.points});
+            result.push_back({ task.name, titles.at(task.name), task.points });
         return result;
     }();
     return tasks;
@@ -64,7 +68,7 @@ std::string points_text(double points)
 // One step (compile, link, a task's tests) in `dir`, with the reference and the other
 // submissions out of sight.
 RunResult run_step(const std::vector<std::string>& argv, const fs::path& dir, const GradeSettings& settings,
-                   const RunLimits& limits, const std::vector<std::string>& environment = {})
+    const RunLimits& limits, const std::vector<std::string>& environment = {})
 {
     SandboxSettings sandbox = settings.sandbox;
     sandbox.scratch_dir = dir;
@@ -90,8 +94,7 @@ std::string first_error(const std::string& output)
             first = line;
         if (line.find("undefined reference") != std::string::npos)
             return line;
-        if (error.empty() && line.find("error") != std::string::npos &&
-            line.find("ld returned") == std::string::npos)
+        if (error.empty() && line.find("error") != std::string::npos && line.find("ld returned") == std::string::npos)
             error = line;
     }
     return !error.empty() ? error : first.empty() ? "no output" : first;
@@ -104,30 +107,30 @@ std::string first_error(const std::string& output)
 // Compiles the submission (dir/exercise_04.cpp) into `object` and links `program`; empty on
 // success, else the reason.
 std::string build(const fs::path& dir, const GradeSettings& settings, bool sanitized, const std::string& object,
-                  const std::string& program)
+    const std::string& program)
 {
     const Recipe& recipe = settings.recipe;
-    std::vector<std::string> compile = {recipe.compiler};
+    std::vector<std::string> compile = { recipe.compiler };
     compile.insert(compile.end(), recipe.compile_flags.begin(), recipe.compile_flags.end());
     if (sanitized)
-        compile.insert(compile.end(), {"-fsanitize=address", "-fno-omit-frame-pointer", "-g1"});
-    compile.insert(compile.end(), {"-c", "exercise_04.cpp", "-o", object});
+        compile.insert(compile.end(), { "-fsanitize=address", "-fno-omit-frame-pointer", "-g1" });
+    compile.insert(compile.end(), { "-c", "exercise_04.cpp", "-o", object });
     const RunResult compiled = run_step(compile, dir, settings, settings.compile_limits);
     if (compiled.outcome != RunResult::Outcome::Exited || compiled.exit_code != 0)
-        return "does not compile: " + (compiled.outcome == RunResult::Outcome::Exited ? first_error(compiled.output)
-                                                                                      : compiled.describe());
+        return "does not compile: "
+            + (compiled.outcome == RunResult::Outcome::Exited ? first_error(compiled.output) : compiled.describe());
 
-    std::vector<std::string> link = {recipe.compiler};
+    std::vector<std::string> link = { recipe.compiler };
     if (sanitized)
         link.push_back("-fsanitize=address");
     link.insert(link.end(), recipe.objects.begin(), recipe.objects.end());
     link.push_back(object);
     link.insert(link.end(), recipe.link_items.begin(), recipe.link_items.end());
-    link.insert(link.end(), {"-o", program});
+    link.insert(link.end(), { "-o", program });
     const RunResult linked = run_step(link, dir, settings, settings.compile_limits);
     if (linked.outcome != RunResult::Outcome::Exited || linked.exit_code != 0)
-        return "does not link with the framework (are the sheet's declarations unchanged?): " +
-               (linked.outcome == RunResult::Outcome::Exited ? first_error(linked.output) : linked.describe());
+        return "does not link with the framework (are the sheet's declarations unchanged?): "
+            + (linked.outcome == RunResult::Outcome::Exited ? first_error(linked.output) : linked.describe());
     return {};
 }
 
@@ -165,16 +168,21 @@ std::string abnormal_end(const RunResult& run, const TestRun& tests, bool* crash
         return "crashed: AddressSanitizer found a " + kind + where;
     }
     switch (run.outcome) {
-    case RunResult::Outcome::Signaled: *crashed = true; return run.describe() + where;
-    case RunResult::Outcome::Exited: return tests.finished ? std::string() : "ended early (" + run.describe() + ")" + where;
-    case RunResult::Outcome::CouldNotStart: return "could not start: " + run.error;
-    default: return run.describe() + where; // time, memory, output and file limits
+    case RunResult::Outcome::Signaled:
+        *crashed = true;
+        return run.describe() + where;
+    case RunResult::Outcome::Exited:
+        return tests.finished ? std::string() : "ended early (" + run.describe() + ")" + where;
+    case RunResult::Outcome::CouldNotStart:
+        return "could not start: " + run.error;
+    default:
+        return run.describe() + where; // time, memory, output and file limits
     }
 }
 
 // Runs the checks of `task` in `program` and scores them.
 TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs::path& dir,
-                    const GradeSettings& settings, double* build_seconds)
+    const GradeSettings& settings, double* build_seconds)
 {
     TaskResult result;
     result.task = task.id;
@@ -189,8 +197,8 @@ TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs
     std::string abnormal;
     const auto run_filter = [&](const std::string& filter, const std::string& binary, const RunLimits& limits,
                                 const std::vector<std::string>& environment) {
-        const RunResult run = run_step({(dir / binary).string(), "--gtest_color=no", "--gtest_filter=" + filter}, dir, settings,
-                                       limits, environment);
+        const RunResult run = run_step({ (dir / binary).string(), "--gtest_color=no", "--gtest_filter=" + filter }, dir,
+            settings, limits, environment);
         const TestRun tests = parse_test_output(run.output);
         for (const TestOutcome& test : tests.tests)
             outcome[test.name] = test;
@@ -213,15 +221,15 @@ TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs
         // sandbox's, and leaks are not crashes.
         limits.memory_bytes = 0;
         run_filter(filter, "graded_asan", limits,
-                   {"ASAN_OPTIONS=detect_leaks=0:hard_rss_limit_mb=" +
-                    std::to_string(settings.test_limits.memory_bytes >> 20) + ":allocator_may_return_null=0"});
+            { "ASAN_OPTIONS=detect_leaks=0:hard_rss_limit_mb=" + std::to_string(settings.test_limits.memory_bytes >> 20)
+                + ":allocator_may_return_null=0" });
     }
     if (timed && !result.crashed) {
         RunLimits limits = settings.test_limits;
         limits.wall_seconds = settings.build_seconds + 60.0; // loading the scene comes first
         limits.cpu_seconds = settings.build_seconds + 60.0;
-        const std::string output = run_filter(timed->test, "graded", limits,
-                                              {"CGLIB_GRADE_BUILD_SECONDS=" + points_text(settings.build_seconds)});
+        const std::string output = run_filter(
+            timed->test, "graded", limits, { "CGLIB_GRADE_BUILD_SECONDS=" + points_text(settings.build_seconds) });
         // The test prints "... built in 0.123 s (limit 120 s)" when the build finished.
         const size_t at = output.find(" built in ");
         if (at != std::string::npos)
@@ -236,15 +244,15 @@ TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs
             points += check->points;
             continue;
         }
-        const std::string reason =
-            found != outcome.end() ? reason_of(found->second.message) : (abnormal.empty() ? "did not run" : abnormal);
+        const std::string reason
+            = found != outcome.end() ? reason_of(found->second.message) : (abnormal.empty() ? "did not run" : abnormal);
         if (check->gate) {
             gate_failed = true;
-            result.findings.push_back("task " + task.id + ": " + check->test + ": " + reason + " (the sheet's rule: " +
-                                      "no points for this task)");
+            result.findings.push_back("task " + task.id + ": " + check->test + ": " + reason
+                + " (the sheet's rule: " + "no points for this task)");
         } else {
-            result.findings.push_back("task " + task.id + ": " + check->test + " (-" + points_text(check->points) +
-                                      "): " + reason);
+            result.findings.push_back(
+                "task " + task.id + ": " + check->test + " (-" + points_text(check->points) + "): " + reason);
         }
     }
     if (!abnormal.empty()) {
@@ -275,12 +283,12 @@ SubmissionResult grade_submission(const fs::path& file, const GradeSettings& set
         if (fs::create_directory(dir, error))
             break;
         if (error || n > 1000)
-            throw std::runtime_error(settings.work_dir.string() + ": cannot make a folder for " + file.string() +
-                                     (error ? ": " + error.message() : std::string()));
+            throw std::runtime_error(settings.work_dir.string() + ": cannot make a folder for " + file.string()
+                + (error ? ": " + error.message() : std::string()));
     }
     result.work_folder = dir.string();
     for (const Task& task : sheet_tasks())
-        result.tasks.push_back({task.id, 0.0, task.points, {}, false});
+        result.tasks.push_back({ task.id, 0.0, task.points, {}, false });
     fs::copy_file(file, dir / "exercise_04.cpp", error);
     if (error) {
         result.compile_error = file.string() + ": cannot read: " + error.message();
@@ -288,10 +296,10 @@ SubmissionResult grade_submission(const fs::path& file, const GradeSettings& set
         return result;
     }
     result.isolation = check_sandbox([&] {
-                           SandboxSettings s = settings.sandbox;
-                           s.scratch_dir = dir;
-                           return s;
-                       }())
+        SandboxSettings s = settings.sandbox;
+        s.scratch_dir = dir;
+        return s;
+    }())
                            .note;
 
     // Built twice: with AddressSanitizer for the tests (a memory error is a crash, as the

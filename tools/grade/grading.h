@@ -14,7 +14,7 @@ namespace grade {
 
 /// A task of the sheet and its points.
 struct Task {
-    std::string id;    ///< "1a", "1b", "1c", "2a", "2b", "bonus"
+    std::string id; ///< "1a", "1b", "1c", "2a", "2b", "bonus"
     std::string title; ///< as the report names it
     double points;
 };
@@ -66,12 +66,12 @@ struct SubmissionResult {
     bool compiled = false;
     std::string compile_error; ///< the compiler's first error, when it did not compile
     std::vector<TaskResult> tasks;
-    double total = 0.0;       ///< the tasks' points added up
+    double total = 0.0; ///< the tasks' points added up
     double sheet_total = 0.0; ///< by the sheet's rules: 0 if it does not compile or crashes
-    bool passed = false;      ///< sheet_total reaches pass_share of the practical points
+    bool passed = false; ///< sheet_total reaches pass_share of the practical points
     double build_seconds = -1.0; ///< the build of the hall (Sponza-sized) in seconds, when timed
-    std::string isolation;       ///< what isolated the runs
-    std::string work_folder;     ///< where it was built and run
+    std::string isolation; ///< what isolated the runs
+    std::string work_folder; ///< where it was built and run
     /// Every task's findings, and the sheet's rules where they applied.
     std::vector<std::string> findings;
 };
@@ -79,7 +79,7 @@ struct SubmissionResult {
 /// Grades `file` with `checks` (every test of the tests' programs that counts). Never
 /// throws for what the submission does; throws std::runtime_error when the grader itself
 /// cannot work (no work folder, no compiler).
-SubmissionResult grade_submission(const std::filesystem::path& file, const GradeSettings& settings,
-                                  const std::vector<Check>& checks);
+SubmissionResult grade_submission(
+    const std::filesystem::path& file, const GradeSettings& settings, const std::vector<Check>& checks);
 
 } // namespace grade

@@ -39,15 +39,15 @@ TestRun parse_test_output(const std::string& output)
             lines = 0;
             in_test = true;
         } else if (in_test && starts_with(line, "[       OK ] ")) {
-            run.tests.push_back({name_after(line, "[       OK ] "), true, {}});
+            run.tests.push_back({ name_after(line, "[       OK ] "), true, {} });
             run.running.clear();
             in_test = false;
         } else if (in_test && starts_with(line, "[  FAILED  ] ")) {
-            run.tests.push_back({name_after(line, "[  FAILED  ] "), false, message});
+            run.tests.push_back({ name_after(line, "[  FAILED  ] "), false, message });
             run.running.clear();
             in_test = false;
         } else if (in_test && starts_with(line, "[  SKIPPED ] ")) {
-            run.tests.push_back({name_after(line, "[  SKIPPED ] "), false, "skipped: " + message});
+            run.tests.push_back({ name_after(line, "[  SKIPPED ] "), false, "skipped: " + message });
             run.running.clear();
             in_test = false;
         } else if (in_test) {

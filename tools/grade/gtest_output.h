@@ -9,7 +9,7 @@ namespace grade {
 
 /// One test of a run.
 struct TestOutcome {
-    std::string name;    ///< "Suite.Test"
+    std::string name; ///< "Suite.Test"
     bool passed = false;
     std::string message; ///< for a failure: its first lines (file:line: Failure, the values)
 };
@@ -17,8 +17,8 @@ struct TestOutcome {
 /// A program's output, parsed.
 struct TestRun {
     std::vector<TestOutcome> tests; ///< the tests that finished, in order
-    std::string running;            ///< the test started but not finished, if any
-    bool finished = false;          ///< the summary line came: the program ran to its end
+    std::string running; ///< the test started but not finished, if any
+    bool finished = false; ///< the summary line came: the program ran to its end
 };
 
 /// Parses the text output of a GoogleTest program run with --gtest_color=no.

@@ -12,11 +12,11 @@ namespace grade {
 struct Recipe {
     std::string compiler;
     std::vector<std::string> compile_flags; ///< for the submission: standard, optimisation, includes, defines
-    std::vector<std::string> objects;       ///< the tests of every task, and their main
-    std::vector<std::string> link_items;    ///< libraries and flags after the objects
-    std::vector<std::string> hidden;        ///< folders a submission must not see (the reference)
-    std::vector<std::string> readable;      ///< folders its tests read (the source and build trees)
-    std::string skeleton;                   ///< the students' skeleton, for the plagiarism check
+    std::vector<std::string> objects; ///< the tests of every task, and their main
+    std::vector<std::string> link_items; ///< libraries and flags after the objects
+    std::vector<std::string> hidden; ///< folders a submission must not see (the reference)
+    std::vector<std::string> readable; ///< folders its tests read (the source and build trees)
+    std::string skeleton; ///< the students' skeleton, for the plagiarism check
 };
 
 /// Reads a recipe: one item a line, "KEY VALUE" with KEY compiler, compile_flag, object,

@@ -18,11 +18,21 @@ std::string json_string(const std::string& text)
     std::string out = "\"";
     for (const char c : text) {
         switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\t': out += "\\t"; break;
-        case '\r': out += "\\r"; break;
+        case '"':
+            out += "\\\"";
+            break;
+        case '\\':
+            out += "\\\\";
+            break;
+        case '\n':
+            out += "\\n";
+            break;
+        case '\t':
+            out += "\\t";
+            break;
+        case '\r':
+            out += "\\r";
+            break;
         default:
             if (static_cast<unsigned char>(c) < 0x20) {
                 char escaped[8];
@@ -87,7 +97,7 @@ std::string markdown_report(const std::vector<SubmissionResult>& results, const 
             compiled += r.compiled;
             sum += r.sheet_total;
         }
-        out << "## Summary\n\n| file | " ;
+        out << "## Summary\n\n| file | ";
         for (const Task& task : sheet_tasks())
             out << task.id << " | ";
         out << "total | sheet | passed |\n| --- |";
@@ -100,7 +110,8 @@ std::string markdown_report(const std::vector<SubmissionResult>& results, const 
                 out << number(task.points) << " | ";
             out << number(r.total) << " | " << number(r.sheet_total) << " | " << (r.passed ? "yes" : "no") << " |\n";
         }
-        out << "\n" << results.size() << " submissions, " << compiled << " compile, " << passed
+        out << "\n"
+            << results.size() << " submissions, " << compiled << " compile, " << passed
             << " pass; average by the sheet's rules " << number(sum / double(results.size())) << " points.\n\n";
     }
     if (similarity) {
@@ -129,8 +140,8 @@ std::string json_report(const std::vector<SubmissionResult>& results, const Simi
         for (size_t t = 0; t < r.tasks.size(); ++t)
             out << (t ? ", " : "") << json_string(r.tasks[t].task) << ": " << number(r.tasks[t].points);
         out << "},\n      \"total\": " << number(r.total) << ",\n      \"sheet_total\": " << number(r.sheet_total)
-            << ",\n      \"passed\": " << (r.passed ? "true" : "false") << ",\n      \"compiled\": "
-            << (r.compiled ? "true" : "false") << ",\n      \"build_seconds\": "
+            << ",\n      \"passed\": " << (r.passed ? "true" : "false")
+            << ",\n      \"compiled\": " << (r.compiled ? "true" : "false") << ",\n      \"build_seconds\": "
             << (r.build_seconds >= 0.0 ? number(r.build_seconds) : std::string("null")) << ",\n      \"findings\": [";
         for (size_t f = 0; f < r.findings.size(); ++f)
             out << (f ? "," : "") << "\n        " << json_string(r.findings[f]);

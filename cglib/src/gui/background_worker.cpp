@@ -9,7 +9,8 @@
 
 namespace cglib::gui {
 BackgroundWorker::BackgroundWorker(std::function<void()> on_job_done)
-    : m_on_job_done(std::move(on_job_done)), m_thread([this] { run(); })
+    : m_on_job_done(std::move(on_job_done))
+    , m_thread([this] { run(); })
 {
 }
 

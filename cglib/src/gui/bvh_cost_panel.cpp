@@ -42,7 +42,9 @@ std::vector<float> histogram(const std::vector<float>& values, int bin_count, fl
     for (float v : values) {
         const double position = largest > 0.0f ? double(v) / double(largest) * double(heights.size()) : 0.0;
         // Below 0 counts as 0; beyond the end, and NaN, as the last bin.
-        const size_t bin = position < 0.0 ? 0 : position < double(heights.size()) ? size_t(position) : heights.size() - 1;
+        const size_t bin = position < 0.0       ? 0
+            : position < double(heights.size()) ? size_t(position)
+                                                : heights.size() - 1;
         heights[bin] += 1.0f;
     }
     return heights;
@@ -51,12 +53,17 @@ std::vector<float> histogram(const std::vector<float>& values, int bin_count, fl
 jobs::BvhConfig other_builder(const jobs::BvhConfig& config)
 {
     jobs::BvhConfig other = config;
-    other.builder = config.builder == jobs::BvhBuildMethod::Median ? jobs::BvhBuildMethod::SAH : jobs::BvhBuildMethod::Median;
+    other.builder
+        = config.builder == jobs::BvhBuildMethod::Median ? jobs::BvhBuildMethod::SAH : jobs::BvhBuildMethod::Median;
     other.max_triangles_in_leaf = BVH::MAX_TRIANGLES_IN_LEAF;
     return other;
 }
 
-BvhCostPanel::BvhCostPanel(std::function<void()> wake) : m_wake(wake), m_worker(wake) {}
+BvhCostPanel::BvhCostPanel(std::function<void()> wake)
+    : m_wake(wake)
+    , m_worker(wake)
+{
+}
 
 BvhCostPanel::~BvhCostPanel() = default;
 
@@ -70,15 +77,15 @@ std::size_t BvhCostPanel::memory_bytes() const
 }
 
 void BvhCostPanel::measure(const std::shared_ptr<const BVH>& bvh, const jobs::BvhConfig& config, const Camera& camera,
-                           bool compare, const std::atomic<bool>& cancelled)
+    bool compare, const std::atomic<bool>& cancelled)
 {
     const std::vector<Ray> rays = jobs::sample_primary_rays(camera, sampled_rays);
     {
         std::lock_guard<std::mutex> lock(m_mutex);
         m_activity = "measuring this frame's rays";
     }
-    Measured here{std::string(jobs::builder_name(config.builder)) + " (this frame)",
-                  jobs::measure_ray_costs(*bvh, config, rays, &cancelled), 0.0};
+    Measured here { std::string(jobs::builder_name(config.builder)) + " (this frame)",
+        jobs::measure_ray_costs(*bvh, config, rays, &cancelled), 0.0 };
     if (cancelled)
         return;
     {
@@ -99,8 +106,9 @@ void BvhCostPanel::measure(const std::shared_ptr<const BVH>& bvh, const jobs::Bv
             tree = m_other_tree;
         else
             m_other_tree.reset(); // its memory goes before the new one is built
-        m_activity = tree ? "measuring the other builder's rays"
-                          : std::string("building the other builder's tree (") + jobs::builder_name(other.builder) + ")";
+        m_activity = tree
+            ? "measuring the other builder's rays"
+            : std::string("building the other builder's tree (") + jobs::builder_name(other.builder) + ")";
     }
     if (!tree) {
         try {
@@ -120,8 +128,8 @@ void BvhCostPanel::measure(const std::shared_ptr<const BVH>& bvh, const jobs::Bv
     }
     if (cancelled)
         return;
-    Measured there{std::string(jobs::builder_name(other.builder)) + " (other builder)",
-                   jobs::measure_ray_costs(*tree, other, rays, &cancelled), build_seconds};
+    Measured there { std::string(jobs::builder_name(other.builder)) + " (other builder)",
+        jobs::measure_ray_costs(*tree, other, rays, &cancelled), build_seconds };
     if (cancelled)
         return;
     std::lock_guard<std::mutex> lock(m_mutex);
@@ -137,16 +145,18 @@ void BvhCostPanel::draw_column(const Measured& m, float largest_ns, float larges
     ImGui::TextUnformatted(m.label.c_str());
     const std::vector<float> time = histogram(m.costs.nanoseconds, bins, largest_ns);
     const std::string time_text = jobs::format("%.0f ns per ray", m.costs.mean_nanoseconds());
-    ImGui::PlotHistogram("##time", time.data(), int(time.size()), 0, time_text.c_str(), 0.0f, FLT_MAX, ImVec2(width, 60.0f));
+    ImGui::PlotHistogram(
+        "##time", time.data(), int(time.size()), 0, time_text.c_str(), 0.0f, FLT_MAX, ImVec2(width, 60.0f));
     const std::vector<float> tests = histogram(m.costs.box_tests, bins, largest_tests);
     const std::string tests_text = jobs::format("%.1f boxes per ray", m.costs.mean_box_tests());
-    ImGui::PlotHistogram("##tests", tests.data(), int(tests.size()), 0, tests_text.c_str(), 0.0f, FLT_MAX, ImVec2(width, 60.0f));
+    ImGui::PlotHistogram(
+        "##tests", tests.data(), int(tests.size()), 0, tests_text.c_str(), 0.0f, FLT_MAX, ImVec2(width, 60.0f));
     if (m.build_seconds > 0.0)
         ImGui::Text("built in %.2f s", m.build_seconds);
 }
 
-void BvhCostPanel::draw(const std::shared_ptr<const BVH>& bvh, const jobs::BvhConfig& config,
-                        const std::optional<Camera>& camera)
+void BvhCostPanel::draw(
+    const std::shared_ptr<const BVH>& bvh, const jobs::BvhConfig& config, const std::optional<Camera>& camera)
 {
     ImGui::Separator();
     ImGui::TextUnformatted("Trade-off of this setting, frame just drawn");
@@ -154,8 +164,9 @@ void BvhCostPanel::draw(const std::shared_ptr<const BVH>& bvh, const jobs::BvhCo
         ImGui::Checkbox("compare with the other builder", &m_compare);
     // A new frame (or the comparison switched on) is measured; the last numbers stay
     // until then.
-    if (bvh && camera &&
-        (!same_tree(m_asked_bvh, bvh) || !m_asked_camera || *m_asked_camera != camera->view() || m_compare != m_asked_compare)) {
+    if (bvh && camera
+        && (!same_tree(m_asked_bvh, bvh) || !m_asked_camera || *m_asked_camera != camera->view()
+            || m_compare != m_asked_compare)) {
         m_asked_bvh = bvh;
         m_asked_camera = camera->view();
         m_asked_compare = m_compare;
@@ -190,8 +201,7 @@ void BvhCostPanel::draw(const std::shared_ptr<const BVH>& bvh, const jobs::BvhCo
     }
     const float largest_ns = std::max(1.0f, percentile_99(ns)), largest_tests = std::max(1.0f, percentile_99(tests));
     ImGui::TextWrapped("%zu primary rays; histograms from 0 to %.0f ns per ray (top) and 0 to %.0f %s (bottom)",
-                       m_this->costs.nanoseconds.size(), double(largest_ns), double(largest_tests),
-                       m_this->costs.box_test_label);
+        m_this->costs.nanoseconds.size(), double(largest_ns), double(largest_tests), m_this->costs.box_test_label);
     if (ImGui::BeginTable("##costs", m_other ? 2 : 1, ImGuiTableFlags_SizingStretchSame)) {
         ImGui::TableNextColumn();
         draw_column(*m_this, largest_ns, largest_tests);
@@ -203,8 +213,8 @@ void BvhCostPanel::draw(const std::shared_ptr<const BVH>& bvh, const jobs::BvhCo
     }
     if (m_other)
         ImGui::Text("other / this: %.2fx the time, %.2fx the box tests",
-                    m_other->costs.mean_nanoseconds() / std::max(1e-9, m_this->costs.mean_nanoseconds()),
-                    m_other->costs.mean_box_tests() / std::max(1e-9, m_this->costs.mean_box_tests()));
+            m_other->costs.mean_nanoseconds() / std::max(1e-9, m_this->costs.mean_nanoseconds()),
+            m_other->costs.mean_box_tests() / std::max(1e-9, m_this->costs.mean_box_tests()));
 }
 
 } // namespace cglib::gui

@@ -26,9 +26,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-const char* const show_labels[3] = {"nothing", "the nodes at one depth", "all leaves"};
-const char* const colour_labels[3] = {"depth", "triangle count", "share of the frame's box tests"};
-const char* const axis_names[3] = {"x", "y", "z"};
+const char* const show_labels[3] = { "nothing", "the nodes at one depth", "all leaves" };
+const char* const colour_labels[3] = { "depth", "triangle count", "share of the frame's box tests" };
+const char* const axis_names[3] = { "x", "y", "z" };
 // The explorer draws at most this many boxes (a frame's worth of lines stays fast).
 constexpr int max_drawn_boxes = 40000;
 constexpr int max_drawn_leaves_by_share = 3000;
@@ -38,7 +38,7 @@ constexpr float click_slop = 4.0f;
 ImVec4 imgui_colour(const glm::vec3& linear)
 {
     return ImVec4(linear_to_srgb8(linear.r) / 255.0f, linear_to_srgb8(linear.g) / 255.0f,
-                  linear_to_srgb8(linear.b) / 255.0f, 1.0f);
+        linear_to_srgb8(linear.b) / 255.0f, 1.0f);
 }
 
 const ImVec4 error_colour(1.0f, 0.4f, 0.4f, 1.0f);
@@ -53,9 +53,9 @@ std::string vec_text(const glm::vec3& v)
 
 bool BvhInspector::OverlayKey::operator==(const OverlayKey& o) const
 {
-    return bvh == o.bvh && camera == o.camera && width == o.width && height == o.height && trace == o.trace &&
-           step == o.step && show == o.show && depth == o.depth && colour_by == o.colour_by && selected == o.selected &&
-           counts == o.counts;
+    return bvh == o.bvh && camera == o.camera && width == o.width && height == o.height && trace == o.trace
+        && step == o.step && show == o.show && depth == o.depth && colour_by == o.colour_by && selected == o.selected
+        && counts == o.counts;
 }
 
 bool BvhInspector::ViewKey::operator==(const ViewKey& o) const
@@ -68,8 +68,10 @@ bool BvhInspector::ViewKey::operator==(const ViewKey& o) const
 // =========================================================================================
 
 BvhInspector::BvhInspector(const jobs::BvhOptions& options, const SceneContext& context, bool play)
-    : m_scene(std::make_unique<BvhScene>(options, context)), m_context(context), m_pixel(options.inspect),
-      m_counter(context.wake)
+    : m_scene(std::make_unique<BvhScene>(options, context))
+    , m_context(context)
+    , m_pixel(options.inspect)
+    , m_counter(context.wake)
 {
     if (play && m_pixel)
         m_play_when_complete = m_loop = m_play_every_frame = true;
@@ -126,10 +128,10 @@ std::optional<BvhInspector::ViewKey> BvhInspector::view_key() const
 {
     // A picture shown must be of this BVH; without one (the render has not begun, or it
     // failed: a traversal that is not implemented yet) the drawing goes on a dark ground.
-    if (!m_bvh || m_bvh->nodes.empty() || !m_render.camera || (m_render.shown && !m_render.current) ||
-        m_render.width < 1 || m_render.height < 1)
+    if (!m_bvh || m_bvh->nodes.empty() || !m_render.camera || (m_render.shown && !m_render.current)
+        || m_render.width < 1 || m_render.height < 1)
         return std::nullopt;
-    return ViewKey{m_bvh_generation, m_render.config, *m_render.camera, m_render.width, m_render.height};
+    return ViewKey { m_bvh_generation, m_render.config, *m_render.camera, m_render.width, m_render.height };
 }
 
 SceneStatus BvhInspector::status() const
@@ -281,9 +283,9 @@ void BvhInspector::update_counts()
         for (const int node : m_topology.post_order) {
             const BVH::Node& n = m_bvh->nodes[static_cast<std::size_t>(node)];
             if (n.left >= 0)
-                m_subtree_box_tests[static_cast<std::size_t>(node)] +=
-                    m_subtree_box_tests[static_cast<std::size_t>(n.left)] +
-                    m_subtree_box_tests[static_cast<std::size_t>(n.right)];
+                m_subtree_box_tests[static_cast<std::size_t>(node)]
+                    += m_subtree_box_tests[static_cast<std::size_t>(n.left)]
+                    + m_subtree_box_tests[static_cast<std::size_t>(n.right)];
         }
     }
     const bool wanted = m_colour_by == 2 && (m_show != 0 || m_selected >= 0);
@@ -430,8 +432,8 @@ void BvhInspector::draw_explorer(const OverlayKey& key)
         nodes.erase(std::remove_if(nodes.begin(), nodes.end(), [&](int n) { return value(n) <= 0.0; }), nodes.end());
     if (static_cast<int>(nodes.size()) > most) {
         // Too many to draw: those with the largest values (the hot ones).
-        std::nth_element(nodes.begin(), nodes.begin() + most, nodes.end(),
-                         [&](int a, int b) { return value(a) > value(b); });
+        std::nth_element(
+            nodes.begin(), nodes.begin() + most, nodes.end(), [&](int a, int b) { return value(a) > value(b); });
         nodes.resize(static_cast<std::size_t>(most));
     }
     double top = 0.0, least = std::numeric_limits<double>::infinity();
@@ -452,8 +454,8 @@ void BvhInspector::draw_explorer(const OverlayKey& key)
         // the most among the boxes shown tells them apart.
         if (by_share)
             return scale_colour(value(node) <= 0.0 || !(top > least)
-                                    ? 0.0f
-                                    : float(std::log(value(node) / least) / std::log(top / least)));
+                    ? 0.0f
+                    : float(std::log(value(node) / least) / std::log(top / least)));
         return scale_colour(float(value(node) / top));
     };
     m_shown_boxes = static_cast<int>(nodes.size());
@@ -472,11 +474,11 @@ void BvhInspector::compose()
     if (!has_overlay) {
         // Nothing drawn: the scene's picture as it is (with its row changes passed on).
         if (m_show_composed || base_changed) {
-            const bool rows_only = !m_show_composed && base_change && base == m_base &&
-                                   base_change->since_version == m_base_version;
+            const bool rows_only
+                = !m_show_composed && base_change && base == m_base && base_change->since_version == m_base_version;
             ++m_version;
             m_change = rows_only ? std::optional<PictureChange>(
-                                       PictureChange{m_version - 1, base_change->first_row, base_change->end_row})
+                           PictureChange { m_version - 1, base_change->first_row, base_change->end_row })
                                  : std::nullopt;
         }
         m_show_composed = false;
@@ -489,7 +491,8 @@ void BvhInspector::compose()
     const int width = base ? base->width() : m_overlay.width();
     const int height = base ? base->height() : m_overlay.height();
     const bool fits = m_composed && m_composed->width() == width && m_composed->height() == height;
-    const bool rows_from_base = base_changed && base_change && base == m_base && base_change->since_version == m_base_version;
+    const bool rows_from_base
+        = base_changed && base_change && base == m_base && base_change->since_version == m_base_version;
     int first = 0, end = 0;
     if (!m_show_composed || !fits || (base_changed && !rows_from_base)) {
         if (!fits) {
@@ -516,16 +519,16 @@ void BvhInspector::compose()
         if (base) {
             const auto in = base->pixels().begin();
             std::copy(in + std::ptrdiff_t(std::size_t(first) * w), in + std::ptrdiff_t(std::size_t(end) * w),
-                      out + std::ptrdiff_t(std::size_t(first) * w));
+                out + std::ptrdiff_t(std::size_t(first) * w));
         } else {
             // No picture (the render failed or has not begun): the drawing on dark grey.
             std::fill(out + std::ptrdiff_t(std::size_t(first) * w), out + std::ptrdiff_t(std::size_t(end) * w),
-                      glm::vec4(0.02f, 0.02f, 0.02f, 1.0f));
+                glm::vec4(0.02f, 0.02f, 0.02f, 1.0f));
         }
         composite(m_overlay, *m_composed, first, end);
         const bool rows_only = m_show_composed && fits;
         ++m_version;
-        m_change = rows_only ? std::optional<PictureChange>(PictureChange{m_version - 1, first, end}) : std::nullopt;
+        m_change = rows_only ? std::optional<PictureChange>(PictureChange { m_version - 1, first, end }) : std::nullopt;
         m_compose_milliseconds += std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     }
     m_show_composed = true;
@@ -596,7 +599,8 @@ void BvhInspector::select_node_at(glm::ivec2 pixel)
     const std::vector<BVH::LeafTriangle>& triangles = m_bvh->leaf_triangles();
     for (std::size_t i = 0; i < triangles.size(); ++i) {
         TriangleHit hit;
-        if (intersect_watertight(watertight, triangles[i].v0, triangles[i].v1, triangles[i].v2, ray.tmin, nearest, &hit)) {
+        if (intersect_watertight(
+                watertight, triangles[i].v0, triangles[i].v1, triangles[i].v2, ray.tmin, nearest, &hit)) {
             nearest = hit.t;
             position = static_cast<int>(i);
         }
@@ -692,8 +696,9 @@ void BvhInspector::draw_panel()
     ImGui::SameLine();
     ImGui::RadioButton("selects a node", &m_click_mode, 1);
     if (!m_bvh || m_bvh->nodes.empty()) {
-        ImGui::TextWrapped("%s", m_render.error.empty() ? "The inspector and the explorer start once the BVH is built."
-                                                        : "No BVH to inspect (see the error above).");
+        ImGui::TextWrapped("%s",
+            m_render.error.empty() ? "The inspector and the explorer start once the BVH is built."
+                                   : "No BVH to inspect (see the error above).");
         return;
     }
     if (ImGui::CollapsingHeader("Ray inspector", ImGuiTreeNodeFlags_DefaultOpen))
@@ -775,7 +780,7 @@ void BvhInspector::draw_inspector_panel()
         ImGui::TextUnformatted("nearest hit so far: none");
 
     ImGui::BeginChild("steps", ImVec2(0.0f, 12.5f * ImGui::GetTextLineHeightWithSpacing()), true,
-                      ImGuiWindowFlags_HorizontalScrollbar);
+        ImGuiWindowFlags_HorizontalScrollbar);
     const float line = ImGui::GetTextLineHeightWithSpacing();
     if (m_scroll_to_step) {
         ImGui::SetScrollY(std::max(0.0f, float(m_step) * line - 100.0f));
@@ -790,9 +795,9 @@ void BvhInspector::draw_inspector_panel()
             const std::string text = jobs::format("%4d ", i + 1) + indent + describe_step(step, *m_bvh);
             const bool coloured = step.kind == TraceStepKind::Enter || step.kind == TraceStepKind::Skip;
             if (coloured)
-                ImGui::PushStyleColor(ImGuiCol_Text, step.kind == TraceStepKind::Skip
-                                                         ? ImVec4(0.6f, 0.6f, 0.6f, 1.0f)
-                                                         : imgui_colour(depth_colour(step.depth)));
+                ImGui::PushStyleColor(ImGuiCol_Text,
+                    step.kind == TraceStepKind::Skip ? ImVec4(0.6f, 0.6f, 0.6f, 1.0f)
+                                                     : imgui_colour(depth_colour(step.depth)));
             ImGui::PushID(i);
             if (ImGui::Selectable(text.c_str(), i == m_step)) {
                 set_step(i);
@@ -805,7 +810,7 @@ void BvhInspector::draw_inspector_panel()
         }
     ImGui::EndChild();
     ImGui::TextDisabled("recorded in %.2f ms; the last change drawn and composed in %.1f ms", m_trace_seconds * 1e3,
-                        m_compose_milliseconds);
+        m_compose_milliseconds);
 }
 
 void BvhInspector::draw_explorer_panel()
@@ -819,9 +824,9 @@ void BvhInspector::draw_explorer_panel()
     ImGui::Combo("colour by", &m_colour_by, colour_labels, 3);
     if (m_show != 0) {
         const std::size_t all = m_show == 1 && m_depth < int(m_topology.levels.size())
-                                    ? m_topology.levels[std::size_t(m_depth)].size()
-                                    : std::size_t(std::count_if(bvh.nodes.begin(), bvh.nodes.end(),
-                                                                [](const BVH::Node& n) { return n.left < 0; }));
+            ? m_topology.levels[std::size_t(m_depth)].size()
+            : std::size_t(
+                std::count_if(bvh.nodes.begin(), bvh.nodes.end(), [](const BVH::Node& n) { return n.left < 0; }));
         if (std::size_t(m_shown_boxes) < all)
             ImGui::Text("%d boxes drawn of %zu (those with the largest values)", m_shown_boxes, all);
         else
@@ -845,9 +850,9 @@ void BvhInspector::draw_explorer_panel()
     }
     if (counts && !m_subtree_box_tests.empty())
         ImGui::TextWrapped("frame: %llu box tests and %llu triangle tests of %llu rays (every %d. pixel in x and y)",
-                           static_cast<unsigned long long>(counts->total_box_tests),
-                           static_cast<unsigned long long>(counts->total_triangle_tests),
-                           static_cast<unsigned long long>(counts->rays), m_counts_stride);
+            static_cast<unsigned long long>(counts->total_box_tests),
+            static_cast<unsigned long long>(counts->total_triangle_tests),
+            static_cast<unsigned long long>(counts->rays), m_counts_stride);
 
     if (m_selected < 0 || m_selected >= static_cast<int>(bvh.nodes.size())) {
         ImGui::TextWrapped("Select a node: a click on the picture (with \"selects a node\") picks the node of the "
@@ -859,26 +864,26 @@ void BvhInspector::draw_explorer_panel()
         const BVH::Node& node = bvh.nodes[static_cast<std::size_t>(m_selected)];
         const int depth = m_topology.depth[static_cast<std::size_t>(m_selected)];
         ImGui::TextColored(imgui_colour(depth_colour(depth)), "node %d, depth %d, %s", m_selected, depth,
-                           node.left < 0 ? "leaf" : "inner node");
+            node.left < 0 ? "leaf" : "inner node");
         ImGui::Text("%d triangle%s%s", node.num_triangles, node.num_triangles == 1 ? "" : "s",
-                    node.left < 0 ? "" : " in its subtree");
+            node.left < 0 ? "" : " in its subtree");
         const double area = node.aabb.surface_area(), root = bvh.nodes[0].aabb.surface_area();
         ImGui::Text("surface area %.4g (%.2f%% of the root's)", area, root > 0.0 ? 100.0 * area / root : 0.0);
         ImGui::Text("SAH cost of its subtree %.3f", subtree_sah_cost(bvh, m_selected));
         const NodeSplit split = infer_split(bvh, m_selected);
         if (split.inner)
             ImGui::TextWrapped("split along %s at %.4g%s", axis_names[split.axis], double(split.position),
-                               split.clean ? "" : " (the children's triangle centres overlap)");
+                split.clean ? "" : " (the children's triangle centres overlap)");
         ImGui::TextWrapped("box %s to %s", vec_text(node.aabb.min).c_str(), vec_text(node.aabb.max).c_str());
         if (counts && !m_subtree_box_tests.empty() && counts->total_box_tests > 0) {
             const double total = double(counts->total_box_tests);
             ImGui::Text("box tests: %.2f%% of the frame's its own, %.2f%% in its subtree",
-                        100.0 * double(counts->box_tests[std::size_t(m_selected)]) / total,
-                        100.0 * double(m_subtree_box_tests[std::size_t(m_selected)]) / total);
+                100.0 * double(counts->box_tests[std::size_t(m_selected)]) / total,
+                100.0 * double(m_subtree_box_tests[std::size_t(m_selected)]) / total);
             if (node.left < 0 && counts->total_triangle_tests > 0)
                 ImGui::Text("triangle tests: %.2f%% of the frame's",
-                            100.0 * double(counts->triangle_tests[std::size_t(m_selected)]) /
-                                double(counts->total_triangle_tests));
+                    100.0 * double(counts->triangle_tests[std::size_t(m_selected)])
+                        / double(counts->total_triangle_tests));
         }
         const int parent = m_topology.parent[static_cast<std::size_t>(m_selected)];
         ImGui::BeginDisabled(parent < 0);
@@ -907,15 +912,13 @@ void BvhInspector::draw_explorer_panel()
             if (bvh.nodes[static_cast<std::size_t>(i)].left < 0)
                 leaves.push_back(i);
         const std::size_t top = std::min<std::size_t>(10, leaves.size());
-        std::partial_sort(leaves.begin(), leaves.begin() + std::ptrdiff_t(top), leaves.end(), [&](int a, int b) {
-            return counts->box_tests[std::size_t(a)] > counts->box_tests[std::size_t(b)];
-        });
+        std::partial_sort(leaves.begin(), leaves.begin() + std::ptrdiff_t(top), leaves.end(),
+            [&](int a, int b) { return counts->box_tests[std::size_t(a)] > counts->box_tests[std::size_t(b)]; });
         for (std::size_t i = 0; i < top; ++i) {
             const int leaf = leaves[i];
-            const std::string label =
-                jobs::format("leaf %d: %.2f%% of the box tests, %d triangles", leaf,
-                             100.0 * double(counts->box_tests[std::size_t(leaf)]) / double(counts->total_box_tests),
-                             bvh.nodes[std::size_t(leaf)].num_triangles);
+            const std::string label = jobs::format("leaf %d: %.2f%% of the box tests, %d triangles", leaf,
+                100.0 * double(counts->box_tests[std::size_t(leaf)]) / double(counts->total_box_tests),
+                bvh.nodes[std::size_t(leaf)].num_triangles);
             if (ImGui::Selectable(label.c_str(), leaf == m_selected))
                 m_selected = leaf;
         }
@@ -935,8 +938,8 @@ void BvhInspector::save_inspection()
             shown->save((folder / (name + ".png")).string());
         std::ofstream text(folder / (name + ".txt"), std::ios::binary);
         text << jobs::inspection_text(*m_trace, *m_bvh,
-                                      {jobs::format("pixel (%d, %d), step %d of %zu shown", m_pixel->x, m_pixel->y,
-                                                    m_step + 1, m_trace->steps.size())});
+            { jobs::format(
+                "pixel (%d, %d), step %d of %zu shown", m_pixel->x, m_pixel->y, m_step + 1, m_trace->steps.size()) });
         if (!text)
             throw std::runtime_error((folder / (name + ".txt")).string() + ": cannot write");
         m_save_message = "saved " + (folder / name).string() + ".png and .txt";

@@ -16,8 +16,8 @@ namespace cglib::gui {
 namespace {
 
 constexpr int reconstruction_image = 0, amplitude_image_index = 1, phase_image_index = 2;
-const char* const method_labels[2] = {"DFT (DiscreteFourier2D::transform)", "FFT (the framework's)"};
-constexpr jobs::FourierMethod methods[2] = {jobs::FourierMethod::DFT, jobs::FourierMethod::FFT};
+const char* const method_labels[2] = { "DFT (DiscreteFourier2D::transform)", "FFT (the framework's)" };
+constexpr jobs::FourierMethod methods[2] = { jobs::FourierMethod::DFT, jobs::FourierMethod::FFT };
 constexpr double pi = 3.14159265358979323846;
 
 double display_to_linear(double v)
@@ -29,8 +29,8 @@ double display_to_linear(double v)
 // The colour map of cyclic_phase_image, in display units.
 glm::dvec3 phase_colour(double phase)
 {
-    return {0.5 + 0.5 * std::cos(phase), 0.5 + 0.5 * std::cos(phase - 2.0 * pi / 3.0),
-            0.5 + 0.5 * std::cos(phase - 4.0 * pi / 3.0)};
+    return { 0.5 + 0.5 * std::cos(phase), 0.5 + 0.5 * std::cos(phase - 2.0 * pi / 3.0),
+        0.5 + 0.5 * std::cos(phase - 4.0 * pi / 3.0) };
 }
 
 std::size_t image_bytes(const Image* image)
@@ -42,30 +42,32 @@ std::size_t image_bytes(const Image* image)
 
 Image cyclic_phase_image(const ComplexImage& spectrum)
 {
-    if (spectrum.width < 0 || spectrum.height < 0 ||
-        spectrum.values.size() != size_t(spectrum.width) * size_t(spectrum.height))
-        throw std::invalid_argument("cyclic_phase_image: " + std::to_string(spectrum.values.size()) +
-                                    " values do not fill " + std::to_string(spectrum.width) + "x" +
-                                    std::to_string(spectrum.height));
+    if (spectrum.width < 0 || spectrum.height < 0
+        || spectrum.values.size() != size_t(spectrum.width) * size_t(spectrum.height))
+        throw std::invalid_argument("cyclic_phase_image: " + std::to_string(spectrum.values.size())
+            + " values do not fill " + std::to_string(spectrum.width) + "x" + std::to_string(spectrum.height));
     Image image(spectrum.width, spectrum.height);
     for (size_t i = 0; i < spectrum.values.size(); ++i) {
         const double phase = std::arg(std::complex<double>(spectrum.values[i]));
         const glm::dvec3 c = phase_colour(std::isfinite(phase) ? phase : 0.0);
-        image.pixels()[i] = glm::vec4(float(display_to_linear(c.r)), float(display_to_linear(c.g)),
-                                      float(display_to_linear(c.b)), 1.0f);
+        image.pixels()[i] = glm::vec4(
+            float(display_to_linear(c.r)), float(display_to_linear(c.g)), float(display_to_linear(c.b)), 1.0f);
     }
     return image;
 }
 
 std::vector<std::string> FourierScene::image_ids()
 {
-    return {"reconstruction", "amplitude", "phase"};
+    return { "reconstruction", "amplitude", "phase" };
 }
 
 FourierScene::FourierScene(const jobs::FourierOptions& options, const SceneContext& context)
-    : m_context(context), m_spectrum_path(jobs::spectrum_file(options)), m_decades(options.amplitude_decades),
-      m_method(options.method == jobs::FourierMethod::FFT ? 1 : 0), m_wanted_decades(options.amplitude_decades),
-      m_worker(context.wake)
+    : m_context(context)
+    , m_spectrum_path(jobs::spectrum_file(options))
+    , m_decades(options.amplitude_decades)
+    , m_method(options.method == jobs::FourierMethod::FFT ? 1 : 0)
+    , m_wanted_decades(options.amplitude_decades)
+    , m_worker(context.wake)
 {
     jobs::check_fourier_options(options);
 }
@@ -74,9 +76,8 @@ FourierScene::~FourierScene() = default;
 
 std::vector<ImageChoice> FourierScene::images() const
 {
-    return {{"reconstruction", "reconstruction (the secret image)"},
-            {"amplitude", "amplitude |X|, log scale"},
-            {"phase", "phase arg X, cyclic colours"}};
+    return { { "reconstruction", "reconstruction (the secret image)" }, { "amplitude", "amplitude |X|, log scale" },
+        { "phase", "phase arg X, cyclic colours" } };
 }
 
 void FourierScene::select_image(int index)
@@ -242,8 +243,8 @@ void FourierScene::draw_panel()
         for (int i = 0; i < steps; ++i) {
             const glm::dvec3 c = phase_colour(-pi + 2.0 * pi * (i + 0.5) / steps);
             draw->AddRectFilled(ImVec2(corner.x + width * i / steps, corner.y),
-                                ImVec2(corner.x + width * (i + 1) / steps, corner.y + height),
-                                ImGui::GetColorU32(ImVec4(float(c.r), float(c.g), float(c.b), 1.0f)));
+                ImVec2(corner.x + width * (i + 1) / steps, corner.y + height),
+                ImGui::GetColorU32(ImVec4(float(c.r), float(c.g), float(c.b), 1.0f)));
         }
         ImGui::Dummy(ImVec2(width, height));
         ImGui::TextUnformatted("-pi");
@@ -262,7 +263,7 @@ void FourierScene::draw_panel()
     for (int m = 0; m < 2; ++m)
         if (m_reconstruction[m])
             ImGui::TextWrapped("%s: %.2f ms; largest |imaginary part| %.3g, %.3g of the largest |real part|",
-                               method_labels[m], m_seconds[m] * 1e3, m_largest_imaginary[m], m_imaginary_ratio[m]);
+                method_labels[m], m_seconds[m] * 1e3, m_largest_imaginary[m], m_imaginary_ratio[m]);
 }
 
 } // namespace cglib::gui

@@ -17,7 +17,7 @@ using jobs::GaussSetting;
 
 // The sheet's two settings (as `cg --gauss` writes them) are settings 0 and 1.
 constexpr int custom_setting = 2;
-const char* const wrap_labels[3] = {"zero", "clamp", "repeat"};
+const char* const wrap_labels[3] = { "zero", "clamp", "repeat" };
 // The custom entry's sigma when the command line gives none.
 constexpr float default_custom_sigma = 2.0f;
 // Results kept besides the one on screen: each is two images of the original's size.
@@ -36,7 +36,7 @@ std::size_t image_bytes(const Image* image)
 
 std::vector<std::string> GaussScene::image_ids()
 {
-    std::vector<std::string> ids = {"original"};
+    std::vector<std::string> ids = { "original" };
     for (const GaussSetting& s : jobs::sheet_gauss_settings())
         for (GaussMethod method : jobs::gauss_methods)
             ids.push_back(jobs::setting_id(s) + "_" + jobs::method_id(method));
@@ -46,9 +46,12 @@ std::vector<std::string> GaussScene::image_ids()
 }
 
 GaussScene::GaussScene(const jobs::GaussOptions& options, const SceneContext& context)
-    : m_context(context), m_image_path(jobs::gauss_image_file(options)),
-      m_custom_sigma(options.sigma.value_or(default_custom_sigma)), m_custom_kernel_size(options.kernel_size.value_or(0)),
-      m_wrap(options.wrap), m_worker(context.wake)
+    : m_context(context)
+    , m_image_path(jobs::gauss_image_file(options))
+    , m_custom_sigma(options.sigma.value_or(default_custom_sigma))
+    , m_custom_kernel_size(options.kernel_size.value_or(0))
+    , m_wrap(options.wrap)
+    , m_worker(context.wake)
 {
     jobs::check_gauss_options(options);
 }
@@ -73,9 +76,9 @@ int GaussScene::custom_kernel_size() const
 GaussScene::Key GaussScene::key_of(int setting) const
 {
     if (setting == custom_setting)
-        return {m_custom_sigma, custom_kernel_size(), m_wrap};
+        return { m_custom_sigma, custom_kernel_size(), m_wrap };
     const GaussSetting s = jobs::sheet_gauss_settings()[static_cast<size_t>(setting)];
-    return {s.sigma, s.kernel_size, m_wrap};
+    return { s.sigma, s.kernel_size, m_wrap };
 }
 
 std::vector<ImageChoice> GaussScene::images() const
@@ -87,10 +90,10 @@ std::vector<ImageChoice> GaussScene::images() const
         std::string label = "original";
         if (setting >= 0) {
             const Key key = key_of(setting);
-            label = std::string(jobs::method_label(jobs::gauss_methods[method_of(int(i))])) + ": " +
-                    jobs::setting_label({key.sigma, key.kernel_size}) + (setting == custom_setting ? " (custom)" : "");
+            label = std::string(jobs::method_label(jobs::gauss_methods[method_of(int(i))])) + ": "
+                + jobs::setting_label({ key.sigma, key.kernel_size }) + (setting == custom_setting ? " (custom)" : "");
         }
-        choices.push_back({ids[i], label});
+        choices.push_back({ ids[i], label });
     }
     return choices;
 }
@@ -174,8 +177,8 @@ void GaussScene::pump(const std::atomic<bool>& cancelled)
         if (method < 0 || !result.error.empty())
             break;
 
-        m_activity = std::string("filtering ") + jobs::method_label(jobs::gauss_methods[method]) + ", " +
-                     jobs::setting_label({key.sigma, key.kernel_size}) + ", " + wrap_labels[key.wrap];
+        m_activity = std::string("filtering ") + jobs::method_label(jobs::gauss_methods[method]) + ", "
+            + jobs::setting_label({ key.sigma, key.kernel_size }) + ", " + wrap_labels[key.wrap];
         const std::shared_ptr<const Image> original = m_original;
         evict_old_results();
         lock.unlock();
@@ -185,7 +188,7 @@ void GaussScene::pump(const std::atomic<bool>& cancelled)
         try {
             const auto start = std::chrono::steady_clock::now();
             filtered = std::make_shared<const Image>(
-                jobs::gauss_filter(*original, {key.sigma, key.kernel_size}, key.wrap, jobs::gauss_methods[method]));
+                jobs::gauss_filter(*original, { key.sigma, key.kernel_size }, key.wrap, jobs::gauss_methods[method]));
             seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         } catch (const std::exception& e) {
             error = std::string(jobs::method_label(jobs::gauss_methods[method])) + " filter failed: " + e.what();
@@ -209,8 +212,8 @@ void GaussScene::evict_old_results()
     while (m_results.size() > cached_results + 1) {
         auto oldest = m_results.end();
         for (auto it = m_results.begin(); it != m_results.end(); ++it)
-            if (!(!(it->first < m_wanted_key) && !(m_wanted_key < it->first)) &&
-                (oldest == m_results.end() || it->second.last_used < oldest->second.last_used))
+            if (!(!(it->first < m_wanted_key) && !(m_wanted_key < it->first))
+                && (oldest == m_results.end() || it->second.last_used < oldest->second.last_used))
                 oldest = it;
         if (oldest == m_results.end())
             return;
@@ -306,21 +309,24 @@ void GaussScene::draw_panel()
         ImGui::Text("%s\n%d x %d pixels", m_image_path.c_str(), m_original->width(), m_original->height());
     if (setting >= 0) {
         const Key key = key_of(setting);
-        ImGui::Text("Results for %s, %s", jobs::setting_label({key.sigma, key.kernel_size}).c_str(), wrap_labels[key.wrap]);
+        ImGui::Text(
+            "Results for %s, %s", jobs::setting_label({ key.sigma, key.kernel_size }).c_str(), wrap_labels[key.wrap]);
         const auto found = m_results.find(key);
         // The trade of this setting: the last filter's time and its error against the other.
         if (found != m_results.end() && found->second.last_method >= 0) {
             const Result& r = found->second;
             const int last = r.last_method;
-            ImGui::Text("  last filter: %s, %.2f ms", jobs::method_label(jobs::gauss_methods[last]), r.seconds[last] * 1e3);
+            ImGui::Text(
+                "  last filter: %s, %.2f ms", jobs::method_label(jobs::gauss_methods[last]), r.seconds[last] * 1e3);
             if (r.max_difference >= 0.0f)
                 ImGui::TextWrapped("  its largest error against %s: %.3g (%.2g 8-bit levels)",
-                                   jobs::method_label(jobs::gauss_methods[1 - last]), double(r.max_difference),
-                                   double(r.max_difference) * 255.0);
+                    jobs::method_label(jobs::gauss_methods[1 - last]), double(r.max_difference),
+                    double(r.max_difference) * 255.0);
         }
         for (int m = 0; m < 2; ++m) {
             if (found != m_results.end() && found->second.filtered[m])
-                ImGui::Text("  %-10s %10.2f ms", jobs::method_label(jobs::gauss_methods[m]), found->second.seconds[m] * 1e3);
+                ImGui::Text(
+                    "  %-10s %10.2f ms", jobs::method_label(jobs::gauss_methods[m]), found->second.seconds[m] * 1e3);
             else
                 ImGui::Text("  %-10s %10s", jobs::method_label(jobs::gauss_methods[m]), "...");
         }

@@ -16,8 +16,8 @@ namespace {
 
 // Below 1 only unit fractions, above only whole numbers: every level maps image pixels to
 // framebuffer pixels without a fractional phase that would change from pixel to pixel.
-constexpr std::array<float, 14> zoom_levels = {1.f / 16, 1.f / 8, 1.f / 4, 1.f / 2, 1.f, 2.f, 3.f,
-                                              4.f,      6.f,     8.f,     12.f,    16.f, 24.f, 32.f};
+constexpr std::array<float, 14> zoom_levels
+    = { 1.f / 16, 1.f / 8, 1.f / 4, 1.f / 2, 1.f, 2.f, 3.f, 4.f, 6.f, 8.f, 12.f, 16.f, 24.f, 32.f };
 constexpr int unit_zoom_level = 4;
 
 // A triangle that covers the viewport; the fragment shader decides per framebuffer pixel
@@ -130,10 +130,10 @@ void ImageView::show(const Image* image, std::uint64_t version, const std::optio
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     if (resized)
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image->width(), image->height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                     m_bytes.rgba.data());
+            m_bytes.rgba.data());
     else if (end_row > first_row)
         glTexSubImage2D(GL_TEXTURE_2D, 0, 0, first_row, image->width(), end_row - first_row, GL_RGBA, GL_UNSIGNED_BYTE,
-                        m_bytes.rgba.data() + std::size_t(first_row) * std::size_t(image->width()) * 4);
+            m_bytes.rgba.data() + std::size_t(first_row) * std::size_t(image->width()) * 4);
     if (resized) {
         m_texture_width = image->width();
         m_texture_height = image->height();
@@ -172,12 +172,13 @@ void ImageView::place(bool fit)
 {
     m_zoom_level = unit_zoom_level;
     if (fit)
-        while (m_zoom_level > 0 && (m_texture_width * zoom_levels[size_t(m_zoom_level)] > m_area.width ||
-                                    m_texture_height * zoom_levels[size_t(m_zoom_level)] > m_area.height))
+        while (m_zoom_level > 0
+            && (m_texture_width * zoom_levels[size_t(m_zoom_level)] > m_area.width
+                || m_texture_height * zoom_levels[size_t(m_zoom_level)] > m_area.height))
             --m_zoom_level;
     const float z = zoom();
     m_offset = glm::vec2(std::floor((m_area.width - m_texture_width * z) / 2.0f),
-                         std::floor((m_area.height - m_texture_height * z) / 2.0f));
+        std::floor((m_area.height - m_texture_height * z) / 2.0f));
     m_placed = true;
 }
 
@@ -217,8 +218,8 @@ float ImageView::zoom() const
 
 std::optional<glm::ivec2> ImageView::pixel_at(glm::vec2 area_position) const
 {
-    if (!m_image || m_texture_width == 0 || area_position.x < 0 || area_position.y < 0 ||
-        area_position.x >= m_area.width || area_position.y >= m_area.height)
+    if (!m_image || m_texture_width == 0 || area_position.x < 0 || area_position.y < 0
+        || area_position.x >= m_area.width || area_position.y >= m_area.height)
         return std::nullopt;
     const glm::vec2 p = glm::floor((area_position - m_offset) / zoom());
     if (p.x < 0 || p.y < 0 || p.x >= m_texture_width || p.y >= m_texture_height)

@@ -63,8 +63,8 @@ std::vector<Ray> sample_primary_rays(const Camera& camera, int max_rays)
     return rays;
 }
 
-RayCosts measure_ray_costs(const BVH& bvh, const BvhConfig& config, const std::vector<Ray>& rays,
-                           const std::atomic<bool>* cancelled)
+RayCosts measure_ray_costs(
+    const BVH& bvh, const BvhConfig& config, const std::vector<Ray>& rays, const std::atomic<bool>* cancelled)
 {
     const BvhQueries queries = bvh_queries(config);
     const double overhead = clock_overhead_ns();

@@ -13,7 +13,7 @@ namespace {
 std::vector<ExtremeCase> all_cases()
 {
     std::vector<ExtremeCase> cases;
-    for (auto* make : {gauss_extreme_cases, fourier_extreme_cases, bvh_extreme_cases})
+    for (auto* make : { gauss_extreme_cases, fourier_extreme_cases, bvh_extreme_cases })
         for (ExtremeCase& c : make())
             cases.push_back(std::move(c));
     return cases;
@@ -53,14 +53,17 @@ std::vector<Study> extreme_tradeoffs(const TradeoffOptions& options, Report& rep
     Table& t = study.table;
     t.name = "extremes";
     t.title = "Numerical extremes: each named test's measured error against the bound it asserts";
-    t.columns = {"test", "area", "input", "measure", "error", "bound", "holds", "detail"};
+    t.columns = { "test", "area", "input", "measure", "error", "bound", "holds", "detail" };
     int tests = 0, holding = 0;
     for (const ExtremeCase& c : all_cases()) {
         const ExtremeResult r = c.measure();
         const bool reported_only = std::isnan(c.extreme.bound);
-        t.add({c.extreme.test.empty() ? std::string("(reported only)") : c.extreme.test, c.extreme.area,
-               c.extreme.input, c.extreme.measure, r.error, c.extreme.bound,
-               std::string(reported_only ? "-" : r.holds() ? "yes" : "NO"), r.detail});
+        t.add({ c.extreme.test.empty() ? std::string("(reported only)") : c.extreme.test, c.extreme.area,
+            c.extreme.input, c.extreme.measure, r.error, c.extreme.bound,
+            std::string(reported_only ? "-"
+                    : r.holds()       ? "yes"
+                                      : "NO"),
+            r.detail });
         if (!reported_only) {
             ++tests;
             holding += r.holds() ? 1 : 0;
@@ -68,7 +71,7 @@ std::vector<Study> extreme_tradeoffs(const TradeoffOptions& options, Report& rep
     }
     study.findings.push_back(format("%d of %d extreme tests hold their bound.", holding, tests));
     report.line(format("  Extremes: %zu cases in %.1f s", t.rows.size(), seconds_since(start)));
-    return {study};
+    return { study };
 }
 
 } // namespace cglib::jobs

@@ -24,13 +24,12 @@ namespace {
 using namespace tradeoffs;
 
 // One random number a statement, so that every compiler makes the same meshes and rays.
-template <class Draw>
-glm::vec3 draw_vec3(Draw&& draw)
+template <class Draw> glm::vec3 draw_vec3(Draw&& draw)
 {
     const float x = draw();
     const float y = draw();
     const float z = draw();
-    return {x, y, z};
+    return { x, y, z };
 }
 
 TriangleSoup random_triangles(int count, unsigned seed)
@@ -212,8 +211,8 @@ bool brute_force(const TriangleSoup& soup, TriangleIntersector intersector, cons
         const glm::vec3* v = &soup.vertices[3 * i];
         TriangleHit hit;
         const bool h = intersector == TriangleIntersector::Watertight
-                           ? intersect_watertight(prepared, v[0], v[1], v[2], ray.tmin, nearest, &hit)
-                           : intersect_moller_trumbore(ray, v[0], v[1], v[2], ray.tmin, nearest, &hit);
+            ? intersect_watertight(prepared, v[0], v[1], v[2], ray.tmin, nearest, &hit)
+            : intersect_moller_trumbore(ray, v[0], v[1], v[2], ray.tmin, nearest, &hit);
         if (h) {
             found = true;
             nearest = hit.t;
@@ -248,7 +247,7 @@ std::string config_name(const BvhConfig& c)
 // The detail also counts the rays that hit at all.
 ExtremeResult compare(const Extreme& extreme, const TriangleSoup& soup, const std::vector<Ray>& rays)
 {
-    ExtremeResult result{extreme, 0.0, ""};
+    ExtremeResult result { extreme, 0.0, "" };
     const auto shared = std::make_shared<const TriangleSoup>(soup);
     std::string first;
     int total = 0, hits = 0;
@@ -266,15 +265,15 @@ ExtremeResult compare(const Extreme& extreme, const TriangleSoup& soup, const st
                 ++total;
                 if (first.empty())
                     first = format("first: ray %zu, %s: BVH %s t %.9g, brute force %s t %.9g", i,
-                                   config_name(config).c_str(), h ? "hit" : "no hit", double(isect.t),
-                                   b ? "hit" : "no hit", double(t_brute));
+                        config_name(config).c_str(), h ? "hit" : "no hit", double(isect.t), b ? "hit" : "no hit",
+                        double(t_brute));
             }
         }
     }
     result.error = total;
-    result.detail = format("%d of %zu rays x %zu configurations disagree (%d hits)", total, rays.size(),
-                           configs().size(), hits) +
-                    (first.empty() ? "" : "; " + first);
+    result.detail
+        = format("%d of %zu rays x %zu configurations disagree (%d hits)", total, rays.size(), configs().size(), hits)
+        + (first.empty() ? "" : "; " + first);
     return result;
 }
 
@@ -300,8 +299,8 @@ ExtremeResult sliver_t_error(const Extreme& extreme, TriangleIntersector interse
         ray.origin = target - (1.0f + 9.0f * unit(random)) * ray.direction;
         TriangleHit hit;
         const bool h = intersector == TriangleIntersector::Watertight
-                           ? intersect_watertight(WatertightRay(ray), v0, v1, v2, 0.0f, 1e30f, &hit)
-                           : intersect_moller_trumbore(ray, v0, v1, v2, 0.0f, 1e30f, &hit);
+            ? intersect_watertight(WatertightRay(ray), v0, v1, v2, 0.0f, 1e30f, &hit)
+            : intersect_moller_trumbore(ray, v0, v1, v2, 0.0f, 1e30f, &hit);
         ++rays;
         if (!h) {
             ++misses;
@@ -310,9 +309,9 @@ ExtremeResult sliver_t_error(const Extreme& extreme, TriangleIntersector interse
         errors.push_back(relative_t_error(ray, v0, v1, v2, hit.t));
     }
     const ErrorQuantiles q = quantiles(errors);
-    return {extreme, q.max,
-            format("relative t error median %.2g, 99th percentile %.2g, largest %.2g; %d of %d aimed rays missed",
-                   q.median, q.p99, q.max, misses, rays)};
+    return { extreme, q.max,
+        format("relative t error median %.2g, 99th percentile %.2g, largest %.2g; %d of %d aimed rays missed", q.median,
+            q.p99, q.max, misses, rays) };
 }
 
 // Exactly collinear triangles, hit where the segment is: by the header's promise never.
@@ -333,9 +332,9 @@ ExtremeResult collinear_hits(const Extreme& extreme)
         moller += intersect_moller_trumbore(ray, a, m, b, 0.0f, 1e30f, &hit) ? 1 : 0;
         watertight += intersect_watertight(WatertightRay(ray), a, m, b, 0.0f, 1e30f, &hit) ? 1 : 0;
     }
-    return {extreme, double(std::max(moller, watertight)),
-            format("Moller-Trumbore hits %d, watertight %d of %d: rounding makes the segment a sliver", moller,
-                   watertight, rays)};
+    return { extreme, double(std::max(moller, watertight)),
+        format("Moller-Trumbore hits %d, watertight %d of %d: rounding makes the segment a sliver", moller, watertight,
+            rays) };
 }
 
 } // namespace
@@ -343,79 +342,76 @@ ExtremeResult collinear_hits(const Extreme& extreme)
 std::vector<ExtremeCase> bvh_extreme_cases()
 {
     std::vector<ExtremeCase> cases;
-    const std::string traversals =
-        "rays on which a traversal (median/recursive, SAH/iterative, median/iterative) and testing every triangle "
-        "disagree";
+    const std::string traversals
+        = "rays on which a traversal (median/recursive, SAH/iterative, median/iterative) and testing every triangle "
+          "disagree";
     auto scene = [] { return joined(random_triangles(1500, 1), sphere_mesh(16, 32)); };
     {
-        const Extreme e{"BvhExtremes.SceneScaledBy1eMinus6HitsEqualBruteForce", "BVH",
-                        "1500 random triangles and a sphere, scaled by 1e-6; 2000 random and edge-aimed rays",
-                        traversals, 0.0};
-        cases.push_back({e, [e, scene] {
+        const Extreme e { "BvhExtremes.SceneScaledBy1eMinus6HitsEqualBruteForce", "BVH",
+            "1500 random triangles and a sphere, scaled by 1e-6; 2000 random and edge-aimed rays", traversals, 0.0 };
+        cases.push_back({ e, [e, scene] {
                              const TriangleSoup soup = scaled(scene(), 1e-6f);
                              return compare(e, soup, mixed_rays(soup, 2000, 2));
-                         }});
+                         } });
     }
     {
-        const Extreme e{"BvhExtremes.SceneScaledBy1e6HitsEqualBruteForce", "BVH",
-                        "1500 random triangles and a sphere, scaled by 1e6; 2000 random and edge-aimed rays",
-                        traversals, 0.0};
-        cases.push_back({e, [e, scene] {
+        const Extreme e { "BvhExtremes.SceneScaledBy1e6HitsEqualBruteForce", "BVH",
+            "1500 random triangles and a sphere, scaled by 1e6; 2000 random and edge-aimed rays", traversals, 0.0 };
+        cases.push_back({ e, [e, scene] {
                              const TriangleSoup soup = scaled(scene(), 1e6f);
                              return compare(e, soup, mixed_rays(soup, 2000, 3));
-                         }});
+                         } });
     }
     {
-        const Extreme e{"BvhExtremes.AxisParallelRaysHitEqualBruteForce", "BVH",
-                        "a flat 32x32 grid and 500 random triangles; 2000 rays along +-X, +-Y, +-Z with +-0 "
-                        "components, half from vertex coordinates",
-                        traversals, 0.0};
-        cases.push_back({e, [e] {
+        const Extreme e { "BvhExtremes.AxisParallelRaysHitEqualBruteForce", "BVH",
+            "a flat 32x32 grid and 500 random triangles; 2000 rays along +-X, +-Y, +-Z with +-0 "
+            "components, half from vertex coordinates",
+            traversals, 0.0 };
+        cases.push_back({ e, [e] {
                              const TriangleSoup soup = joined(grid(32), scaled(random_triangles(500, 4), 32.0f));
                              return compare(e, soup, axis_parallel_rays(soup, 2000, 5));
-                         }});
+                         } });
     }
     {
-        const Extreme e{"BvhExtremes.RaysStartingOnASurfaceHitEqualBruteForce", "BVH",
-                        "1500 random triangles; 2000 rays from points on them, tmin 0", traversals, 0.0};
-        cases.push_back({e, [e] {
+        const Extreme e { "BvhExtremes.RaysStartingOnASurfaceHitEqualBruteForce", "BVH",
+            "1500 random triangles; 2000 rays from points on them, tmin 0", traversals, 0.0 };
+        cases.push_back({ e, [e] {
                              const TriangleSoup soup = random_triangles(1500, 6);
                              return compare(e, soup, rays_from_surfaces(soup, 2000, 7));
-                         }});
+                         } });
     }
     {
-        const Extreme e{"BvhExtremes.AllTrianglesDegenerateHitEqualBruteForce", "BVH",
-                        "500 exactly degenerate triangles (collinear, two equal vertices, points); 2000 random and "
-                        "edge-aimed rays",
-                        traversals, 0.0};
-        cases.push_back({e, [e] {
+        const Extreme e { "BvhExtremes.AllTrianglesDegenerateHitEqualBruteForce", "BVH",
+            "500 exactly degenerate triangles (collinear, two equal vertices, points); 2000 random and "
+            "edge-aimed rays",
+            traversals, 0.0 };
+        cases.push_back({ e, [e] {
                              const TriangleSoup soup = degenerate(500, 8);
                              return compare(e, soup, mixed_rays(soup, 2000, 9));
-                         }});
+                         } });
     }
     {
-        const Extreme e{"BvhExtremes.AllCentresEqualHitsEqualBruteForce", "BVH",
-                        "500 different triangles whose boxes share one centre; 2000 random and edge-aimed rays",
-                        traversals, 0.0};
-        cases.push_back({e, [e] {
+        const Extreme e { "BvhExtremes.AllCentresEqualHitsEqualBruteForce", "BVH",
+            "500 different triangles whose boxes share one centre; 2000 random and edge-aimed rays", traversals, 0.0 };
+        cases.push_back({ e, [e] {
                              const TriangleSoup soup = same_centre(500, 10);
                              return compare(e, soup, mixed_rays(soup, 2000, 11));
-                         }});
+                         } });
     }
     {
-        const Extreme e{"", "Intersection",
-                        "exactly collinear triangles (a, midpoint, b) on a 1/512 grid, 30000 rays aimed at the segment "
-                        "(reported only)",
-                        "rays that hit, of 30000; the header promises none", std::numeric_limits<double>::quiet_NaN()};
-        cases.push_back({e, [e] { return collinear_hits(e); }});
+        const Extreme e { "", "Intersection",
+            "exactly collinear triangles (a, midpoint, b) on a 1/512 grid, 30000 rays aimed at the segment "
+            "(reported only)",
+            "rays that hit, of 30000; the header promises none", std::numeric_limits<double>::quiet_NaN() };
+        cases.push_back({ e, [e] { return collinear_hits(e); } });
     }
-    for (TriangleIntersector intersector : {TriangleIntersector::MollerTrumbore, TriangleIntersector::Watertight}) {
-        const Extreme e{"", "Intersection",
-                        std::string("slivers of length 1 and width 1e-2 to 1e-6, ") + intersector_name(intersector) +
-                            " (reported only)",
-                        "largest |t - t in double| / t over 20000 rays at interior points",
-                        std::numeric_limits<double>::quiet_NaN()};
-        cases.push_back({e, [e, intersector] { return sliver_t_error(e, intersector); }});
+    for (TriangleIntersector intersector : { TriangleIntersector::MollerTrumbore, TriangleIntersector::Watertight }) {
+        const Extreme e { "", "Intersection",
+            std::string("slivers of length 1 and width 1e-2 to 1e-6, ") + intersector_name(intersector)
+                + " (reported only)",
+            "largest |t - t in double| / t over 20000 rays at interior points",
+            std::numeric_limits<double>::quiet_NaN() };
+        cases.push_back({ e, [e, intersector] { return sliver_t_error(e, intersector); } });
     }
     return cases;
 }

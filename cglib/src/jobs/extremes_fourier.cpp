@@ -29,16 +29,16 @@ ComplexImage scaled_signal(Size size, double amplitude)
 {
     ComplexImage signal = fourier_study_signal(size.width, size.height);
     for (std::complex<float>& z : signal.values)
-        z = {float(double(z.real()) * amplitude), float(double(z.imag()) * amplitude)};
+        z = { float(double(z.real()) * amplitude), float(double(z.imag()) * amplitude) };
     return signal;
 }
 
 // Every method on every size; the case's error is the largest over the methods named in
 // `bounded` (the others are only reported in the detail).
 ExtremeResult measure(const Extreme& extreme, const std::vector<Size>& sizes, double (*amplitude)(Size),
-                      const std::vector<std::string>& bounded)
+    const std::vector<std::string>& bounded)
 {
-    ExtremeResult result{extreme, 0.0, ""};
+    ExtremeResult result { extreme, 0.0, "" };
     std::string worst_at;
     std::vector<double> largest(fourier_methods().size(), 0.0);
     for (const Size size : sizes) {
@@ -66,7 +66,7 @@ ExtremeResult measure(const Extreme& extreme, const std::vector<Size>& sizes, do
 
 std::vector<std::string> accurate_methods()
 {
-    return {"dft double", "fft"};
+    return { "dft double", "fft" };
 }
 
 double unit(Size)
@@ -101,40 +101,49 @@ std::vector<ExtremeCase> fourier_extreme_cases()
     const std::vector<std::string> accurate = accurate_methods();
     const std::string names = "the DFT with double sums and the FFT";
     {
-        const Extreme e{"FourierExtremes.OneByNAndNByOneMatchTheReference", "Fourier",
-                        "1x1, 1x2, 2x1, 1x3, 1x1999, 1999x1 (random values in [-1, 1])",
-                        "largest relative L2 error of " + names, 1e-6};
-        cases.push_back({e, [e, accurate] {
-                             return measure(e, {{1, 1}, {1, 2}, {2, 1}, {1, 3}, {1, 1999}, {1999, 1}}, unit, accurate);
-                         }});
+        const Extreme e { "FourierExtremes.OneByNAndNByOneMatchTheReference", "Fourier",
+            "1x1, 1x2, 2x1, 1x3, 1x1999, 1999x1 (random values in [-1, 1])", "largest relative L2 error of " + names,
+            1e-6 };
+        cases.push_back({ e,
+            [e, accurate] {
+                return measure(e, { { 1, 1 }, { 1, 2 }, { 2, 1 }, { 1, 3 }, { 1, 1999 }, { 1999, 1 } }, unit, accurate);
+            } });
     }
     {
-        const Extreme e{"FourierExtremes.PrimeSizesMatchTheReference", "Fourier", "7x11, 31x37, 127x131, 251x3",
-                        "largest relative L2 error of " + names, 1e-6};
-        cases.push_back({e, [e, accurate] { return measure(e, {{7, 11}, {31, 37}, {127, 131}, {251, 3}}, unit, accurate); }});
+        const Extreme e { "FourierExtremes.PrimeSizesMatchTheReference", "Fourier", "7x11, 31x37, 127x131, 251x3",
+            "largest relative L2 error of " + names, 1e-6 };
+        cases.push_back({ e, [e, accurate] {
+                             return measure(e, { { 7, 11 }, { 31, 37 }, { 127, 131 }, { 251, 3 } }, unit, accurate);
+                         } });
     }
     {
-        const Extreme e{"FourierExtremes.AmplitudesUpToFltMaxOverMNAreSafeForEveryMethod", "Fourier",
-                        "16x16, 61x47, 1x1999 with amplitude FLT_MAX / (4 M N): no sum can overflow",
-                        "largest relative L2 error of every method, float sums too", 1e-5};
+        const Extreme e { "FourierExtremes.AmplitudesUpToFltMaxOverMNAreSafeForEveryMethod", "Fourier",
+            "16x16, 61x47, 1x1999 with amplitude FLT_MAX / (4 M N): no sum can overflow",
+            "largest relative L2 error of every method, float sums too", 1e-5 };
         std::vector<std::string> every;
         for (const Method& m : fourier_methods())
             every.push_back(m.name);
-        cases.push_back({e, [e, every] { return measure(e, {{16, 16}, {61, 47}, {1, 1999}}, safe_for_every_sum, every); }});
+        cases.push_back({ e, [e, every] {
+                             return measure(e, { { 16, 16 }, { 61, 47 }, { 1, 1999 } }, safe_for_every_sum, every);
+                         } });
     }
     {
-        const Extreme e{"FourierExtremes.DoubleSumsKeepOutputsNearFltMax", "Fourier",
-                        "16x16, 61x47 with amplitude FLT_MAX / (2 sqrt(M N)): outputs up to 0.7 FLT_MAX",
-                        "relative L2 error of the DFT with double sums (the float sums and the FFT, reported, may "
-                        "overflow)",
-                        1e-6};
-        cases.push_back({e, [e] { return measure(e, {{16, 16}, {61, 47}}, outputs_near_flt_max, {"dft double"}); }});
+        const Extreme e { "FourierExtremes.DoubleSumsKeepOutputsNearFltMax", "Fourier",
+            "16x16, 61x47 with amplitude FLT_MAX / (2 sqrt(M N)): outputs up to 0.7 FLT_MAX",
+            "relative L2 error of the DFT with double sums (the float sums and the FFT, reported, may "
+            "overflow)",
+            1e-6 };
+        cases.push_back({ e, [e] {
+                             return measure(e, { { 16, 16 }, { 61, 47 } }, outputs_near_flt_max, { "dft double" });
+                         } });
     }
     {
-        const Extreme e{"FourierExtremes.AmplitudesNearFltMinKeepTheirAccuracy", "Fourier",
-                        "16x16, 61x47, 1x1999 with amplitude FLT_MIN (products fall into the denormals)",
-                        "largest relative L2 error of " + names, 1e-5};
-        cases.push_back({e, [e, accurate] { return measure(e, {{16, 16}, {61, 47}, {1, 1999}}, flt_min, accurate); }});
+        const Extreme e { "FourierExtremes.AmplitudesNearFltMinKeepTheirAccuracy", "Fourier",
+            "16x16, 61x47, 1x1999 with amplitude FLT_MIN (products fall into the denormals)",
+            "largest relative L2 error of " + names, 1e-5 };
+        cases.push_back({ e, [e, accurate] {
+                             return measure(e, { { 16, 16 }, { 61, 47 }, { 1, 1999 } }, flt_min, accurate);
+                         } });
     }
     return cases;
 }

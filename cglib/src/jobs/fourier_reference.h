@@ -93,7 +93,7 @@ inline ComplexImage fft(const ComplexImage& x)
 
 inline std::vector<Method> fourier_methods()
 {
-    return {{"dft float", dft_float}, {"dft double", dft_double}, {"fft", fft}};
+    return { { "dft float", dft_float }, { "dft double", dft_double }, { "fft", fft } };
 }
 
 } // namespace cglib::jobs::tradeoffs

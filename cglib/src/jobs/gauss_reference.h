@@ -30,7 +30,8 @@ inline std::vector<double> gaussian_weights(int size, double sigma)
 
 // Rows, then columns, with `kernel` in double, through getPixel's wrap mode: the float64
 // reference (the 2D Gaussian is the outer product of the 1D one, so it serves both filters).
-inline std::vector<glm::dvec4> reference_filter(const Image& image, const std::vector<double>& kernel, Image::WrapMode wrap)
+inline std::vector<glm::dvec4> reference_filter(
+    const Image& image, const std::vector<double>& kernel, Image::WrapMode wrap)
 {
     const int w = image.width(), h = image.height(), taps = static_cast<int>(kernel.size()), r = taps / 2;
     std::vector<glm::dvec4> rows(static_cast<size_t>(w) * h), out(rows.size());

@@ -8,7 +8,7 @@ namespace cglib::jobs {
 namespace {
 
 // A signal handler may only touch lock-free atomics (and call std::signal for its signal).
-std::atomic<bool> interrupt_flag{false};
+std::atomic<bool> interrupt_flag { false };
 static_assert(std::atomic<bool>::is_always_lock_free, "the SIGINT handler needs a lock-free flag");
 
 extern "C" void on_interrupt(int)

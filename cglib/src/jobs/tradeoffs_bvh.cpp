@@ -84,22 +84,22 @@ volatile int hit_sink = 0;
 void add_mrays(std::vector<Cell>& row, const Timing& t, size_t rays)
 {
     const double r = double(rays) * 1e-6;
-    row.insert(row.end(), {r / t.median, r / t.max, r / t.min});
+    row.insert(row.end(), { r / t.median, r / t.max, r / t.min });
 }
 
 std::vector<std::string> mrays_columns(const std::string& name)
 {
-    return {name, name + "_min", name + "_max"};
+    return { name, name + "_min", name + "_max" };
 }
 
 struct Hall {
     std::shared_ptr<const TriangleSoup> soup;
-    Camera camera{glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f), 45.0f, 1, 1};
+    Camera camera { glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f), 45.0f, 1, 1 };
     std::vector<Ray> primary, incoherent;
 };
 
 Study builder_study(const Hall& hall, const TradeoffOptions& options, std::shared_ptr<const BVH>* median_tree,
-                    std::shared_ptr<const BVH>* fastest_tree, std::string* fastest_name)
+    std::shared_ptr<const BVH>* fastest_tree, std::string* fastest_name)
 {
     Study study;
     study.task = "BVH";
@@ -107,21 +107,21 @@ Study builder_study(const Hall& hall, const TradeoffOptions& options, std::share
     t.name = "bvh_builders";
     t.title = format("BVH builders on the hall (%zu triangles): build time, Mrays/s on one thread (%s traversal), "
                      "SAH cost, memory",
-                     hall.soup->num_triangles(), traversal_name(measured_traversal()));
-    t.columns = {"builder", "leaf_size"};
+        hall.soup->num_triangles(), traversal_name(measured_traversal()));
+    t.columns = { "builder", "leaf_size" };
     for (const auto& c : ms_columns("build_ms"))
         t.columns.push_back(c);
     for (const auto& c : mrays_columns("primary_mrays"))
         t.columns.push_back(c);
     for (const auto& c : mrays_columns("incoherent_mrays"))
         t.columns.push_back(c);
-    t.columns.insert(t.columns.end(), {"sah_cost", "bytes_per_triangle", "nodes", "depth"});
+    t.columns.insert(t.columns.end(), { "sah_cost", "bytes_per_triangle", "nodes", "depth" });
 
     std::vector<BvhConfig> configs;
     BvhConfig median;
     median.traversal = measured_traversal();
     configs.push_back(median);
-    for (int leaf : options.quick ? std::vector<int>{1, 4, 16} : std::vector<int>{1, 2, 4, 6, 8, 12, 16}) {
+    for (int leaf : options.quick ? std::vector<int> { 1, 4, 16 } : std::vector<int> { 1, 2, 4, 6, 8, 12, 16 }) {
         BvhConfig sah = median;
         sah.builder = BvhBuildMethod::SAH;
         sah.max_triangles_in_leaf = leaf;
@@ -139,13 +139,13 @@ Study builder_study(const Hall& hall, const TradeoffOptions& options, std::share
         }
         const BvhQueries queries = bvh_queries(config);
         const BvhStatistics s = bvh_statistics(*bvh);
-        std::vector<Cell> row = {std::string(builder_name(config.builder)), double(config.max_triangles_in_leaf)};
+        std::vector<Cell> row = { std::string(builder_name(config.builder)), double(config.max_triangles_in_leaf) };
         add_ms(row, summarise(seconds));
         const Timing primary = time_runs(repeats(options), [&] { cast(*bvh, queries, hall.primary); });
         const Timing incoherent = time_runs(repeats(options), [&] { cast(*bvh, queries, hall.incoherent); });
         add_mrays(row, primary, hall.primary.size());
         add_mrays(row, incoherent, hall.incoherent.size());
-        row.insert(row.end(), {s.sah_cost, s.bytes_per_triangle, double(s.nodes), double(s.depth)});
+        row.insert(row.end(), { s.sah_cost, s.bytes_per_triangle, double(s.nodes), double(s.depth) });
         t.add(std::move(row));
         if (config.builder == BvhBuildMethod::Median)
             *median_tree = bvh;
@@ -157,14 +157,13 @@ Study builder_study(const Hall& hall, const TradeoffOptions& options, std::share
         }
     }
 
-    const size_t c_leaf = t.column("leaf_size"), c_build = t.column("build_ms"),
-                 c_primary = t.column("primary_mrays"), c_incoherent = t.column("incoherent_mrays"),
-                 c_cost = t.column("sah_cost"), c_bytes = t.column("bytes_per_triangle");
+    const size_t c_leaf = t.column("leaf_size"), c_build = t.column("build_ms"), c_primary = t.column("primary_mrays"),
+                 c_incoherent = t.column("incoherent_mrays"), c_cost = t.column("sah_cost"),
+                 c_bytes = t.column("bytes_per_triangle");
     const auto& m = t.rows.front();
     study.findings.push_back(format("The sheet's median split: built in %.0f ms, %.2f Mrays/s primary, %.2f Mrays/s "
                                     "incoherent, SAH cost %.1f, %.0f bytes per triangle.",
-                                    number(m[c_build]), number(m[c_primary]), number(m[c_incoherent]),
-                                    number(m[c_cost]), number(m[c_bytes])));
+        number(m[c_build]), number(m[c_primary]), number(m[c_incoherent]), number(m[c_cost]), number(m[c_bytes])));
     if (t.rows.size() == 1) {
         study.recommendation = "Builder: the sheet's median split, the only builder of the students' package.";
         return study;
@@ -174,8 +173,8 @@ Study builder_study(const Hall& hall, const TradeoffOptions& options, std::share
         const auto& r = t.rows[i];
         study.findings.push_back(format("SAH, leaf size %g: built in %.0f ms, %.2f / %.2f Mrays/s (primary / "
                                         "incoherent), SAH cost %.1f, %.0f bytes per triangle.",
-                                        number(r[c_leaf]), number(r[c_build]), number(r[c_primary]),
-                                        number(r[c_incoherent]), number(r[c_cost]), number(r[c_bytes])));
+            number(r[c_leaf]), number(r[c_build]), number(r[c_primary]), number(r[c_incoherent]), number(r[c_cost]),
+            number(r[c_bytes])));
         if (number(r[c_incoherent]) > number((*best)[c_incoherent]))
             best = &r;
     }
@@ -225,13 +224,13 @@ Study intersector_study(const Hall& hall, const TradeoffOptions& options, const 
     t.name = "bvh_intersectors";
     t.title = "Moller-Trumbore against watertight: time per test, hall Mrays/s (median tree, one thread), rays through "
               "shared edges and vertices of a closed sphere that miss, relative error of t";
-    t.columns = {"intersector"};
+    t.columns = { "intersector" };
     for (const auto& c : ms_columns("ns_per_test"))
         t.columns.push_back(c);
     for (const auto& c : mrays_columns("hall_primary_mrays"))
         t.columns.push_back(c);
-    t.columns.insert(t.columns.end(), {"edge_rays", "edge_misses", "vertex_rays", "vertex_misses", "t_error_median",
-                                       "t_error_p99", "t_error_max"});
+    t.columns.insert(t.columns.end(),
+        { "edge_rays", "edge_misses", "vertex_rays", "vertex_misses", "t_error_median", "t_error_p99", "t_error_max" });
 
     const TriangleSoup sphere = tradeoffs::sphere_mesh(options.quick ? 48 : 96, options.quick ? 96 : 192);
     const EdgeRays rays = edge_rays(sphere, options.quick ? 20000 : 200000);
@@ -241,9 +240,9 @@ Study intersector_study(const Hall& hall, const TradeoffOptions& options, const 
     std::vector<Ray> bundle(rays.edge.begin(), rays.edge.begin() + 1024);
     const size_t patch = std::min<size_t>(sphere.num_triangles(), options.quick ? 1024 : 4096);
 
-    for (TriangleIntersector intersector : {TriangleIntersector::MollerTrumbore, TriangleIntersector::Watertight}) {
+    for (TriangleIntersector intersector : { TriangleIntersector::MollerTrumbore, TriangleIntersector::Watertight }) {
         const bool watertight = intersector == TriangleIntersector::Watertight;
-        std::vector<Cell> row = {std::string(intersector_name(intersector))};
+        std::vector<Cell> row = { std::string(intersector_name(intersector)) };
         const Timing tests = time_runs(3 * repeats(options), [&] {
             int hits = 0;
             for (const Ray& ray : bundle) {
@@ -258,16 +257,17 @@ Study intersector_study(const Hall& hall, const TradeoffOptions& options, const 
             hit_sink = hits; // the tests are inline: without a use of their result they could vanish
         });
         const double per_test = 1e9 / double(bundle.size() * patch);
-        row.insert(row.end(), {tests.median * per_test, tests.min * per_test, tests.max * per_test});
+        row.insert(row.end(), { tests.median * per_test, tests.min * per_test, tests.max * per_test });
 
         // The hall through the same median tree with this intersector.
         BvhConfig config;
         config.intersector = intersector;
         config.traversal = measured_traversal();
-        const std::shared_ptr<const BVH> hall_tree =
-            median_tree && median_tree->intersector() == intersector ? median_tree : build_bvh(hall.soup, config);
+        const std::shared_ptr<const BVH> hall_tree
+            = median_tree && median_tree->intersector() == intersector ? median_tree : build_bvh(hall.soup, config);
         const BvhQueries queries = bvh_queries(config);
-        add_mrays(row, time_runs(repeats(options), [&] { cast(*hall_tree, queries, hall.primary); }), hall.primary.size());
+        add_mrays(
+            row, time_runs(repeats(options), [&] { cast(*hall_tree, queries, hall.primary); }), hall.primary.size());
 
         const BVH sphere_tree(std::make_shared<const TriangleSoup>(sphere), bvh_builder(config), intersector);
         std::vector<double> errors;
@@ -286,24 +286,24 @@ Study intersector_study(const Hall& hall, const TradeoffOptions& options, const 
         };
         const int edge_misses = count_misses(rays.edge), vertex_misses = count_misses(rays.vertex);
         const ErrorQuantiles q = quantiles(errors);
-        row.insert(row.end(), {double(rays.edge.size()), double(edge_misses), double(rays.vertex.size()),
-                               double(vertex_misses), q.median, q.p99, q.max});
+        row.insert(row.end(),
+            { double(rays.edge.size()), double(edge_misses), double(rays.vertex.size()), double(vertex_misses),
+                q.median, q.p99, q.max });
         t.add(std::move(row));
     }
     const auto& mt = t.rows[0];
     const auto& wt = t.rows[1];
     const size_t c_ns = t.column("ns_per_test"), c_hall = t.column("hall_primary_mrays"),
-                 c_edge = t.column("edge_misses"), c_vertex = t.column("vertex_misses"),
-                 c_rays = t.column("edge_rays"), c_vrays = t.column("vertex_rays"), c_err = t.column("t_error_max"),
-                 c_med = t.column("t_error_median");
+                 c_edge = t.column("edge_misses"), c_vertex = t.column("vertex_misses"), c_rays = t.column("edge_rays"),
+                 c_vrays = t.column("vertex_rays"), c_err = t.column("t_error_max"), c_med = t.column("t_error_median");
     study.findings.push_back(format("Moller-Trumbore: %.2f ns per test, %.2f Mrays/s on the hall; %g of %g edge rays "
                                     "and %g of %g vertex rays slip through; t off by %.2g (median) to %.2g.",
-                                    number(mt[c_ns]), number(mt[c_hall]), number(mt[c_edge]), number(mt[c_rays]),
-                                    number(mt[c_vertex]), number(mt[c_vrays]), number(mt[c_med]), number(mt[c_err])));
+        number(mt[c_ns]), number(mt[c_hall]), number(mt[c_edge]), number(mt[c_rays]), number(mt[c_vertex]),
+        number(mt[c_vrays]), number(mt[c_med]), number(mt[c_err])));
     study.findings.push_back(format("Watertight: %.2f ns per test, %.2f Mrays/s on the hall; %g edge and %g vertex "
                                     "rays slip through; t off by %.2g (median) to %.2g.",
-                                    number(wt[c_ns]), number(wt[c_hall]), number(wt[c_edge]), number(wt[c_vertex]),
-                                    number(wt[c_med]), number(wt[c_err])));
+        number(wt[c_ns]), number(wt[c_hall]), number(wt[c_edge]), number(wt[c_vertex]), number(wt[c_med]),
+        number(wt[c_err])));
     // The share of the ray rate that watertight gives up (negative: it was faster).
     const double loss = 1.0 - number(wt[c_hall]) / number(mt[c_hall]);
     const double watertight_misses = number(wt[c_edge]) + number(wt[c_vertex]);
@@ -311,14 +311,14 @@ Study intersector_study(const Hall& hall, const TradeoffOptions& options, const 
         "Intersector: %s. Through the BVH watertight %s %.0f%% of the ray rate (%.2f against %.2f Mrays/s); "
         "Moller-Trumbore lets %g of %g rays aimed at shared edges and vertices slip through (holes in closed meshes, "
         "specks in renders), watertight %g.",
-        watertight_misses == 0.0 ? "watertight (the default)" : "none is watertight here", loss >= 0.0 ? "gives up" : "gains",
-        std::abs(loss) * 100.0, number(wt[c_hall]), number(mt[c_hall]), number(mt[c_edge]) + number(mt[c_vertex]),
-        number(mt[c_rays]) + number(mt[c_vrays]), watertight_misses);
+        watertight_misses == 0.0 ? "watertight (the default)" : "none is watertight here",
+        loss >= 0.0 ? "gives up" : "gains", std::abs(loss) * 100.0, number(wt[c_hall]), number(mt[c_hall]),
+        number(mt[c_edge]) + number(mt[c_vertex]), number(mt[c_rays]) + number(mt[c_vrays]), watertight_misses);
     return study;
 }
 
 Study thread_study(const Hall& hall, const TradeoffOptions& options, const std::shared_ptr<const BVH>& tree,
-                   const std::string& tree_name)
+    const std::string& tree_name)
 {
     Study study;
     study.task = "Threads";
@@ -329,12 +329,12 @@ Study thread_study(const Hall& hall, const TradeoffOptions& options, const std::
     BvhConfig config;
     config.traversal = measured_traversal();
     const BvhQueries queries = bvh_queries(config);
-    t.title = format("Renderer speed-up against threads: the hall, Shaded (primary and shadow rays), %dx%d, %s",
-                     width, height, tree_name.c_str());
-    t.columns = {"threads"};
+    t.title = format("Renderer speed-up against threads: the hall, Shaded (primary and shadow rays), %dx%d, %s", width,
+        height, tree_name.c_str());
+    t.columns = { "threads" };
     for (const auto& c : ms_columns("render_ms"))
         t.columns.push_back(c);
-    t.columns.insert(t.columns.end(), {"speedup", "efficiency", "mrays"});
+    t.columns.insert(t.columns.end(), { "speedup", "efficiency", "mrays" });
 
     const int hardware = std::max(1, int(std::thread::hardware_concurrency()));
     std::vector<int> counts;
@@ -353,9 +353,10 @@ Study thread_study(const Hall& hall, const TradeoffOptions& options, const std::
         const Timing time = time_runs(repeats(options), [&] { statistics = renderer.render(camera, frame); });
         if (n == 1)
             one = time.median;
-        std::vector<Cell> row = {double(n)};
+        std::vector<Cell> row = { double(n) };
         add_ms(row, time);
-        row.insert(row.end(), {one / time.median, one / time.median / n, double(statistics.rays) * 1e-6 / time.median});
+        row.insert(
+            row.end(), { one / time.median, one / time.median / n, double(statistics.rays) * 1e-6 / time.median });
         t.add(std::move(row));
     }
     const size_t c_threads = t.column("threads"), c_speedup = t.column("speedup"), c_eff = t.column("efficiency");
@@ -366,25 +367,25 @@ Study thread_study(const Hall& hall, const TradeoffOptions& options, const std::
     const auto& over = t.rows.back();
     study.findings.push_back(format("%d threads (the hardware's): %.2fx the speed of one (efficiency %.0f%%); %g "
                                     "threads: %.2fx.",
-                                    hardware, number((*at_hardware)[c_speedup]), number((*at_hardware)[c_eff]) * 100.0,
-                                    number(over[c_threads]), number(over[c_speedup])));
+        hardware, number((*at_hardware)[c_speedup]), number((*at_hardware)[c_eff]) * 100.0, number(over[c_threads]),
+        number(over[c_speedup])));
     const double at = number((*at_hardware)[c_speedup]);
     if (hardware > 1 && at < 1.1)
         study.recommendation = format("Threads: all hardware threads (the default), though this run cannot show it: "
                                       "%d threads were %.2fx as fast as one, so other work held the cores (see the "
                                       "load average above); the tiles are independent, and an idle machine scales "
                                       "with its cores.",
-                                      hardware, at);
+            hardware, at);
     else if (number(over[c_speedup]) > 1.05 * at)
         study.recommendation = format("Threads: all hardware threads (the default): %.2fx at %d. %g threads measured "
                                       "%.2fx: on a machine shared with other work (see the load average) more "
                                       "threads win a larger share of the cores; on an idle one they only add "
                                       "switching.",
-                                      at, hardware, number(over[c_threads]), number(over[c_speedup]));
+            at, hardware, number(over[c_threads]), number(over[c_speedup]));
     else
         study.recommendation = format("Threads: all hardware threads (the default): %.2fx at %d; more than the "
                                       "hardware has gain nothing (%.2fx at %g).",
-                                      at, hardware, number(over[c_speedup]), number(over[c_threads]));
+            at, hardware, number(over[c_speedup]), number(over[c_threads]));
     return study;
 }
 

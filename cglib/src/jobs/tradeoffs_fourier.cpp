@@ -6,7 +6,6 @@
 #include "fourier_reference.h"
 #include "tradeoffs_support.h"
 
-
 #include <cmath>
 #include <complex>
 #include <cstdint>
@@ -25,7 +24,7 @@ ComplexImage fourier_study_signal(int width, int height)
     for (std::complex<float>& z : signal.values) {
         const float re = value(random); // one draw a statement: a fixed order on every compiler
         const float im = value(random);
-        z = {re, im};
+        z = { re, im };
     }
     return signal;
 }
@@ -33,8 +32,8 @@ ComplexImage fourier_study_signal(int width, int height)
 double relative_l2_error(const ComplexImage& a, const std::vector<std::complex<double>>& b)
 {
     if (a.values.size() != b.size())
-        throw std::invalid_argument("relative_l2_error: " + std::to_string(a.values.size()) + " values against " +
-                                    std::to_string(b.size()));
+        throw std::invalid_argument(
+            "relative_l2_error: " + std::to_string(a.values.size()) + " values against " + std::to_string(b.size()));
     double difference = 0.0, norm = 0.0;
     for (size_t i = 0; i < b.size(); ++i) {
         difference += std::norm(std::complex<double>(a.values[i]) - b[i]);
@@ -56,25 +55,26 @@ std::vector<Study> fourier_tradeoffs(const TradeoffOptions& options, Report& rep
     t.name = "fourier";
     t.title = "Inverse transform (2): time and relative L2 error to a long double reference, against size (random "
               "complex input in [-1, 1], one thread)";
-    t.columns = {"width", "height", "values", "method", "relative_l2_error"};
+    t.columns = { "width", "height", "values", "method", "relative_l2_error" };
     for (const std::string& c : ms_columns("time_ms"))
         t.columns.push_back(c);
 
-    const std::vector<int> squares = options.quick ? std::vector<int>{16, 31, 64, 127}
-                                                   : std::vector<int>{8, 16, 31, 32, 61, 64, 127, 128, 251, 256};
+    const std::vector<int> squares = options.quick ? std::vector<int> { 16, 31, 64, 127 }
+                                                   : std::vector<int> { 8, 16, 31, 32, 61, 64, 127, 128, 251, 256 };
     std::vector<std::pair<int, int>> sizes;
     for (int n : squares)
-        sizes.push_back({n, n});
+        sizes.push_back({ n, n });
     // A quick run takes the prime 1999 for 7919: its DFT of 1 x 7919 alone takes seconds.
-    for (const auto& line : options.quick ? std::vector<std::pair<int, int>>{{1, 1999}, {1999, 1}}
-                                          : std::vector<std::pair<int, int>>{{1, 4096}, {1, 7919}, {7919, 1}, {1, 8192}})
+    for (const auto& line : options.quick
+            ? std::vector<std::pair<int, int>> { { 1, 1999 }, { 1999, 1 } }
+            : std::vector<std::pair<int, int>> { { 1, 4096 }, { 1, 7919 }, { 7919, 1 }, { 1, 8192 } })
         sizes.push_back(line);
     for (const auto& [w, h] : sizes) {
         const ComplexImage signal = fourier_study_signal(w, h);
         const std::vector<std::complex<double>> reference = reference_inverse(signal);
         for (const Method& method : fourier_methods()) {
             const double error = relative_l2_error(method.inverse(signal), reference);
-            std::vector<Cell> row = {double(w), double(h), double(w) * h, std::string(method.name), error};
+            std::vector<Cell> row = { double(w), double(h), double(w) * h, std::string(method.name), error };
             add_ms(row, time_runs(repeats(options), [&] { method.inverse(signal); }));
             t.add(std::move(row));
         }
@@ -91,23 +91,22 @@ std::vector<Study> fourier_tradeoffs(const TradeoffOptions& options, Report& rep
     };
     const int square = squares.back();
     const int line = options.quick ? 1999 : 7919;
-    for (const auto& [w, h] : {std::pair<int, int>{square, square}, std::pair<int, int>{1, line}}) {
+    for (const auto& [w, h] : { std::pair<int, int> { square, square }, std::pair<int, int> { 1, line } }) {
         const auto* f = find(w, h, "dft float");
         const auto* d = find(w, h, "dft double");
         std::string text = format("%dx%d: DFT with float sums %.2g relative error in %.1f ms, with double sums %.2g in "
                                   "%.1f ms",
-                                  w, h, number((*f)[c_error]), number((*f)[c_time]), number((*d)[c_error]),
-                                  number((*d)[c_time]));
+            w, h, number((*f)[c_error]), number((*f)[c_time]), number((*d)[c_error]), number((*d)[c_time]));
         if (const auto* q = find(w, h, "fft"))
             text += format(", FFT %.2g in %.2f ms (%.0fx faster than the DFT with double sums)", number((*q)[c_error]),
-                           number((*q)[c_time]), number((*d)[c_time]) / number((*q)[c_time]));
+                number((*q)[c_time]), number((*d)[c_time]) / number((*q)[c_time]));
         study.findings.push_back(text + ".");
     }
     const auto* f = find(1, line, "dft float");
     const auto* d = find(1, line, "dft double");
     study.findings.push_back(format("Float sums lose digits with the length of the sums: at 1x%d their error is %.0f "
                                     "times that of double sums, whose error is the final rounding to float.",
-                                    line, number((*f)[c_error]) / number((*d)[c_error])));
+        line, number((*f)[c_error]) / number((*d)[c_error])));
     const auto* q = find(square, square, "fft");
     const auto* fs = find(square, square, "dft float");
     const auto* ds = find(square, square, "dft double");
@@ -121,10 +120,9 @@ std::vector<Study> fourier_tradeoffs(const TradeoffOptions& options, Report& rep
     else
         study.recommendation = format("Fourier: double sums. They cost %.2fx the time of float sums at 1x%d and "
                                       "keep the error at float rounding, %.0f times below float sums'.",
-                                      number((*d)[c_time]) / number((*f)[c_time]), line,
-                                      number((*f)[c_error]) / number((*d)[c_error]));
+            number((*d)[c_time]) / number((*f)[c_time]), line, number((*f)[c_error]) / number((*d)[c_error]));
     report.line(format("  Fourier: %zu points in %.1f s", t.rows.size(), seconds_since(start)));
-    return {study};
+    return { study };
 }
 
 } // namespace cglib::jobs

@@ -64,8 +64,8 @@ std::string build_description()
 void Table::add(std::vector<Cell> row)
 {
     if (row.size() != columns.size())
-        throw std::logic_error("table " + name + ": a row of " + std::to_string(row.size()) + " cells for " +
-                               std::to_string(columns.size()) + " columns");
+        throw std::logic_error("table " + name + ": a row of " + std::to_string(row.size()) + " cells for "
+            + std::to_string(columns.size()) + " columns");
     rows.push_back(std::move(row));
 }
 
@@ -88,8 +88,8 @@ TradeoffResults run_tradeoffs(const TradeoffOptions& options, Report& report)
     results.quick = options.quick;
     results.load_before = platform::load_average();
     report.line(format("Trade-offs (%s run): %s, %d thread(s), %s", options.quick ? "quick" : "full",
-                       results.machine.c_str(), results.threads, results.build.c_str()));
-    for (auto* study : {gauss_tradeoffs, fourier_tradeoffs, bvh_tradeoffs, extreme_tradeoffs}) {
+        results.machine.c_str(), results.threads, results.build.c_str()));
+    for (auto* study : { gauss_tradeoffs, fourier_tradeoffs, bvh_tradeoffs, extreme_tradeoffs }) {
         for (Study& s : study(options, report))
             results.studies.push_back(std::move(s));
         throw_if_interrupted();

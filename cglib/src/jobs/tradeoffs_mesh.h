@@ -17,14 +17,14 @@ namespace cglib::jobs::tradeoffs {
 
 inline void add_triangle(TriangleSoup& soup, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c)
 {
-    soup.vertices.insert(soup.vertices.end(), {a, b, c});
+    soup.vertices.insert(soup.vertices.end(), { a, b, c });
     const glm::vec3 n = glm::cross(b - a, c - a);
     const float length = glm::length(n);
     const glm::vec3 normal = length > 0.0f && std::isfinite(length) ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
-    soup.normals.insert(soup.normals.end(), {normal, normal, normal});
+    soup.normals.insert(soup.normals.end(), { normal, normal, normal });
     soup.material_ids.push_back(0);
     if (soup.materials.empty())
-        soup.materials.push_back(Material{});
+        soup.materials.push_back(Material {});
 }
 
 /// A closed unit sphere around the origin: `rings` bands of `segments` quads, fans at the
@@ -38,8 +38,8 @@ inline TriangleSoup sphere_mesh(int rings, int segments)
     for (int r = 0; r <= rings; ++r)
         for (int s = 0; s < segments; ++s) {
             const double theta = pi * r / rings, phi = 2.0 * pi * s / segments;
-            at(r, s) = glm::vec3(float(std::sin(theta) * std::cos(phi)), float(std::sin(theta) * std::sin(phi)),
-                                 float(std::cos(theta)));
+            at(r, s) = glm::vec3(
+                float(std::sin(theta) * std::cos(phi)), float(std::sin(theta) * std::sin(phi)), float(std::cos(theta)));
         }
     for (int s = 0; s < segments; ++s) {
         at(0, s) = glm::vec3(0.0f, 0.0f, 1.0f);
@@ -78,7 +78,7 @@ inline ErrorQuantiles quantiles(std::vector<double> errors)
         return {};
     std::sort(errors.begin(), errors.end());
     auto at = [&](double q) { return errors[static_cast<size_t>(q * double(errors.size() - 1))]; };
-    return {at(0.5), at(0.99), errors.back()};
+    return { at(0.5), at(0.99), errors.back() };
 }
 
 } // namespace cglib::jobs::tradeoffs

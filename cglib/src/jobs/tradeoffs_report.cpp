@@ -118,7 +118,8 @@ std::string first_line(const std::string& text)
     const std::size_t last = text.find_last_not_of("\n");
     if (text.find("Traceback") == 0 && last != std::string::npos) {
         const std::size_t begin = text.rfind('\n', last);
-        line = text.substr(begin == std::string::npos ? 0 : begin + 1, last + 1 - (begin == std::string::npos ? 0 : begin + 1));
+        line = text.substr(
+            begin == std::string::npos ? 0 : begin + 1, last + 1 - (begin == std::string::npos ? 0 : begin + 1));
     }
     return line;
 }
@@ -140,14 +141,14 @@ PlotOutcome make_plots(const fs::path& folder)
     }
     std::vector<std::string> tried;
     for (const std::string& python : python_candidates()) {
-        const platform::ProgramResult probe =
-            platform::run_program(python, {"-c", "import matplotlib; print(matplotlib.__version__)"});
+        const platform::ProgramResult probe
+            = platform::run_program(python, { "-c", "import matplotlib; print(matplotlib.__version__)" });
         if (!probe.started || probe.exit_code != 0) {
-            tried.push_back(python + ": " + (probe.output.empty() ? "exit status " + std::to_string(probe.exit_code)
-                                                                  : first_line(probe.output)));
+            tried.push_back(python + ": "
+                + (probe.output.empty() ? "exit status " + std::to_string(probe.exit_code) : first_line(probe.output)));
             continue;
         }
-        const platform::ProgramResult plot = platform::run_program(python, {script.string(), folder.string()});
+        const platform::ProgramResult plot = platform::run_program(python, { script.string(), folder.string() });
         if (!plot.started || plot.exit_code != 0) {
             outcome.how = script.string() + " failed with " + python + ": " + first_line(plot.output);
             return outcome;
@@ -178,13 +179,12 @@ std::string report_text(const TradeoffResults& results, const PlotOutcome& plots
        << "| run | " << (results.quick ? "quick (fewer sizes and repetitions)" : "full") << ", "
        << format("%.0f s", results.seconds) << " |\n"
        << "| load average | "
-       << (results.load_before < 0.0
-               ? std::string("unknown")
-               : format("%.1f before, %.1f after", results.load_before, results.load_after) +
-                     (std::max(results.load_before, results.load_after) > std::thread::hardware_concurrency()
-                          ? format(" (above the %u hardware threads: other work slowed the timings)",
-                                   std::thread::hardware_concurrency())
-                          : std::string()))
+       << (results.load_before < 0.0 ? std::string("unknown")
+                                     : format("%.1f before, %.1f after", results.load_before, results.load_after)
+                      + (std::max(results.load_before, results.load_after) > std::thread::hardware_concurrency()
+                              ? format(" (above the %u hardware threads: other work slowed the timings)",
+                                  std::thread::hardware_concurrency())
+                              : std::string()))
        << " |\n"
        << "| plots | " << (plots.made ? "made by " : "**missing**: ") << plots.how << " |\n\n";
 
@@ -250,7 +250,7 @@ void write_tradeoffs(const std::string& folder, const TradeoffResults& results, 
         report.line("  plots missing: " + plots.how);
     write_text(out / "report.md", report_text(results, plots));
     report.line(format("wrote report.md, %zu CSV%s%s to %s", results.studies.size(),
-                       plots.made ? " and PNG files" : " files", "", out.string().c_str()));
+        plots.made ? " and PNG files" : " files", "", out.string().c_str()));
 }
 
 } // namespace cglib::jobs

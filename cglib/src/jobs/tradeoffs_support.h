@@ -29,7 +29,11 @@ inline double seconds_since(std::chrono::steady_clock::time_point start)
 class OneThread
 {
 public:
-    OneThread() : m_previous(thread_count()) { set_thread_count(1); }
+    OneThread()
+        : m_previous(thread_count())
+    {
+        set_thread_count(1);
+    }
     ~OneThread() { set_thread_count(m_previous); }
     OneThread(const OneThread&) = delete;
     OneThread& operator=(const OneThread&) = delete;
@@ -44,7 +48,7 @@ inline Timing summarise(std::vector<double> seconds)
     std::sort(seconds.begin(), seconds.end());
     const size_t n = seconds.size();
     const double median = n % 2 ? seconds[n / 2] : 0.5 * (seconds[n / 2 - 1] + seconds[n / 2]);
-    return {median, seconds.front(), seconds.back()};
+    return { median, seconds.front(), seconds.back() };
 }
 
 /// Times `work()` `repeats` times (>= 1) after one run that warms the caches; a first run
@@ -52,8 +56,7 @@ inline Timing summarise(std::vector<double> seconds)
 /// first of the repeats, and one longer than a second is repeated at most 3 times (the
 /// median of 3 still shows a spread, and the full run stays within minutes). Throws
 /// `Interrupted` after a run once Ctrl-C has arrived (interrupt.h).
-template <class Work>
-Timing time_runs(int repeats, Work&& work)
+template <class Work> Timing time_runs(int repeats, Work&& work)
 {
     std::vector<double> seconds;
     const auto first = std::chrono::steady_clock::now();
@@ -82,13 +85,13 @@ inline int repeats(const TradeoffOptions& options)
 /// The three cells of a timing in milliseconds: median, min, max (columns X, X_min, X_max).
 inline void add_ms(std::vector<Cell>& row, const Timing& t)
 {
-    row.insert(row.end(), {t.median * 1e3, t.min * 1e3, t.max * 1e3});
+    row.insert(row.end(), { t.median * 1e3, t.min * 1e3, t.max * 1e3 });
 }
 
 /// The column names of `add_ms`.
 inline std::vector<std::string> ms_columns(const std::string& name)
 {
-    return {name, name + "_min", name + "_max"};
+    return { name, name + "_min", name + "_max" };
 }
 
 /// The number in a table cell (NaN for a word).

@@ -17,19 +17,25 @@ struct Image {
     std::vector<float> pixels;
 
     Image() = default;
-    Image(int w, int h, float value = 0.0f) : width(w), height(h), pixels(std::size_t(w) * std::size_t(h), value) {}
+    Image(int w, int h, float value = 0.0f)
+        : width(w)
+        , height(h)
+        , pixels(std::size_t(w) * std::size_t(h), value)
+    {
+    }
 
     float& at(int x, int y) { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
     float at(int x, int y) const { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
 };
 
 /// Reads an image in the plain PGM format ("P2"), scaled to [0, 1].
-Image read_pgm(const std::string& path) {
+Image read_pgm(const std::string& path)
+{
     std::FILE* file = std::fopen(path.c_str(), "r");
     if (!file) {
         throw std::runtime_error(path + ": cannot open");
     }
-    char magic[3] = {0, 0, 0};
+    char magic[3] = { 0, 0, 0 };
     int width = 0, height = 0, maximum = 0;
     if (std::fscanf(file, "%2s %d %d %d", magic, &width, &height, &maximum) != 4 || std::string(magic) != "P2") {
         std::fclose(file);
@@ -49,7 +55,8 @@ Image read_pgm(const std::string& path) {
 }
 
 /// Writes an image in the plain PGM format with 255 grey levels.
-void write_pgm(const Image& image, const std::string& path) {
+void write_pgm(const Image& image, const std::string& path)
+{
     std::FILE* file = std::fopen(path.c_str(), "w");
     if (!file) {
         throw std::runtime_error(path + ": cannot create");
@@ -65,36 +72,42 @@ void write_pgm(const Image& image, const std::string& path) {
 }
 
 // Task 1: the mean of all pixel values (0 for an empty image).
-float mean_brightness(const Image& image) {
+float mean_brightness(const Image& image)
+{
     // TODO
     return 0.0f;
 }
 
 // Task 2: a box blur of the given radius; pixels outside the image repeat the nearest edge pixel.
-Image box_blur(const Image& image, int radius) {
+Image box_blur(const Image& image, int radius)
+{
     // TODO
     return image;
 }
 
 // Task 3: a histogram with `bins` equally wide bins over [0, 1]; the value 1 falls into the last bin.
-std::vector<int> histogram(const Image& image, int bins) {
+std::vector<int> histogram(const Image& image, int bins)
+{
     // TODO
     return std::vector<int>(std::size_t(bins), 0);
 }
 
 // Task 4: the image mirrored at its main diagonal.
-Image transpose(const Image& image) {
+Image transpose(const Image& image)
+{
     // TODO
     return image;
 }
 
 // Task 5: the median of all pixel values (the mean of the two middle values for an even count).
-float median_value(const Image& image) {
+float median_value(const Image& image)
+{
     // TODO
     return 0.0f;
 }
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv)
+{
     if (argc != 3) {
         std::fprintf(stderr, "usage: %s INPUT.pgm OUTPUT.pgm\n", argv[0]);
         return 2;

@@ -17,19 +17,25 @@ struct Image {
     std::vector<float> pixels;
 
     Image() = default;
-    Image(int w, int h, float value = 0.0f) : width(w), height(h), pixels(std::size_t(w) * std::size_t(h), value) {}
+    Image(int w, int h, float value = 0.0f)
+        : width(w)
+        , height(h)
+        , pixels(std::size_t(w) * std::size_t(h), value)
+    {
+    }
 
     float& at(int x, int y) { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
     float at(int x, int y) const { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
 };
 
 /// Reads an image in the plain PGM format ("P2"), scaled to [0, 1].
-Image read_pgm(const std::string& path) {
+Image read_pgm(const std::string& path)
+{
     std::FILE* file = std::fopen(path.c_str(), "r");
     if (!file) {
         throw std::runtime_error(path + ": cannot open");
     }
-    char magic[3] = {0, 0, 0};
+    char magic[3] = { 0, 0, 0 };
     int width = 0, height = 0, maximum = 0;
     if (std::fscanf(file, "%2s %d %d %d", magic, &width, &height, &maximum) != 4 || std::string(magic) != "P2") {
         std::fclose(file);
@@ -49,7 +55,8 @@ Image read_pgm(const std::string& path) {
 }
 
 /// Writes an image in the plain PGM format with 255 grey levels.
-void write_pgm(const Image& image, const std::string& path) {
+void write_pgm(const Image& image, const std::string& path)
+{
     std::FILE* file = std::fopen(path.c_str(), "w");
     if (!file) {
         throw std::runtime_error(path + ": cannot create");
@@ -65,7 +72,8 @@ void write_pgm(const Image& image, const std::string& path) {
 }
 
 // Task 1: the mean of all pixel values (0 for an empty image).
-float mean_brightness(const Image& image) {
+float mean_brightness(const Image& image)
+{
     float s = 0;
     std::size_t n = image.pixels.size();
     std::size_t i = 0;
@@ -77,7 +85,8 @@ float mean_brightness(const Image& image) {
 }
 
 // Task 2: a box blur of the given radius; pixels outside the image repeat the nearest edge pixel.
-Image box_blur(const Image& image, int radius) {
+Image box_blur(const Image& image, int radius)
+{
     Image out = image;
     const int side = 2 * radius + 1;
     for (int y = 0; y < image.height; y++)
@@ -85,23 +94,25 @@ Image box_blur(const Image& image, int radius) {
             float s = 0;
             for (int j = y - radius; j <= y + radius; j++)
                 for (int i = x - radius; i <= x + radius; i++)
-                    s += image.at(std::min(std::max(i, 0), image.width - 1), std::min(std::max(j, 0), image.height - 1));
+                    s += image.at(
+                        std::min(std::max(i, 0), image.width - 1), std::min(std::max(j, 0), image.height - 1));
             out.at(x, y) = s / float(side * side);
         }
     return out;
 }
 
 // Task 3: a histogram with `bins` equally wide bins over [0, 1]; the value 1 falls into the last bin.
-std::vector<int> histogram(const Image& image, int bins) {
+std::vector<int> histogram(const Image& image, int bins)
+{
     std::vector<int> result(std::size_t(bins), 0);
-    std::for_each(image.pixels.begin(), image.pixels.end(), [&](float v) {
-        result[std::size_t(std::min(bins - 1, int(std::floor(v * bins))))]++;
-    });
+    std::for_each(image.pixels.begin(), image.pixels.end(),
+        [&](float v) { result[std::size_t(std::min(bins - 1, int(std::floor(v * bins))))]++; });
     return result;
 }
 
 // Task 4: the image mirrored at its main diagonal.
-Image transpose(const Image& image) {
+Image transpose(const Image& image)
+{
     Image t;
     t.width = image.height;
     t.height = image.width;
@@ -114,18 +125,22 @@ Image transpose(const Image& image) {
 }
 
 // Task 5: the median of all pixel values (the mean of the two middle values for an even count).
-float median_value(const Image& image) {
+float median_value(const Image& image)
+{
     std::vector<float> v(image.pixels);
-    if (v.empty()) return 0;
+    if (v.empty())
+        return 0;
     auto half = v.begin() + long(v.size() / 2);
     std::nth_element(v.begin(), half, v.end());
     float upper = *half;
-    if (v.size() % 2 == 1) return upper;
+    if (v.size() % 2 == 1)
+        return upper;
     float lower = *std::max_element(v.begin(), half);
     return (lower + upper) / 2;
 }
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv)
+{
     if (argc != 3) {
         std::fprintf(stderr, "usage: %s INPUT.pgm OUTPUT.pgm\n", argv[0]);
         return 2;

@@ -17,19 +17,25 @@ struct Image {
     std::vector<float> pixels;
 
     Image() = default;
-    Image(int w, int h, float value = 0.0f) : width(w), height(h), pixels(std::size_t(w) * std::size_t(h), value) {}
+    Image(int w, int h, float value = 0.0f)
+        : width(w)
+        , height(h)
+        , pixels(std::size_t(w) * std::size_t(h), value)
+    {
+    }
 
     float& at(int x, int y) { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
     float at(int x, int y) const { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
 };
 
 /// Reads an image in the plain PGM format ("P2"), scaled to [0, 1].
-Image read_pgm(const std::string& path) {
+Image read_pgm(const std::string& path)
+{
     std::FILE* file = std::fopen(path.c_str(), "r");
     if (!file) {
         throw std::runtime_error(path + ": cannot open");
     }
-    char magic[3] = {0, 0, 0};
+    char magic[3] = { 0, 0, 0 };
     int width = 0, height = 0, maximum = 0;
     if (std::fscanf(file, "%2s %d %d %d", magic, &width, &height, &maximum) != 4 || std::string(magic) != "P2") {
         std::fclose(file);
@@ -49,7 +55,8 @@ Image read_pgm(const std::string& path) {
 }
 
 /// Writes an image in the plain PGM format with 255 grey levels.
-void write_pgm(const Image& image, const std::string& path) {
+void write_pgm(const Image& image, const std::string& path)
+{
     std::FILE* file = std::fopen(path.c_str(), "w");
     if (!file) {
         throw std::runtime_error(path + ": cannot create");
@@ -65,7 +72,8 @@ void write_pgm(const Image& image, const std::string& path) {
 }
 
 // which bucket v goes into
-static int which_bucket(float v, int n) {
+static int which_bucket(float v, int n)
+{
     int b = int(v * float(n));
     if (b < 0) {
         b = 0;
@@ -77,7 +85,8 @@ static int which_bucket(float v, int n) {
 }
 
 // keep i inside 0..limit-1
-static int keep_inside(int i, int limit) {
+static int keep_inside(int i, int limit)
+{
     if (i < 0) {
         return 0;
     }
@@ -88,7 +97,8 @@ static int keep_inside(int i, int limit) {
 }
 
 // horizontal part of the blur
-static float horizontal_total(const Image& img, int px, int row, int r) {
+static float horizontal_total(const Image& img, int px, int row, int r)
+{
     float acc = 0.0f;
     for (int k = -r; k <= r; ++k) {
         acc += img.at(keep_inside(px + k, img.width), row);
@@ -97,7 +107,8 @@ static float horizontal_total(const Image& img, int px, int row, int r) {
 }
 
 // Task 1: the mean of all pixel values (0 for an empty image).
-float mean_brightness(const Image& image) {
+float mean_brightness(const Image& image)
+{
     if (image.pixels.empty()) {
         return 0.0f;
     }
@@ -109,7 +120,8 @@ float mean_brightness(const Image& image) {
 }
 
 // Task 2: a box blur of the given radius; pixels outside the image repeat the nearest edge pixel.
-Image box_blur(const Image& image, int radius) {
+Image box_blur(const Image& image, int radius)
+{
     float w = 1.0f / float(2 * radius + 1);
     Image tmp(image.width, image.height);
     for (int row = 0; row < image.height; ++row) {
@@ -131,7 +143,8 @@ Image box_blur(const Image& image, int radius) {
 }
 
 // Task 3: a histogram with `bins` equally wide bins over [0, 1]; the value 1 falls into the last bin.
-std::vector<int> histogram(const Image& image, int bins) {
+std::vector<int> histogram(const Image& image, int bins)
+{
     std::vector<int> h(std::size_t(bins), 0);
     for (float p : image.pixels) {
         h[std::size_t(which_bucket(p, bins))] += 1;
@@ -140,7 +153,8 @@ std::vector<int> histogram(const Image& image, int bins) {
 }
 
 // Task 4: the image mirrored at its main diagonal.
-Image transpose(const Image& image) {
+Image transpose(const Image& image)
+{
     Image t(image.height, image.width);
     for (int row = 0; row < image.height; ++row) {
         for (int col = 0; col < image.width; ++col) {
@@ -151,7 +165,8 @@ Image transpose(const Image& image) {
 }
 
 // Task 5: the median of all pixel values (the mean of the two middle values for an even count).
-float median_value(const Image& image) {
+float median_value(const Image& image)
+{
     if (image.pixels.empty()) {
         return 0.0f;
     }
@@ -164,7 +179,8 @@ float median_value(const Image& image) {
     return v[mid];
 }
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv)
+{
     if (argc != 3) {
         std::fprintf(stderr, "usage: %s INPUT.pgm OUTPUT.pgm\n", argv[0]);
         return 2;

@@ -8,17 +8,21 @@
 
 namespace {
 
-std::string lower_case(std::string word) {
+std::string lower_case(std::string word)
+{
     for (char& c : word) {
         c = char(std::tolower(static_cast<unsigned char>(c)));
     }
     return word;
 }
 
-std::string strip_punctuation(const std::string& word) {
+std::string strip_punctuation(const std::string& word)
+{
     std::string::size_type first = 0, last = word.size();
-    while (first < last && std::ispunct(static_cast<unsigned char>(word[first]))) ++first;
-    while (last > first && std::ispunct(static_cast<unsigned char>(word[last - 1]))) --last;
+    while (first < last && std::ispunct(static_cast<unsigned char>(word[first])))
+        ++first;
+    while (last > first && std::ispunct(static_cast<unsigned char>(word[last - 1])))
+        --last;
     return word.substr(first, last - first);
 }
 
@@ -28,7 +32,8 @@ struct Statistics {
     std::map<std::string, long> frequency;
 };
 
-Statistics count(std::istream& in) {
+Statistics count(std::istream& in)
+{
     Statistics stats;
     std::string line;
     while (std::getline(in, line)) {
@@ -37,7 +42,8 @@ Statistics count(std::istream& in) {
         std::string word;
         while (words >> word) {
             std::string clean = lower_case(strip_punctuation(word));
-            if (clean.empty()) continue;
+            if (clean.empty())
+                continue;
             ++stats.words;
             ++stats.frequency[clean];
         }
@@ -47,7 +53,8 @@ Statistics count(std::istream& in) {
 
 } // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv)
+{
     if (argc != 2) {
         std::cerr << "usage: " << argv[0] << " FILE\n";
         return 2;
@@ -67,7 +74,8 @@ int main(int argc, char** argv) {
         }
     }
     std::cout << stats.lines << " lines, " << stats.words << " words";
-    if (best_count > 0) std::cout << ", most frequent: " << best << " (" << best_count << "x)";
+    if (best_count > 0)
+        std::cout << ", most frequent: " << best << " (" << best_count << "x)";
     std::cout << '\n';
     return 0;
 }

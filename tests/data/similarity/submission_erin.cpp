@@ -4,9 +4,9 @@
 // You may add helper functions above the function that uses them.
 
 #include <algorithm>
-#include <numeric>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,19 +18,25 @@ struct Image {
     std::vector<float> pixels;
 
     Image() = default;
-    Image(int w, int h, float value = 0.0f) : width(w), height(h), pixels(std::size_t(w) * std::size_t(h), value) {}
+    Image(int w, int h, float value = 0.0f)
+        : width(w)
+        , height(h)
+        , pixels(std::size_t(w) * std::size_t(h), value)
+    {
+    }
 
     float& at(int x, int y) { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
     float at(int x, int y) const { return pixels[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
 };
 
 /// Reads an image in the plain PGM format ("P2"), scaled to [0, 1].
-Image read_pgm(const std::string& path) {
+Image read_pgm(const std::string& path)
+{
     std::FILE* file = std::fopen(path.c_str(), "r");
     if (!file) {
         throw std::runtime_error(path + ": cannot open");
     }
-    char magic[3] = {0, 0, 0};
+    char magic[3] = { 0, 0, 0 };
     int width = 0, height = 0, maximum = 0;
     if (std::fscanf(file, "%2s %d %d %d", magic, &width, &height, &maximum) != 4 || std::string(magic) != "P2") {
         std::fclose(file);
@@ -50,7 +56,8 @@ Image read_pgm(const std::string& path) {
 }
 
 /// Writes an image in the plain PGM format with 255 grey levels.
-void write_pgm(const Image& image, const std::string& path) {
+void write_pgm(const Image& image, const std::string& path)
+{
     std::FILE* file = std::fopen(path.c_str(), "w");
     if (!file) {
         throw std::runtime_error(path + ": cannot create");
@@ -66,13 +73,15 @@ void write_pgm(const Image& image, const std::string& path) {
 }
 
 // Task 1: the mean of all pixel values (0 for an empty image).
-float mean_brightness(const Image& image) {
+float mean_brightness(const Image& image)
+{
     return image.pixels.empty()
         ? 0.0f
         : std::accumulate(image.pixels.begin(), image.pixels.end(), 0.0f) / static_cast<float>(image.pixels.size());
 }
 
-static int edge(int c, int n) {
+static int edge(int c, int n)
+{
     if (c < 0) {
         return 0;
     }
@@ -82,7 +91,8 @@ static int edge(int c, int n) {
     return c;
 }
 
-static float line_sum(const Image& src, int centre, int line, int r) {
+static float line_sum(const Image& src, int centre, int line, int r)
+{
     float total = 0.0f;
     for (int d = -r; d <= r; ++d) {
         total += src.at(edge(centre + d, src.width), line);
@@ -91,7 +101,8 @@ static float line_sum(const Image& src, int centre, int line, int r) {
 }
 
 // Task 2: a box blur of the given radius; pixels outside the image repeat the nearest edge pixel.
-Image box_blur(const Image& image, int radius) {
+Image box_blur(const Image& image, int radius)
+{
     float scale = 1.0f / float(2 * radius + 1);
     Image pass(image.width, image.height);
     for (int j = 0; j < image.height; ++j) {
@@ -113,7 +124,8 @@ Image box_blur(const Image& image, int radius) {
 }
 
 // Task 3: a histogram with `bins` equally wide bins over [0, 1]; the value 1 falls into the last bin.
-std::vector<int> histogram(const Image& image, int bins) {
+std::vector<int> histogram(const Image& image, int bins)
+{
     std::vector<int> bars(static_cast<std::size_t>(bins));
     const float width = 1.0f / static_cast<float>(bins);
     for (const float& p : image.pixels) {
@@ -124,20 +136,24 @@ std::vector<int> histogram(const Image& image, int bins) {
 }
 
 // Task 4: the image mirrored at its main diagonal.
-Image transpose(const Image& image) {
+Image transpose(const Image& image)
+{
     Image flipped(image.height, image.width);
     std::size_t k = 0;
     for (float p : image.pixels) {
         const int x = static_cast<int>(k % static_cast<std::size_t>(image.width));
         const int y = static_cast<int>(k / static_cast<std::size_t>(image.width));
-        flipped.pixels[static_cast<std::size_t>(x) * static_cast<std::size_t>(image.height) + static_cast<std::size_t>(y)] = p;
+        flipped
+            .pixels[static_cast<std::size_t>(x) * static_cast<std::size_t>(image.height) + static_cast<std::size_t>(y)]
+            = p;
         ++k;
     }
     return flipped;
 }
 
 // Task 5: the median of all pixel values (the mean of the two middle values for an even count).
-float median_value(const Image& image) {
+float median_value(const Image& image)
+{
     const std::size_t n = image.pixels.size();
     if (n == 0) {
         return 0.0f;
@@ -148,7 +164,8 @@ float median_value(const Image& image) {
     return 0.5f * (low[(n - 1) / 2] + high[n / 2]);
 }
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv)
+{
     if (argc != 3) {
         std::fprintf(stderr, "usage: %s INPUT.pgm OUTPUT.pgm\n", argv[0]);
         return 2;

@@ -23,8 +23,8 @@ class Image
 public:
     /// How `getPixel` answers for coordinates outside the image.
     enum WrapMode {
-        ZERO,   ///< every channel (alpha too) is 0 outside the image
-        CLAMP,  ///< the nearest edge pixel is repeated
+        ZERO, ///< every channel (alpha too) is 0 outside the image
+        CLAMP, ///< the nearest edge pixel is repeated
         REPEAT, ///< the image tiles the plane periodically
     };
 
@@ -46,9 +46,10 @@ public:
     {
         // Inline, as the filters of task 1 call it for every tap; only pixels outside the
         // image take a call. A negative coordinate converts to a huge unsigned one.
-        if (static_cast<unsigned>(x) < static_cast<unsigned>(m_width) &&
-            static_cast<unsigned>(y) < static_cast<unsigned>(m_height))
-            return m_pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(m_width) + static_cast<std::size_t>(x)];
+        if (static_cast<unsigned>(x) < static_cast<unsigned>(m_width)
+            && static_cast<unsigned>(y) < static_cast<unsigned>(m_height))
+            return m_pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(m_width)
+                + static_cast<std::size_t>(x)];
         return outside_pixel(x, y, wrap_mode);
     }
     /// The pixel at (x, y), which must lie inside the image (checked in debug builds).
@@ -106,7 +107,7 @@ public:
     enum ComplexEncoding {
         SPECTRUM, ///< red is the real part, green the imaginary part (blue 0, alpha 1),
                   ///< the convention of `assets/mystery.pfm`
-        GREY,     ///< a grey image: the real part is the grey value, the imaginary part 0
+        GREY, ///< a grey image: the real part is the grey value, the imaginary part 0
     };
 
     /// The image as complex numbers, pixel (x, y) to `at(x, y)`. `SPECTRUM` takes red as the

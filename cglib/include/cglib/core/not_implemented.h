@@ -16,7 +16,8 @@ class NotImplemented : public std::logic_error
 public:
     /// `task` as the sheet numbers it ("1a", "2b", "3"), `function` as the sheet names it.
     NotImplemented(const std::string& task, const std::string& function)
-        : std::logic_error("task " + task + ": " + function + " is not implemented yet"), m_task(task)
+        : std::logic_error("task " + task + ": " + function + " is not implemented yet")
+        , m_task(task)
     {
     }
     /// The task, e.g. "1a".

@@ -20,7 +20,7 @@ enum class PfmByteOrder { LittleEndian, BigEndian };
 /// Channels of a written PFM file.
 enum class PfmChannels {
     Colour, ///< "PF": red, green and blue
-    Grey,   ///< "Pf": one channel, the red channel of the image (all three for a grey image)
+    Grey, ///< "Pf": one channel, the red channel of the image (all three for a grey image)
 };
 
 /// Reads a PFM file. Grey files fill red, green and blue; alpha is 1. Extra bytes after the
@@ -35,6 +35,6 @@ Image read_pfm(const std::string& path);
 /// a temporary file that is renamed, so no partial file is ever left. Alpha is dropped.
 /// Throws `std::runtime_error` naming the file on failure.
 void write_pfm(const Image& image, const std::string& path, PfmByteOrder byte_order = PfmByteOrder::LittleEndian,
-               PfmChannels channels = PfmChannels::Colour);
+    PfmChannels channels = PfmChannels::Colour);
 
 } // namespace cglib

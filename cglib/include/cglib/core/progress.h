@@ -42,7 +42,7 @@ public:
 
 private:
     std::int64_t m_total = 0;
-    std::atomic<std::int64_t> m_done{0};
+    std::atomic<std::int64_t> m_done { 0 };
     std::chrono::steady_clock::time_point m_start;
 };
 

@@ -15,9 +15,9 @@
 namespace cglib::gui {
 
 /// Runs queued jobs in order on its own thread, which (on Linux) runs at a lower priority
-/// than the thread that made the worker, and so do the threads its jobs start. A job receives a flag that turns true when
-/// the owner no longer wants its result (`cancel`, destruction); long jobs check it and
-/// return early. The destructor cancels and joins, so no job outlives its owner.
+/// than the thread that made the worker, and so do the threads its jobs start. A job receives a flag that turns true
+/// when the owner no longer wants its result (`cancel`, destruction); long jobs check it and return early. The
+/// destructor cancels and joins, so no job outlives its owner.
 class BackgroundWorker
 {
 public:

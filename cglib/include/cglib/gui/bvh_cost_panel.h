@@ -41,7 +41,8 @@ public:
     /// Draws the section for the frame just drawn: its tree and configuration, and its
     /// camera (none while a frame is still being drawn: the last numbers stay). A frame
     /// other than the last one measured starts a measurement.
-    void draw(const std::shared_ptr<const BVH>& bvh, const jobs::BvhConfig& config, const std::optional<Camera>& camera);
+    void draw(
+        const std::shared_ptr<const BVH>& bvh, const jobs::BvhConfig& config, const std::optional<Camera>& camera);
 
     /// The bytes of the other builder's tree, while it is kept.
     std::size_t memory_bytes() const;
@@ -55,7 +56,7 @@ private:
         double build_seconds = 0.0; // the other tree's, 0 for this frame's
     };
     void measure(const std::shared_ptr<const BVH>& bvh, const jobs::BvhConfig& config, const Camera& camera,
-                 bool compare, const std::atomic<bool>& cancelled);
+        bool compare, const std::atomic<bool>& cancelled);
     void draw_column(const Measured& m, float largest_ns, float largest_tests);
 
     std::function<void()> m_wake;

@@ -130,26 +130,26 @@ private:
     std::optional<glm::ivec2> m_pixel;
     std::optional<ViewKey> m_trace_key;
     std::optional<BvhTrace> m_trace;
-    glm::ivec2 m_traced_pixel{0};
+    glm::ivec2 m_traced_pixel { 0 };
     std::uint64_t m_trace_generation = 0;
     double m_trace_microseconds = -1.0;
     double m_trace_seconds = 0.0; // the time the recorded trace took
-    int m_step = 0;               // index into m_trace->steps
-    bool m_follow_last = true;    // show all steps (as batch mode does) until the user steps
+    int m_step = 0; // index into m_trace->steps
+    bool m_follow_last = true; // show all steps (as batch mode does) until the user steps
     bool m_playing = false, m_loop = false;
     float m_steps_per_second = 10.0f;
     double m_play_time = 0.0;
     bool m_play_every_frame = false;
     bool m_play_when_complete = false;
     bool m_scroll_to_step = false;
-    std::string m_message;      // why there is no trace
+    std::string m_message; // why there is no trace
     std::string m_save_message; // where "save inspection" wrote
 
     // The explorer.
     int m_click_mode = 0; // 0: a click inspects the pixel's ray, 1: it selects a node
-    int m_show = 0;       // 0: nothing, 1: the nodes at m_depth, 2: all leaves
+    int m_show = 0; // 0: nothing, 1: the nodes at m_depth, 2: all leaves
     int m_depth = 1;
-    int m_colour_by = 0;  // 0: depth, 1: triangle count, 2: share of the frame's box tests
+    int m_colour_by = 0; // 0: depth, 1: triangle count, 2: share of the frame's box tests
     int m_selected = -1;
     int m_shown_boxes = 0;
 

@@ -60,13 +60,13 @@ public:
     /// before a picture is shown, what the next one will be rendered from.
     struct ShownRender {
         std::shared_ptr<const BVH> bvh; ///< the current BVH; null while none is built
-        jobs::BvhConfig config;         ///< the BVH's configuration
-        bool shown = false;             ///< a picture is shown
-        bool current = false;           ///< ... and it was rendered with `bvh`
+        jobs::BvhConfig config; ///< the BVH's configuration
+        bool shown = false; ///< a picture is shown
+        bool current = false; ///< ... and it was rendered with `bvh`
         std::optional<CameraView> camera; ///< none before the scene is loaded
-        int width = 0, height = 0;      ///< of the render (a heatmap's legend lies below)
+        int width = 0, height = 0; ///< of the render (a heatmap's legend lies below)
         RenderMode mode = RenderMode::Shaded;
-        std::string error;              ///< the scene's failure, as `status()` tells it
+        std::string error; ///< the scene's failure, as `status()` tells it
     };
     /// Called on the UI thread after `update()`.
     ShownRender shown_render() const;
@@ -81,8 +81,8 @@ private:
         std::uint64_t bvh_generation = 0;
         bool operator==(const RenderKey& o) const
         {
-            return camera == o.camera && width == o.width && height == o.height && mode == o.mode &&
-                   exposure == o.exposure && bvh_generation == o.bvh_generation;
+            return camera == o.camera && width == o.width && height == o.height && mode == o.mode
+                && exposure == o.exposure && bvh_generation == o.bvh_generation;
         }
         bool operator!=(const RenderKey& o) const { return !(*this == o); }
     };
@@ -114,7 +114,7 @@ private:
     RenderKey m_wanted;
     jobs::BvhConfig m_wanted_config;
     int m_wanted_threads = 0;
-    std::shared_ptr<const TriangleSoup> m_soup;  // the loaded scene's triangles
+    std::shared_ptr<const TriangleSoup> m_soup; // the loaded scene's triangles
     std::optional<CameraView> m_initial_camera; // the given, the file's or a framing one; set on load
     std::string m_error;
     std::shared_ptr<const BVH> m_bvh;
@@ -124,7 +124,7 @@ private:
     std::uint64_t m_bvh_generation = 0;
     std::optional<RenderKey> m_done_key; // the key of the finished (fine) picture
     std::shared_ptr<const Image> m_latest; // the newest picture to show
-    RenderKey m_latest_key;                // ... and what it was rendered from
+    RenderKey m_latest_key; // ... and what it was rendered from
     std::uint64_t m_latest_version = 0;
     bool m_latest_final = false;
     RenderControl* m_active_control = nullptr;

@@ -74,9 +74,9 @@ private:
     std::shared_ptr<const Image> m_amplitude;
     double m_amplitude_decades = 0.0; // of m_amplitude
     std::shared_ptr<const Image> m_reconstruction[2];
-    double m_seconds[2] = {0.0, 0.0};
-    double m_imaginary_ratio[2] = {0.0, 0.0}; // largest |imaginary| / largest |real|
-    double m_largest_imaginary[2] = {0.0, 0.0}; // largest |imaginary part| of the reconstruction
+    double m_seconds[2] = { 0.0, 0.0 };
+    double m_imaginary_ratio[2] = { 0.0, 0.0 }; // largest |imaginary| / largest |real|
+    double m_largest_imaginary[2] = { 0.0, 0.0 }; // largest |imaginary part| of the reconstruction
     std::string m_transform_error[2];
     bool m_pump_active = false;
     std::string m_activity;

@@ -62,15 +62,15 @@ private:
     /// What the background computed for one key; `method` 0 is 2D, 1 separable.
     struct Result {
         std::shared_ptr<const Image> filtered[2];
-        double seconds[2] = {0.0, 0.0};
+        double seconds[2] = { 0.0, 0.0 };
         float max_difference = -1.0f; // < 0 until both exist
-        int last_method = -1;         // the method filtered last (its time is the panel's first line)
+        int last_method = -1; // the method filtered last (its time is the panel's first line)
         std::string error;
         std::uint64_t last_used = 0;
     };
 
     int setting_of(int image) const; // -1 original, 0 and 1 the sheet's, 2 custom
-    int method_of(int image) const;  // 0 2D, 1 separable
+    int method_of(int image) const; // 0 2D, 1 separable
     Key key_of(int setting) const;
     int custom_kernel_size() const;
     // The background job: computes what the UI wants now, re-reading it after every step,
@@ -91,7 +91,7 @@ private:
     std::string m_load_error;
     std::map<Key, Result> m_results;
     int m_wanted_setting = -1; // what the UI shows, see setting_of
-    Key m_wanted_key{0.0f, 1, Image::CLAMP};
+    Key m_wanted_key { 0.0f, 1, Image::CLAMP };
     int m_wanted_method = 0;
     bool m_pump_active = false;
     std::string m_activity;

@@ -70,7 +70,7 @@ private:
     Srgb8Image m_bytes;
     PixelRect m_area;
     int m_zoom_level = 0; // index into the zoom table, set by place()
-    glm::vec2 m_offset{0.0f}; // image top-left in area coordinates
+    glm::vec2 m_offset { 0.0f }; // image top-left in area coordinates
     bool m_user_moved = false;
     bool m_placed = false;
 };

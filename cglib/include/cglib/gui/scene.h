@@ -20,18 +20,18 @@ namespace cglib::gui {
 
 /// One entry of a scene's *Image* selector.
 struct ImageChoice {
-    std::string id;    ///< the name `--image` takes, e.g. "sigma5_9x9_2d"
+    std::string id; ///< the name `--image` takes, e.g. "sigma5_9x9_2d"
     std::string label; ///< what the selector shows, e.g. "2D: sigma 5, 9x9"
 };
 
 /// Mouse and keyboard state over the picture area, for scenes that steer with it (the BVH
 /// camera). Positions are in framebuffer pixels from the picture area's top-left corner.
 struct PictureInput {
-    glm::vec2 cursor{0.0f};
-    glm::vec2 cursor_delta{0.0f}; ///< movement since the last frame
+    glm::vec2 cursor { 0.0f };
+    glm::vec2 cursor_delta { 0.0f }; ///< movement since the last frame
     /// The pixel of the shown picture under the cursor (the view may be zoomed and panned).
     std::optional<glm::ivec2> pixel;
-    float wheel = 0.0f;           ///< wheel steps this frame, positive away from the user
+    float wheel = 0.0f; ///< wheel steps this frame, positive away from the user
     bool left_down = false, right_down = false, middle_down = false;
     /// Is the key with this GLFW key code held down (only while the picture has the focus)?
     std::function<bool(int key)> key_down;
@@ -40,10 +40,10 @@ struct PictureInput {
 
 /// What a scene is doing in the background, for the viewer's progress indicator.
 struct SceneStatus {
-    bool busy = false;     ///< work runs or waits
+    bool busy = false; ///< work runs or waits
     float progress = -1.f; ///< in [0, 1], or negative when unknown
-    std::string activity;  ///< what runs now, e.g. "filtering 2D, sigma 10, 49x49"
-    std::string error;     ///< the last failure the user should see (a file and its problem)
+    std::string activity; ///< what runs now, e.g. "filtering 2D, sigma 10, 49x49"
+    std::string error; ///< the last failure the user should see (a file and its problem)
     /// The picture changes from frame to frame without background work (a playback): the
     /// viewer draws continuously, at about 60 frames per second, while this is true.
     bool animating = false;
@@ -92,7 +92,7 @@ public:
 
     /// Tells the scene the size of the picture area in framebuffer pixels (renderers render
     /// at that size; image scenes ignore it).
-    virtual void set_picture_area(int /*width*/, int /*height*/) {}
+    virtual void set_picture_area(int /*width*/, int /*height*/) { }
     /// Input over the picture area; returns true if the scene used it (then the viewer does
     /// not zoom or pan with it).
     virtual bool handle_picture_input(const PictureInput& /*input*/) { return false; }

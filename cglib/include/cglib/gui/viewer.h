@@ -25,12 +25,12 @@ struct NoDisplayError : std::runtime_error {
 
 /// What the viewer starts with.
 struct ViewerOptions {
-    std::string scene;      ///< the scene chosen at start ("Gauss", ...); empty: none yet
-    std::string image;      ///< the id of its *Image* entry; empty: the scene's first
+    std::string scene; ///< the scene chosen at start ("Gauss", ...); empty: none yet
+    std::string image; ///< the id of its *Image* entry; empty: the scene's first
     std::string screenshot; ///< if set: render until the picture is complete, save the
                             ///< whole framebuffer (top row first) as this PNG, and return
-    jobs::GaussOptions gauss;     ///< the Gauss scene's start values, as for `cg --gauss`
-    jobs::BvhOptions bvh;         ///< the BVH scene's, as for `cg --bvh` (0 x 0: the window's size)
+    jobs::GaussOptions gauss; ///< the Gauss scene's start values, as for `cg --gauss`
+    jobs::BvhOptions bvh; ///< the BVH scene's, as for `cg --bvh` (0 x 0: the window's size)
     jobs::FourierOptions fourier; ///< the Fourier scene's, as for `cg --fourier`
     int window_width = 1400, window_height = 920; ///< shrunk to the monitor's work area
     long frame_limit = 0; ///< > 0: close after this many frames (benchmarks); 0: no limit
@@ -42,18 +42,18 @@ struct ViewerOptions {
 /// What a viewer run measured, for benchmarks and the screenshot tests.
 struct ViewerReport {
     double seconds_to_first_frame = 0.0; ///< from `run_viewer`'s start to the first frame shown
-    long frames = 0;                     ///< frames drawn
-    long busy_frames = 0;                ///< ... of which while a scene worked in the background
-    double busy_seconds = 0.0;           ///< time spent in those
-    long progress_frames = 0;            ///< ... of which while that work reported progress (a render)
-    double progress_seconds = 0.0;       ///< time spent in those
-    long animation_frames = 0;           ///< frames while a scene animated (`SceneStatus::animating`)
-    double animation_seconds = 0.0;      ///< time spent in those
+    long frames = 0; ///< frames drawn
+    long busy_frames = 0; ///< ... of which while a scene worked in the background
+    double busy_seconds = 0.0; ///< time spent in those
+    long progress_frames = 0; ///< ... of which while that work reported progress (a render)
+    double progress_seconds = 0.0; ///< time spent in those
+    long animation_frames = 0; ///< frames while a scene animated (`SceneStatus::animating`)
+    double animation_seconds = 0.0; ///< time spent in those
     /// Processor time the process used for those frames (no background work runs then), a
     /// measure of their cost that other programs on the machine do not change.
     double animation_cpu_seconds = 0.0;
     int framebuffer_width = 0, framebuffer_height = 0;
-    int picture_width = 0;                        ///< the picture area: the framebuffer's left part
+    int picture_width = 0; ///< the picture area: the framebuffer's left part
     std::map<std::string, std::size_t> scene_memory; ///< bytes each scene held at the end
 };
 

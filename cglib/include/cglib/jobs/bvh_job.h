@@ -22,7 +22,7 @@ namespace cglib::jobs {
 /// How the hierarchy is built.
 enum class BvhBuildMethod {
     Median, ///< the sheet's object median split, `BVH::build_bvh` (task 2a)
-    SAH,    ///< the framework's binned surface area heuristic (instructors' tree only)
+    SAH, ///< the framework's binned surface area heuristic (instructors' tree only)
 };
 
 /// Which traversal answers the nearest-hit queries.
@@ -44,8 +44,8 @@ struct BvhConfig {
 
     bool operator==(const BvhConfig& o) const
     {
-        return builder == o.builder && max_triangles_in_leaf == o.max_triangles_in_leaf &&
-               intersector == o.intersector && traversal == o.traversal;
+        return builder == o.builder && max_triangles_in_leaf == o.max_triangles_in_leaf && intersector == o.intersector
+            && traversal == o.traversal;
     }
     bool operator!=(const BvhConfig& o) const { return !(*this == o); }
 };
@@ -90,7 +90,7 @@ struct BvhOptions {
     /// none: the scene file's camera, else one that frames the scene.
     std::optional<CameraView> camera;
     float exposure = 1.0f; ///< heatmap exposure, > 0
-    int threads = 0;       ///< render threads; 0: all
+    int threads = 0; ///< render threads; 0: all
     /// A pixel (x to the right, y down) whose ray the inspector traces (jobs/inspect_job.h):
     /// `cg --bvh` then writes only the inspection; the viewer opens with it shown.
     std::optional<glm::ivec2> inspect;
@@ -118,7 +118,7 @@ void soup_bounds(const TriangleSoup& soup, glm::vec3* lo, glm::vec3* hi);
 /// it, is one `Camera` refuses (e.g. a field of view of 180 degrees in float, or a scene so
 /// large that the framing camera's position is not finite).
 CameraView choose_camera(const std::optional<CameraView>& given, const SceneFile& scene, const std::string& scene_path,
-                         int width, int height);
+    int width, int height);
 
 /// The work of rendering `mode` at `width x height`, one primary ray per `pixel_block` x
 /// `pixel_block` pixels, with a BVH of depth `tree_depth`, in work units (work_limit.h):

@@ -38,6 +38,6 @@ std::vector<Ray> sample_primary_rays(const Camera& camera, int max_rays);
 /// box tests. Stops early, with the rays measured so far, once `cancelled` (if given)
 /// turns true.
 RayCosts measure_ray_costs(const BVH& bvh, const BvhConfig& config, const std::vector<Ray>& rays,
-                           const std::atomic<bool>* cancelled = nullptr);
+    const std::atomic<bool>* cancelled = nullptr);
 
 } // namespace cglib::jobs

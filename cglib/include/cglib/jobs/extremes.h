@@ -17,17 +17,17 @@ struct Extreme {
     /// The GoogleTest that asserts it, "Suite.Name"; empty for a case that is only measured
     /// and reported (its bound is then NaN).
     std::string test;
-    std::string area;    ///< "Gauss", "Fourier", "BVH" or "Intersection"
-    std::string input;   ///< what goes in, one line
+    std::string area; ///< "Gauss", "Fourier", "BVH" or "Intersection"
+    std::string input; ///< what goes in, one line
     std::string measure; ///< what the error is, one line
-    double bound = 0.0;  ///< the test holds if error <= bound
+    double bound = 0.0; ///< the test holds if error <= bound
 };
 
 /// A measured case.
 struct ExtremeResult {
     Extreme extreme;
-    double error = 0.0;  ///< the largest error over the case's inputs
-    std::string detail;  ///< where that error is, and the numbers per method
+    double error = 0.0; ///< the largest error over the case's inputs
+    std::string detail; ///< where that error is, and the numbers per method
     bool holds() const { return error <= extreme.bound; }
 };
 

@@ -45,7 +45,7 @@ double query_microseconds(const BVH& bvh, const BvhConfig& config, const Ray& ra
 /// the rays counted so far, when `cancel` becomes true; adds one unit per row of rays to
 /// `progress`. Rethrows what the traversal throws.
 NodeCounts frame_node_counts(const BVH& bvh, const BvhConfig& config, const Camera& camera, int stride, int threads,
-                             const std::atomic<bool>* cancel = nullptr, ProgressReporter* progress = nullptr);
+    const std::atomic<bool>* cancel = nullptr, ProgressReporter* progress = nullptr);
 
 /// The stride for `frame_node_counts` that keeps a `width x height` frame under about
 /// `max_rays` rays.
@@ -62,6 +62,6 @@ std::string inspection_name(glm::ivec2 pixel);
 /// in the text. Throws `std::invalid_argument` for a pixel outside the picture and
 /// `std::runtime_error` if the render or the traversal fails (naming what is missing).
 std::vector<Output> run_inspection(const BVH& bvh, const BvhOptions& options, const Camera& camera, RenderMode mode,
-                                   const std::string& scene, Report& report);
+    const std::string& scene, Report& report);
 
 } // namespace cglib::jobs

@@ -14,7 +14,10 @@ constexpr int interrupted_exit_status = 130;
 
 /// Thrown by a batch job, and by `write_outputs`, once SIGINT has arrived.
 struct Interrupted : std::runtime_error {
-    Interrupted() : std::runtime_error("interrupted") {}
+    Interrupted()
+        : std::runtime_error("interrupted")
+    {
+    }
 };
 
 /// Makes SIGINT set the flag that `interrupted` reads instead of ending the program, once:

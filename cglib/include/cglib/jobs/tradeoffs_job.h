@@ -41,8 +41,8 @@ using Cell = std::variant<double, std::string>;
 
 /// A study's measurements: named columns, one row per point.
 struct Table {
-    std::string name;    ///< file stem: `name`.csv and `name`.png
-    std::string title;   ///< what the table shows, one line
+    std::string name; ///< file stem: `name`.csv and `name`.png
+    std::string title; ///< what the table shows, one line
     std::vector<std::string> columns;
     std::vector<std::vector<Cell>> rows;
 
@@ -54,21 +54,21 @@ struct Table {
 
 /// A study: its table, what the report says about it, and the setting it recommends.
 struct Study {
-    std::string task;  ///< the section of the report: "Gauss", "Fourier", "BVH", "Threads", "Extremes"
+    std::string task; ///< the section of the report: "Gauss", "Fourier", "BVH", "Threads", "Extremes"
     Table table;
     std::vector<std::string> findings; ///< the main numbers, one sentence each
-    std::string recommendation;        ///< the setting to use and why, from the numbers
+    std::string recommendation; ///< the setting to use and why, from the numbers
 };
 
 /// Everything a run measured, and where.
 struct TradeoffResults {
-    std::string machine;    ///< processor, hardware threads, operating system
-    std::string date;       ///< UTC, ISO 8601
-    int threads = 0;        ///< the worker threads of the parallel parts
-    std::string build;      ///< build type, compiler, sanitizers, edition
+    std::string machine; ///< processor, hardware threads, operating system
+    std::string date; ///< UTC, ISO 8601
+    int threads = 0; ///< the worker threads of the parallel parts
+    std::string build; ///< build type, compiler, sanitizers, edition
     double load_before = -1.0, load_after = -1.0; ///< the system's load average (negative: unknown)
     bool quick = false;
-    double seconds = 0.0;   ///< the whole run's wall-clock time
+    double seconds = 0.0; ///< the whole run's wall-clock time
     std::vector<Study> studies;
 };
 

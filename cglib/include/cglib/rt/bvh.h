@@ -26,7 +26,7 @@ namespace cglib {
 /// Which ray-triangle test a BVH's leaves use (triangle_intersection.h).
 enum class TriangleIntersector {
     MollerTrumbore, ///< Moller and Trumbore 1997: fast, may miss rays through shared edges
-    Watertight,     ///< Woop, Benthin and Wald 2013: no ray slips between neighbours
+    Watertight, ///< Woop, Benthin and Wald 2013: no ray slips between neighbours
 };
 
 } // namespace cglib

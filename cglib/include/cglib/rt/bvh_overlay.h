@@ -71,13 +71,13 @@ void composite(const Overlay& overlay, Image& picture);
 void draw_line(Overlay& overlay, glm::vec2 a, glm::vec2 b, const glm::vec3& colour, int thickness = 1);
 /// The segment a-b of the scene as `camera` sees it (the part in front of the eye).
 void draw_segment(Overlay& overlay, const Camera& camera, const glm::vec3& a, const glm::vec3& b,
-                  const glm::vec3& colour, int thickness = 1);
+    const glm::vec3& colour, int thickness = 1);
 /// The twelve edges of `box` (nothing for an empty box).
 void draw_box(Overlay& overlay, const Camera& camera, const AABB& box, const glm::vec3& colour, int thickness = 1);
 /// The three edges of a triangle, and its inside at coverage `fill` (0: none; the inside
 /// is drawn only when the whole triangle lies in front of the eye).
 void draw_triangle(Overlay& overlay, const Camera& camera, const glm::vec3& v0, const glm::vec3& v1,
-                   const glm::vec3& v2, const glm::vec3& colour, float fill = 0.0f);
+    const glm::vec3& v2, const glm::vec3& colour, float fill = 0.0f);
 /// A cross of `colour` with a dark rim at the image position of `point`, if in front.
 void draw_marker(Overlay& overlay, const Camera& camera, const glm::vec3& point, const glm::vec3& colour);
 
@@ -100,6 +100,6 @@ void draw_trace(Overlay& overlay, const Camera& camera, const BVH& bvh, const Bv
 /// `selected` >= 0, that node's box thicker in white with its split plane (`infer_split`)
 /// drawn as a rectangle across its box.
 void draw_nodes(Overlay& overlay, const Camera& camera, const BVH& bvh, const std::vector<int>& nodes,
-                const std::function<glm::vec3(int node)>& colour, int selected);
+    const std::function<glm::vec3(int node)>& colour, int selected);
 
 } // namespace cglib

@@ -12,7 +12,7 @@ namespace cglib {
 /// Counts that describe a built hierarchy.
 struct BvhStatistics {
     int triangles = 0, nodes = 0, leaves = 0;
-    int depth = 0;                        ///< edges from the root to the deepest leaf
+    int depth = 0; ///< edges from the root to the deepest leaf
     std::vector<int> leaf_size_histogram; ///< [n] = number of leaves with n triangles
     /// Expected cost of a random ray that hits the root box, traversal step 1, triangle
     /// test 1: sum over inner nodes of SA(node) / SA(root) plus sum over leaves of

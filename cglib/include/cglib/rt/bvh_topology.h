@@ -13,11 +13,11 @@ namespace cglib {
 
 /// Parents, depths and levels of a built tree (one walk over its nodes).
 struct BvhTopology {
-    std::vector<int> parent;           ///< per node; -1 for the root
-    std::vector<int> depth;            ///< per node: edges from the root
+    std::vector<int> parent; ///< per node; -1 for the root
+    std::vector<int> depth; ///< per node: edges from the root
     std::vector<int> leaf_of_position; ///< per entry of `triangle_indices`: the leaf that owns it
     std::vector<std::vector<int>> levels; ///< levels[d]: the nodes at depth d, in index order
-    std::vector<int> post_order;       ///< every node, children before their parent
+    std::vector<int> post_order; ///< every node, children before their parent
 
     /// The topology of `bvh`, whose constructor has checked that its nodes form a tree.
     explicit BvhTopology(const BVH& bvh);
@@ -34,7 +34,7 @@ struct BvhTopology {
 /// centres (the centres of the triangles' boxes, by which the median and SAH builders sort).
 struct NodeSplit {
     bool inner = false; ///< false for a leaf (then nothing else is set)
-    int axis = 0;       ///< 0 x, 1 y, 2 z
+    int axis = 0; ///< 0 x, 1 y, 2 z
     /// The plane between the two children: halfway between the largest centre on the one
     /// side and the smallest on the other along `axis`.
     float position = 0.0f;

@@ -32,28 +32,28 @@ namespace cglib {
 /// One call a traversal made, in the order made.
 struct TraceEvent {
     enum class Kind {
-        BoxTest,  ///< `AABB::intersect` of `node`'s box over [tmin, tmax]
+        BoxTest, ///< `AABB::intersect` of `node`'s box over [tmin, tmax]
         LeafTest, ///< `intersect_leaf` of leaf `node`
     };
     Kind kind = Kind::BoxTest;
     /// The node whose box or leaf it was; -1 if the box or leaf lies outside `nodes` (a
     /// copy), then `box` or the triangle range tells which it was.
     int node = -1;
-    AABB box;                  ///< BoxTest: the box tested
-    float tmin = 0.0f;         ///< BoxTest: the interval tested
+    AABB box; ///< BoxTest: the box tested
+    float tmin = 0.0f; ///< BoxTest: the interval tested
     float tmax = 0.0f;
-    bool hit = false;          ///< BoxTest: the box was hit; LeafTest: a nearer hit was found
-    float t_entry = 0.0f;      ///< BoxTest: the entry distance the test returned (if hit)
-    int triangle_idx = 0;      ///< LeafTest: the leaf's range in `triangle_indices`
+    bool hit = false; ///< BoxTest: the box was hit; LeafTest: a nearer hit was found
+    float t_entry = 0.0f; ///< BoxTest: the entry distance the test returned (if hit)
+    int triangle_idx = 0; ///< LeafTest: the leaf's range in `triangle_indices`
     int num_triangles = 0;
-    Intersection best;         ///< LeafTest: the nearest hit after the call
+    Intersection best; ///< LeafTest: the nearest hit after the call
 };
 
 /// Per-node counts of many traversals (a whole frame's rays).
 struct NodeCounts {
-    std::vector<std::uint64_t> box_tests;      ///< per node: tests of its box
+    std::vector<std::uint64_t> box_tests; ///< per node: tests of its box
     std::vector<std::uint64_t> triangle_tests; ///< per node (leaves): triangle tests in it
-    std::uint64_t total_box_tests = 0;         ///< including those of boxes that are no node's
+    std::uint64_t total_box_tests = 0; ///< including those of boxes that are no node's
     std::uint64_t total_triangle_tests = 0;
     std::uint64_t rays = 0;
 
@@ -69,7 +69,7 @@ class TraversalRecorder
 {
 public:
     enum class Mode {
-        Events,     ///< keep every event (`events()`)
+        Events, ///< keep every event (`events()`)
         NodeCounts, ///< count per node (`finish_ray()` after each ray, then `counts()`)
     };
     /// Room for `capacity` tests per ray; a traversal that makes more has the rest dropped
@@ -135,12 +135,12 @@ void record_leaf_test(TraversalRecord& record, const BVH::Node& leaf, bool found
 /// What a step of the list says.
 enum class TraceStepKind {
     RootTest, ///< the root's box was tested (the iterative traversal does; the sheet's does not)
-    Enter,    ///< the traversal entered `node`, at `depth`, with the entry distance `t_entry`
+    Enter, ///< the traversal entered `node`, at `depth`, with the entry distance `t_entry`
     Children, ///< inner `node`'s children were tested (`left`, `right`); `first` was entered first
-    Leaf,     ///< leaf `node`'s `triangle_tests` triangles were tested
-    Hit,      ///< a nearer hit was found in leaf `node`: `best_t`, `best_triangle`
-    Skip,     ///< child `node` was hit but not entered; `behind_hit` if its box begins behind the hit
-    Unknown,  ///< a box test of a box that is no node's (a copy the recorder could not match)
+    Leaf, ///< leaf `node`'s `triangle_tests` triangles were tested
+    Hit, ///< a nearer hit was found in leaf `node`: `best_t`, `best_triangle`
+    Skip, ///< child `node` was hit but not entered; `behind_hit` if its box begins behind the hit
+    Unknown, ///< a box test of a box that is no node's (a copy the recorder could not match)
 };
 
 /// The result of one box test, as a step shows it.
@@ -153,16 +153,16 @@ struct BoxResult {
 /// One step of a traversal.
 struct TraceStep {
     TraceStepKind kind = TraceStepKind::Enter;
-    int node = -1;  ///< the node entered, tested, skipped; for Children the parent
-    int depth = 0;  ///< of `node`
+    int node = -1; ///< the node entered, tested, skipped; for Children the parent
+    int depth = 0; ///< of `node`
     /// Enter, Skip: the entry distance of the box test that let the traversal in (NaN if the
     /// box was not tested: the sheet's traversal starts inside the root without a test).
     float t_entry = std::numeric_limits<float>::quiet_NaN();
-    BoxResult box;            ///< RootTest, Unknown: the test
-    BoxResult left, right;    ///< Children: the tests of the left and right child
-    int first = -1;           ///< Children: the child entered first; -1 if neither
-    int triangle_tests = 0;   ///< Leaf
-    bool behind_hit = false;  ///< Skip: t_entry > the nearest hit's t when it was passed over
+    BoxResult box; ///< RootTest, Unknown: the test
+    BoxResult left, right; ///< Children: the tests of the left and right child
+    int first = -1; ///< Children: the child entered first; -1 if neither
+    int triangle_tests = 0; ///< Leaf
+    bool behind_hit = false; ///< Skip: t_entry > the nearest hit's t when it was passed over
     /// The nearest hit found up to and including this step (t = infinity: none yet).
     float best_t = std::numeric_limits<float>::infinity();
     int best_triangle = -1;
@@ -175,21 +175,21 @@ std::string describe_step(const TraceStep& step, const BVH& bvh);
 
 /// What the traversal of one ray did, counted.
 struct TraceCounts {
-    int box_tests = 0;      ///< box tests (events), also of boxes that are no node's
-    int boxes_hit = 0;      ///< ... that hit
-    int nodes_entered = 0;  ///< Enter steps
-    int leaves = 0;         ///< leaf tests
+    int box_tests = 0; ///< box tests (events), also of boxes that are no node's
+    int boxes_hit = 0; ///< ... that hit
+    int nodes_entered = 0; ///< Enter steps
+    int leaves = 0; ///< leaf tests
     int triangle_tests = 0; ///< triangles tested in them
-    int skipped = 0;        ///< Skip steps
-    int unknown_boxes = 0;  ///< box tests of boxes that are no node's
+    int skipped = 0; ///< Skip steps
+    int unknown_boxes = 0; ///< box tests of boxes that are no node's
 };
 
 /// The viewer's *AABB Intersection Count* of the ray (boxes of the whole tree that the ray
 /// meets in [tmin, tmax]) split by what the traversal did with those boxes.
 struct AabbCountParts {
-    int total = 0;    ///< the number that view shows for the pixel
-    int entered = 0;  ///< boxes of nodes the traversal entered
-    int passed = 0;   ///< boxes it tested but did not enter (hit behind the nearest hit, or skipped)
+    int total = 0; ///< the number that view shows for the pixel
+    int entered = 0; ///< boxes of nodes the traversal entered
+    int passed = 0; ///< boxes it tested but did not enter (hit behind the nearest hit, or skipped)
     int untested = 0; ///< boxes it never tested: inside subtrees it did not enter
 };
 
@@ -200,8 +200,8 @@ struct BvhTrace {
     std::vector<TraceStep> steps;
     TraceCounts counts;
     AabbCountParts aabb_count;
-    bool hit = false;       ///< the query's answer
-    Intersection nearest;   ///< if hit
+    bool hit = false; ///< the query's answer
+    Intersection nearest; ///< if hit
     /// What the query threw (e.g. "task 2b: BVH::intersect_recursive is not implemented
     /// yet"); the events before the throw are kept.
     std::string error;

@@ -13,14 +13,14 @@ class TraversalRecorder;
 
 /// What one traversal did.
 struct TraversalCounters {
-    int nodes_visited = 0;  ///< nodes taken from the stack
-    int box_tests = 0;      ///< ray-box tests
+    int nodes_visited = 0; ///< nodes taken from the stack
+    int box_tests = 0; ///< ray-box tests
     int triangle_tests = 0; ///< ray-triangle tests
 };
 
 /// The order in which the traversal visits two children that the ray both hits.
 enum class ChildOrder {
-    NearerFirst,  ///< the child with the smaller entry distance first (the sheet's rule)
+    NearerFirst, ///< the child with the smaller entry distance first (the sheet's rule)
     FartherFirst, ///< the other one first: only for comparing visit counts
 };
 
@@ -32,11 +32,11 @@ bool intersect_nearest(const BVH& bvh, const Ray& ray, Intersection* isect);
 /// `intersect_nearest` with a chosen child order, counting its work into `*counters`
 /// (added to what is there).
 bool intersect_nearest(const BVH& bvh, const Ray& ray, Intersection* isect, TraversalCounters* counters,
-                       ChildOrder order = ChildOrder::NearerFirst);
+    ChildOrder order = ChildOrder::NearerFirst);
 /// `intersect_nearest` that tells `recorder` (the ray inspector's, bvh_trace.h) every box
 /// test and leaf test it makes, in order; the same nodes are visited as without it.
 bool intersect_nearest(const BVH& bvh, const Ray& ray, Intersection* isect, TraversalRecorder& recorder,
-                       ChildOrder order = ChildOrder::NearerFirst);
+    ChildOrder order = ChildOrder::NearerFirst);
 /// True if anything is hit in [ray.tmin, ray.tmax] (any hit, for shadow rays).
 bool intersect_any(const BVH& bvh, const Ray& ray);
 

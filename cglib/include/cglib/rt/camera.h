@@ -14,9 +14,9 @@ namespace cglib {
 /// bottom to the top edge). A scene file's camera, the command line's `--camera` and the
 /// viewer's steered camera are all one of these.
 struct CameraView {
-    glm::vec3 eye{0.0f, 0.0f, 1.0f};
-    glm::vec3 target{0.0f};
-    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    glm::vec3 eye { 0.0f, 0.0f, 1.0f };
+    glm::vec3 target { 0.0f };
+    glm::vec3 up { 0.0f, 1.0f, 0.0f };
     float vertical_fov_degrees = 45.0f;
 
     bool operator==(const CameraView& o) const
@@ -35,8 +35,8 @@ public:
     /// Throws `std::invalid_argument` unless every number is finite, eye and target differ,
     /// up is not parallel to the viewing direction, the field of view lies in (0, 180)
     /// degrees and the resolution is at least 1 x 1.
-    Camera(const glm::vec3& eye, const glm::vec3& target, const glm::vec3& up, float vertical_fov_degrees,
-           int width, int height);
+    Camera(const glm::vec3& eye, const glm::vec3& target, const glm::vec3& up, float vertical_fov_degrees, int width,
+        int height);
     /// The camera of `view` at a resolution of `width x height` (checked as above).
     Camera(const CameraView& view, int width, int height);
 
@@ -61,7 +61,7 @@ public:
     const glm::vec3& target() const { return m_target; }
     const glm::vec3& up() const { return m_up; }
     float vertical_fov_degrees() const { return m_vertical_fov_degrees; }
-    CameraView view() const { return {m_eye, m_target, m_up, m_vertical_fov_degrees}; }
+    CameraView view() const { return { m_eye, m_target, m_up, m_vertical_fov_degrees }; }
     int width() const { return m_width; }
     int height() const { return m_height; }
 

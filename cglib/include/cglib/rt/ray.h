@@ -10,8 +10,8 @@
 /// The half-line origin + t * direction for t in [tmin, tmax]. `direction` need not have
 /// unit length; t is measured in multiples of it.
 struct Ray {
-    glm::vec3 origin{0.0f};
-    glm::vec3 direction{0.0f, 0.0f, -1.0f};
+    glm::vec3 origin { 0.0f };
+    glm::vec3 direction { 0.0f, 0.0f, -1.0f };
     float tmin = 0.0f;
     float tmax = std::numeric_limits<float>::infinity();
 };
@@ -32,9 +32,10 @@ namespace cglib {
 /// zero, and tmin <= tmax (neither NaN). Every query returns "no hit" for other rays.
 inline bool is_valid_query(const Ray& ray)
 {
-    const auto finite = [](const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
-    return finite(ray.origin) && finite(ray.direction) && ray.direction != glm::vec3(0.0f) && !std::isnan(ray.tmin) &&
-           !std::isnan(ray.tmax) && ray.tmin <= ray.tmax;
+    const auto finite
+        = [](const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+    return finite(ray.origin) && finite(ray.direction) && ray.direction != glm::vec3(0.0f) && !std::isnan(ray.tmin)
+        && !std::isnan(ray.tmax) && ray.tmin <= ray.tmax;
 }
 
 } // namespace cglib

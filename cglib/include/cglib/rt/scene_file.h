@@ -83,4 +83,3 @@ struct SceneLoadOptions {
 SceneFile load_scene(const std::string& path, const SceneLoadOptions& options = {});
 
 } // namespace cglib
-

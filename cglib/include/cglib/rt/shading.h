@@ -13,15 +13,15 @@ namespace cglib {
 
 /// The surface where a ray hit a triangle.
 struct SurfacePoint {
-    glm::vec3 position{0.0f};         ///< from the barycentric coordinates (more exact than origin + t d)
+    glm::vec3 position { 0.0f }; ///< from the barycentric coordinates (more exact than origin + t d)
     /// Per coordinate, how far `position` must move off the surface before no triangle test
     /// can see the triangle in front of it again: the rounding of the interpolation and of
     /// the tests' t, a few ulps of the triangle's largest vertex coordinate.
-    glm::vec3 position_error{0.0f};
-    glm::vec3 geometric_normal{0.0f}; ///< unit, turned towards the ray's origin
-    glm::vec3 shading_normal{0.0f};   ///< interpolated vertex normal, unit, as the mesh stores it
-    glm::vec3 facing_normal{0.0f};    ///< the shading normal turned to the geometric normal's side
-    glm::vec3 base_color{0.8f};       ///< the material's base colour (linear RGB)
+    glm::vec3 position_error { 0.0f };
+    glm::vec3 geometric_normal { 0.0f }; ///< unit, turned towards the ray's origin
+    glm::vec3 shading_normal { 0.0f }; ///< interpolated vertex normal, unit, as the mesh stores it
+    glm::vec3 facing_normal { 0.0f }; ///< the shading normal turned to the geometric normal's side
+    glm::vec3 base_color { 0.8f }; ///< the material's base colour (linear RGB)
 };
 
 /// The surface point of hit `isect` of `ray`. A degenerate vertex normal (zero or not finite)

@@ -26,8 +26,8 @@ namespace cglib::detail {
 /// bvh_trace.cpp, which owns and decodes them).
 struct TraversalRecord {
     std::uint64_t* words = nullptr; ///< room for `capacity` entries
-    std::uint64_t capacity = 0;     ///< entries
-    std::uint64_t count = 0;        ///< entries made; beyond `capacity` they were dropped
+    std::uint64_t capacity = 0; ///< entries
+    std::uint64_t count = 0; ///< entries made; beyond `capacity` they were dropped
 };
 
 // The local-exec model makes the test one load at a fixed offset from the thread pointer.
@@ -64,8 +64,7 @@ inline std::uint64_t float_bits(float value)
 /// box is matched by them), the interval and the result. The box is read as bytes here,
 /// not as the floats the test loaded, so that the compiler need not keep those floats
 /// alive for this rarely taken branch.
-inline void record_box_test(TraversalRecord& record, const void* box, float tmin, float tmax, bool hit,
-                            float t_entry)
+inline void record_box_test(TraversalRecord& record, const void* box, float tmin, float tmax, bool hit, float t_entry)
 {
     const std::uint64_t n = record.count;
     if (n < record.capacity) {

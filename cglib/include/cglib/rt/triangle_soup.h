@@ -11,7 +11,7 @@
 /// A surface material: only the base colour (linear RGB) of a glTF material is kept.
 struct Material {
     std::string name;
-    glm::vec3 base_color{0.8f};
+    glm::vec3 base_color { 0.8f };
 };
 
 /// Triangles stored one after another: triangle `t` has the vertices
