@@ -100,6 +100,13 @@ std::string lift_advice(double units)
     return "; lift it with --max-work " + lifted + " or " + environment_name + "=" + lifted;
 }
 
+// The advice for a job whose whole is not known, only that it needs more than `units`.
+std::string lift_above_advice(double units)
+{
+    return std::string("; lift it with --max-work N or ") + environment_name + "=N for an N above "
+        + describe_work(units) + ", or inf for no limit";
+}
+
 } // namespace
 
 void check_work(const std::string& what, double units, int threads)
@@ -126,8 +133,7 @@ WorkLimitError over_limit_while_running(
         + limit_source() + " while it ran: it had measured " + describe_work(measured_units) + " work units";
     if (!(fraction_done > 0.0))
         return WorkLimitError(passed + " and was not done, so all of it needs more than that ("
-            + duration_on(measured_units, threads) + "); lift it with --max-work N or " + environment_name
-            + "=N for an N above " + describe_work(measured_units) + ", or inf for no limit");
+            + duration_on(measured_units, threads) + ")" + lift_above_advice(measured_units));
     // What it needs in all at the rate it measured; at least what it measured.
     const double whole = std::max(measured_units, measured_units / fraction_done);
     return WorkLimitError(passed + " at " + format("%.0f %%", 100.0 * std::min(fraction_done, 1.0)) + " " + done_what
@@ -140,8 +146,7 @@ WorkLimitError over_limit_by_cpu_time(const std::string& what, double measured_u
     return WorkLimitError(what + " passed the limit while it ran: by its CPU time it had done "
         + describe_work(measured_units) + " work units, more than the limit of " + describe_work(max_work())
         + limit_source() + " and than " + format("%.0f", cpu_time_slack) + " times its estimate of "
-        + describe_work(estimated_units) + ", and was not done; lift it with --max-work N or " + environment_name
-        + "=N for an N above " + describe_work(measured_units) + ", or inf for no limit");
+        + describe_work(estimated_units) + ", and was not done" + lift_above_advice(measured_units));
 }
 
 double estimated_seconds(double units, int threads)
@@ -151,10 +156,8 @@ double estimated_seconds(double units, int threads)
 
 std::string describe_estimate(double units, int threads)
 {
-    return "estimated " + describe_seconds(estimated_seconds(units, threads))
-        + (threads > 1 ? format(" on %d threads", threads) : std::string(" on one core")) + " (" + describe_work(units)
-        + " work units, " + (std::isinf(max_work()) ? std::string("no limit") : "limit " + describe_work(max_work()))
-        + ")";
+    return "estimated " + duration_on(units, threads) + " (" + describe_work(units) + " work units, "
+        + (std::isinf(max_work()) ? std::string("no limit") : "limit " + describe_work(max_work())) + ")";
 }
 
 std::string describe_work(double units)
