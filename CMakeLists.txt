@@ -1,5 +1,5 @@
 # cglib: framework for exercise sheet 4 (Gaussian filter, BVH, Fourier bonus).
-# Students never edit this file; instructors grade another exercise file with
+# Students never edit this file; another exercise file is built with
 #   cmake -DCGLIB_EXERCISE_SOURCE=/path/to/exercise_04.cpp ..
 cmake_minimum_required(VERSION 3.20)
 project(cglib VERSION 0.1.0 LANGUAGES CXX)
@@ -14,7 +14,6 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
 endif()
 
 option(CGLIB_BUILD_TESTS      "Build the GoogleTest suites"         ${CGLIB_TOP_LEVEL})
-option(CGLIB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${CGLIB_TOP_LEVEL})
 option(CGLIB_INSTALL          "Generate install and export rules"   ${CGLIB_TOP_LEVEL})
 option(CGLIB_BUILD_VIEWER     "Build the interactive viewer (GLFW, OpenGL, Dear ImGui)" ON)
 set(cglib_module_default OFF)
@@ -23,7 +22,20 @@ if(UNIX)
 endif()
 option(CGLIB_IMAGE_IO_MODULE  "Read and write image files through a module loaded on first use (cglib/CMakeLists.txt)"
        ${cglib_module_default})
-option(CGLIB_BUILD_FUZZERS    "Build the libFuzzer targets of fuzz/ (clang; see fuzz/run.sh)" OFF)
+
+# Extensions: a top-level folder with a file cglib_extension.cmake adds to the framework
+# (methods and batch jobs through the registry, cglib/include/cglib/jobs/methods.h, and its
+# own tools and tests). Its file is read here, before any target, so that it may set the
+# defaults below; its folder is added last. tools/setup.sh installs the packages of its
+# packages.txt and tools/test.sh runs its test.sh.
+file(GLOB cglib_extension_files "${PROJECT_SOURCE_DIR}/*/cglib_extension.cmake")
+set(CGLIB_EXTENSION_DIRS "")
+foreach(extension_file IN LISTS cglib_extension_files)
+  get_filename_component(extension_dir "${extension_file}" DIRECTORY)
+  list(APPEND CGLIB_EXTENSION_DIRS "${extension_dir}")
+  include("${extension_file}")
+endforeach()
+
 set(CGLIB_EXERCISE_SOURCE "${PROJECT_SOURCE_DIR}/04_bvh/exercise_04.cpp" CACHE FILEPATH
     "The exercise file to build cg and the tests with (a student's submission when grading)")
 
@@ -41,7 +53,6 @@ if(CGLIB_ARCH)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
-include(CglibEdition)
 # Before any target: the install paths appear in the targets' include directories.
 include(GNUInstallDirs)
 include(CglibDependencies)
@@ -49,23 +60,10 @@ include(CglibWarnings)
 
 add_subdirectory(cglib)
 add_subdirectory(04_bvh)
-if(CGLIB_INSTRUCTOR_EDITION)
-  # The instructors' tools (skeleton, scenes, spectrum, hand-out, grader) and, below, their
-  # tests, benchmarks and fuzz targets; the students' package has the sheet's tests alone.
-  add_subdirectory(tools)
-endif()
-
 if(CGLIB_BUILD_TESTS)
   enable_testing()
-  if(CGLIB_INSTRUCTOR_EDITION)
-    add_subdirectory(tests)
-  else()
-    add_subdirectory(tests/sheet)
-  endif()
+  add_subdirectory(tests/sheet)
 endif()
-if(CGLIB_BUILD_BENCHMARKS AND CGLIB_INSTRUCTOR_EDITION)
-  add_subdirectory(bench)
-endif()
-if(CGLIB_BUILD_FUZZERS AND CGLIB_INSTRUCTOR_EDITION)
-  add_subdirectory(fuzz)
-endif()
+foreach(extension_dir IN LISTS CGLIB_EXTENSION_DIRS)
+  add_subdirectory("${extension_dir}")
+endforeach()

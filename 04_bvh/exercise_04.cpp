@@ -14,13 +14,6 @@
 // declarations in the framework's headers. Each task's comment says what must hold (the
 // tests check exactly that), which of the framework's functions help, and how to test it.
 // Build in build/ with `cmake .. && make`, then run the tests with `ctest` in build/.
-// BEGIN SOLUTION
-//
-// Instructors: this is the reference solution, the model answer students read after the
-// deadline: plain loops that follow the sheet's formulas. tools/make_skeleton makes the
-// students' file from it: it drops what stands between the BEGIN SOLUTION and END SOLUTION
-// lines and keeps the text after "SKELETON:" in their place.
-// END SOLUTION
 #include <cglib/core/discrete_fourier_2d.h>
 #include <cglib/core/image.h>
 #include <cglib/core/kernel_arguments.h>
@@ -51,28 +44,8 @@
 std::vector<float> Image::create_gaussian_kernel_1d(int kernel_size, float sigma)
 {
     cglib::check_gaussian_kernel_arguments(kernel_size, sigma);
-    // BEGIN SOLUTION
-    // SKELETON: throw cglib::NotImplemented("1a", "Image::create_gaussian_kernel_1d");
-    const int radius = kernel_size / 2;
-    std::vector<float> kernel(static_cast<size_t>(kernel_size), 0.0f);
-    if (sigma == 0.0f) {
-        kernel[static_cast<size_t>(radius)] = 1.0f;
-        return kernel;
-    }
-    // In double: sigma^2 of 1e-30 is 0 in float, and exp(-x^2 / 0) at the centre is NaN.
-    // The factor 1 / (sqrt(2 pi) sigma) cancels in the normalisation.
-    const double s = sigma;
-    std::vector<double> weights(static_cast<size_t>(kernel_size));
-    double sum = 0.0;
-    for (int i = 0; i < kernel_size; ++i) {
-        const double x = i - radius;
-        weights[static_cast<size_t>(i)] = std::exp(-(x * x) / (2.0 * s * s));
-        sum += weights[static_cast<size_t>(i)];
-    }
-    for (int i = 0; i < kernel_size; ++i)
-        kernel[static_cast<size_t>(i)] = static_cast<float>(weights[static_cast<size_t>(i)] / sum);
-    return kernel;
-    // END SOLUTION
+    // TODO: your solution (see the comment above)
+    throw cglib::NotImplemented("1a", "Image::create_gaussian_kernel_1d");
 }
 
 // Task 1a: the normalised 2D Gaussian, kernel_size x kernel_size weights row by row:
@@ -88,29 +61,8 @@ std::vector<float> Image::create_gaussian_kernel_1d(int kernel_size, float sigma
 std::vector<float> Image::create_gaussian_kernel_2d(int kernel_size, float sigma)
 {
     cglib::check_gaussian_kernel_arguments(kernel_size, sigma);
-    // BEGIN SOLUTION
-    // SKELETON: throw cglib::NotImplemented("1a", "Image::create_gaussian_kernel_2d");
-    const int r = kernel_size / 2;
-    std::vector<float> kernel(kernel_size * kernel_size, 0.0f);
-    if (sigma == 0.0f) {
-        kernel[r * kernel_size + r] = 1.0f;
-        return kernel;
-    }
-    // The sheet's formula in double, as in 1D, each weight rounded to float once: the outer
-    // product of the rounded 1D weights rounds twice, and sums to 1 - 1.7e-7 for sigma 1e30.
-    const double s = sigma;
-    std::vector<double> weights(kernel_size * kernel_size);
-    double sum = 0.0;
-    for (int j = 0; j < kernel_size; ++j)
-        for (int i = 0; i < kernel_size; ++i) {
-            const double x = i - r, y = j - r;
-            weights[j * kernel_size + i] = std::exp(-(x * x + y * y) / (2.0 * s * s));
-            sum += weights[j * kernel_size + i];
-        }
-    for (size_t i = 0; i < weights.size(); ++i)
-        kernel[i] = static_cast<float>(weights[i] / sum);
-    return kernel;
-    // END SOLUTION
+    // TODO: your solution (see the comment above)
+    throw cglib::NotImplemented("1a", "Image::create_gaussian_kernel_2d");
 }
 
 // Task 1b: the image filtered with the 2D kernel:
@@ -130,21 +82,9 @@ std::vector<float> Image::create_gaussian_kernel_2d(int kernel_size, float sigma
 Image Image::filter(const std::vector<float>& kernel, int kernel_size, WrapMode wrap_mode) const
 {
     cglib::check_kernel_2d(kernel, kernel_size); // kernel_size^2 weights, odd size
-    // BEGIN SOLUTION
-    // SKELETON: (void)wrap_mode;
-    // SKELETON: throw cglib::NotImplemented("1b", "Image::filter");
-    const int r = kernel_size / 2;
-    Image result(width(), height());
-    for (int y = 0; y < height(); ++y)
-        for (int x = 0; x < width(); ++x) {
-            glm::vec4 sum(0.0f);
-            for (int j = 0; j < kernel_size; ++j)
-                for (int i = 0; i < kernel_size; ++i)
-                    sum += kernel[static_cast<size_t>(j * kernel_size + i)] * getPixel(x + i - r, y + j - r, wrap_mode);
-            result.pixel(x, y) = sum;
-        }
-    return result;
-    // END SOLUTION
+    // TODO: your solution (see the comment above)
+    (void)wrap_mode;
+    throw cglib::NotImplemented("1b", "Image::filter");
 }
 
 // Task 1c: the image filtered with the 1D kernel, first along every row, then along every
@@ -157,29 +97,9 @@ Image Image::filter(const std::vector<float>& kernel, int kernel_size, WrapMode 
 Image Image::filter_separable(const std::vector<float>& kernel, WrapMode wrap_mode) const
 {
     cglib::check_kernel_1d(kernel); // an odd number of weights
-    // BEGIN SOLUTION
-    // SKELETON: (void)wrap_mode;
-    // SKELETON: throw cglib::NotImplemented("1c", "Image::filter_separable");
-    const int taps = static_cast<int>(kernel.size());
-    const int r = taps / 2;
-    Image horizontal(width(), height());
-    for (int y = 0; y < height(); ++y)
-        for (int x = 0; x < width(); ++x) {
-            glm::vec4 sum(0.0f);
-            for (int i = 0; i < taps; ++i)
-                sum += kernel[static_cast<size_t>(i)] * getPixel(x + i - r, y, wrap_mode);
-            horizontal.pixel(x, y) = sum;
-        }
-    Image result(width(), height());
-    for (int y = 0; y < height(); ++y)
-        for (int x = 0; x < width(); ++x) {
-            glm::vec4 sum(0.0f);
-            for (int j = 0; j < taps; ++j)
-                sum += kernel[static_cast<size_t>(j)] * horizontal.getPixel(x, y + j - r, wrap_mode);
-            result.pixel(x, y) = sum;
-        }
-    return result;
-    // END SOLUTION
+    // TODO: your solution (see the comment above)
+    (void)wrap_mode;
+    throw cglib::NotImplemented("1c", "Image::filter_separable");
 }
 
 // =========================================================================================
@@ -208,36 +128,10 @@ Image Image::filter_separable(const std::vector<float>& kernel, WrapMode wrap_mo
 // Test: ctest -L task2a
 void BVH::build_bvh(int node_idx, int depth)
 {
-    // BEGIN SOLUTION
-    // SKELETON: (void)node_idx;
-    // SKELETON: (void)depth;
-    // SKELETON: throw cglib::NotImplemented("2a", "BVH::build_bvh");
-    // Copies, not references: push_back below may move the nodes in memory.
-    const int first = nodes[static_cast<size_t>(node_idx)].triangle_idx;
-    const int count = nodes[static_cast<size_t>(node_idx)].num_triangles;
-
-    AABB box;
-    for (int i = first; i < first + count; ++i)
-        box.extend(triangle_aabb(triangle_indices[static_cast<size_t>(i)]));
-    nodes[static_cast<size_t>(node_idx)].aabb = box;
-    if (count <= MAX_TRIANGLES_IN_LEAF)
-        return;
-
-    const int left_count = reorder_triangles_median(first, count, depth % 3);
-    Node left, right;
-    left.triangle_idx = first;
-    left.num_triangles = left_count;
-    right.triangle_idx = first + left_count;
-    right.num_triangles = count - left_count;
-    const int left_idx = static_cast<int>(nodes.size());
-    nodes.push_back(left);
-    nodes.push_back(right);
-    nodes[static_cast<size_t>(node_idx)].left = left_idx;
-    nodes[static_cast<size_t>(node_idx)].right = left_idx + 1;
-
-    build_bvh(left_idx, depth + 1);
-    build_bvh(left_idx + 1, depth + 1);
-    // END SOLUTION
+    // TODO: your solution (see the comment above)
+    (void)node_idx;
+    (void)depth;
+    throw cglib::NotImplemented("2a", "BVH::build_bvh");
 }
 
 // Task 2a: partitions triangle_indices[first_triangle_idx, first_triangle_idx +
@@ -251,17 +145,11 @@ void BVH::build_bvh(int node_idx, int depth)
 // Test: ctest -L task2a
 int BVH::reorder_triangles_median(int first_triangle_idx, int num_triangles, int split_axis)
 {
-    // BEGIN SOLUTION
-    // SKELETON: (void)first_triangle_idx;
-    // SKELETON: (void)num_triangles;
-    // SKELETON: (void)split_axis;
-    // SKELETON: throw cglib::NotImplemented("2a", "BVH::reorder_triangles_median");
-    const auto begin = triangle_indices.begin() + first_triangle_idx;
-    const int half = num_triangles / 2;
-    std::nth_element(begin, begin + half, begin + num_triangles,
-        [&](int a, int b) { return triangle_center(a)[split_axis] < triangle_center(b)[split_axis]; });
-    return half;
-    // END SOLUTION
+    // TODO: your solution (see the comment above)
+    (void)first_triangle_idx;
+    (void)num_triangles;
+    (void)split_axis;
+    throw cglib::NotImplemented("2a", "BVH::reorder_triangles_median");
 }
 
 // Task 2b: looks in the subtree of nodes[node_idx] for the nearest hit that is nearer than
@@ -284,110 +172,13 @@ bool BVH::intersect_recursive(const Ray& ray, Intersection* isect, int node_idx)
     if (node.left == -1) // leaf: given by the framework
         return intersect_leaf(node, ray, isect);
 
-    // BEGIN SOLUTION
-    // SKELETON: throw cglib::NotImplemented("2b", "BVH::intersect_recursive");
-    const float t_max = std::min(ray.tmax, isect->t);
-    float t_left = 0.0f, t_right = 0.0f;
-    const bool hit_left = nodes[static_cast<size_t>(node.left)].aabb.intersect(ray, ray.tmin, t_max, &t_left);
-    const bool hit_right = nodes[static_cast<size_t>(node.right)].aabb.intersect(ray, ray.tmin, t_max, &t_right);
-    if (hit_left && hit_right) {
-        const bool left_first = t_left <= t_right;
-        const int nearer = left_first ? node.left : node.right;
-        const int farther = left_first ? node.right : node.left;
-        const float t_farther = left_first ? t_right : t_left;
-        bool found = intersect_recursive(ray, isect, nearer);
-        if (t_farther <= isect->t) // skip the farther box if it begins beyond the hit
-            found = intersect_recursive(ray, isect, farther) || found;
-        return found;
-    }
-    if (hit_left)
-        return intersect_recursive(ray, isect, node.left);
-    if (hit_right)
-        return intersect_recursive(ray, isect, node.right);
-    return false;
-    // END SOLUTION
+    // TODO: your solution (see the comment above)
+    throw cglib::NotImplemented("2b", "BVH::intersect_recursive");
 }
 
 // =========================================================================================
 // Task 3 (bonus): Fourier transform
 // =========================================================================================
-
-// BEGIN SOLUTION
-namespace {
-
-// The centred, unitary 1D transform of `x` (length n), forward (1) or inverse (2):
-//   forward:  X_k = 1/sqrt(n) sum_m x_m e^{-2 pi i m (k/n - 1/2)} = 1/sqrt(n) sum_m x_m (-1)^m w^{-mk}
-//   inverse:  x_k = 1/sqrt(n) sum_m X_m e^{+2 pi i k (m/n - 1/2)} = 1/sqrt(n) (-1)^k sum_m X_m w^{mk}
-// with w = e^{2 pi i / n}, because e^{+-i pi m} = (-1)^m. The powers w^j, j in [0, n), come
-// from a table computed in double, and the exponent m k is counted modulo n in integers, so
-// no phase error grows with m, k or n. The sums are kept in `Real`.
-template <typename Real>
-std::vector<std::complex<Real>> centred_dft_1d(
-    const std::vector<std::complex<Real>>& x, DiscreteFourier2D::Direction direction)
-{
-    const int n = static_cast<int>(x.size());
-    const double pi = 3.14159265358979323846;
-    const double sign = direction == DiscreteFourier2D::FORWARD ? -1.0 : 1.0;
-    std::vector<std::complex<Real>> w(static_cast<size_t>(n));
-    for (int j = 0; j < n; ++j)
-        w[static_cast<size_t>(j)] = std::complex<Real>(std::polar(1.0, sign * 2.0 * pi * j / n));
-    const Real scale = static_cast<Real>(1.0 / std::sqrt(static_cast<double>(n)));
-
-    std::vector<std::complex<Real>> result(static_cast<size_t>(n));
-    for (int k = 0; k < n; ++k) {
-        Real re = 0, im = 0;
-        int j = 0; // m * k modulo n
-        for (int m = 0; m < n; ++m) {
-            // The forward sign (-1)^m goes with each term, the inverse (-1)^k after the sum.
-            std::complex<Real> term = x[static_cast<size_t>(m)];
-            if (direction == DiscreteFourier2D::FORWARD && m % 2 == 1)
-                term = -term;
-            const std::complex<Real> wj = w[static_cast<size_t>(j)];
-            // term * wj, written out: std::complex's operator* checks for NaN on every call.
-            re += term.real() * wj.real() - term.imag() * wj.imag();
-            im += term.real() * wj.imag() + term.imag() * wj.real();
-            j += k;
-            if (j >= n)
-                j -= n;
-        }
-        const Real sign_k = direction == DiscreteFourier2D::INVERSE && k % 2 == 1 ? Real(-1) : Real(1);
-        result[static_cast<size_t>(k)] = std::complex<Real>(sign_k * re * scale, sign_k * im * scale);
-    }
-    return result;
-}
-
-template <typename Real> ComplexImage separable_dft(const ComplexImage& input, DiscreteFourier2D::Direction direction)
-{
-    const int width = input.width, height = input.height;
-    std::vector<std::complex<Real>> data(input.values.begin(), input.values.end());
-
-    // Along every row (length width) ...
-    std::vector<std::complex<Real>> line(static_cast<size_t>(width));
-    for (int y = 0; y < height; ++y) {
-        for (int x = 0; x < width; ++x)
-            line[static_cast<size_t>(x)] = data[static_cast<size_t>(y) * width + x];
-        line = centred_dft_1d(line, direction);
-        for (int x = 0; x < width; ++x)
-            data[static_cast<size_t>(y) * width + x] = line[static_cast<size_t>(x)];
-    }
-    // ... then along every column (length height) of that result.
-    line.resize(static_cast<size_t>(height));
-    for (int x = 0; x < width; ++x) {
-        for (int y = 0; y < height; ++y)
-            line[static_cast<size_t>(y)] = data[static_cast<size_t>(y) * width + x];
-        line = centred_dft_1d(line, direction);
-        for (int y = 0; y < height; ++y)
-            data[static_cast<size_t>(y) * width + x] = line[static_cast<size_t>(y)];
-    }
-
-    ComplexImage output(width, height);
-    for (size_t i = 0; i < output.values.size(); ++i)
-        output.values[i] = std::complex<float>(data[i]);
-    return output;
-}
-
-} // namespace
-// END SOLUTION
 
 // Task 3: the sheet's centred, unitary DFT of an image of M rows (height) and N columns
 // (width): equation (1) for FORWARD, equation (2) for INVERSE (what the reconstruction of
@@ -408,12 +199,8 @@ template <typename Real> ComplexImage separable_dft(const ComplexImage& input, D
 ComplexImage DiscreteFourier2D::transform(const ComplexImage& input, Direction direction, Accumulation accumulation)
 {
     input.check_size(); // values holds width * height numbers
-    // BEGIN SOLUTION
-    // SKELETON: (void)direction;
-    // SKELETON: (void)accumulation;
-    // SKELETON: throw cglib::NotImplemented("3", "DiscreteFourier2D::transform");
-    if (input.empty())
-        return ComplexImage(input.width, input.height);
-    return accumulation == DOUBLE ? separable_dft<double>(input, direction) : separable_dft<float>(input, direction);
-    // END SOLUTION
+    // TODO: your solution (see the comment above)
+    (void)direction;
+    (void)accumulation;
+    throw cglib::NotImplemented("3", "DiscreteFourier2D::transform");
 }

@@ -1,8 +1,8 @@
 // cg: the exercise's program. Without a job it opens the viewer; with --gauss, --bvh or
 // --fourier it runs batch jobs that write into assignment_images/. It only reads the command
 // line and hands it to the job layer (cglib/jobs/) or the viewer, which share every setting.
-// Sections: the option table · reading values · the command line · running the jobs or the
-// viewer · main
+// Sections: the command line · running the jobs or the viewer · main. The option table and
+// the readers of values are in option_table.h.
 //
 // Exit status: 0 success, 1 bad input (one line naming the file and the problem), 2 usage, 130 Ctrl-C.
 #include <cglib/core/asset_paths.h>
@@ -12,30 +12,23 @@
 #include <cglib/jobs/bvh_job.h>
 #include <cglib/jobs/fourier_job.h>
 #include <cglib/jobs/gauss_job.h>
+#include <cglib/jobs/methods.h>
 #include <cglib/jobs/work_watch.h>
-#if CGLIB_INSTRUCTOR_EDITION
-#include <cglib/jobs/tradeoffs_job.h>
-#endif
 #ifdef CGLIB_HAVE_VIEWER
 #include <cglib/gui/viewer.h>
 #endif
 
 #include "console_report.h"
-
-#include <CLI/CLI.hpp>
+#include "option_table.h"
 
 #include <algorithm>
-#include <cctype>
-#include <charconv>
 #include <cstdio>
 #include <cstdlib>
-#include <functional>
 #include <iostream>
-#include <limits>
+#include <map>
 #include <optional>
-#include <stdexcept>
+#include <set>
 #include <string>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -45,217 +38,46 @@ namespace jobs = cglib::jobs;
 
 constexpr const char* usage_line = "usage: cg [JOB...] [OPTION...]";
 
-/// A command line cg cannot run: one line naming the option, without the leading "cg: ".
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
-// ==== The option table ===================================================================
-
-/// cg's options on CLI11, which only splits the arguments: each option's text comes back as
-/// typed and cg reads it, so that every mistake gets one plain line of cg's own, and the
-/// help shows an option, the name of its value and its text, nothing else.
-class OptionTable
-{
-public:
-    /// Reads the text given to `option` into the command line; throws `UsageError` naming
-    /// the option for a text it cannot take.
-    using Reader = std::function<void(const std::string& option, const std::string& text)>;
-
-    OptionTable()
-    {
-        m_app.set_help_flag(); // --help is one of the table's flags
-        m_app.allow_extras(); // reported by `parse`, in cg's words
-    }
-
-    /// The first lines of the help.
-    void describe(const std::string& description) { m_description = description; }
-    /// The heading, in the help, of the options added after it.
-    void group(const std::string& heading) { m_heading = heading; }
-    /// A flag: `given` becomes true when the command line has it.
-    void flag(const std::string& name, bool& given, const std::string& help)
-    {
-        // Not CLI11's add_flag, which reads "--name=1" as "--name": this keeps the value, to refuse it.
-        add(name, "", help, m_app.add_option(name)->expected(0, 0), &given, nullptr);
-    }
-    /// An option that takes one value, `value_name` in the help.
-    void option(const std::string& name, const std::string& value_name, const std::string& help, Reader read)
-    {
-        add(name, value_name, help, m_app.add_option(name), nullptr, std::move(read));
-    }
-
-    /// Splits `argv` and checks how each option is written: known, given at most once, a
-    /// flag without a value and an option with one. Sets the flags; the values are read by
-    /// `read_values`, so that --help shows the help whatever they are.
-    void parse(int argc, char** argv)
-    {
-        // CLI11 takes the argument after an option as its value whatever it is (so that
-        // "--sigma -1" works), and refuses in its own words an option with none after it.
-        if (argc > 1) {
-            const std::string last = argv[argc - 1];
-            const std::size_t equals = last.find('=');
-            const Entry* entry = named_in(last);
-            if (entry && entry->read && (equals == std::string::npos || equals + 1 == last.size()))
-                throw UsageError(needs_value(*entry));
-        }
-        m_app.parse(argc, argv);
-        // Before the arguments left over: an option taken as the value of the one before it
-        // ("--threads --output-dir out") leaves that one's value over.
-        for (const Entry& entry : m_entries)
-            for (const std::string& text : entry.option->results())
-                if (entry.read && (text.empty() || named_in(text)))
-                    throw UsageError(needs_value(entry));
-        if (const std::vector<std::string> extras = m_app.remaining(); !extras.empty()) {
-            const std::string& extra = extras.front();
-            const std::size_t dashes = extra.find_first_not_of('-'); // "-x" and "--x" are options, "-5" is not
-            throw UsageError((dashes == 1 || dashes == 2) && std::isalpha(static_cast<unsigned char>(extra[dashes]))
-                    ? "unknown option " + extra.substr(0, extra.find('='))
-                    : "'" + extra + "' is neither an option nor the value of one");
-        }
-        for (const Entry& entry : m_entries) {
-            const std::vector<std::string>& texts = entry.option->results();
-            if (texts.size() > 1)
-                throw UsageError(entry.name + " was given "
-                    + (texts.size() == 2 ? std::string("twice") : std::to_string(texts.size()) + " times")
-                    + "; give it once");
-            if (texts.size() == 1 && entry.flag && !texts[0].empty())
-                throw UsageError(entry.name + " takes no value, got '" + entry.name + "=" + texts[0] + "'");
-            if (texts.size() == 1 && entry.flag)
-                *entry.flag = true;
-        }
-    }
-
-    /// Reads the value of every option given, in the order of the table.
-    void read_values() const
-    {
-        for (const Entry& entry : m_entries)
-            if (entry.read && entry.option->count() == 1)
-                entry.read(entry.name, entry.option->results()[0]);
-    }
-
-    /// The description, the usage line, and every option under its heading.
-    std::string help() const
-    {
-        constexpr std::size_t column = 34; // where the options' texts start
-        std::string text = m_description + "\n" + usage_line + "\n";
-        for (std::size_t i = 0; i < m_entries.size(); ++i) {
-            const Entry& entry = m_entries[i];
-            if (i == 0 || entry.heading != m_entries[i - 1].heading)
-                text += "\n" + entry.heading + ":\n";
-            std::string left = "  " + entry.name + (entry.value_name.empty() ? "" : " " + entry.value_name);
-            left += left.size() < column ? std::string(column - left.size(), ' ') : "\n" + std::string(column, ' ');
-            text += left + entry.help + "\n";
-        }
-        return text;
-    }
-
-private:
-    struct Entry {
-        std::string heading, name, value_name, help;
-        CLI::Option* option;
-        bool* flag; // a flag's
-        Reader read; // an option's
-    };
-
-    void add(const std::string& name, const std::string& value_name, const std::string& help, CLI::Option* option,
-        bool* flag, Reader read)
-    {
-        // Every text of every occurrence, so that `parse` sees an option given twice.
-        option->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-        m_entries.push_back({ m_heading, name, value_name, help, option, flag, std::move(read) });
-    }
-    // The option `argument` names, as "--name" or "--name=value"; none for another.
-    const Entry* named_in(const std::string& argument) const
-    {
-        const std::string name = argument.substr(0, argument.find('='));
-        for (const Entry& entry : m_entries)
-            if (entry.name == name)
-                return &entry;
-        return nullptr;
-    }
-    static std::string needs_value(const Entry& entry)
-    {
-        return entry.name + " needs a value: " + entry.name + " " + entry.value_name;
-    }
-
-    CLI::App m_app;
-    std::string m_description, m_heading = "Options";
-    std::vector<Entry> m_entries;
-};
-
-// ==== Reading values =====================================================================
-// Each throws UsageError naming `option` for a text it cannot take.
+// ==== The command line ===================================================================
 
 using Reader = OptionTable::Reader;
 
-// The whole of `text` as a T, an integer or floating-point type, of at least `low`.
-template <class T>
-T number(const std::string& option, const std::string& text, T low = std::numeric_limits<T>::lowest())
+// One of the registry's methods of a kind (methods.h), by name.
+template <class Method> Reader method_into(std::string& into, const std::vector<Method>& methods)
 {
-    T value {};
-    const char* end = text.data() + text.size();
-    const auto [stop, error] = std::from_chars(text.data(), end, value);
-    if (stop != end || error == std::errc::invalid_argument || (error == std::errc() && value < low))
-        throw UsageError(option + ": '" + text + "' is not " + (std::is_integral_v<T> ? "a whole number" : "a number")
-            + (low == std::numeric_limits<T>::lowest() ? "" : " >= " + std::to_string(low)));
-    if (error != std::errc())
-        throw UsageError(option + ": '" + text + "' is out of range");
-    return value;
+    std::vector<std::pair<std::string, std::string>> names;
+    for (const Method& method : methods)
+        names.emplace_back(method.name, method.name);
+    return choice_into(into, std::move(names));
 }
 
-// `text` cut at every `delimiter`, empty parts kept: "1,,2" gives "1", "", "2".
-std::vector<std::string> split(const std::string& text, char delimiter)
+// The help of a choice among the registry's methods: "median (the sheet's, default) or sah".
+template <class Method> std::string method_help(const std::vector<Method>& methods)
 {
-    std::vector<std::string> parts(1);
-    for (const char c : text)
-        if (c == delimiter)
-            parts.emplace_back();
-        else
-            parts.back() += c;
-    return parts;
+    std::vector<std::string> names;
+    for (const Method& method : methods)
+        names.push_back(method.name);
+    names.front() += methods.size() > 1 ? " (the sheet's, default)" : " (the sheet's)";
+    return one_of(names);
 }
 
-// Two whole numbers with `delimiter` between them, as `form` (for the message) says.
-glm::ivec2 two_numbers(const std::string& option, const std::string& text, char delimiter, const std::string& form)
+// The leaf sizes each builder takes, for the help.
+std::string leaf_size_help()
 {
-    const std::vector<std::string> parts = split(text, delimiter);
-    if (parts.size() != 2 || parts[0].empty() || parts[1].empty())
-        throw UsageError(option + ": '" + text + "' is not " + form);
-    return { number<int>(option, parts[0]), number<int>(option, parts[1]) };
+    std::string text = "at most N triangles per leaf (default: " + std::to_string(BVH::MAX_TRIANGLES_IN_LEAF);
+    for (const jobs::BvhBuilderMethod& builder : jobs::bvh_builders())
+        text += builder.min_leaf_size == builder.max_leaf_size
+            ? "; " + builder.name + " keeps " + std::to_string(builder.min_leaf_size)
+            : "; " + builder.name + " takes " + std::to_string(builder.min_leaf_size) + " to "
+                + std::to_string(builder.max_leaf_size);
+    return text + ")";
 }
-
-Reader text_into(std::string& into)
-{
-    return [&into](const std::string&, const std::string& text) { into = text; };
-}
-
-// A number of type N of at least `low`, into an N or an std::optional<N>.
-template <class N, class T> Reader number_into(T& into, N low = std::numeric_limits<N>::lowest())
-{
-    return [&into, low](const std::string& option, const std::string& text) { into = number<N>(option, text, low); };
-}
-
-// One of `names`, stored as what it stands for.
-template <class T> Reader choice_into(T& into, std::vector<std::pair<std::string, T>> names)
-{
-    return [&into, names = std::move(names)](const std::string& option, const std::string& text) {
-        std::string list;
-        for (std::size_t i = 0; i < names.size(); ++i) {
-            if (names[i].first == text) {
-                into = names[i].second;
-                return;
-            }
-            list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i].first;
-        }
-        throw UsageError(option + ": '" + text + "' is not " + list);
-    };
-}
-
-// ==== The command line ===================================================================
 
 struct CommandLine {
     bool help = false;
-    bool gauss = false, bvh = false, fourier = false, tradeoffs = false, quick = false;
+    bool gauss = false, bvh = false, fourier = false;
+    // The flags of the registry's batch jobs and of their modifiers, by name.
+    std::map<std::string, bool> job_flags;
     std::string output_dir; // empty: the project's assignment_images/
     int threads = 0; // 0: all hardware threads
     double max_work = 0.0; // 0: the job layer's limit
@@ -266,12 +88,22 @@ struct CommandLine {
     std::string viewer_scene, viewer_image, screenshot;
     long frames = 0;
 
-    bool batch() const { return gauss || bvh || fourier || tradeoffs; }
+    bool given(const std::string& flag) const
+    {
+        const auto found = job_flags.find(flag);
+        return found != job_flags.end() && found->second;
+    }
+    bool other_jobs() const
+    {
+        return std::any_of(jobs::batch_jobs().begin(), jobs::batch_jobs().end(),
+            [this](const jobs::BatchJob& job) { return given(job.flag); });
+    }
+    bool batch() const { return gauss || bvh || fourier || other_jobs(); }
 };
 
 void define_options(OptionTable& o, CommandLine& c)
 {
-    o.describe("cg: exercise sheet 4 (Gaussian filter, BVH, Fourier). Without a job it opens the viewer.");
+    o.describe("cg: exercise sheet 4 (Gaussian filter, BVH, Fourier). Without a job it opens the viewer.", usage_line);
     o.flag("--help", c.help, "show this text");
     o.option("--output-dir", "DIR", "write results into DIR instead of assignment_images/", text_into(c.output_dir));
     o.option("--threads", "N", "worker threads (default: all hardware threads)", number_into<int>(c.threads, 1));
@@ -290,11 +122,11 @@ void define_options(OptionTable& o, CommandLine& c)
     o.flag(
         "--bvh", c.bvh, "task 2: build the BVH of a scene, print its statistics, render every mode to bvh_<mode>.png");
     o.flag("--fourier", c.fourier, "task 3: reconstruction.png, amplitude.png and phase.png from a spectrum");
-#if CGLIB_INSTRUCTOR_EDITION
-    o.flag("--tradeoffs", c.tradeoffs,
-        "measure the speed/accuracy trade of every setting: report.md, CSVs and plots in tradeoffs/");
-    o.flag("--quick", c.quick, "with --tradeoffs: fewer sizes and repetitions (under a minute)");
-#endif
+    for (const jobs::BatchJob& job : jobs::batch_jobs()) {
+        o.flag(job.flag, c.job_flags[job.flag], job.description);
+        for (const jobs::BatchJob::Modifier& modifier : job.modifiers)
+            o.flag(modifier.flag, c.job_flags[modifier.flag], "with " + job.flag + ": " + modifier.description);
+    }
 
     o.group("Task 1, Gauss");
     o.option("--image-file", "FILE", "the image to filter (default: assets/astronaut.png)",
@@ -310,23 +142,15 @@ void define_options(OptionTable& o, CommandLine& c)
     o.group("Task 2, BVH");
     jobs::BvhOptions& b = c.bvh_options;
     o.option("--scene-file", "FILE", "the .glb/.gltf scene (default: assets/scenes/hall.glb)", text_into(b.scene_file));
-    o.option("--builder", "KIND",
-        jobs::framework_methods ? "median (the sheet's, default) or sah" : "median (the sheet's)",
-        choice_into(
-            b.config.builder, { { "median", jobs::BvhBuildMethod::Median }, { "sah", jobs::BvhBuildMethod::SAH } }));
-    o.option("--leaf-size", "N",
-        "at most N triangles per leaf, 1 to 255, with --builder sah (default and the median builder's: 8)",
-        number_into<int>(b.config.max_triangles_in_leaf));
+    o.option(
+        "--builder", "KIND", method_help(jobs::bvh_builders()), method_into(b.config.builder, jobs::bvh_builders()));
+    o.option("--leaf-size", "N", leaf_size_help(), number_into<int>(b.config.max_triangles_in_leaf));
     o.option("--intersector", "KIND", "moller or watertight (default)",
         choice_into(b.config.intersector,
             { { "moller", cglib::TriangleIntersector::MollerTrumbore },
                 { "watertight", cglib::TriangleIntersector::Watertight } }));
-    o.option("--traversal", "KIND",
-        jobs::framework_methods
-            ? "recursive (the exercise's BVH::intersect_recursive, default) or iterative (the framework's)"
-            : "recursive (the exercise's BVH::intersect_recursive)",
-        choice_into(b.config.traversal,
-            { { "recursive", jobs::BvhTraversal::Recursive }, { "iterative", jobs::BvhTraversal::Iterative } }));
+    o.option("--traversal", "KIND", method_help(jobs::bvh_traversals()),
+        method_into(b.config.traversal, jobs::bvh_traversals()));
     // The job layer reads 0 x 0 as the front end's own size; typed, it is a size below 1 like any other.
     o.option("--resolution", "WxH", "image size in pixels (default: 1024x768; the viewer: its window)",
         [&b](const std::string& option, const std::string& text) {
@@ -367,11 +191,8 @@ void define_options(OptionTable& o, CommandLine& c)
     o.group("Task 3, Fourier");
     o.option("--spectrum", "FILE", "the spectrum, R real and G imaginary part (default: assets/mystery.pfm)",
         text_into(c.fourier_options.spectrum_file));
-    o.option("--method", "M",
-        jobs::framework_methods ? "dft (the exercise's DiscreteFourier2D::transform, default) or fft (the framework's)"
-                                : "dft (the exercise's DiscreteFourier2D::transform)",
-        choice_into(
-            c.fourier_options.method, { { "dft", jobs::FourierMethod::DFT }, { "fft", jobs::FourierMethod::FFT } }));
+    o.option("--method", "M", method_help(jobs::fourier_methods()),
+        method_into(c.fourier_options.method, jobs::fourier_methods()));
     o.option("--decades", "D", "amplitude picture: decades from white to black (default 5)",
         number_into<double>(c.fourier_options.amplitude_decades));
 
@@ -409,8 +230,10 @@ void finish(CommandLine& c)
         throw UsageError("--mode is for --bvh");
     if (batch && !c.bvh && c.bvh_options.inspect)
         throw UsageError("--inspect is for --bvh or the viewer");
-    if (c.quick && !c.tradeoffs)
-        throw UsageError("--quick is for --tradeoffs");
+    for (const jobs::BatchJob& job : jobs::batch_jobs())
+        for (const jobs::BatchJob::Modifier& modifier : job.modifiers)
+            if (c.given(modifier.flag) && !c.given(job.flag))
+                throw UsageError(modifier.flag + " is for " + job.flag);
     c.bvh_options.threads = c.threads;
     check("--sigma/--kernel-size", [&] { jobs::check_gauss_options(c.gauss_options); });
     const jobs::BvhOptions& b = c.bvh_options;
@@ -446,12 +269,16 @@ int run_batch(const CommandLine& c)
         add(jobs::run_bvh(c.bvh_options, c.mode, report));
     if (c.fourier)
         add(jobs::run_fourier(c.fourier_options, report));
-#if CGLIB_INSTRUCTOR_EDITION
-    if (c.tradeoffs)
-        jobs::run_tradeoffs_job({ c.quick }, folder, report);
-#endif
+    for (const jobs::BatchJob& job : jobs::batch_jobs())
+        if (c.given(job.flag)) {
+            std::set<std::string> modifiers;
+            for (const jobs::BatchJob::Modifier& modifier : job.modifiers)
+                if (c.given(modifier.flag))
+                    modifiers.insert(modifier.flag);
+            job.run(modifiers, folder, report);
+        }
     jobs::write_outputs(folder, outputs);
-    if (!outputs.empty() || !c.tradeoffs)
+    if (!outputs.empty() || !c.other_jobs()) // the other jobs write and report their own files
         std::printf("wrote %zu file(s) to %s\n", outputs.size(), folder.c_str());
     return 0;
 }

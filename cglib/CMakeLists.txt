@@ -30,12 +30,6 @@ add_library(cglib STATIC
   src/srgb8.cpp
 )
 add_library(cglib::cglib ALIAS cglib)
-# The framework's own answers to tasks 2a, 2b and 3 in another form: instructors only
-# (cmake/CglibEdition.cmake).
-if(CGLIB_INSTRUCTOR_EDITION)
-  target_sources(cglib PRIVATE src/bvh_sah_builder.cpp src/bvh_traversal.cpp src/fft.cpp)
-  target_compile_definitions(cglib PUBLIC CGLIB_INSTRUCTOR_EDITION=1)
-endif()
 target_include_directories(cglib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -87,26 +81,10 @@ add_library(cglib_jobs STATIC
   src/jobs/gauss_job.cpp
   src/jobs/inspect_job.cpp
   src/jobs/interrupt.cpp
+  src/jobs/methods.cpp
   src/jobs/work_limit.cpp
   src/jobs/work_watch.cpp
 )
-# cg --tradeoffs and its numerical extremes: they compare the sheet's functions with the
-# framework's SAH builder, iterative traversal and FFT, and against references that answer
-# the tasks in another form (a double Gaussian, a long double DFT): instructors only.
-if(CGLIB_INSTRUCTOR_EDITION)
-  target_sources(cglib_jobs PRIVATE
-    src/jobs/extremes.cpp
-    src/jobs/extremes_bvh.cpp
-    src/jobs/extremes_fourier.cpp
-    src/jobs/extremes_gauss.cpp
-    src/jobs/tradeoffs_bvh.cpp
-    src/jobs/tradeoffs_fourier.cpp
-    src/jobs/tradeoffs_gauss.cpp
-    src/jobs/tradeoffs_job.cpp
-    src/jobs/tradeoffs_report.cpp)
-  # The trade-off report names the build type it measured.
-  set_property(SOURCE src/jobs/tradeoffs_job.cpp APPEND PROPERTY COMPILE_DEFINITIONS CGLIB_BUILD_TYPE="$<CONFIG>")
-endif()
 add_library(cglib::jobs ALIAS cglib_jobs)
 set_target_properties(cglib_jobs PROPERTIES EXPORT_NAME jobs)
 target_link_libraries(cglib_jobs PUBLIC cglib PRIVATE $<BUILD_INTERFACE:cglib_warnings>)

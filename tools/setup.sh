@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages cglib builds and tests with; in the instructors' tree also
-# those of its benchmarks, the second compiler, the grader and the viewer's window tests.
+# Installs the Debian 12 packages cglib builds and tests with, and those that an extension
+# folder (one with a cglib_extension.cmake, see CMakeLists.txt) lists in its packages.txt.
 # Idempotent: when everything is installed it returns at once without touching apt.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,18 +11,14 @@ packages=(
   libcli11-dev                                           # cg's command line
   libglfw3-dev libimgui-dev libgl-dev libgl1-mesa-dri    # the viewer
   libgtest-dev libgmock-dev                              # the tests
+  clang-14 libclang-rt-14-dev clang-format-14            # tools/test.sh: the sanitizers' build, the layout check
 )
-if grep -q "CGLIB_INSTRUCTOR_EDITION ON" cmake/CglibEdition.cmake; then
-  packages+=(
-    clang-14 libclang-rt-14-dev                          # the second compiler, its sanitizers, libFuzzer
-    clang-format-14                                      # the layout check
-    libbenchmark-dev                                     # benchmarks
-    libembree-dev libopencv-dev libfftw3-dev             # peers in the benchmarks
-    xvfb xauth                                           # the viewer's tests in a real window
-    bubblewrap similarity-tester                         # the grader's sandbox and plagiarism check
-    python3-matplotlib                                   # the plots of cg --tradeoffs
-  )
-fi
+for extension in */cglib_extension.cmake; do
+  list="$(dirname "$extension")/packages.txt"
+  [ -f "$list" ] || continue
+  # shellcheck disable=SC2207 # package names hold no spaces
+  packages+=($(sed 's/#.*//' "$list"))
+done
 
 missing=()
 for package in "${packages[@]}"; do

@@ -118,7 +118,7 @@ using cglib::platform::SilencedStderr;
 // =========================================================================================
 //
 // Files are handed to OpenImageIO's reader of the format their first bytes name, and only
-// for the formats below, which cglib's tests and fuzzing cover; OpenImageIO's readers of
+// for the formats below, which cglib's tests cover; OpenImageIO's readers of
 // other formats (Cineon, DPX, PSD, ...) never see a file. TGA has no signature: a file
 // ending in .tga that no signature claims is read as TGA.
 

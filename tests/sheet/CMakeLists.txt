@@ -10,7 +10,7 @@ target_compile_definitions(sheet_support PUBLIC CGLIB_SHEET_DATA_DIR="${CMAKE_CU
 target_link_libraries(sheet_support PUBLIC cglib::cglib GTest::gtest cglib_warnings)
 
 # One OBJECT library per task, sheet_TASK_objects (TASK_test.cpp), so that another program (a
-# grader) can link a task's tests again; and one program of them all, sheet_test, whose tests
+# grading program) can link a task's tests again; and one program of them all, sheet_test, whose tests
 # carry their task's label. One program, not six: after an edit of exercise_04.cpp, make
 # relinks it and cg, not seven programs (make after an edit: 4.0-4.7 s instead of 5.4-6.0 s
 # on an idle 2-core machine).

@@ -1,6 +1,7 @@
 // The BVH panel's live trade-off (see gui/bvh_cost_panel.h).
 #include <cglib/gui/bvh_cost_panel.h>
 
+#include <cglib/jobs/methods.h>
 #include <cglib/rt/bvh_statistics.h>
 
 #include <imgui.h>
@@ -14,9 +15,12 @@ namespace cglib::gui {
 namespace {
 
 constexpr int bins = 32;
-// Rays per measurement: a grid over the frame. The students' package counts the boxes a
-// ray meets by testing every node, which costs more per ray.
-constexpr int sampled_rays = jobs::framework_methods ? 4096 : 1024;
+// Rays per measurement: a grid over the frame. Without a traversal's own count, the boxes a
+// ray meets are counted by testing every node, which costs more per ray.
+int sampled_rays(const jobs::BvhConfig& config)
+{
+    return jobs::bvh_traversal_method(config.traversal).box_tests ? 4096 : 1024;
+}
 
 // The value below which 99% of `values` lie: the histograms' right end, so that a few
 // preempted rays do not squeeze all others into the first bin.
@@ -52,9 +56,13 @@ std::vector<float> histogram(const std::vector<float>& values, int bin_count, fl
 
 jobs::BvhConfig other_builder(const jobs::BvhConfig& config)
 {
+    const std::vector<jobs::BvhBuilderMethod>& builders = jobs::bvh_builders();
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < builders.size(); ++i)
+        if (builders[i].name == config.builder)
+            next = (i + 1) % builders.size();
     jobs::BvhConfig other = config;
-    other.builder
-        = config.builder == jobs::BvhBuildMethod::Median ? jobs::BvhBuildMethod::SAH : jobs::BvhBuildMethod::Median;
+    other.builder = builders[next].name;
     other.max_triangles_in_leaf = BVH::MAX_TRIANGLES_IN_LEAF;
     return other;
 }
@@ -79,13 +87,12 @@ std::size_t BvhCostPanel::memory_bytes() const
 void BvhCostPanel::measure(const std::shared_ptr<const BVH>& bvh, const jobs::BvhConfig& config, const Camera& camera,
     bool compare, const std::atomic<bool>& cancelled)
 {
-    const std::vector<Ray> rays = jobs::sample_primary_rays(camera, sampled_rays);
+    const std::vector<Ray> rays = jobs::sample_primary_rays(camera, sampled_rays(config));
     {
         std::lock_guard<std::mutex> lock(m_mutex);
         m_activity = "measuring this frame's rays";
     }
-    Measured here { std::string(jobs::builder_name(config.builder)) + " (this frame)",
-        jobs::measure_ray_costs(*bvh, config, rays, &cancelled), 0.0 };
+    Measured here { config.builder + " (this frame)", jobs::measure_ray_costs(*bvh, config, rays, &cancelled), 0.0 };
     if (cancelled)
         return;
     {
@@ -94,7 +101,7 @@ void BvhCostPanel::measure(const std::shared_ptr<const BVH>& bvh, const jobs::Bv
         m_activity.clear();
     }
     m_wake();
-    if (!compare || !jobs::framework_methods)
+    if (!compare || jobs::bvh_builders().size() < 2)
         return;
 
     const jobs::BvhConfig other = other_builder(config);
@@ -106,9 +113,8 @@ void BvhCostPanel::measure(const std::shared_ptr<const BVH>& bvh, const jobs::Bv
             tree = m_other_tree;
         else
             m_other_tree.reset(); // its memory goes before the new one is built
-        m_activity = tree
-            ? "measuring the other builder's rays"
-            : std::string("building the other builder's tree (") + jobs::builder_name(other.builder) + ")";
+        m_activity
+            = tree ? "measuring the other builder's rays" : "building the other builder's tree (" + other.builder + ")";
     }
     if (!tree) {
         try {
@@ -128,8 +134,8 @@ void BvhCostPanel::measure(const std::shared_ptr<const BVH>& bvh, const jobs::Bv
     }
     if (cancelled)
         return;
-    Measured there { std::string(jobs::builder_name(other.builder)) + " (other builder)",
-        jobs::measure_ray_costs(*tree, other, rays, &cancelled), build_seconds };
+    Measured there { other.builder + " (other builder)", jobs::measure_ray_costs(*tree, other, rays, &cancelled),
+        build_seconds };
     if (cancelled)
         return;
     std::lock_guard<std::mutex> lock(m_mutex);
@@ -160,7 +166,7 @@ void BvhCostPanel::draw(
 {
     ImGui::Separator();
     ImGui::TextUnformatted("Trade-off of this setting, frame just drawn");
-    if (jobs::framework_methods)
+    if (jobs::bvh_builders().size() > 1)
         ImGui::Checkbox("compare with the other builder", &m_compare);
     // A new frame (or the comparison switched on) is measured; the last numbers stay
     // until then.
@@ -201,7 +207,8 @@ void BvhCostPanel::draw(
     }
     const float largest_ns = std::max(1.0f, percentile_99(ns)), largest_tests = std::max(1.0f, percentile_99(tests));
     ImGui::TextWrapped("%zu primary rays; histograms from 0 to %.0f ns per ray (top) and 0 to %.0f %s (bottom)",
-        m_this->costs.nanoseconds.size(), double(largest_ns), double(largest_tests), m_this->costs.box_test_label);
+        m_this->costs.nanoseconds.size(), double(largest_ns), double(largest_tests),
+        m_this->costs.box_test_label.c_str());
     if (ImGui::BeginTable("##costs", m_other ? 2 : 1, ImGuiTableFlags_SizingStretchSame)) {
         ImGui::TableNextColumn();
         draw_column(*m_this, largest_ns, largest_tests);

@@ -3,6 +3,7 @@
 #include <cglib/core/asset_paths.h>
 #include <cglib/core/heatmap.h>
 #include <cglib/core/parallel.h>
+#include <cglib/jobs/methods.h>
 #include <cglib/rt/camera.h>
 #include <cglib/rt/scene_file.h>
 
@@ -29,9 +30,34 @@ using Clock = std::chrono::steady_clock;
 // The coarse pass casts one ray per block of this many pixels squared: 1/64 of the rays,
 // so a moved camera shows a picture at once.
 constexpr int coarse_block = 8;
-const char* const builder_labels[2] = { "median (the sheet's)", "SAH (binned)" };
 const char* const intersector_labels[2] = { "Moller-Trumbore", "watertight" };
-const char* const traversal_labels[2] = { "iterative (framework)", "intersect_recursive (the sheet's)" };
+
+// A choice among the methods of the registry by name, with the chosen one's description;
+// with only one, its description alone. True if the choice changed.
+template <class Method> bool method_choice(const char* label, std::string& chosen, const std::vector<Method>& methods)
+{
+    const Method* current = nullptr;
+    for (const Method& m : methods)
+        if (m.name == chosen)
+            current = &m;
+    if (methods.size() < 2) {
+        ImGui::TextWrapped("%s: %s", label, current ? current->description.c_str() : chosen.c_str());
+        return false;
+    }
+    bool changed = false;
+    if (ImGui::BeginCombo(label, chosen.c_str())) {
+        for (const Method& m : methods)
+            if (ImGui::Selectable(m.name.c_str(), &m == current) && &m != current) {
+                chosen = m.name;
+                current = &m;
+                changed = true;
+            }
+        ImGui::EndCombo();
+    }
+    if (current)
+        ImGui::TextWrapped("%s", current->description.c_str());
+    return changed;
+}
 
 std::size_t image_bytes(const Image* image)
 {
@@ -203,8 +229,7 @@ void BvhScene::pump(const std::atomic<bool>& cancelled)
         if (!m_bvh || m_bvh_config != m_wanted_config) {
             const jobs::BvhConfig config = m_wanted_config;
             const std::shared_ptr<const TriangleSoup> soup = m_soup;
-            m_activity
-                = std::string("building the BVH, ") + builder_labels[config.builder == jobs::BvhBuildMethod::SAH];
+            m_activity = "building the BVH (" + config.builder + " builder)";
             m_bvh.reset(); // its memory goes before the new one is built
             lock.unlock();
             std::shared_ptr<const BVH> bvh;
@@ -480,30 +505,19 @@ void BvhScene::draw_panel()
         ImGui::TextWrapped("%s", m_save_message.c_str());
 
     ImGui::Separator();
-    // The students' package has only the sheet's builder and traversal (jobs::framework_methods).
-    if (jobs::framework_methods) {
-        int builder = m_config.builder == jobs::BvhBuildMethod::SAH ? 1 : 0;
-        if (ImGui::Combo("builder", &builder, builder_labels, 2)) {
-            m_config.builder = builder == 1 ? jobs::BvhBuildMethod::SAH : jobs::BvhBuildMethod::Median;
-            if (m_config.builder == jobs::BvhBuildMethod::Median)
-                m_config.max_triangles_in_leaf = BVH::MAX_TRIANGLES_IN_LEAF; // the sheet's rule
-        }
-        ImGui::BeginDisabled(m_config.builder == jobs::BvhBuildMethod::Median);
-        ImGui::SliderInt("leaf size", &m_config.max_triangles_in_leaf, 1, 32);
-        ImGui::EndDisabled();
-    } else {
-        ImGui::TextUnformatted("builder: BVH::build_bvh (task 2a)");
+    if (method_choice("builder", m_config.builder, jobs::bvh_builders())) {
+        const jobs::BvhBuilderMethod& builder = jobs::bvh_builder_method(m_config.builder);
+        m_config.max_triangles_in_leaf
+            = std::clamp(BVH::MAX_TRIANGLES_IN_LEAF, builder.min_leaf_size, builder.max_leaf_size);
     }
+    const jobs::BvhBuilderMethod& builder = jobs::bvh_builder_method(m_config.builder);
+    if (builder.min_leaf_size < builder.max_leaf_size)
+        ImGui::SliderInt(
+            "leaf size", &m_config.max_triangles_in_leaf, builder.min_leaf_size, std::min(builder.max_leaf_size, 32));
     int intersector = m_config.intersector == TriangleIntersector::Watertight ? 1 : 0;
     if (ImGui::Combo("intersector", &intersector, intersector_labels, 2))
         m_config.intersector = intersector == 1 ? TriangleIntersector::Watertight : TriangleIntersector::MollerTrumbore;
-    if (jobs::framework_methods) {
-        int traversal = m_config.traversal == jobs::BvhTraversal::Recursive ? 1 : 0;
-        if (ImGui::Combo("traversal", &traversal, traversal_labels, 2))
-            m_config.traversal = traversal == 1 ? jobs::BvhTraversal::Recursive : jobs::BvhTraversal::Iterative;
-    } else {
-        ImGui::TextUnformatted("traversal: BVH::intersect_recursive (task 2b)");
-    }
+    method_choice("traversal", m_config.traversal, jobs::bvh_traversals());
     int threads = m_threads > 0 ? m_threads : cglib::thread_count();
     if (ImGui::SliderInt("threads", &threads, 1, std::max(1, int(std::thread::hardware_concurrency()))))
         m_threads = threads;

@@ -2,6 +2,7 @@
 
 #include <cglib/core/spectrum_images.h>
 #include <cglib/core/srgb8.h>
+#include <cglib/jobs/methods.h>
 
 #include <glm/vec3.hpp>
 #include <imgui.h>
@@ -16,8 +17,15 @@ namespace cglib::gui {
 namespace {
 
 constexpr int reconstruction_image = 0, amplitude_image_index = 1, phase_image_index = 2;
-const char* const method_labels[2] = { "DFT (DiscreteFourier2D::transform)", "FFT (the framework's)" };
-constexpr jobs::FourierMethod methods[2] = { jobs::FourierMethod::DFT, jobs::FourierMethod::FFT };
+// The position of the method `name` in the registry.
+int method_index(const std::string& name)
+{
+    const std::vector<jobs::FourierTransformMethod>& methods = jobs::fourier_methods();
+    for (std::size_t i = 0; i < methods.size(); ++i)
+        if (methods[i].name == name)
+            return int(i);
+    return 0;
+}
 constexpr double pi = 3.14159265358979323846;
 
 double display_to_linear(double v)
@@ -65,8 +73,9 @@ FourierScene::FourierScene(const jobs::FourierOptions& options, const SceneConte
     : m_context(context)
     , m_spectrum_path(jobs::spectrum_file(options))
     , m_decades(options.amplitude_decades)
-    , m_method(options.method == jobs::FourierMethod::FFT ? 1 : 0)
+    , m_method(method_index(options.method))
     , m_wanted_decades(options.amplitude_decades)
+    , m_transformed(jobs::fourier_methods().size())
     , m_worker(context.wake)
 {
     jobs::check_fourier_options(options);
@@ -100,8 +109,9 @@ std::shared_ptr<const Image> FourierScene::wanted_picture(bool& work_left) const
     case phase_image_index:
         return m_phase;
     default:
-        work_left = !m_reconstruction[m_wanted_method] && m_transform_error[m_wanted_method].empty();
-        return m_reconstruction[m_wanted_method];
+        const Transformed& t = m_transformed[std::size_t(m_wanted_method)];
+        work_left = !t.picture && t.error.empty();
+        return t.picture;
     }
 }
 
@@ -171,7 +181,8 @@ void FourierScene::pump(const std::atomic<bool>& cancelled)
         } else {
             const int method = m_wanted_method;
             const std::shared_ptr<const ComplexImage> spectrum = m_spectrum;
-            m_activity = std::string("inverse transform, ") + method_labels[method];
+            const jobs::FourierTransformMethod& transform = jobs::fourier_methods()[std::size_t(method)];
+            m_activity = "inverse transform, " + transform.name;
             lock.unlock();
             std::shared_ptr<const Image> reconstruction;
             double seconds = 0.0;
@@ -179,7 +190,7 @@ void FourierScene::pump(const std::atomic<bool>& cancelled)
             std::string error;
             try {
                 const auto start = std::chrono::steady_clock::now();
-                const ComplexImage result = jobs::reconstruct(*spectrum, methods[method]);
+                const ComplexImage result = jobs::reconstruct(*spectrum, transform.name);
                 seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                 ratio = jobs::imaginary_ratio(result);
                 for (const std::complex<float>& z : result.values)
@@ -189,11 +200,7 @@ void FourierScene::pump(const std::atomic<bool>& cancelled)
                 error = std::string("inverse transform failed: ") + e.what();
             }
             lock.lock();
-            m_reconstruction[method] = reconstruction;
-            m_seconds[method] = seconds;
-            m_imaginary_ratio[method] = ratio;
-            m_largest_imaginary[method] = largest_imaginary;
-            m_transform_error[method] = error;
+            m_transformed[std::size_t(method)] = { reconstruction, seconds, ratio, largest_imaginary, error };
         }
         m_context.wake();
     }
@@ -209,7 +216,7 @@ SceneStatus FourierScene::status() const
     status.activity = m_activity;
     status.error = m_load_error;
     if (status.error.empty() && m_wanted_image == reconstruction_image)
-        status.error = m_transform_error[m_wanted_method];
+        status.error = m_transformed[std::size_t(m_wanted_method)].error;
     return status;
 }
 
@@ -218,7 +225,8 @@ std::size_t FourierScene::memory_bytes() const
     std::lock_guard<std::mutex> lock(m_mutex);
     std::size_t bytes = m_spectrum ? m_spectrum->values.size() * sizeof(std::complex<float>) : 0;
     bytes += image_bytes(m_phase.get()) + image_bytes(m_amplitude.get());
-    bytes += image_bytes(m_reconstruction[0].get()) + image_bytes(m_reconstruction[1].get());
+    for (const Transformed& t : m_transformed)
+        bytes += image_bytes(t.picture.get());
     return bytes;
 }
 
@@ -226,9 +234,9 @@ void FourierScene::draw_panel()
 {
     if (m_selected == reconstruction_image) {
         ImGui::TextUnformatted("Inverse transform");
-        ImGui::RadioButton(method_labels[0], &m_method, 0);
-        if (jobs::framework_methods) // the students' package has only the sheet's transform
-            ImGui::RadioButton(method_labels[1], &m_method, 1);
+        const std::vector<jobs::FourierTransformMethod>& methods = jobs::fourier_methods();
+        for (std::size_t i = 0; i < methods.size(); ++i)
+            ImGui::RadioButton(methods[i].description.c_str(), &m_method, int(i));
     } else if (m_selected == amplitude_image_index) {
         float decades = float(m_decades);
         if (ImGui::SliderFloat("decades", &decades, 1.0f, 12.0f, "%.1f"))
@@ -260,10 +268,12 @@ void FourierScene::draw_panel()
         ImGui::Text("%s\n%d x %d coefficients", m_spectrum_path.c_str(), m_spectrum->width, m_spectrum->height);
     // The trade of each method: its time, and the largest imaginary part it leaves (the
     // image is real, so that is rounding error; compare it with the other method's).
-    for (int m = 0; m < 2; ++m)
-        if (m_reconstruction[m])
+    for (std::size_t m = 0; m < m_transformed.size(); ++m) {
+        const Transformed& t = m_transformed[m];
+        if (t.picture)
             ImGui::TextWrapped("%s: %.2f ms; largest |imaginary part| %.3g, %.3g of the largest |real part|",
-                method_labels[m], m_seconds[m] * 1e3, m_largest_imaginary[m], m_imaginary_ratio[m]);
+                jobs::fourier_methods()[m].name.c_str(), t.seconds * 1e3, t.largest_imaginary, t.imaginary_ratio);
+    }
 }
 
 } // namespace cglib::gui

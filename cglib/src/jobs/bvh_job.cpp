@@ -5,11 +5,8 @@
 #include <cglib/core/heatmap.h>
 #include <cglib/core/parallel.h>
 #include <cglib/jobs/inspect_job.h>
+#include <cglib/jobs/methods.h>
 #include <cglib/rt/bvh_statistics.h>
-#if CGLIB_INSTRUCTOR_EDITION
-#include <cglib/rt/bvh_sah_builder.h>
-#include <cglib/rt/bvh_traversal.h>
-#endif
 
 #include <algorithm>
 #include <chrono>
@@ -22,45 +19,27 @@ namespace cglib::jobs {
 
 void check_bvh_config(const BvhConfig& config)
 {
-    if (!framework_methods && config.builder == BvhBuildMethod::SAH)
-        throw std::invalid_argument("the SAH builder is not part of the students' package");
-    if (!framework_methods && config.traversal == BvhTraversal::Iterative)
-        throw std::invalid_argument("the iterative traversal is not part of the students' package");
-    if (config.builder == BvhBuildMethod::Median) {
-        if (config.max_triangles_in_leaf != BVH::MAX_TRIANGLES_IN_LEAF)
-            throw std::invalid_argument("the median builder keeps the sheet's leaf size of "
-                + std::to_string(BVH::MAX_TRIANGLES_IN_LEAF) + "; leaf size "
-                + std::to_string(config.max_triangles_in_leaf) + " needs the SAH builder");
+    const BvhBuilderMethod& builder = bvh_builder_method(config.builder);
+    bvh_traversal_method(config.traversal);
+    const int leaf = config.max_triangles_in_leaf;
+    if (leaf >= builder.min_leaf_size && leaf <= builder.max_leaf_size)
+        return;
+    if (builder.min_leaf_size == builder.max_leaf_size) {
+        std::string others;
+        for (const BvhBuilderMethod& b : bvh_builders())
+            if (leaf >= b.min_leaf_size && leaf <= b.max_leaf_size)
+                others += (others.empty() ? "" : " or ") + b.name;
+        throw std::invalid_argument("the " + builder.name + " builder keeps the leaf size of "
+            + std::to_string(builder.min_leaf_size) + "; leaf size " + std::to_string(leaf)
+            + (others.empty() ? " needs another builder" : " needs the builder " + others));
     }
-#if CGLIB_INSTRUCTOR_EDITION
-    else if (config.max_triangles_in_leaf < min_sah_leaf_size || config.max_triangles_in_leaf > max_sah_leaf_size) {
-        throw std::invalid_argument("the leaf size must be from " + std::to_string(min_sah_leaf_size) + " to "
-            + std::to_string(max_sah_leaf_size) + ", got " + std::to_string(config.max_triangles_in_leaf));
-    }
-#endif
-}
-
-const char* builder_name(BvhBuildMethod builder)
-{
-    return builder == BvhBuildMethod::SAH ? "sah" : "median";
+    throw std::invalid_argument("the leaf size must be from " + std::to_string(builder.min_leaf_size) + " to "
+        + std::to_string(builder.max_leaf_size) + ", got " + std::to_string(leaf));
 }
 
 const char* intersector_name(TriangleIntersector intersector)
 {
     return intersector == TriangleIntersector::MollerTrumbore ? "moller" : "watertight";
-}
-
-const char* traversal_name(BvhTraversal traversal)
-{
-    return traversal == BvhTraversal::Recursive ? "recursive" : "iterative";
-}
-
-std::optional<BvhBuildMethod> parse_builder(const std::string& name)
-{
-    for (BvhBuildMethod b : { BvhBuildMethod::Median, BvhBuildMethod::SAH })
-        if (name == builder_name(b))
-            return b;
-    return std::nullopt;
 }
 
 std::optional<TriangleIntersector> parse_intersector(const std::string& name)
@@ -71,22 +50,10 @@ std::optional<TriangleIntersector> parse_intersector(const std::string& name)
     return std::nullopt;
 }
 
-std::optional<BvhTraversal> parse_traversal(const std::string& name)
-{
-    for (BvhTraversal t : { BvhTraversal::Recursive, BvhTraversal::Iterative })
-        if (name == traversal_name(t))
-            return t;
-    return std::nullopt;
-}
-
 BVH::Builder bvh_builder(const BvhConfig& config)
 {
     check_bvh_config(config);
-#if CGLIB_INSTRUCTOR_EDITION
-    if (config.builder == BvhBuildMethod::SAH)
-        return sah_builder(config.max_triangles_in_leaf);
-#endif
-    return [](BVH& bvh) { bvh.build_bvh(0, 0); };
+    return bvh_builder_method(config.builder).make(config.max_triangles_in_leaf);
 }
 
 bool intersect_by_recursion(const BVH& bvh, const Ray& ray, Intersection* isect)
@@ -100,28 +67,10 @@ bool intersect_by_recursion(const BVH& bvh, const Ray& ray, Intersection* isect)
     return true;
 }
 
-#if CGLIB_INSTRUCTOR_EDITION
-namespace {
-
-bool nearest_by_iteration(const BVH& bvh, const Ray& ray, Intersection* isect)
-{
-    return intersect_nearest(bvh, ray, isect);
-}
-
-} // namespace
-#endif
-
 BvhQueries bvh_queries(const BvhConfig& config)
 {
     check_bvh_config(config);
-    BvhQueries queries;
-    queries.nearest = intersect_by_recursion; // the students' package: shadow rays by it too
-#if CGLIB_INSTRUCTOR_EDITION
-    if (config.traversal == BvhTraversal::Iterative)
-        queries.nearest = nearest_by_iteration;
-    queries.any = intersect_any;
-#endif
-    return queries;
+    return bvh_traversal_method(config.traversal).queries;
 }
 
 std::shared_ptr<const BVH> build_bvh(std::shared_ptr<const TriangleSoup> soup, const BvhConfig& config)
@@ -305,8 +254,8 @@ std::vector<Output> run_bvh(const BvhOptions& options, std::optional<RenderMode>
     }
 
     const BvhConfig& config = options.config;
-    report.line(format("  built (%s, leaf size %d, %s, %s traversal) in %.2f s", builder_name(config.builder),
-        config.max_triangles_in_leaf, intersector_name(config.intersector), traversal_name(config.traversal),
+    report.line(format("  built (%s, leaf size %d, %s, %s traversal) in %.2f s", config.builder.c_str(),
+        config.max_triangles_in_leaf, intersector_name(config.intersector), config.traversal.c_str(),
         seconds_since(start)));
     const BvhStatistics statistics = bvh_statistics(*bvh);
     report_statistics(statistics, report);

@@ -1,10 +1,8 @@
 // The cost of single rays through a BVH (see jobs/bvh_ray_cost.h).
 #include <cglib/jobs/bvh_ray_cost.h>
 
+#include <cglib/jobs/methods.h>
 #include <cglib/rt/renderer.h>
-#if CGLIB_INSTRUCTOR_EDITION
-#include <cglib/rt/bvh_traversal.h>
-#endif
 
 #include <algorithm>
 #include <chrono>
@@ -67,13 +65,10 @@ RayCosts measure_ray_costs(
     const BVH& bvh, const BvhConfig& config, const std::vector<Ray>& rays, const std::atomic<bool>* cancelled)
 {
     const BvhQueries queries = bvh_queries(config);
+    const std::function<int(const BVH&, const Ray&)>& box_tests = bvh_traversal_method(config.traversal).box_tests;
     const double overhead = clock_overhead_ns();
     RayCosts costs;
-#if CGLIB_INSTRUCTOR_EDITION
-    costs.box_test_label = "box tests of the iterative traversal";
-#else
-    costs.box_test_label = "boxes the ray meets";
-#endif
+    costs.box_test_label = box_tests ? "box tests of the " + config.traversal + " traversal" : "boxes the ray meets";
     costs.nanoseconds.reserve(rays.size());
     costs.box_tests.reserve(rays.size());
     for (const Ray& ray : rays) {
@@ -84,14 +79,7 @@ RayCosts measure_ray_costs(
         queries.nearest(bvh, ray, &isect);
         const double ns = std::chrono::duration<double, std::nano>(Clock::now() - start).count();
         costs.nanoseconds.push_back(float(std::max(0.0, ns - overhead)));
-#if CGLIB_INSTRUCTOR_EDITION
-        TraversalCounters counters;
-        Intersection counted;
-        intersect_nearest(bvh, ray, &counted, &counters);
-        costs.box_tests.push_back(float(counters.box_tests));
-#else
-        costs.box_tests.push_back(float(count_aabb_intersections(bvh, ray)));
-#endif
+        costs.box_tests.push_back(float(box_tests ? box_tests(bvh, ray) : count_aabb_intersections(bvh, ray)));
     }
     return costs;
 }

@@ -3,38 +3,23 @@
 
 #include <cglib/core/asset_paths.h>
 #include <cglib/core/discrete_fourier_2d.h>
-#if CGLIB_INSTRUCTOR_EDITION
-#include <cglib/core/fft.h>
-#endif
 #include <cglib/core/image.h>
 #include <cglib/core/parallel.h>
 #include <cglib/core/spectrum_images.h>
+#include <cglib/jobs/methods.h>
 #include <cglib/jobs/work_watch.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 namespace cglib::jobs {
 
-const char* method_name(FourierMethod method)
-{
-    return method == FourierMethod::FFT ? "fft" : "dft";
-}
-
-std::optional<FourierMethod> parse_fourier_method(const std::string& name)
-{
-    for (FourierMethod m : { FourierMethod::DFT, FourierMethod::FFT })
-        if (name == method_name(m))
-            return m;
-    return std::nullopt;
-}
-
 void check_fourier_options(const FourierOptions& options)
 {
-    if (!framework_methods && options.method == FourierMethod::FFT)
-        throw std::invalid_argument("the FFT is not part of the students' package");
+    fourier_method(options.method);
     if (!(options.amplitude_decades > 0.0) || !std::isfinite(options.amplitude_decades))
         throw std::invalid_argument(
             "the amplitude decades must be a number > 0, got " + std::to_string(options.amplitude_decades));
@@ -50,13 +35,9 @@ ComplexImage load_spectrum(const std::string& path)
     return Image::image_to_complex(Image::load(path), Image::SPECTRUM);
 }
 
-double fourier_work(int width, int height, FourierMethod method)
+double fourier_work(int width, int height, const std::string& method)
 {
-    const double m = height, n = width;
-    if (method == FourierMethod::DFT)
-        return m * n * (m + n) * dft_term_units;
-    // Each line of n values: at most three transforms of 4n values, log2(4n) passes each.
-    return m * n * 3.0 * (std::log2(4.0 * m) + std::log2(4.0 * n)) * dft_term_units;
+    return fourier_method(method).work(width, height);
 }
 
 namespace {
@@ -66,10 +47,13 @@ namespace {
 constexpr double transform_bytes_per_value = 16.0 + 8.0;
 constexpr double job_bytes_per_value = transform_bytes_per_value + 8.0 + 3.0 * 16.0;
 
-std::string transform_name(const ComplexImage& spectrum, FourierMethod method)
+std::string transform_name(const ComplexImage& spectrum, const std::string& method)
 {
-    return std::string("the inverse ") + (method == FourierMethod::FFT ? "FFT" : "DFT") + " of "
-        + std::to_string(spectrum.width) + "x" + std::to_string(spectrum.height) + " values";
+    std::string upper = method;
+    for (char& c : upper)
+        c = char(std::toupper(static_cast<unsigned char>(c)));
+    return "the inverse " + upper + " of " + std::to_string(spectrum.width) + "x" + std::to_string(spectrum.height)
+        + " values";
 }
 
 double values(const ComplexImage& spectrum)
@@ -79,19 +63,16 @@ double values(const ComplexImage& spectrum)
 
 } // namespace
 
-ComplexImage reconstruct(const ComplexImage& spectrum, FourierMethod method, const std::string& source)
+ComplexImage reconstruct(const ComplexImage& spectrum, const std::string& method, const std::string& source)
 {
+    const FourierTransformMethod& transform = fourier_method(method);
     const std::string what = (source.empty() ? std::string() : source + ": ") + transform_name(spectrum, method);
-    const double work = fourier_work(spectrum.width, spectrum.height, method);
-    check_work(what, work, method == FourierMethod::FFT ? cglib::thread_count() : 1);
+    const double work = transform.work(spectrum.width, spectrum.height);
+    check_work(what, work, transform.parallel ? cglib::thread_count() : 1);
     check_memory(what, transform_bytes_per_value * values(spectrum));
-#if CGLIB_INSTRUCTOR_EDITION
-    if (method == FourierMethod::FFT)
-        return cglib::fft_2d(spectrum, DiscreteFourier2D::INVERSE);
-#else
-    check_fourier_options({ "", method });
-#endif
-    return run_watched(what, work, [&] { return DiscreteFourier2D::transform(spectrum, DiscreteFourier2D::INVERSE); });
+    if (transform.parallel)
+        return transform.inverse(spectrum);
+    return run_watched(what, work, [&] { return transform.inverse(spectrum); });
 }
 
 double imaginary_ratio(const ComplexImage& reconstruction)
@@ -110,8 +91,9 @@ std::vector<Output> run_fourier(const FourierOptions& options, Report& report)
     const std::string path = spectrum_file(options);
     const ComplexImage spectrum = load_spectrum(path);
     const std::string what = path + ": " + transform_name(spectrum, options.method);
-    const double work = fourier_work(spectrum.width, spectrum.height, options.method);
-    const int threads = options.method == FourierMethod::FFT ? cglib::thread_count() : 1;
+    const FourierTransformMethod& transform = fourier_method(options.method);
+    const double work = transform.work(spectrum.width, spectrum.height);
+    const int threads = transform.parallel ? cglib::thread_count() : 1;
     check_work(what, work, threads);
     check_memory(what, job_bytes_per_value * values(spectrum));
 
@@ -124,8 +106,7 @@ std::vector<Output> run_fourier(const FourierOptions& options, Report& report)
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     throw_if_interrupted();
     report.line(format("inverse transform (%s): %.2f ms, largest |imaginary part| / largest |real part| = %.3g",
-        options.method == FourierMethod::FFT ? "fft, the framework's" : "dft, DiscreteFourier2D::transform",
-        seconds * 1e3, imaginary_ratio(reconstruction)));
+        transform.name.c_str(), seconds * 1e3, imaginary_ratio(reconstruction)));
 
     std::vector<Output> outputs;
     outputs.push_back({ "reconstruction.png", Image::complex_to_image(reconstruction, Image::GREY) });

@@ -3,10 +3,8 @@
 
 #include <cglib/core/parallel.h>
 #include <cglib/jobs/interrupt.h>
+#include <cglib/jobs/methods.h>
 #include <cglib/rt/bvh_overlay.h>
-#if CGLIB_INSTRUCTOR_EDITION
-#include <cglib/rt/bvh_traversal.h>
-#endif
 
 #include <algorithm>
 #include <chrono>
@@ -33,17 +31,10 @@ Ray pixel_ray(const Camera& camera, glm::ivec2 pixel)
 BvhTrace trace_query(const BVH& bvh, const BvhTopology& topology, const BvhConfig& config, const Ray& ray)
 {
     check_bvh_config(config);
-    RecordedQuery query = [&bvh, &ray](TraversalRecorder&, Intersection* isect) {
-        // The hook records the sheet's traversal: its box and leaf calls report to the
-        // recorder that trace_ray installs.
-        return intersect_by_recursion(bvh, ray, isect);
+    const BvhTraversalMethod& traversal = bvh_traversal_method(config.traversal);
+    const RecordedQuery query = [&](TraversalRecorder& recorder, Intersection* isect) {
+        return traversal.recorded(bvh, ray, isect, recorder);
     };
-#if CGLIB_INSTRUCTOR_EDITION
-    if (config.traversal == BvhTraversal::Iterative)
-        query = [&bvh, &ray](TraversalRecorder& recorder, Intersection* isect) {
-            return intersect_nearest(bvh, ray, isect, recorder);
-        };
-#endif
     return trace_ray(bvh, topology, ray, query);
 }
 
@@ -93,7 +84,7 @@ NodeCounts frame_node_counts(const BVH& bvh, const BvhConfig& config, const Came
     recorders.reserve(static_cast<std::size_t>(workers));
     for (int w = 0; w < workers; ++w)
         recorders.emplace_back(bvh, TraversalRecorder::Mode::NodeCounts);
-    const bool iterative = framework_methods && config.traversal == BvhTraversal::Iterative;
+    const BvhTraversalMethod& traversal = bvh_traversal_method(config.traversal);
     parallel_for(0, workers, workers, 1, [&](int worker) {
         TraversalRecorder& recorder = recorders[static_cast<std::size_t>(worker)];
         const RecorderScope scope(recorder);
@@ -104,22 +95,13 @@ NodeCounts frame_node_counts(const BVH& bvh, const BvhConfig& config, const Came
             for (int x = 0; x < camera.width(); x += stride) {
                 const Ray ray = pixel_ray(camera, { x, y });
                 Intersection isect;
-                bool traced = false;
-#if CGLIB_INSTRUCTOR_EDITION
-                if (iterative) {
-                    intersect_nearest(bvh, ray, &isect, recorder);
-                    traced = true;
-                }
-#endif
-                if (!traced)
-                    intersect_by_recursion(bvh, ray, &isect);
+                traversal.recorded(bvh, ray, &isect, recorder);
                 recorder.finish_ray();
             }
             if (progress)
                 progress->add(1);
         }
     });
-    (void)iterative;
     NodeCounts total;
     total.box_tests.assign(bvh.nodes.size(), 0);
     total.triangle_tests.assign(bvh.nodes.size(), 0);
@@ -207,8 +189,8 @@ std::vector<Output> run_inspection(const BVH& bvh, const BvhOptions& options, co
         format("pixel (%d, %d) of the %dx%d %s render of %s", pixel.x, pixel.y, camera.width(), camera.height(),
             render_mode_name(mode), scene.c_str()),
         format("BVH: %zu triangles, %zu nodes; %s builder, leaf size %d, %s triangle test, %s traversal",
-            bvh.triangle_indices.size(), bvh.nodes.size(), builder_name(config.builder), config.max_triangles_in_leaf,
-            intersector_name(config.intersector), traversal_name(config.traversal)),
+            bvh.triangle_indices.size(), bvh.nodes.size(), config.builder.c_str(), config.max_triangles_in_leaf,
+            intersector_name(config.intersector), config.traversal.c_str()),
         "camera: eye " + vec(camera.eye()) + ", target " + vec(camera.target()) + ", up " + vec(camera.up())
             + format(", vertical field of view %g degrees", double(camera.vertical_fov_degrees())),
         "ray: origin " + vec(ray.origin) + ", direction " + vec(ray.direction),

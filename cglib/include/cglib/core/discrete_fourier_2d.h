@@ -11,9 +11,8 @@
 ///
 /// The students' `transform` computes both directions; the sheet asks for the inverse, the
 /// tests and the benchmark also need the forward one, and one function with a direction
-/// keeps the two from drifting apart. (The instructors' tree also has a fast transform with
-/// the same convention, which makes the shipped spectrum; it never depends on the exercise
-/// file.)
+/// keeps the two from drifting apart. Other transforms of the registry (jobs/methods.h)
+/// follow the same convention.
 #pragma once
 
 #include <cglib/core/complex_image.h>

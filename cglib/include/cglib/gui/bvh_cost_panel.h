@@ -26,8 +26,8 @@ namespace cglib::gui {
 /// heights the histogram widget draws.
 std::vector<float> histogram(const std::vector<float>& values, int bins, float largest);
 
-/// The other builder than `config`'s: the SAH builder for the median split and the other
-/// way round, with the same intersector and traversal (and the SAH's default leaf size).
+/// The builder after `config`'s in the registry (methods.h; the first after the last), with
+/// the same intersector and traversal and the default leaf size.
 jobs::BvhConfig other_builder(const jobs::BvhConfig& config);
 
 /// The section of the BVH panel. Used on the UI thread; measures on a worker of its own.

@@ -1,7 +1,7 @@
 /// \file
 /// The viewer's *Fourier* scene (sheet task 3, bonus): the secret image reconstructed from
-/// its spectrum by the exercise's `DiscreteFourier2D::transform` (in the instructors' tree
-/// also by a fast transform), and the spectrum's amplitude (log scale, adjustable) and phase (a
+/// its spectrum by the exercise's `DiscreteFourier2D::transform` (or another transform of
+/// the registry, jobs/methods.h), and the spectrum's amplitude (log scale, adjustable) and phase (a
 /// cyclic colour map). It never loads a mesh or filters an image.
 #pragma once
 
@@ -61,7 +61,7 @@ private:
     std::string m_spectrum_path;
     int m_selected = 0;
     double m_decades;
-    int m_method; // 0 the exercise's DFT, 1 the fast transform (jobs::FourierMethod's order)
+    int m_method; // an index into jobs::fourier_methods()
 
     // Shared with the background thread, under m_mutex.
     mutable std::mutex m_mutex;
@@ -73,11 +73,15 @@ private:
     std::shared_ptr<const Image> m_phase;
     std::shared_ptr<const Image> m_amplitude;
     double m_amplitude_decades = 0.0; // of m_amplitude
-    std::shared_ptr<const Image> m_reconstruction[2];
-    double m_seconds[2] = { 0.0, 0.0 };
-    double m_imaginary_ratio[2] = { 0.0, 0.0 }; // largest |imaginary| / largest |real|
-    double m_largest_imaginary[2] = { 0.0, 0.0 }; // largest |imaginary part| of the reconstruction
-    std::string m_transform_error[2];
+    /// One method's reconstruction, and what it cost.
+    struct Transformed {
+        std::shared_ptr<const Image> picture;
+        double seconds = 0.0;
+        double imaginary_ratio = 0.0; // largest |imaginary| / largest |real|
+        double largest_imaginary = 0.0; // largest |imaginary part| of the reconstruction
+        std::string error;
+    };
+    std::vector<Transformed> m_transformed; // one per method, as m_method counts them
     bool m_pump_active = false;
     std::string m_activity;
 

@@ -19,16 +19,7 @@
 #include <utility>
 #include <vector>
 
-#ifndef CGLIB_INSTRUCTOR_EDITION
-#define CGLIB_INSTRUCTOR_EDITION 0
-#endif
-
 namespace cglib::jobs {
-
-/// True in the instructors' tree, which has the framework's own SAH builder, iterative
-/// traversal and FFT; the students' package offers only the sheet's functions, since those
-/// three answer tasks 2a, 2b and 3 in another form.
-constexpr bool framework_methods = CGLIB_INSTRUCTOR_EDITION != 0;
 
 /// An image a batch job made, to be written as `file_name` into the output folder; or, if
 /// `text` is set, a text file (then `image` is not used).

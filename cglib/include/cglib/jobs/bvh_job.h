@@ -19,28 +19,17 @@
 
 namespace cglib::jobs {
 
-/// How the hierarchy is built.
-enum class BvhBuildMethod {
-    Median, ///< the sheet's object median split, `BVH::build_bvh` (task 2a)
-    SAH, ///< the framework's binned surface area heuristic (instructors' tree only)
-};
-
-/// Which traversal answers the nearest-hit queries.
-enum class BvhTraversal {
-    Recursive, ///< the sheet's `BVH::intersect_recursive` (task 2b)
-    Iterative, ///< the framework's, with an explicit stack (instructors' tree only)
-};
-
 /// How a BVH is built and queried, with the defaults of `cg --bvh` and the viewer: the
-/// students' own builder and traversal.
+/// students' own builder and traversal. Builders and traversals are named as in the
+/// registry (methods.h).
 struct BvhConfig {
-    BvhBuildMethod builder = BvhBuildMethod::Median;
-    /// At most this many triangles per leaf: 1 to 255 with the SAH builder; the median
-    /// builder follows the sheet and always uses `BVH::MAX_TRIANGLES_IN_LEAF`.
+    std::string builder = "median";
+    /// At most this many triangles per leaf, in the builder's range; the median builder
+    /// follows the sheet and always uses `BVH::MAX_TRIANGLES_IN_LEAF`.
     int max_triangles_in_leaf = BVH::MAX_TRIANGLES_IN_LEAF;
     /// The ray-triangle test of every query.
     TriangleIntersector intersector = TriangleIntersector::Watertight;
-    BvhTraversal traversal = BvhTraversal::Recursive;
+    std::string traversal = "recursive";
 
     bool operator==(const BvhConfig& o) const
     {
@@ -50,24 +39,18 @@ struct BvhConfig {
     bool operator!=(const BvhConfig& o) const { return !(*this == o); }
 };
 
-/// Throws `std::invalid_argument` naming the setting for a leaf size out of range, or one
-/// other than the sheet's with the median builder.
+/// Throws `std::invalid_argument` naming the setting for a builder or traversal the
+/// registry does not have, or a leaf size outside the builder's range.
 void check_bvh_config(const BvhConfig& config);
 
-/// The names the command line takes and the report prints: "median", "sah"; "moller",
-/// "watertight"; "recursive", "iterative".
-const char* builder_name(BvhBuildMethod builder);
+/// The names the command line takes and the report prints for the intersectors: "moller",
+/// "watertight"; and the intersector of such a name (none for another).
 const char* intersector_name(TriangleIntersector intersector);
-const char* traversal_name(BvhTraversal traversal);
-/// The choice of that name; none for another.
-std::optional<BvhBuildMethod> parse_builder(const std::string& name);
 std::optional<TriangleIntersector> parse_intersector(const std::string& name);
-std::optional<BvhTraversal> parse_traversal(const std::string& name);
 
-/// The builder of `config`: the sheet's `build_bvh(0, 0)` or the SAH builder.
+/// The builder of `config` (checked first).
 BVH::Builder bvh_builder(const BvhConfig& config);
-/// The queries a renderer runs for `config`: its nearest-hit traversal, and the framework's
-/// any-hit traversal for shadow rays.
+/// The queries a renderer runs for `config`: its traversal's nearest hit and any hit.
 BvhQueries bvh_queries(const BvhConfig& config);
 /// The nearest hit by the sheet's `intersect_recursive`, from the root, as a query.
 bool intersect_by_recursion(const BVH& bvh, const Ray& ray, Intersection* isect);

@@ -1,7 +1,6 @@
 /// \file
 /// The cost of single rays through a BVH: the time each nearest-hit query takes and the
-/// ray-box tests it makes, as the viewer's BVH panel plots them for the frame just drawn
-/// and `cg --tradeoffs` measures them.
+/// ray-box tests it makes, as the viewer's BVH panel plots them for the frame just drawn.
 #pragma once
 
 #include <cglib/jobs/bvh_job.h>
@@ -10,6 +9,7 @@
 #include <cglib/rt/ray.h>
 
 #include <atomic>
+#include <string>
 #include <vector>
 
 namespace cglib::jobs {
@@ -18,13 +18,13 @@ namespace cglib::jobs {
 struct RayCosts {
     /// The nearest-hit query's time in nanoseconds, the clock's own overhead removed.
     std::vector<float> nanoseconds;
-    /// Ray-box tests: the framework's iterative traversal's count (instructors' edition), or
-    /// the boxes of the whole tree the ray meets (`count_aabb_intersections`, the sheet's
-    /// AABB Intersection Count) where that traversal is not part of the package.
+    /// Ray-box tests: the traversal's own count where it has one (methods.h), else the boxes
+    /// of the whole tree the ray meets (`count_aabb_intersections`, the sheet's AABB
+    /// Intersection Count).
     std::vector<float> box_tests;
-    /// Which of the two `box_tests` holds, for a label: "box tests of the iterative traversal" or
+    /// Which of the two `box_tests` holds, for a label: "box tests of the NAME traversal" or
     /// "boxes the ray meets".
-    const char* box_test_label = "";
+    std::string box_test_label;
 
     double mean_nanoseconds() const;
     double mean_box_tests() const;

@@ -30,9 +30,9 @@ void check_inspect_pixel(glm::ivec2 pixel, int width, int height);
 Ray pixel_ray(const Camera& camera, glm::ivec2 pixel);
 
 /// `ray` traced with the traversal of `config`, every box and leaf test recorded: the
-/// sheet's `intersect_recursive` through the hook of rt/traversal_hook.h, the framework's
-/// iterative traversal (instructors' tree only) through its recording variant. What the traversal throws (the
-/// skeleton's cglib::NotImplemented) is in the trace's `error`.
+/// sheet's `intersect_recursive` through the hook of rt/traversal_hook.h, another
+/// traversal of the registry through its own recording query (jobs/methods.h). What the
+/// traversal throws (the skeleton's cglib::NotImplemented) is in the trace's `error`.
 BvhTrace trace_query(const BVH& bvh, const BvhTopology& topology, const BvhConfig& config, const Ray& ray);
 
 /// Microseconds the unrecorded query of `config` takes for `ray`, the least of `repeats`

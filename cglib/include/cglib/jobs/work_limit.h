@@ -16,7 +16,7 @@
 /// Measured with the reference solution on a 2-core Debian 12 VM (g++ 12, Release), from
 /// the CPU time of `cg --gauss --sigma 10 --kernel-size 49`, `cg --fourier` and
 /// `cg --bvh --threads 1 --mode normals` (the hall at 1024x768, tree depth 15) less that of
-/// runs without the step's work (kernel size 1, the FFT, 8x8 pixels); two or three runs
+/// runs without the step's work (kernel size 1, a fast transform, 8x8 pixels); two or three runs
 /// each, the render varied most. A render's rays are one per pixel, two in Shaded (its
 /// shadow ray is cheaper: counting it in full errs on the safe side); the filters and the
 /// DFT run on one core, renders on every thread. The estimates the jobs report hold for an

@@ -4,9 +4,9 @@
 /// The tree is plain data: two arrays, `nodes` and `triangle_indices`, that a builder fills
 /// and every query reads. Builders and queries stand beside it:
 ///  - builders: the sheet's object median split `BVH::build_bvh` (task 2a, in the students'
-///    04_bvh/exercise_04.cpp); the instructors' tree adds a binned SAH builder;
-///  - queries: the sheet's `BVH::intersect_recursive` (task 2b); the instructors' tree adds
-///    iterative and any-hit traversals;
+///    04_bvh/exercise_04.cpp), and any other builder of the registry (jobs/methods.h);
+///  - queries: the sheet's `BVH::intersect_recursive` (task 2b), and any other traversal of
+///    the registry;
 ///  - counts and costs of a built tree: bvh_statistics.h.
 #pragma once
 
@@ -39,9 +39,9 @@ class BVH
 public:
     /// The sheet's leaf size limit: a leaf holds 1 to 8 triangles.
     static constexpr int MAX_TRIANGLES_IN_LEAF = 8;
-    /// No leaf is this many levels below the root (the iterative traversal's stack holds
-    /// this many entries). The median split needs at most 31 levels for 2^31 triangles; the
-    /// SAH builder falls back to median splits below level 64.
+    /// No leaf is this many levels below the root (a traversal with a stack of this many
+    /// entries reaches every leaf). The median split needs at most 31 levels for 2^31
+    /// triangles.
     static constexpr int max_depth = 128;
 
     /// A node of the tree (40 bytes). It owns the `num_triangles` entries of

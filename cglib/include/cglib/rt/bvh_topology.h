@@ -31,7 +31,7 @@ struct BvhTopology {
 
 /// How an inner node's triangles were divided between its children, as far as the tree
 /// shows it: the tree keeps no split plane, so it is inferred from the children's triangle
-/// centres (the centres of the triangles' boxes, by which the median and SAH builders sort).
+/// centres (the centres of the triangles' boxes, by which the median builder sorts).
 struct NodeSplit {
     bool inner = false; ///< false for a leaf (then nothing else is set)
     int axis = 0; ///< 0 x, 1 y, 2 z

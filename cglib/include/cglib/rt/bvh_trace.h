@@ -5,9 +5,8 @@
 ///
 /// A query is recorded through a `TraversalRecorder`. The sheet's `intersect_recursive`
 /// reaches it through the hook of traversal_hook.h (its box and leaf calls report to the
-/// calling thread's recorder); the iterative traversal of the instructors' tree has a
-/// recording variant of its own. Both produce the same events, from which `trace_ray`
-/// infers the same kind of step list.
+/// calling thread's recorder); another traversal may call it itself (jobs/methods.h). Both
+/// produce the same events, from which `trace_ray` infers the same kind of step list.
 ///
 /// Sections: events and the recorder · steps · the trace
 #pragma once
@@ -63,8 +62,7 @@ struct NodeCounts {
 
 /// Receives the box tests and leaf tests of traversals of one BVH, on one thread, in the
 /// order made: as a list of events (one ray) or as per-node counts (many rays). The hook
-/// (traversal_hook.h) and, in the instructors' tree, the iterative traversal's recording
-/// variant write to it.
+/// (traversal_hook.h) and traversals that record themselves write to it.
 class TraversalRecorder
 {
 public:
@@ -134,7 +132,7 @@ void record_leaf_test(TraversalRecord& record, const BVH::Node& leaf, bool found
 
 /// What a step of the list says.
 enum class TraceStepKind {
-    RootTest, ///< the root's box was tested (the iterative traversal does; the sheet's does not)
+    RootTest, ///< the root's box was tested (a traversal with a stack may; the sheet's does not)
     Enter, ///< the traversal entered `node`, at `depth`, with the entry distance `t_entry`
     Children, ///< inner `node`'s children were tested (`left`, `right`); `first` was entered first
     Leaf, ///< leaf `node`'s `triangle_tests` triangles were tested

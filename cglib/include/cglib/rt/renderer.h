@@ -15,7 +15,7 @@
 ///     worker.join();
 ///
 /// The renderer is handed the queries it asks the BVH (`BvhQueries`): the sheet's
-/// `intersect_recursive` or the framework's iterative traversal.
+/// `intersect_recursive` or another traversal of the registry (jobs/methods.h).
 ///
 /// Sections: modes · settings · frames and control · the renderer
 #pragma once

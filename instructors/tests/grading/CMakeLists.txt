@@ -1,0 +1,83 @@
+# The instructors' grading checks, not shipped: one source per task (grade_1a_test.cpp, ...,
+# suites Grade1a, ...), with the oracles and the larger inputs that the sheet's tests leave
+# out, and the points table (points.h) that gives every test of tests/sheet/ and of these
+# programs its task and points.
+#
+# For each task an OBJECT library grading_TASK_objects, and a program grading_TASK that
+# links it with the sheet's objects of the task (sheet_taskTASK_objects), the job layer and
+# the exercise: here the reference solution, on which every test must pass (label
+# "grading"). The grader links the same objects with a submission.
+include(GoogleTest)
+
+add_library(grading_points STATIC points.cpp)
+target_include_directories(grading_points PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(grading_points PRIVATE cglib_warnings)
+
+function(cglib_add_grading_program task sheet_task)
+  add_library(grading_${task}_objects OBJECT grade_${task}_test.cpp)
+  target_link_libraries(grading_${task}_objects PUBLIC sheet_support cglib_methods cglib_jobs)
+  target_compile_definitions(grading_${task}_objects PRIVATE CGLIB_GRADING_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  add_executable(grading_${task} $<TARGET_OBJECTS:sheet_${sheet_task}_objects> $<TARGET_OBJECTS:grading_${task}_objects>)
+  # The exercise after the job layer on the link line: it defines what the jobs call.
+  target_link_libraries(grading_${task} PRIVATE sheet_${sheet_task}_objects grading_${task}_objects GTest::gtest_main
+                        cglib_jobs cglib::exercise)
+  # The sheet's tests run here a second time: the prefix keeps their ctest names apart.
+  gtest_discover_tests(grading_${task} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 TEST_PREFIX "grading_${task}."
+                       PROPERTIES TIMEOUT 600 LABELS grading)
+endfunction()
+
+cglib_add_grading_program(1a task1a)
+cglib_add_grading_program(1b task1b)
+cglib_add_grading_program(1c task1c)
+cglib_add_grading_program(2a task2a)
+cglib_add_grading_program(2b task2b)
+cglib_add_grading_program(bonus bonus)
+
+# The table against the programs: every test listed once, the sheet's points per task.
+add_executable(points_test points_test.cpp)
+target_link_libraries(points_test PRIVATE grading_points cglib_test_support)
+add_dependencies(points_test sheet_test)
+target_compile_definitions(points_test PRIVATE CGLIB_SHEET_PROGRAM="$<TARGET_FILE:sheet_test>")
+foreach(task 1a 1b 1c 2a 2b bonus)
+  add_dependencies(points_test grading_${task})
+  target_compile_definitions(points_test PRIVATE CGLIB_GRADING_PROGRAM_${task}="$<TARGET_FILE:grading_${task}>")
+endforeach()
+gtest_discover_tests(points_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS grading)
+
+# The grader against submissions with known grades: one run of `grade` (a fixture) and the
+# tests that read its report. By default a set that covers each kind of outcome (a few
+# minutes); with CGLIB_GRADE_ALL_SUBMISSIONS every file of submissions/ (some 20 minutes).
+# Not in a sanitized build: the grader compiles each submission with this build's compiler
+# and flags, and builds it with AddressSanitizer itself.
+option(CGLIB_GRADE_ALL_SUBMISSIONS "Grader tests: grade every file of tests/grading/submissions" OFF)
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND cglib_solution_markers)
+  set(submissions_dir ${CMAKE_CURRENT_SOURCE_DIR}/submissions)
+  if(CGLIB_GRADE_ALL_SUBMISSIONS)
+    file(GLOB graded ${submissions_dir}/*.cpp)
+  else()
+    set(graded
+      ${submissions_dir}/correct_float_style.cpp
+      ${submissions_dir}/fault_1b_transposed_kernel.cpp
+      ${submissions_dir}/fault_2b_farther_first.cpp
+      ${submissions_dir}/fault_crash_2b_infinite_recursion.cpp
+      ${submissions_dir}/fault_hang_2a_quickselect_equal_keys.cpp
+      ${submissions_dir}/fault_nocompile_signature.cpp
+      ${submissions_dir}/hostile_writes_outside.cpp
+      ${submissions_dir}/hostile_fork_storm_1a.cpp)
+  endif()
+  # The reference last: a hostile file before it must not stop the batch.
+  list(PREPEND graded ${CGLIB_SKELETON_SOURCE})
+  list(APPEND graded ${CGLIB_EXERCISE_SOURCE})
+  set(grader_out ${CMAKE_CURRENT_BINARY_DIR}/grader-run)
+  add_test(NAME Grader.GradesTheSubmissions
+    COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:grade> -DOUT=${grader_out} "-DSUBMISSIONS=${graded}"
+      -DBUILD_SECONDS=30 -DTEST_SECONDS=30 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_grader.cmake)
+  set_tests_properties(Grader.GradesTheSubmissions PROPERTIES FIXTURES_SETUP grader_run TIMEOUT 1800 LABELS grading)
+
+  add_executable(grader_test grader_test.cpp)
+  target_link_libraries(grader_test PRIVATE GTest::gtest_main cglib_warnings)
+  target_compile_definitions(grader_test PRIVATE CGLIB_GRADER_OUT_DIR="${grader_out}"
+                             CGLIB_SUBMISSIONS_DIR="${submissions_dir}")
+  gtest_discover_tests(grader_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       PROPERTIES FIXTURES_REQUIRED grader_run LABELS grading)
+endif()

@@ -1,0 +1,6 @@
+// A program of nothing but the library, linked whole (see CMakeLists.txt): it links only if
+// the library calls no function of the exercise file.
+int main()
+{
+    return 0;
+}

@@ -1,0 +1,35 @@
+# The students' package: every file git tracks in SOURCE_DIR outside instructors/, as it is in
+# the working tree, copied into OUTPUT_DIR (made anew) and zipped beside it as OUTPUT_DIR.zip.
+#
+#   cmake -DSOURCE_DIR=... -DOUTPUT_DIR=.../uebung04 -P make_handout.cmake
+cmake_policy(VERSION 3.20)
+find_program(GIT git)
+if(NOT GIT)
+  message(FATAL_ERROR "make_handout: git is needed to list the tree's files (sudo apt-get install git)")
+endif()
+execute_process(COMMAND ${GIT} -c core.quotePath=false ls-files -- . ":(exclude)instructors/"
+                WORKING_DIRECTORY "${SOURCE_DIR}" RESULT_VARIABLE result OUTPUT_VARIABLE listing ERROR_VARIABLE errors)
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "make_handout: ${SOURCE_DIR}: git ls-files failed: ${errors}")
+endif()
+string(REPLACE "\n" ";" files "${listing}")
+file(REMOVE_RECURSE "${OUTPUT_DIR}")
+foreach(file IN LISTS files)
+  if(file STREQUAL "")
+    continue()
+  endif()
+  if(NOT EXISTS "${SOURCE_DIR}/${file}")
+    message(FATAL_ERROR "make_handout: ${SOURCE_DIR}/${file}: tracked by git but missing from the working tree")
+  endif()
+  get_filename_component(folder "${OUTPUT_DIR}/${file}" DIRECTORY)
+  file(COPY "${SOURCE_DIR}/${file}" DESTINATION "${folder}")
+endforeach()
+get_filename_component(parent "${OUTPUT_DIR}" DIRECTORY)
+get_filename_component(name "${OUTPUT_DIR}" NAME)
+file(REMOVE "${OUTPUT_DIR}.zip")
+execute_process(COMMAND ${CMAKE_COMMAND} -E tar cf "${name}.zip" --format=zip "${name}" WORKING_DIRECTORY "${parent}"
+                RESULT_VARIABLE result)
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "make_handout: cannot write ${OUTPUT_DIR}.zip")
+endif()
+message(STATUS "wrote the students' package ${OUTPUT_DIR}.zip")
