@@ -13,6 +13,10 @@ add_library(cglib STATIC
   src/camera.cpp
   src/colormap.cpp
   src/complex_image.cpp
+  src/gltf_accessors.cpp
+  src/gltf_nodes.cpp
+  src/gltf_read_budget.cpp
+  src/gltf_uri_policy.cpp
   src/heatmap.cpp
   src/image.cpp
   src/image_io.cpp
