@@ -120,7 +120,9 @@ if(CGLIB_BUILD_VIEWER)
   add_library(cglib_viewer STATIC
     src/gui/background_worker.cpp
     src/gui/bvh_cost_panel.cpp
+    src/gui/bvh_explorer.cpp
     src/gui/bvh_inspector.cpp
+    src/gui/bvh_inspector_picture.cpp
     src/gui/bvh_scene.cpp
     src/gui/fourier_scene.cpp
     src/gui/gauss_scene.cpp
