@@ -13,6 +13,10 @@ add_library(cglib STATIC
   src/camera.cpp
   src/colormap.cpp
   src/complex_image.cpp
+  src/gltf_accessors.cpp
+  src/gltf_nodes.cpp
+  src/gltf_read_budget.cpp
+  src/gltf_uri_policy.cpp
   src/heatmap.cpp
   src/image.cpp
   src/image_io.cpp
@@ -94,7 +98,9 @@ if(CGLIB_BUILD_VIEWER)
   add_library(cglib_viewer STATIC
     src/gui/background_worker.cpp
     src/gui/bvh_cost_panel.cpp
+    src/gui/bvh_explorer.cpp
     src/gui/bvh_inspector.cpp
+    src/gui/bvh_inspector_picture.cpp
     src/gui/bvh_scene.cpp
     src/gui/fourier_scene.cpp
     src/gui/gauss_scene.cpp
