@@ -1,13 +1,10 @@
 #include <cglib/core/input_file.h>
 
-#include <sys/stat.h>
-#include <unistd.h>
+#include <cglib/core/platform.h>
 
 #include <cctype>
-#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -17,26 +14,31 @@ std::string regular_file_problem(const std::string& path)
 {
     if (path.empty())
         return "no such file (the name is empty)";
-    // stat, not open: opening a named pipe for reading blocks until a writer comes.
-    struct stat info;
-    if (::stat(path.c_str(), &info) != 0) {
-        if (errno == ENOENT || errno == ENOTDIR)
-            return "no such file";
-        return std::string("cannot be examined: ") + std::strerror(errno);
-    }
-    if (S_ISREG(info.st_mode))
+    // The directory entry, not the file: opening a named pipe for reading blocks until a
+    // writer comes.
+    const platform::FileStatus status = platform::file_status(path);
+    using Kind = platform::FileStatus::Kind;
+    switch (status.kind) {
+    case Kind::regular:
         return "";
-    if (S_ISDIR(info.st_mode))
+    case Kind::folder:
         return "is a folder, not a regular file";
-    if (S_ISFIFO(info.st_mode))
+    case Kind::named_pipe:
         return "is a named pipe, not a regular file";
-    if (S_ISCHR(info.st_mode))
+    case Kind::character_device:
         return "is a character device, not a regular file";
-    if (S_ISBLK(info.st_mode))
+    case Kind::block_device:
         return "is a block device, not a regular file";
-    if (S_ISSOCK(info.st_mode))
+    case Kind::socket:
         return "is a socket, not a regular file";
-    return "is not a regular file";
+    case Kind::other:
+        return "is not a regular file";
+    case Kind::missing:
+        return "no such file";
+    case Kind::unknown:
+        break;
+    }
+    return "cannot be examined: " + status.problem;
 }
 
 void require_regular_file(const std::string& path)
@@ -48,23 +50,15 @@ void require_regular_file(const std::string& path)
 std::uint64_t regular_file_size(const std::string& path)
 {
     require_regular_file(path);
-    struct stat info;
-    if (::stat(path.c_str(), &info) != 0 || info.st_size < 0)
-        throw std::runtime_error(path + ": cannot be examined: " + std::strerror(errno));
-    return static_cast<std::uint64_t>(info.st_size);
+    const platform::FileStatus status = platform::file_status(path);
+    if (status.kind == platform::FileStatus::Kind::missing || status.kind == platform::FileStatus::Kind::unknown)
+        throw std::runtime_error(path + ": cannot be examined: " + status.problem);
+    return status.size;
 }
 
 std::uint64_t physical_memory_bytes()
 {
-#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
-    const long pages = ::sysconf(_SC_PHYS_PAGES);
-    const long page_size = ::sysconf(_SC_PAGESIZE);
-    if (pages > 0 && page_size > 0
-        && static_cast<std::uint64_t>(pages)
-            <= std::numeric_limits<std::uint64_t>::max() / static_cast<std::uint64_t>(page_size))
-        return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page_size);
-#endif
-    return 0; // unknown: only the readers' own size limits apply
+    return platform::physical_memory_bytes(); // 0 if unknown: only the readers' own size limits apply
 }
 
 std::uint64_t image_memory_limit()

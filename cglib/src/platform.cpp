@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <system_error>
 #include <thread>
@@ -26,6 +27,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/utsname.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -138,6 +140,89 @@ double ThreadCpuClock::seconds() const
     return 0.0;
 }
 #endif
+
+FileStatus file_status(const std::string& path)
+{
+    using Kind = FileStatus::Kind;
+    FileStatus status;
+#if defined(__unix__) || defined(__APPLE__)
+    struct stat info;
+    if (::stat(path.c_str(), &info) != 0) {
+        const int error = errno;
+        status.kind = error == ENOENT || error == ENOTDIR ? Kind::missing : Kind::unknown;
+        status.problem = std::strerror(error);
+        return status;
+    }
+    status.kind = S_ISREG(info.st_mode) ? Kind::regular
+        : S_ISDIR(info.st_mode)         ? Kind::folder
+        : S_ISFIFO(info.st_mode)        ? Kind::named_pipe
+        : S_ISCHR(info.st_mode)         ? Kind::character_device
+        : S_ISBLK(info.st_mode)         ? Kind::block_device
+        : S_ISSOCK(info.st_mode)        ? Kind::socket
+                                        : Kind::other;
+    status.size = info.st_size > 0 ? static_cast<std::uint64_t>(info.st_size) : 0;
+#else
+    // Windows and the rest: std::filesystem asks the system for the same entry.
+    namespace fs = std::filesystem;
+    std::error_code error;
+    const fs::path entry(path);
+    const fs::file_type type = fs::status(entry, error).type();
+    switch (type) {
+    case fs::file_type::regular: {
+        const std::uintmax_t size = fs::file_size(entry, error);
+        status.kind = Kind::regular;
+        status.size = error ? 0 : static_cast<std::uint64_t>(size);
+        break;
+    }
+    case fs::file_type::directory:
+        status.kind = Kind::folder;
+        break;
+    case fs::file_type::fifo:
+        status.kind = Kind::named_pipe;
+        break;
+    case fs::file_type::character:
+        status.kind = Kind::character_device;
+        break;
+    case fs::file_type::block:
+        status.kind = Kind::block_device;
+        break;
+    case fs::file_type::socket:
+        status.kind = Kind::socket;
+        break;
+    case fs::file_type::not_found:
+        status.kind = Kind::missing;
+        status.problem = error ? error.message() : "no such file";
+        break;
+    case fs::file_type::none:
+        status.kind = Kind::unknown;
+        status.problem = error ? error.message() : "the system does not say";
+        break;
+    default:
+        status.kind = Kind::other;
+        break;
+    }
+#endif
+    return status;
+}
+
+std::uint64_t physical_memory_bytes()
+{
+#if defined(_WIN32)
+    MEMORYSTATUSEX memory {};
+    memory.dwLength = sizeof memory;
+    return GlobalMemoryStatusEx(&memory) ? static_cast<std::uint64_t>(memory.ullTotalPhys) : 0;
+#elif defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
+    const long pages = ::sysconf(_SC_PHYS_PAGES);
+    const long page_size = ::sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page_size > 0
+        && static_cast<std::uint64_t>(pages)
+            <= std::numeric_limits<std::uint64_t>::max() / static_cast<std::uint64_t>(page_size))
+        return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page_size);
+    return 0;
+#else
+    return 0;
+#endif
+}
 
 bool stderr_is_terminal()
 {

@@ -3,6 +3,7 @@
 /// that no other file of cglib or its programs needs an operating system's header.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,31 @@ public:
 private:
     long long m_clock = -1; // the system's name for the thread's clock, or -1
 };
+
+/// What a path names, as the system tells it from the directory entry alone (the file is
+/// never opened). Symbolic links are followed.
+struct FileStatus {
+    enum class Kind {
+        regular,
+        folder,
+        named_pipe,
+        character_device,
+        block_device,
+        socket,
+        other, ///< an entry of a kind the system names but this list does not
+        missing, ///< no entry of that name (also where a part of the path is no folder)
+        unknown, ///< the system could not tell (see `problem`)
+    };
+    Kind kind = Kind::unknown;
+    std::uint64_t size = 0; ///< in bytes, as the system gives it for the entry
+    std::string problem; ///< why `missing` or `unknown`, in the system's words; else empty
+};
+
+/// The status of `path` (see `FileStatus`).
+FileStatus file_status(const std::string& path);
+
+/// The machine's physical memory in bytes, or 0 where the system does not tell.
+std::uint64_t physical_memory_bytes();
 
 /// True if standard error is a terminal (then progress may be redrawn in place).
 bool stderr_is_terminal();
