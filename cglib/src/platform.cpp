@@ -13,7 +13,9 @@
 #include <thread>
 
 #if defined(_WIN32)
+#ifndef NOMINMAX // libstdc++ defines it
 #define NOMINMAX
+#endif
 #include <fcntl.h>
 #include <io.h>
 #include <process.h>
@@ -241,6 +243,7 @@ void lower_this_threads_priority()
     // on Linux without starving the work beside other programs.
     constexpr int steps = 5;
 #if defined(_WIN32)
+    (void)steps; // Windows has named levels instead: one below normal
     SetThreadPriority(GetCurrentThread(), THREAD_PRIORITY_BELOW_NORMAL);
 #elif defined(__linux__)
     // Linux keeps a nice value per thread, and new threads inherit it. A failure (a sandbox
