@@ -2,6 +2,8 @@
 // inferring the steps · describing a step · tracing a ray
 #include <cglib/rt/bvh_trace.h>
 
+#include <cglib/core/platform.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdarg>
@@ -17,11 +19,7 @@ namespace cglib {
 namespace {
 
 // printf-style text for the step descriptions.
-#if defined(__GNUC__)
-__attribute__((format(printf, 1, 2)))
-#endif
-std::string
-format(const char* pattern, ...)
+CGLIB_PRINTF_FORMAT(1, 2) std::string format(const char* pattern, ...)
 {
     char buffer[256];
     std::va_list arguments;

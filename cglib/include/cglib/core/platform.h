@@ -4,8 +4,23 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio> // MinGW's names the dialect of its printf (CGLIB_PRINTF_FORMAT)
 #include <string>
 #include <vector>
+
+/// Marks a function's declaration (before or after it): its parameter `pattern` (counted
+/// from 1) is a printf pattern for the arguments from `first_argument` on, so that the
+/// compiler checks them as it checks printf's. MinGW's <cstdio> names the dialect its
+/// vsnprintf follows (the C99 one, which libstdc++ turns on, where Microsoft's lacks %zu);
+/// elsewhere it is printf's.
+#if defined(__MINGW_PRINTF_FORMAT)
+#define CGLIB_PRINTF_FORMAT(pattern, first_argument)                                                                   \
+    __attribute__((format(__MINGW_PRINTF_FORMAT, pattern, first_argument)))
+#elif defined(__GNUC__)
+#define CGLIB_PRINTF_FORMAT(pattern, first_argument) __attribute__((format(printf, pattern, first_argument)))
+#else
+#define CGLIB_PRINTF_FORMAT(pattern, first_argument)
+#endif
 
 namespace cglib::platform {
 

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cglib/core/image.h>
+#include <cglib/core/platform.h>
 #include <cglib/core/progress.h>
 #include <cglib/jobs/interrupt.h>
 #include <cglib/jobs/work_limit.h>
@@ -99,10 +100,6 @@ void write_outputs(const std::string& folder, const std::vector<Output>& outputs
 void check_output_folder(const std::string& folder);
 
 /// "%.2f"-style formatting for report lines: `format("%d triangles", n)`.
-std::string format(const char* pattern, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 1, 2)))
-#endif
-    ;
+std::string format(const char* pattern, ...) CGLIB_PRINTF_FORMAT(1, 2);
 
 } // namespace cglib::jobs
