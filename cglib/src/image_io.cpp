@@ -71,7 +71,9 @@ LoadedModule load_module()
     candidates.push_back(CGLIB_IMAGE_IO_FILE);
     std::string problem;
     for (const std::string& candidate : candidates) {
-        const bool bare_name = candidate.find('/') == std::string::npos;
+        // A name without a folder is the system's to look up (Windows' paths may separate
+        // their folders by backslashes alone).
+        const bool bare_name = !std::filesystem::path(candidate).has_parent_path();
         std::error_code error;
         if (!bare_name && !std::filesystem::exists(candidate, error))
             continue;
