@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake pkg-config
   libglm-dev libopenimageio-dev libtinygltf-dev          # the library
+  g++-mingw-w64-x86-64-posix nlohmann-json3-dev          # tools/check_windows.sh
   libcli11-dev                                           # cg's command line
   libglfw3-dev libimgui-dev libgl-dev libgl1-mesa-dri    # the viewer
   libgtest-dev libgmock-dev                              # the tests
