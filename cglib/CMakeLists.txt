@@ -46,13 +46,12 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
   target_link_options(cglib INTERFACE "LINKER:--as-needed")
 endif()
 
-# OpenImageIO brings some 260 shared libraries, and loading them costs about 0.4 s on the
-# course's virtual machines (about 20,000 page faults at 17 us each; a few tens of
-# milliseconds on a bare machine). Where the system can load libraries at run time, image
-# files are read and written by this module, which cglib loads on the first image file
-# (src/image_io.cpp): a program starts without it, the viewer shows its window first. It
-# lies beside libcglib.a, in the build tree and installed. Elsewhere (CGLIB_IMAGE_IO_MODULE
-# off) the same code is linked into cglib.
+# OpenImageIO brings a few hundred shared libraries, and loading them at start delays every
+# program noticeably, also one that never reads an image. Where the system can load
+# libraries at run time, image files are read and written by this module, which cglib loads
+# on the first image file (src/image_io.cpp): a program starts without it, the viewer shows
+# its window first. It lies beside libcglib.a, in the build tree and installed. Elsewhere
+# (CGLIB_IMAGE_IO_MODULE off) the same code is linked into cglib.
 if(CGLIB_IMAGE_IO_MODULE)
   add_library(cglib_image_io MODULE src/image_io_oiio.cpp)
   target_link_libraries(cglib_image_io PRIVATE ${CGLIB_OIIO_TARGET} cglib_warnings)

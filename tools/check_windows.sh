@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Checks that every C++ source a student gets compiles for Windows: each tracked .cpp file of
-# the tree outside instructors/ goes through MinGW-w64's g++ with -fsyntax-only and the
-# project's warnings as errors, as the viewer's build sees it (CGLIB_HAVE_VIEWER) and with the
-# image module's loading code (CGLIB_IMAGE_IO_MODULE). Nothing is linked, so what only the
+# the tree outside extension folders (those with a cglib_extension.cmake) goes through
+# MinGW-w64's g++ with -fsyntax-only and the project's warnings as errors, as the viewer's
+# build sees it (CGLIB_HAVE_VIEWER) and with the image module's loading code
+# (CGLIB_IMAGE_IO_MODULE). Nothing is linked, so what only the
 # linker would find (a function that Windows' libraries do not export) is not checked.
 #
 # The dependencies have no Windows build in Debian; their headers are portable, so the
@@ -59,8 +60,13 @@ export -f check_one
 export compiler
 
 start=$SECONDS
-count=$(git ls-files '*.cpp' ':!instructors/' | wc -l)
+# The framework's files: every extension folder left out.
+files=('*.cpp')
+for extension in */cglib_extension.cmake; do
+  [ -f "$extension" ] && files+=(":!$(dirname "$extension")/")
+done
+count=$(git ls-files "${files[@]}" | wc -l)
 status=0
-git ls-files -z '*.cpp' ':!instructors/' | xargs -0 -n1 -P2 bash -c 'check_one "$@"' _ "${flags[@]}" || status=1
+git ls-files -z "${files[@]}" | xargs -0 -n1 -P2 bash -c 'check_one "$@"' _ "${flags[@]}" || status=1
 echo "check_windows: $count files, $compiler, $((SECONDS - start)) s: $([ $status -eq 0 ] && echo ok || echo FAILED)"
 exit $status

@@ -5,23 +5,17 @@
 ///
 /// Work is counted in units of about one multiply-add of the sheet's filters (a pixel times
 /// a kernel weight, read through getPixel). The other jobs' steps are weighted by what they
-/// cost here against it:
+/// cost against it, measured with the reference solution on one core:
 ///
-///   step                                        units   measured, one core
-///   filter tap: pixels x taps (k^2 or 2k)         1       3.7 ns
-///   DFT term: complex multiply-add, M N (M + N)   3       9.8 ns
-///   ray level: rays x (tree depth + 1)           40       96 to 151 ns
-///   box or triangle test, counted as it runs     1.5      5 to 7 ns
+///   step                                        units
+///   filter tap: pixels x taps (k^2 or 2k)         1
+///   DFT term: complex multiply-add, M N (M + N)   3
+///   ray level: rays x (tree depth + 1)           40
+///   box or triangle test, counted as it runs     1.5
 ///
-/// Measured with the reference solution on a 2-core Debian 12 VM (g++ 12, Release), from
-/// the CPU time of `cg --gauss --sigma 10 --kernel-size 49`, `cg --fourier` and
-/// `cg --bvh --threads 1 --mode normals` (the hall at 1024x768, tree depth 15) less that of
-/// runs without the step's work (kernel size 1, a fast transform, 8x8 pixels); two or three runs
-/// each, the render varied most. A render's rays are one per pixel, two in Shaded (its
-/// shadow ray is cheaper: counting it in full errs on the safe side); the filters and the
-/// DFT run on one core, renders on every thread. The estimates the jobs report hold for an
-/// idle machine: on the VM, shared with other work, the sheet's jobs took 1.3 to 2 times
-/// as long.
+/// A render's rays are one per pixel, two in Shaded (counting the cheaper shadow ray in
+/// full errs on the safe side); the filters and the DFT run on one core, renders on every
+/// thread. The estimates the jobs report hold for an idle machine.
 ///
 /// The default limit, 2e10 units, is about 75 s of one core here. The sheet's jobs stay far
 /// below it: `cg --gauss` 6.8e8, `cg --fourier` 3.0e8, `cg --bvh` (the hall's four modes at

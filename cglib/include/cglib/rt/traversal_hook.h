@@ -11,10 +11,8 @@
 /// compiler that the ray, the boxes and the nodes may have changed, and it would load and
 /// divide them again at every node; integer stores cannot alias those floats, ints and
 /// pointers, so the compiled traversal keeps them in registers as it does without the
-/// hook. Measured with callgrind on the hall's primary rays (median build, g++ 12 -O2):
-/// the sheet's recursion runs 4.8 % more instructions than without the hook (a call
-/// instead: 15.5 %), the whole query 2.7 %; the box test of the RaySlabs overload, which
-/// the framework's own traversals use, has no hook.
+/// hook. The box test of the RaySlabs overload, which traversals that record themselves
+/// use, has no hook.
 #pragma once
 
 #include <cstdint>
