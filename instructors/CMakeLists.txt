@@ -12,6 +12,13 @@ add_library(cglib_methods STATIC
 target_include_directories(cglib_methods PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/methods/include)
 target_link_libraries(cglib_methods PUBLIC cglib PRIVATE cglib_warnings)
 
+# The oracles: the Gaussian, the filters and the DFT from their formulas in double and long
+# double, and sRGB, written apart from the students' functions and the framework's; the
+# tests, the grading checks and the studies compare with them.
+add_library(cglib_oracles INTERFACE)
+target_include_directories(cglib_oracles INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/oracles/include)
+target_link_libraries(cglib_oracles INTERFACE cglib)
+
 # cg --tradeoffs and its numerical extremes: they compare the sheet's functions with the
 # methods above, and against references in double and long double. Like the job layer,
 # they call the sheet's functions: a program links them with one exercise library.
@@ -27,7 +34,7 @@ add_library(cglib_studies STATIC
   studies/src/tradeoffs_report.cpp
 )
 target_include_directories(cglib_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/studies/include)
-target_link_libraries(cglib_studies PUBLIC cglib_jobs cglib_methods PRIVATE cglib_warnings)
+target_link_libraries(cglib_studies PUBLIC cglib_jobs cglib_methods PRIVATE cglib_oracles cglib_warnings)
 # The trade-off report names the build type it measured.
 set_property(SOURCE studies/src/tradeoffs_job.cpp APPEND PROPERTY COMPILE_DEFINITIONS CGLIB_BUILD_TYPE="$<CONFIG>")
 

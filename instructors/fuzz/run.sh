@@ -42,8 +42,8 @@ for t in "${targets[@]}"; do
     status=0
     ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:log_path=$findings/sanitizer" \
     UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$findings/sanitizer" \
-        "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=3072 \
-        -print_final_stats=1 -artifact_prefix="$findings/" "$corpus" "$build/fuzz/seeds/$t" > "$log" 2>&1 ||
+        "$build/instructors/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=3072 \
+        -print_final_stats=1 -artifact_prefix="$findings/" "$corpus" "$build/instructors/fuzz/seeds/$t" > "$log" 2>&1 ||
         status=$?
     done_line=$(grep -E '^#[0-9]+.*(DONE|pulse|NEW|REDUCE)' "$log" | tail -n 1 || true)
     rate=$(grep -E '^stat::average_exec_per_sec' "$log" | awk '{print $2}' || true)

@@ -12,7 +12,7 @@ target_compile_definitions(cglib_test_support PUBLIC
   CGLIB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CGLIB_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
   CGLIB_CG_PATH="$<TARGET_FILE:cg>")
-target_link_libraries(cglib_test_support PUBLIC cglib::cglib cglib_methods sheet_support GTest::gtest GTest::gtest_main
+target_link_libraries(cglib_test_support PUBLIC cglib::cglib cglib_methods cglib_oracles sheet_support GTest::gtest GTest::gtest_main
                       cglib_warnings)
 
 # cglib_add_test(NAME source...) builds test program NAME of the framework alone and

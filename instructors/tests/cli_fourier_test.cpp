@@ -3,6 +3,7 @@
 
 #include <cglib/core/discrete_fourier_2d.h>
 #include <cglib/core/image.h>
+#include <cglib/oracles/srgb.h>
 
 #include <gtest/gtest.h>
 
@@ -27,7 +28,7 @@ std::string quoted(const std::filesystem::path& path)
 double grey_level(float linear)
 {
     const double c = std::clamp(static_cast<double>(linear), 0.0, 1.0);
-    return 255.0 * (c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
+    return 255.0 * cglib::oracles::srgb_encode(c);
 }
 
 int count_lines(const std::string& text)

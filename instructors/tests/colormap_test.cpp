@@ -1,5 +1,6 @@
 // The heatmaps' colour map: inferno's known end points, rising lightness, clamping.
 #include <cglib/core/colormap.h>
+#include <cglib/oracles/srgb.h>
 
 #include <gtest/gtest.h>
 
@@ -63,7 +64,7 @@ TEST(Colormap, LinearIsTheSrgbDecodingOfTheDisplayValues)
         const glm::vec3 display = cglib::inferno_srgb(t), linear = cglib::inferno(t);
         for (int k = 0; k < 3; ++k) {
             const double d = display[k];
-            const double expected = d <= 0.04045 ? d / 12.92 : std::pow((d + 0.055) / 1.055, 2.4);
+            const double expected = cglib::oracles::srgb_decode(d);
             ASSERT_NEAR(linear[k], expected, 1e-6) << "channel " << k << " at t = " << t;
         }
     }

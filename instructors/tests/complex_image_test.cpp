@@ -5,6 +5,7 @@
 #include <cglib/core/complex_image.h>
 #include <cglib/core/image.h>
 #include <cglib/core/spectrum_images.h>
+#include <cglib/oracles/srgb.h>
 
 #include <gtest/gtest.h>
 
@@ -16,8 +17,7 @@ namespace {
 // The sRGB encoding that Image::save applies, to read the grey level a PNG will hold.
 double encoded(float linear)
 {
-    const double c = linear;
-    return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+    return cglib::oracles::srgb_encode(linear);
 }
 
 } // namespace

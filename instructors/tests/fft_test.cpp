@@ -1,14 +1,15 @@
 // Instructors only: the framework's fast transform cglib::fft_2d (not in the students'
-// package) against the sheet's equations summed in double (tests/grading/dft_reference.h),
+// package) against the sheet's equations summed term by term and in long double
+// (cglib/oracles/dft.h),
 // analytic transform pairs and its invariants (inverse, Parseval, linearity), and the
 // shipped spectrum assets/mystery.pfm, which tools/make_mystery makes with it.
-#include "grading/dft_reference.h"
 #include "test_support.h"
 
 #include <cglib/core/discrete_fourier_2d.h>
 #include <cglib/core/image.h>
 #include <cglib/core/parallel.h>
 #include <cglib/methods/fft.h>
+#include <cglib/oracles/dft.h>
 
 #include <gtest/gtest.h>
 
@@ -84,7 +85,7 @@ TEST(FFT, AgreesWithTheSeparableDoubleTransform)
     for (const Size& size : sizes)
         for (Direction direction : { DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE }) {
             const ComplexImage x = random_complex(size, 10);
-            const double error = relative_l2(fft(x, direction), grading::separable_transform(x, direction));
+            const double error = relative_l2(fft(x, direction), cglib::oracles::dft_separable(x, direction));
             EXPECT_LT(error, 1e-5) << "size " << name(size)
                                    << (direction == DiscreteFourier2D::FORWARD ? " forward" : " inverse");
         }
@@ -96,8 +97,8 @@ TEST(FFT, MatchesNaiveDoubleSum)
     const Size sizes[] = { { 1, 1 }, { 1, 7 }, { 7, 1 }, { 3, 5 }, { 16, 9 }, { 17, 19 }, { 23, 4 } };
     for (const Size& size : sizes) {
         const ComplexImage x = random_complex(size, 11);
-        const double error
-            = relative_l2(fft(x, DiscreteFourier2D::FORWARD), grading::naive_transform(x, DiscreteFourier2D::FORWARD));
+        const double error = relative_l2(
+            fft(x, DiscreteFourier2D::FORWARD), cglib::oracles::dft_term_by_term(x, DiscreteFourier2D::FORWARD));
         EXPECT_LT(error, 2e-6) << "size " << name(size);
     }
 }

@@ -2,6 +2,7 @@
 #include "test_support.h"
 
 #include <cglib/core/image.h>
+#include <cglib/oracles/srgb.h>
 
 #include <gtest/gtest.h>
 
@@ -94,7 +95,7 @@ TEST(ImageFile, PngRoundTripKeepsEightBitValues)
     Image image(256, 2);
     for (int x = 0; x < 256; ++x) {
         const double c = x / 255.0;
-        const float linear = static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+        const float linear = static_cast<float>(cglib::oracles::srgb_decode(c));
         image.setPixel(x, 0, glm::vec4(linear, linear, linear, x / 255.0f));
         image.setPixel(x, 1, glm::vec4(0.0f, linear, 1.0f, 1.0f));
     }

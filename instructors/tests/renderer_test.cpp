@@ -6,6 +6,7 @@
 
 #include <cglib/core/heatmap.h>
 #include <cglib/methods/bvh_traversal.h>
+#include <cglib/oracles/srgb.h>
 #include <cglib/rt/bvh.h>
 #include <cglib/rt/renderer.h>
 #include <cglib/rt/scene_file.h>
@@ -635,7 +636,7 @@ TEST(Renderer, NormalsShowTheShadingNormalAsHalfPlusHalf)
     const Image saved = Image::load((dir / "normals.png").string());
     // Reading back decodes sRGB; encode again to compare the file's 8-bit values.
     auto byte = [](float linear) {
-        const double c = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+        const double c = cglib::oracles::srgb_encode(linear);
         return static_cast<int>(std::lround(c * 255.0));
     };
     const glm::vec4 centre = saved.pixel(16, 16);

@@ -3,6 +3,7 @@
 #include "test_support.h"
 
 #include <cglib/core/srgb8.h>
+#include <cglib/oracles/srgb.h>
 
 #include <gtest/gtest.h>
 
@@ -19,13 +20,12 @@ namespace {
 
 double reference_encode(double linear)
 {
-    const double c = std::clamp(linear, 0.0, 1.0);
-    return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+    return cglib::oracles::srgb_encode(std::clamp(linear, 0.0, 1.0));
 }
 
 double reference_decode(double code)
 {
-    return code <= 0.04045 ? code / 12.92 : std::pow((code + 0.055) / 1.055, 2.4);
+    return cglib::oracles::srgb_decode(code);
 }
 
 } // namespace

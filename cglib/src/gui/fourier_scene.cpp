@@ -30,8 +30,7 @@ constexpr double pi = 3.14159265358979323846;
 
 double display_to_linear(double v)
 {
-    v = std::clamp(v, 0.0, 1.0);
-    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+    return cglib::srgb_to_linear(std::clamp(v, 0.0, 1.0));
 }
 
 // The colour map of cyclic_phase_image, in display units.

@@ -1,7 +1,9 @@
 // The Gauss extremes (see jobs/extremes.h): the students' kernels and filters where float
 // breaks, against references in long double and double.
 #include "extremes_cases.h"
-#include "gauss_reference.h"
+
+#include <cglib/oracles/filter.h>
+#include <cglib/oracles/gaussian.h>
 
 #include <cglib/core/image.h>
 #include <cglib/jobs/batch.h>
@@ -16,8 +18,6 @@
 namespace cglib::jobs {
 namespace {
 
-using namespace tradeoffs;
-
 constexpr double unit_roundoff = 0x1p-24; // half an ulp of 1 in float
 const Image::WrapMode wraps[] = { Image::ZERO, Image::CLAMP, Image::REPEAT };
 const char* const wrap_names[] = { "zero", "clamp", "repeat" };
@@ -29,22 +29,6 @@ std::vector<float> extreme_sigmas()
     for (int e = -30; e <= 30; ++e)
         sigmas.push_back(static_cast<float>(std::pow(10.0, e)));
     return sigmas;
-}
-
-// The normalised 1D Gaussian in long double (sigma^2 of 1e-30 is 1e-60, within its range).
-std::vector<long double> exact_weights(int size, float sigma)
-{
-    std::vector<long double> w(static_cast<size_t>(size));
-    const int r = size / 2;
-    long double sum = 0.0L;
-    for (int i = 0; i < size; ++i) {
-        const long double x = i - r, s = sigma;
-        w[static_cast<size_t>(i)] = s > 0.0L ? std::exp(-x * x / (2.0L * s * s)) : (x == 0.0L ? 1.0L : 0.0L);
-        sum += w[static_cast<size_t>(i)];
-    }
-    for (long double& v : w)
-        v /= sum;
-    return w;
 }
 
 Image random_image(int w, int h, float lo, float hi, unsigned seed)
@@ -79,9 +63,9 @@ Worst filter_error(const Image& image, int size, float sigma, double per_tap, co
 {
     Worst worst;
     const double bound_2d = (double(size) * size + 3.0) * per_tap, bound_separable = (2.0 * size + 3.0) * per_tap;
-    const std::vector<double> weights = gaussian_weights(size, sigma);
+    const std::vector<double> weights = oracles::gaussian_kernel<double>(size, sigma);
     for (int m = 0; m < 3; ++m) {
-        const std::vector<glm::dvec4> reference = reference_filter(image, weights, wraps[m]);
+        const std::vector<glm::dvec4> reference = oracles::filter_separable(image, weights, wraps[m]);
         const Image two_d = image.filter(Image::create_gaussian_kernel_2d(size, sigma), size, wraps[m]);
         const Image separable = image.filter_separable(Image::create_gaussian_kernel_1d(size, sigma), wraps[m]);
         for (size_t i = 0; i < reference.size(); ++i)
@@ -115,7 +99,7 @@ std::vector<ExtremeCase> gauss_extreme_cases()
                  Worst worst;
                  for (float sigma : extreme_sigmas())
                      for (int size : { 1, 3, 9, 49, 201 }) {
-                         const std::vector<long double> exact = exact_weights(size, sigma);
+                         const std::vector<long double> exact = oracles::gaussian_kernel<long double>(size, sigma);
                          const std::vector<float> k1 = Image::create_gaussian_kernel_1d(size, sigma);
                          const std::vector<float> k2 = Image::create_gaussian_kernel_2d(size, sigma);
                          for (int i = 0; i < size; ++i) {

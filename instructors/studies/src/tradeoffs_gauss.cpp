@@ -5,8 +5,10 @@
 #include <cglib/jobs/gauss_job.h>
 #include <cglib/studies/tradeoffs_job.h>
 
-#include "gauss_reference.h"
 #include "tradeoffs_support.h"
+
+#include <cglib/oracles/filter.h>
+#include <cglib/oracles/gaussian.h>
 
 #include <cglib/core/asset_paths.h>
 
@@ -59,7 +61,7 @@ Image filter_2d_double_sums(const Image& image, const std::vector<float>& kernel
 Image filter_separable_double_sums(const Image& image, const std::vector<float>& kernel, Image::WrapMode wrap)
 {
     std::vector<double> weights(kernel.begin(), kernel.end());
-    const std::vector<glm::dvec4> sums = reference_filter(image, weights, wrap);
+    const std::vector<glm::dvec4> sums = oracles::filter_separable(image, weights, wrap);
     Image result(image.width(), image.height());
     for (size_t i = 0; i < sums.size(); ++i)
         result.pixels()[i] = glm::vec4(sums[i]);
@@ -95,7 +97,7 @@ Error error_between(const Image& a, const Image& b)
 // centre's.
 std::vector<double> untruncated_weights(double sigma)
 {
-    return gaussian_weights(2 * static_cast<int>(std::ceil(8.0 * sigma)) + 1, sigma);
+    return oracles::gaussian_kernel<double>(2 * static_cast<int>(std::ceil(8.0 * sigma)) + 1, sigma);
 }
 
 Study kernel_size_study(const Image& crop, const TradeoffOptions& options)
@@ -119,7 +121,7 @@ Study kernel_size_study(const Image& crop, const TradeoffOptions& options)
                                                         : std::vector<double> { 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0 };
     const std::vector<GaussSetting> sheet = sheet_gauss_settings();
     for (float sigma : sigmas) {
-        const std::vector<glm::dvec4> exact = reference_filter(crop, untruncated_weights(sigma), Image::CLAMP);
+        const std::vector<glm::dvec4> exact = oracles::filter_separable(crop, untruncated_weights(sigma), Image::CLAMP);
         std::vector<std::pair<int, std::string>> sizes;
         for (double m : multiples)
             sizes.push_back(
@@ -278,7 +280,7 @@ Study accumulation_study(const Image& crop, const TradeoffOptions& options)
         settings.push_back(s);
     for (const GaussSetting& s : settings) {
         const std::vector<glm::dvec4> reference
-            = reference_filter(crop, gaussian_weights(s.kernel_size, s.sigma), Image::CLAMP);
+            = oracles::filter_separable(crop, oracles::gaussian_kernel<double>(s.kernel_size, s.sigma), Image::CLAMP);
         const std::vector<float> k1 = Image::create_gaussian_kernel_1d(s.kernel_size, s.sigma);
         const std::vector<float> k2 = Image::create_gaussian_kernel_2d(s.kernel_size, s.sigma);
         for (GaussMethod method : gauss_methods)

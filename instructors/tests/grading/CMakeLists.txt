@@ -15,7 +15,7 @@ target_link_libraries(grading_points PRIVATE cglib_warnings)
 
 function(cglib_add_grading_program task sheet_task)
   add_library(grading_${task}_objects OBJECT grade_${task}_test.cpp)
-  target_link_libraries(grading_${task}_objects PUBLIC sheet_support cglib_methods cglib_jobs)
+  target_link_libraries(grading_${task}_objects PUBLIC sheet_support cglib_methods cglib_oracles cglib_jobs)
   target_compile_definitions(grading_${task}_objects PRIVATE CGLIB_GRADING_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
   add_executable(grading_${task} $<TARGET_OBJECTS:sheet_${sheet_task}_objects> $<TARGET_OBJECTS:grading_${task}_objects>)
   # The exercise after the job layer on the link line: it defines what the jobs call.

@@ -1,9 +1,10 @@
-// Instructors only, not shipped. Task 1a against the formula: the kernels' shape and every
-// weight for many sizes and sigmas, compared with the normalised Gaussian computed in double
-// here. Tolerances are the float bounds of sheet_support.h.
+// Task 1a against the formula: the kernels' shape and every weight for many sizes and
+// sigmas, compared with the normalised Gaussian in double (cglib/oracles/gaussian.h). Tolerances are the float bounds
+// of sheet_support.h.
 #include "sheet_support.h"
 
 #include <cglib/core/image.h>
+#include <cglib/oracles/gaussian.h>
 
 #include <gtest/gtest.h>
 
@@ -11,27 +12,6 @@
 #include <vector>
 
 using namespace sheet;
-
-namespace {
-
-// The exact normalised Gaussian (double; its own rounding is far below float's).
-std::vector<double> exact_kernel(int size, double sigma, int dimensions)
-{
-    const int r = size / 2;
-    std::vector<double> k(dimensions == 1 ? size_t(size) : size_t(size) * size);
-    double sum = 0.0;
-    for (size_t index = 0; index < k.size(); ++index) {
-        const int x = int(index % size_t(size)) - r, y = dimensions == 1 ? 0 : int(index / size_t(size)) - r;
-        const double d2 = double(x) * x + double(y) * y;
-        k[index] = sigma == 0.0 ? (d2 == 0.0 ? 1.0 : 0.0) : std::exp(-d2 / (2.0 * sigma * sigma));
-        sum += k[index];
-    }
-    for (double& w : k)
-        w /= sum;
-    return k;
-}
-
-} // namespace
 
 TEST(Grade1a, FollowsTheGaussianShape)
 {
@@ -60,11 +40,11 @@ TEST(Grade1a, FollowsTheGaussianShape)
 TEST(Grade1a, MatchesTheFormulaForManySizesAndSigmas)
 {
     for (int dimensions : { 1, 2 })
-        for (float sigma : { 0.0f, 0.3f, 0.5f, 1.0f, 2.0f, 3.7f, 5.0f, 10.0f, 100.0f })
+        for (float sigma : { 0.3f, 0.5f, 1.0f, 2.0f, 3.7f, 5.0f, 10.0f, 100.0f }) // sigma 0 has its own check
             for (int size : { 1, 3, 5, 9, 15, 31, 49 }) {
                 const std::vector<float> k = dimensions == 1 ? Image::create_gaussian_kernel_1d(size, sigma)
                                                              : Image::create_gaussian_kernel_2d(size, sigma);
-                const std::vector<double> exact = exact_kernel(size, sigma, dimensions);
+                const std::vector<double> exact = cglib::oracles::gaussian_kernel<double>(size, sigma, dimensions);
                 ASSERT_EQ(k.size(), exact.size()) << dimensions << "D, size " << size << ", sigma " << sigma;
                 std::vector<float> rounded(exact.begin(), exact.end());
                 const KernelBounds bounds = kernel_bounds(size, sigma, dimensions, rounded);

@@ -4,7 +4,10 @@
 // Tolerance: the filter is within gamma(n) W P of the exact sums (sheet_support.h), the
 // double reference within n 2^-53 W P.
 #include "grade_filter_reference.h"
+
 #include "sheet_support.h"
+#include <cglib/oracles/filter.h>
+#include <cglib/oracles/gaussian.h>
 
 #include <gtest/gtest.h>
 
@@ -20,7 +23,7 @@ namespace {
     const std::vector<float>& kernel, int size, Image::WrapMode mode)
 {
     const std::vector<glm::dvec4> expected
-        = reference_filter(image, std::vector<double>(kernel.begin(), kernel.end()), size, mode);
+        = cglib::oracles::filter_2d(image, std::vector<double>(kernel.begin(), kernel.end()), size, mode);
     const double tolerance = filter_2d_bound(size, l1_norm(kernel), max_abs(image))
         + gamma_double(1LL * size * size) * l1_norm(kernel) * max_abs(image);
     return image_matches(
@@ -36,7 +39,7 @@ TEST(Grade1b, MatchesTheDoubleReference)
     for (const FilterCase& c : filter_cases)
         for (Image::WrapMode mode : all_wrap_modes) {
             const Image image = random_image(c.width, c.height, 7u + unsigned(c.width) * 31u + unsigned(c.height));
-            const std::vector<float> kernel = gaussian_2d(c.kernel_size, c.sigma);
+            const std::vector<float> kernel = cglib::oracles::gaussian_kernel_float(c.kernel_size, c.sigma, 2);
             const std::string what = std::to_string(c.width) + "x" + std::to_string(c.height) + " image, "
                 + std::to_string(c.kernel_size) + "x" + std::to_string(c.kernel_size) + " Gaussian, " + wrap_name(mode);
             ASSERT_TRUE(matches(what, image.filter(kernel, c.kernel_size, mode), image, kernel, c.kernel_size, mode));

@@ -5,7 +5,10 @@
 // (2 gamma(k) + gamma(k)^2) W^2 P of the exact sums (sheet_support.h), the reference within
 // k^2 2^-53 W^2 P.
 #include "grade_filter_reference.h"
+
 #include "sheet_support.h"
+#include <cglib/oracles/filter.h>
+#include <cglib/oracles/gaussian.h>
 
 #include <gtest/gtest.h>
 
@@ -25,7 +28,7 @@ namespace {
     for (int j = 0; j < size; ++j)
         for (int i = 0; i < size; ++i)
             outer[size_t(j * size + i)] = double(kernel[size_t(i)]) * double(kernel[size_t(j)]);
-    const std::vector<glm::dvec4> expected = reference_filter(image, outer, size, mode);
+    const std::vector<glm::dvec4> expected = cglib::oracles::filter_2d(image, outer, size, mode);
     const double w = l1_norm(kernel);
     const double tolerance
         = filter_separable_bound(size, w, max_abs(image)) + gamma_double(1LL * size * size) * w * w * max_abs(image);
@@ -42,7 +45,7 @@ TEST(Grade1c, MatchesTheDoubleReference)
     for (const FilterCase& c : filter_cases)
         for (Image::WrapMode mode : all_wrap_modes) {
             const Image image = random_image(c.width, c.height, 11u + unsigned(c.width) * 17u + unsigned(c.height));
-            const std::vector<float> kernel = gaussian_1d(c.kernel_size, c.sigma);
+            const std::vector<float> kernel = cglib::oracles::gaussian_kernel_float(c.kernel_size, c.sigma);
             const std::string what = std::to_string(c.width) + "x" + std::to_string(c.height) + " image, "
                 + std::to_string(c.kernel_size) + "-tap Gaussian, " + wrap_name(mode);
             ASSERT_TRUE(matches(what, image.filter_separable(kernel, mode), image, kernel, mode));

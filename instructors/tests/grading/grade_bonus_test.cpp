@@ -3,8 +3,8 @@
 // (beyond a float angle), the reconstruction of the shipped mystery spectrum against a
 // separable transform in double, and round trips of large sizes. Tolerances are the float
 // bounds of sheet_support.h (dft_bound); the double oracles' own rounding is far below.
-#include "dft_reference.h"
 #include "sheet_support.h"
+#include <cglib/oracles/dft.h>
 
 #include <cglib/core/discrete_fourier_2d.h>
 #include <cglib/core/image.h>
@@ -18,8 +18,8 @@
 #include <vector>
 
 using namespace sheet;
-using grading::naive_transform;
-using grading::separable_transform;
+using cglib::oracles::dft_separable;
+using cglib::oracles::dft_term_by_term;
 using Direction = DiscreteFourier2D::Direction;
 using Accumulation = DiscreteFourier2D::Accumulation;
 
@@ -56,7 +56,7 @@ TEST(GradeBonus, MatchesTheNaiveDoubleSum)
         for (Direction direction : { DiscreteFourier2D::FORWARD, DiscreteFourier2D::INVERSE })
             for (Accumulation accumulation : { DiscreteFourier2D::DOUBLE, DiscreteFourier2D::FLOAT }) {
                 const ComplexImage x = random_complex(size[0], size[1], 4);
-                const std::vector<std::complex<double>> expected = naive_transform(x, direction);
+                const std::vector<std::complex<double>> expected = dft_term_by_term(x, direction);
                 ASSERT_TRUE(complex_matches(
                     name(size[0], size[1], direction, accumulation),
                     DiscreteFourier2D::transform(x, direction, accumulation), size[0], size[1],
@@ -104,7 +104,7 @@ TEST(GradeBonus, ReconstructsTheMysteryImage)
     // sums, against the separable transform in double.
     const ComplexImage spectrum
         = Image::image_to_complex(Image::load(std::string(CGLIB_GRADING_ASSETS_DIR) + "/mystery.pfm"), Image::SPECTRUM);
-    const std::vector<std::complex<double>> expected = separable_transform(spectrum, DiscreteFourier2D::INVERSE);
+    const std::vector<std::complex<double>> expected = dft_separable(spectrum, DiscreteFourier2D::INVERSE);
     const int w = spectrum.width, h = spectrum.height;
     ASSERT_TRUE(complex_matches(
         name(w, h, DiscreteFourier2D::INVERSE, DiscreteFourier2D::DOUBLE) + ", mystery.pfm",
