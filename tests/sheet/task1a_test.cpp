@@ -42,19 +42,34 @@ std::vector<float> kernel(int size, float sigma, int dimensions)
                            : Image::create_gaussian_kernel_2d(size, sigma);
 }
 
-// Sigmas from 1e-30 to 1e30, a factor of 10 apart, and the extremes of float.
-std::vector<float> extreme_sigmas()
+// Powers of ten from 10^first to 10^last.
+std::vector<float> decades(int first, int last)
 {
-    std::vector<float> sigmas = { 0.0f, std::numeric_limits<float>::denorm_min(), FLT_MIN, FLT_MAX };
-    for (int e = -30; e <= 30; ++e)
+    std::vector<float> sigmas;
+    for (int e = first; e <= last; ++e)
         sigmas.push_back(static_cast<float>(std::pow(10.0, e)));
     return sigmas;
+}
+
+// Ordinary sigmas, a factor of 10 apart: the checks of the kernels' properties use these, so
+// that each edge case (sigma 0, tiny and huge sigma) costs only the check that names it.
+std::vector<float> ordinary_sigmas()
+{
+    return decades(-1, 9);
+}
+
+// A case of the stored weights that is an edge case with a check of its own.
+bool is_edge_case(const KernelCase& c)
+{
+    return c.sigma == 0.0f || c.sigma <= 1e-20f || c.sigma >= 1e20f;
 }
 
 // Compares a kernel with the stored reference weights, each within the float bound.
 void expect_stored_weights(int dimensions)
 {
     for (const KernelCase& c : kernel_cases()) {
+        if (is_edge_case(c))
+            continue; // SigmaZeroIsTheUnitImpulse, TinySigmaIsAnExactImpulse, HugeSigmaGivesEqualWeights
         const std::vector<float> reference = stored_kernel(data_dir(), c, dimensions);
         const std::vector<float> k = kernel(c.size, c.sigma, dimensions);
         ASSERT_EQ(k.size(), reference.size()) << where(c.size, c.sigma);
@@ -70,7 +85,7 @@ void expect_stored_weights(int dimensions)
 
 void expect_sums_to_one(int dimensions, int size_step_after_21)
 {
-    for (float sigma : extreme_sigmas())
+    for (float sigma : ordinary_sigmas())
         for (int size = 1; size <= 201; size += (size < 21 ? 2 : size_step_after_21)) {
             const std::vector<float> k = kernel(size, sigma, dimensions);
             const size_t expected = dimensions == 1 ? size_t(size) : size_t(size) * size_t(size);
@@ -161,7 +176,7 @@ TEST(Task1a, TwoDimensionalIsTheOuterProductOfOneDimensional)
     // Both kernels lie within their float bounds of the exact Gaussian, which is the outer
     // product: weight (x, y) of the 2D kernel and k[x] k[y] (in double, exact) differ by at
     // most the sum of those bounds.
-    for (float sigma : { 0.0f, 1e-30f, 0.7f, 5.0f, 10.0f, 1e30f })
+    for (float sigma : { 0.3f, 0.7f, 5.0f, 10.0f, 1e3f })
         for (int size : { 1, 3, 9, 49 }) {
             const std::vector<float> k1 = Image::create_gaussian_kernel_1d(size, sigma);
             const std::vector<float> k2 = Image::create_gaussian_kernel_2d(size, sigma);
@@ -203,8 +218,11 @@ TEST(Task1a, SigmaZeroIsTheUnitImpulse)
 
 TEST(Task1a, TinySigmaIsAnExactImpulse)
 {
-    // sigma^2 underflows in float, and exp(-x^2 / (2 sigma^2)) is 0 for x != 0 even in double.
-    for (float sigma : { 1e-30f, FLT_MIN, std::numeric_limits<float>::denorm_min() }) {
+    // From 0.01 down, exp(-x^2 / (2 sigma^2)) is 0 for x != 0 in float and in double; below
+    // about 1e-19, sigma^2 underflows in float.
+    std::vector<float> sigmas = decades(-30, -2);
+    sigmas.insert(sigmas.end(), { FLT_MIN, std::numeric_limits<float>::denorm_min() });
+    for (float sigma : sigmas) {
         const std::vector<float> k = Image::create_gaussian_kernel_1d(9, sigma);
         EXPECT_EQ(k, (std::vector<float> { 0, 0, 0, 0, 1, 0, 0, 0, 0 })) << where(9, sigma);
         const std::vector<float> k2 = Image::create_gaussian_kernel_2d(9, sigma);
@@ -217,8 +235,11 @@ TEST(Task1a, TinySigmaIsAnExactImpulse)
 
 TEST(Task1a, HugeSigmaGivesEqualWeights)
 {
-    // exp(-x^2 / (2 sigma^2)) is exactly 1 for every tap, so all weights are 1 / n.
-    for (float sigma : { 1e30f, FLT_MAX })
+    // From 1e12 up, exp(-x^2 / (2 sigma^2)) is exactly 1 for every tap in float and in
+    // double, so all weights are 1 / n; above about 1e19, sigma^2 overflows in float.
+    std::vector<float> sigmas = decades(12, 38);
+    sigmas.push_back(FLT_MAX);
+    for (float sigma : sigmas)
         for (int size : { 3, 49, 201 }) {
             const std::vector<float> k = Image::create_gaussian_kernel_1d(size, sigma);
             ASSERT_EQ(k.size(), size_t(size)) << where(size, sigma);

@@ -203,32 +203,83 @@ TwoLeaves two_leaves(bool upper_left)
 
 } // namespace
 
-TEST(Task2b, DescendsIntoTheNearerChildFirst)
+namespace {
+
+// The two-leaf tree with a ray from above or below that meets both squares, and what the
+// test's messages say of it.
+struct TwoLeafRay {
+    TwoLeaves tree;
+    Ray ray;
+    int nearer_leaf;
+    std::string where;
+};
+
+std::vector<TwoLeafRay> two_leaf_rays()
 {
-    // A ray that meets both squares hits the nearer one first; the farther child's box
-    // begins behind that hit, so only the nearer leaf may be tested.
+    std::vector<TwoLeafRay> cases;
     for (bool upper_left : { true, false })
         for (float direction : { -1.0f, 1.0f }) {
-            const TwoLeaves tree = two_leaves(upper_left);
-            Ray ray;
-            ray.origin = glm::vec3(0.3f, 0.6f, direction < 0 ? 5.0f : -7.0f);
-            ray.direction = glm::vec3(0.0f, 0.0f, direction);
+            TwoLeafRay c { two_leaves(upper_left), {}, 0, "" };
+            c.ray.origin = glm::vec3(0.3f, 0.6f, direction < 0 ? 5.0f : -7.0f);
+            c.ray.direction = glm::vec3(0.0f, 0.0f, direction);
             const bool from_above = direction < 0;
-            const std::string where = std::string("the square at z = 0 is the ") + (upper_left ? "left" : "right")
+            c.nearer_leaf = from_above ? c.tree.upper_leaf : c.tree.lower_leaf;
+            c.where = std::string("the square at z = 0 is the ") + (upper_left ? "left" : "right")
                 + " child, the ray comes from " + (from_above ? "above" : "below")
                 + " and meets the square at z = " + (from_above ? "0" : "-2") + " first";
-            Intersection isect;
-            LeafCounting counting(*tree.bvh);
-            const bool hit = recursive(*tree.bvh, ray, &isect);
-            counting.finish_ray();
-            ASSERT_TRUE(hit) << where;
-            EXPECT_EQ(isect.t, 5.0f) << where;
-            EXPECT_EQ(isect.triangle / 2, from_above ? 0 : 1) << where << ": hit triangle " << isect.triangle;
-            EXPECT_EQ(counting.leaves(), 1)
-                << where << ": " << counting.leaves() << " leaves tested; descending into the nearer child first "
-                << "finds the hit at t = 5 there, before the farther child's box begins (t = 7), so the farther leaf "
-                << "need not be tested";
+            cases.push_back(std::move(c));
         }
+    return cases;
+}
+
+} // namespace
+
+TEST(Task2b, DescendsIntoTheNearerChildFirst)
+{
+    // The order alone: of the two leaves, the one whose box the ray enters first is tested
+    // first (whether the other is then skipped is the next test's).
+    for (const TwoLeafRay& c : two_leaf_rays()) {
+        cglib::TraversalRecorder recorder(*c.tree.bvh, cglib::TraversalRecorder::Mode::Events);
+        Intersection isect;
+        bool hit = false;
+        {
+            const cglib::RecorderScope scope(recorder);
+            hit = recursive(*c.tree.bvh, c.ray, &isect);
+        }
+        ASSERT_TRUE(hit) << c.where;
+        // A leaf by its range of triangles, which also tells a copied node.
+        const int nearer_range = c.tree.bvh->nodes[size_t(c.nearer_leaf)].triangle_idx;
+        int first_range = -1;
+        for (const cglib::TraceEvent& event : recorder.events())
+            if (event.kind == cglib::TraceEvent::Kind::LeafTest) {
+                first_range = event.triangle_idx;
+                break;
+            }
+        ASSERT_NE(first_range, -1) << c.where << ": no leaf was tested";
+        EXPECT_EQ(first_range, nearer_range)
+            << c.where << ": the first leaf tested was the farther child; the nearer child (node " << c.nearer_leaf
+            << ", whose box the ray enters first) must be searched first";
+    }
+}
+
+TEST(Task2b, SkipsTheFartherChildBehindTheHit)
+{
+    // Pruning: the nearer child's hit at t = 5 lies before the farther child's box begins
+    // (t = 7), so only the nearer leaf may be tested.
+    for (const TwoLeafRay& c : two_leaf_rays()) {
+        Intersection isect;
+        LeafCounting counting(*c.tree.bvh);
+        const bool hit = recursive(*c.tree.bvh, c.ray, &isect);
+        counting.finish_ray();
+        ASSERT_TRUE(hit) << c.where;
+        EXPECT_EQ(isect.t, 5.0f) << c.where;
+        EXPECT_EQ(isect.triangle / 2, c.nearer_leaf == c.tree.upper_leaf ? 0 : 1)
+            << c.where << ": hit triangle " << isect.triangle;
+        EXPECT_EQ(counting.leaves(), 1) << c.where << ": " << counting.leaves()
+                                        << " leaves tested; the hit at t = 5 in the nearer child lies before the "
+                                        << "farther child's box begins (t = 7), so the farther child need not be "
+                                        << "searched: skip a child whose box begins behind the nearest hit so far";
+    }
 }
 
 TEST(Task2b, SearchesTheFartherChildWhenItsBoxBeginsBeforeTheHit)

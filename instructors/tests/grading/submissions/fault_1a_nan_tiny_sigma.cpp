@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 1a
-// LOSES: 2
-// CHECK: 6 checks, among them Task1a.OneDimensionalMatchesTheReferenceWeights, Task1a.TwoDimensionalMatchesTheReferenceWeights
+// LOSES: 0.25
+// CHECK: Task1a.TinySigmaIsAnExactImpulse
 // WHAT: 2 sigma^2 is computed in float, which is 0 for sigma below about 1e-23, so the centre weight is 0/0 = NaN
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 1a
-// LOSES: 2.75
-// CHECK: 9 checks, among them Task1a.OneDimensionalMatchesTheSheet, Task1a.TwoDimensionalMatchesTheSheet
+// LOSES: 2.5
+// CHECK: 8 checks, among them Task1a.OneDimensionalMatchesTheSheet, Task1a.TwoDimensionalMatchesTheSheet
 // WHAT: weights are the Gaussian density 1/(sqrt(2 pi) sigma) exp(-x^2/(2 sigma^2)), never divided by their sum
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 1a
-// LOSES: 3.25
-// CHECK: 11 checks, among them Task1a.OneDimensionalMatchesTheSheet, Task1a.TwoDimensionalMatchesTheSheet
+// LOSES: 2.5
+// CHECK: 8 checks, among them Task1a.OneDimensionalMatchesTheSheet, Task1a.TwoDimensionalMatchesTheSheet
 // WHAT: the weights are computed in a loop over taps 1..kernel_size, so the peak sits one tap left of the centre
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

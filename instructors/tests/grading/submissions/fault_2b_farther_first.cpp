@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 2b
 // LOSES: 1.75
-// CHECK: Task2b.DescendsIntoTheNearerChildFirst, Grade2b.NearerChildFirst
+// CHECK: Task2b.DescendsIntoTheNearerChildFirst, Task2b.SkipsTheFartherChildBehindTheHit, Grade2b.NearerChildFirst
 // WHAT: intersect_recursive descends into the child with the larger entry distance first
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 2b
-// LOSES: 1.75
-// CHECK: Task2b.DescendsIntoTheNearerChildFirst, Grade2b.NearerChildFirst
+// LOSES: 1.375
+// CHECK: Task2b.SkipsTheFartherChildBehindTheHit, Grade2b.NearerChildFirst
 // WHAT: intersect_recursive tests the children's boxes up to ray.tmax and always enters the second child, ignoring isect->t
 
 // Exercise sheet 4: the functions you write, in the order of the sheet's tasks.
