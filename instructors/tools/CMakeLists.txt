@@ -29,7 +29,7 @@ add_executable(make_mystery make_mystery.cpp)
 target_link_libraries(make_mystery PRIVATE cglib_methods cglib_warnings)
 
 # make_scenes: the shipped scenes (assets/scenes/*.glb); see assets/README.md.
-add_executable(make_scenes make_scenes.cpp)
+add_executable(make_scenes make_scenes.cpp scene_meshes.cpp)
 target_link_libraries(make_scenes PRIVATE ${CGLIB_TINYGLTF_TARGET} glm::glm cglib_warnings)
 
 # make_sheet_data: the golden values of the sheet's tests (tests/sheet/data/) from the
