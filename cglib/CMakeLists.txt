@@ -105,6 +105,7 @@ if(CGLIB_BUILD_VIEWER)
     src/gui/gauss_scene.cpp
     src/gui/image_view.cpp
     src/gui/viewer.cpp
+    src/gui/viewer_window.cpp
   )
   add_library(cglib::viewer ALIAS cglib_viewer)
   target_link_libraries(cglib_viewer

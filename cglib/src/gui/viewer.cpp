@@ -1,11 +1,12 @@
-// The viewer's window, event loop and panel. Sections: scene registry · window and
-// context · panel · input · screenshot · run_viewer
+// The viewer's event loop and panel (its window and context: viewer_window.cpp). Sections:
+// scene registry · panel · input · screenshot · run_viewer
 #include <cglib/gui/viewer.h>
 
 #include <cglib/core/srgb8.h>
 #include <cglib/gui/image_view.h>
 
 #include "gl.h"
+#include "viewer_window.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -87,102 +88,6 @@ std::string joined(const std::vector<std::string>& names)
     for (const std::string& name : names)
         text += (text.empty() ? "" : ", ") + name;
     return text;
-}
-
-// =========================================================================================
-// Window and context
-// =========================================================================================
-
-// GLFW reports errors through a callback; the last one goes into NoDisplayError's message.
-std::string g_glfw_error;
-
-void record_glfw_error(int /*code*/, const char* description)
-{
-    g_glfw_error = description ? description : "unknown GLFW error";
-}
-
-// glfwInit and glfwTerminate as a scope.
-struct GlfwLibrary {
-    GlfwLibrary()
-    {
-        g_glfw_error.clear();
-        glfwSetErrorCallback(record_glfw_error);
-        if (!glfwInit())
-            throw NoDisplayError("no display to open a window on (" + g_glfw_error + ")");
-    }
-    ~GlfwLibrary() { glfwTerminate(); }
-    GlfwLibrary(const GlfwLibrary&) = delete;
-    GlfwLibrary& operator=(const GlfwLibrary&) = delete;
-};
-
-GLFWwindow* open_window(int width, int height)
-{
-    if (GLFWmonitor* monitor = glfwGetPrimaryMonitor()) {
-        int x = 0, y = 0, w = 0, h = 0;
-        glfwGetMonitorWorkarea(monitor, &x, &y, &w, &h);
-        if (w > 0 && h > 0) {
-            width = std::min(width, w);
-            height = std::min(height, h);
-        }
-    }
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE); // HiDPI on X11 and Windows
-    glfwWindowHint(GLFW_COCOA_RETINA_FRAMEBUFFER, GLFW_TRUE);
-    GLFWwindow* window = glfwCreateWindow(width, height, "cglib viewer", nullptr, nullptr);
-    if (!window)
-        throw NoDisplayError("no OpenGL 3.3 core context (" + g_glfw_error + ")");
-    glfwMakeContextCurrent(window);
-    glfwSwapInterval(1); // vsync: the UI needs no more frames than the monitor shows
-    return window;
-}
-
-// Dear ImGui's context and its GLFW and OpenGL3 backends as a scope.
-struct ImGuiContextScope {
-    explicit ImGuiContextScope(GLFWwindow* window, float ui_scale)
-    {
-        IMGUI_CHECKVERSION();
-        ImGui::CreateContext();
-        ImGuiIO& io = ImGui::GetIO();
-        io.IniFilename = nullptr; // the layout is fixed; no imgui.ini beside the user's files
-        ImGui::StyleColorsDark();
-        if (ui_scale > 1.0f) {
-            ImGui::GetStyle().ScaleAllSizes(ui_scale);
-            ImFontConfig font;
-            font.SizePixels = std::round(13.0f * ui_scale);
-            io.Fonts->AddFontDefault(&font);
-        }
-        ImGui_ImplGlfw_InitForOpenGL(window, true);
-        ImGui_ImplOpenGL3_Init("#version 330 core");
-    }
-    ~ImGuiContextScope()
-    {
-        ImGui_ImplOpenGL3_Shutdown();
-        ImGui_ImplGlfw_Shutdown();
-        ImGui::DestroyContext();
-    }
-    ImGuiContextScope(const ImGuiContextScope&) = delete;
-    ImGuiContextScope& operator=(const ImGuiContextScope&) = delete;
-};
-
-// Size of the framebuffer and of the window; they differ on HiDPI screens that scale
-// window coordinates (macOS), where one window unit is several framebuffer pixels.
-struct WindowGeometry {
-    int framebuffer_width = 0, framebuffer_height = 0;
-    int window_width = 0, window_height = 0;
-    float pixels_per_unit = 1.0f; // framebuffer pixels per window unit
-};
-
-WindowGeometry geometry_of(GLFWwindow* window)
-{
-    WindowGeometry g;
-    glfwGetFramebufferSize(window, &g.framebuffer_width, &g.framebuffer_height);
-    glfwGetWindowSize(window, &g.window_width, &g.window_height);
-    if (g.window_width > 0)
-        g.pixels_per_unit = float(g.framebuffer_width) / float(g.window_width);
-    return g;
 }
 
 // =========================================================================================
