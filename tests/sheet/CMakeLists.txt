@@ -4,7 +4,7 @@
 # the reference solution (data/) come with them.
 include(GoogleTest)
 
-add_library(sheet_support STATIC sheet_support.cpp)
+add_library(sheet_support STATIC sheet_support.cpp sheet_support_bounds.cpp sheet_support_checks.cpp)
 target_include_directories(sheet_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sheet_support PUBLIC CGLIB_SHEET_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(sheet_support PUBLIC cglib::cglib GTest::gtest cglib_warnings)

@@ -4,6 +4,8 @@
 //    kernels, the Fourier inputs, the meshes whose trees are stored);
 //  - readers of the golden values in tests/sheet/data/, which the reference solution wrote;
 //  - the invariants of task 2a as checks, and the brute-force nearest hit of task 2b.
+// The bounds are defined in sheet_support_bounds.cpp, the comparisons, invariants and brute
+// force in sheet_support_checks.cpp, the inputs and readers in sheet_support.cpp.
 #pragma once
 
 #include "bvh_meshes.h"
