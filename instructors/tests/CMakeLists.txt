@@ -114,7 +114,7 @@ cglib_add_test(camera_test camera_test.cpp)
 cglib_add_test(colormap_test colormap_test.cpp)
 cglib_add_test(heatmap_test heatmap_test.cpp)
 cglib_add_test(progress_test progress_test.cpp)
-cglib_add_exercise_test(renderer_test renderer_test.cpp)
+cglib_add_exercise_test(renderer_test renderer_test.cpp renderer_pictures_test.cpp)
 cglib_add_test(cli_bvh_test cli_bvh_test.cpp)
 # load_scene: its features, bad files, files made to attack it, and the shipped scenes
 # (which make_scenes must write again byte for byte).
@@ -186,7 +186,7 @@ if(cglib_solution_markers)
   gtest_discover_tests(inspector_on_skeleton_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
 cglib_add_test(aabb_test aabb_test.cpp)
-cglib_add_test(triangle_intersection_test triangle_intersection_test.cpp)
+cglib_add_test(triangle_intersection_test triangle_intersection_test.cpp triangle_accuracy_test.cpp)
 cglib_add_test(batch_outputs_test batch_outputs_test.cpp)
 
 # The grader's building blocks (grader/), without cglib or the exercise file.

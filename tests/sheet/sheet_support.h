@@ -13,6 +13,7 @@
 #include <cglib/core/complex_image.h>
 #include <cglib/core/discrete_fourier_2d.h>
 #include <cglib/core/image.h>
+#include <cglib/rt/brute_force.h>
 #include <cglib/rt/bvh.h>
 #include <cglib/rt/bvh_trace.h>
 
@@ -262,10 +263,8 @@ std::vector<int> node_depths(const BVH& bvh);
 /// triangle with a non-finite vertex (as `BVH::triangle_center`).
 float centre_along(const TriangleSoup& soup, int triangle, int axis);
 
-/// The nearest hit over all triangles of `soup` (or those listed in `triangles`) with the
-/// same ray-triangle test the BVH's leaves use, nearer than `t_limit`; false if none.
-bool brute_force(const TriangleSoup& soup, const Ray& ray, cglib::TriangleIntersector intersector, Intersection* isect,
-    float t_limit = std::numeric_limits<float>::infinity(), const std::vector<int>* triangles = nullptr);
+/// The nearest hit over all triangles of `soup`, the framework's reference (rt/brute_force.h).
+using cglib::brute_force;
 /// Where a ray passes through an edge or vertex that two triangles share, both are hit at
 /// the same point in exact arithmetic, but each test rounds its own t, and the Moller-Trumbore
 /// test (not watertight) may even report a hit just outside a triangle, beyond the padded box

@@ -386,33 +386,6 @@ AssertionResult all_invariants(const BVH& bvh, int leaf_limit, bool median)
     return AssertionSuccess();
 }
 
-// =========================================================================================
-// Task 2: brute force
-// =========================================================================================
-
-bool brute_force(const TriangleSoup& soup, const Ray& ray, cglib::TriangleIntersector intersector, Intersection* isect,
-    float t_limit, const std::vector<int>* triangles)
-{
-    const cglib::WatertightRay watertight(ray);
-    bool found = false;
-    float t_max = std::fmin(ray.tmax, t_limit);
-    const size_t count = triangles ? triangles->size() : soup.num_triangles();
-    for (size_t k = 0; k < count; ++k) {
-        const size_t t = triangles ? size_t((*triangles)[k]) : k;
-        const glm::vec3* v = &soup.vertices[3 * t];
-        cglib::TriangleHit hit;
-        const bool hits = intersector == cglib::TriangleIntersector::Watertight
-            ? cglib::intersect_watertight(watertight, v[0], v[1], v[2], ray.tmin, t_max, &hit)
-            : cglib::intersect_moller_trumbore(ray, v[0], v[1], v[2], ray.tmin, t_max, &hit);
-        if (hits && (!found || hit.t < t_max)) {
-            found = true;
-            t_max = hit.t;
-            *isect = { hit.t, static_cast<int>(t), hit.u, hit.v };
-        }
-    }
-    return found;
-}
-
 ::testing::AssertionResult same_hit(const TriangleSoup& soup, cglib::TriangleIntersector intersector, const Ray& ray,
     bool expected_hit, const Intersection& expected, bool hit, const Intersection& isect)
 {

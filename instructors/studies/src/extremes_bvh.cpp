@@ -6,6 +6,7 @@
 
 #include <cglib/jobs/batch.h>
 #include <cglib/jobs/bvh_job.h>
+#include <cglib/rt/brute_force.h>
 #include <cglib/rt/triangle_intersection.h>
 
 #include <glm/geometric.hpp>
@@ -201,27 +202,6 @@ std::vector<Ray> rays_from_surfaces(const TriangleSoup& soup, int count, unsigne
     return rays;
 }
 
-// The nearest hit by testing every triangle with the BVH's intersector.
-bool brute_force(const TriangleSoup& soup, TriangleIntersector intersector, const Ray& ray, float* t)
-{
-    const WatertightRay prepared(ray);
-    bool found = false;
-    float nearest = ray.tmax;
-    for (size_t i = 0; i < soup.num_triangles(); ++i) {
-        const glm::vec3* v = &soup.vertices[3 * i];
-        TriangleHit hit;
-        const bool h = intersector == TriangleIntersector::Watertight
-            ? intersect_watertight(prepared, v[0], v[1], v[2], ray.tmin, nearest, &hit)
-            : intersect_moller_trumbore(ray, v[0], v[1], v[2], ray.tmin, nearest, &hit);
-        if (h) {
-            found = true;
-            nearest = hit.t;
-        }
-    }
-    *t = nearest;
-    return found;
-}
-
 // Every configuration: the sheet's builder and traversal, and the framework's.
 std::vector<BvhConfig> configs()
 {
@@ -255,8 +235,9 @@ ExtremeResult compare(const Extreme& extreme, const TriangleSoup& soup, const st
         const std::shared_ptr<const BVH> bvh = build_bvh(shared, config);
         const BvhQueries queries = bvh_queries(config);
         for (size_t i = 0; i < rays.size(); ++i) {
-            float t_brute = 0.0f;
-            const bool b = brute_force(soup, config.intersector, rays[i], &t_brute);
+            Intersection nearest;
+            const bool b = brute_force(soup, rays[i], config.intersector, &nearest);
+            const float t_brute = b ? nearest.t : rays[i].tmax;
             Intersection isect;
             const bool h = queries.nearest(*bvh, rays[i], &isect);
             hits += h ? 1 : 0;

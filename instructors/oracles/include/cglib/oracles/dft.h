@@ -17,7 +17,8 @@ namespace cglib::oracles {
 
 /// Equations (1) and (2) term by term in double: row k (y, M = height), column l (x, N =
 /// width).
-inline std::vector<std::complex<double>> dft_term_by_term(const ComplexImage& in, DiscreteFourier2D::Direction direction)
+inline std::vector<std::complex<double>> dft_term_by_term(
+    const ComplexImage& in, DiscreteFourier2D::Direction direction)
 {
     constexpr double pi = 3.14159265358979323846;
     const int M = in.height, N = in.width;

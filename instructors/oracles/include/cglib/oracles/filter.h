@@ -54,7 +54,8 @@ inline std::vector<glm::dvec4> filter_2d(
 
 /// Rows, then columns, with the 1D `kernel` in double; the column pass reads the row pass's
 /// sums with the same wrap rule. For a Gaussian this is the 2D filter with its outer product.
-inline std::vector<glm::dvec4> filter_separable(const Image& image, const std::vector<double>& kernel, Image::WrapMode mode)
+inline std::vector<glm::dvec4> filter_separable(
+    const Image& image, const std::vector<double>& kernel, Image::WrapMode mode)
 {
     const int w = image.width(), h = image.height(), taps = static_cast<int>(kernel.size()), r = taps / 2;
     std::vector<glm::dvec4> rows(std::size_t(w) * std::size_t(h), glm::dvec4(0.0)), out(rows.size(), glm::dvec4(0.0));
