@@ -14,9 +14,8 @@
 ///  - Extremes: the named tests of numerical stability (extremes.h), each with its error.
 ///
 /// Every time is the median of repeated runs, with the smallest and largest beside it.
-/// Instructors only (cmake/CglibEdition.cmake): the studies compare the sheet's functions
-/// with the framework's SAH builder, iterative traversal and FFT, which the students'
-/// package leaves out, and cg has no --tradeoffs there.
+/// The studies compare the sheet's functions with the SAH builder, iterative traversal and
+/// FFT of instructors/methods; cg gets --tradeoffs from the registry (instructors/register.cpp).
 #pragma once
 
 #include <cglib/core/complex_image.h>
