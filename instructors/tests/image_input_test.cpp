@@ -23,27 +23,13 @@
 
 namespace {
 
+using cglib_test::ScopedEnvironment;
+
 using cglib_test::scratch_dir;
 
 // =========================================================================================
 // Helpers
 // =========================================================================================
-
-class ScopedEnvironment
-{
-public:
-    ScopedEnvironment(const char* name, const std::string& value)
-        : m_name(name)
-    {
-        ::setenv(name, value.c_str(), 1);
-    }
-    ~ScopedEnvironment() { ::unsetenv(m_name); }
-    ScopedEnvironment(const ScopedEnvironment&) = delete;
-    ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
-
-private:
-    const char* m_name;
-};
 
 std::string read_bytes(const std::filesystem::path& path)
 {

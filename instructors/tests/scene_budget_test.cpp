@@ -21,6 +21,8 @@
 
 namespace {
 
+using cglib_test::ScopedEnvironment;
+
 using cglib_test::scratch_dir;
 
 std::string write_file(const std::filesystem::path& path, const std::string& content)
@@ -87,22 +89,6 @@ void expect_refused_without_reading(
     const std::uint64_t read = bytes_read_by_process() - before;
     EXPECT_LT(read, 1u << 20) << "the refused load read " << read << " bytes";
 }
-
-class ScopedEnvironment
-{
-public:
-    ScopedEnvironment(const char* name, const std::string& value)
-        : m_name(name)
-    {
-        ::setenv(name, value.c_str(), 1);
-    }
-    ~ScopedEnvironment() { ::unsetenv(m_name); }
-    ScopedEnvironment(const ScopedEnvironment&) = delete;
-    ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
-
-private:
-    const char* m_name;
-};
 
 } // namespace
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -34,5 +35,22 @@ CommandResult run_command(const std::string& shell_command);
 
 /// The files in a folder, sorted by name.
 std::vector<std::string> files_in(const std::filesystem::path& dir);
+
+/// Sets the environment variable `name` to `value` for its scope, and unsets it after.
+class ScopedEnvironment
+{
+public:
+    ScopedEnvironment(const char* name, const std::string& value)
+        : m_name(name)
+    {
+        ::setenv(name, value.c_str(), 1);
+    }
+    ~ScopedEnvironment() { ::unsetenv(m_name); }
+    ScopedEnvironment(const ScopedEnvironment&) = delete;
+    ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
+
+private:
+    const char* m_name;
+};
 
 } // namespace cglib_test

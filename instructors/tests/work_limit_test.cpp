@@ -1,6 +1,8 @@
 // A job's budget (jobs/work_limit.h): the limit and where it comes from, the one-line
 // message and its suggestion, the estimates of the three tasks against the documented
 // default, and the memory check.
+#include "test_support.h"
+
 #include <cglib/jobs/bvh_job.h>
 #include <cglib/jobs/fourier_job.h>
 #include <cglib/jobs/gauss_job.h>
@@ -15,23 +17,9 @@
 
 namespace {
 
+using cglib_test::ScopedEnvironment;
+
 namespace jobs = cglib::jobs;
-
-class ScopedEnvironment
-{
-public:
-    ScopedEnvironment(const char* name, const std::string& value)
-        : m_name(name)
-    {
-        ::setenv(name, value.c_str(), 1);
-    }
-    ~ScopedEnvironment() { ::unsetenv(m_name); }
-    ScopedEnvironment(const ScopedEnvironment&) = delete;
-    ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
-
-private:
-    const char* m_name;
-};
 
 // The message of check_work(what, units), or "" if it does not throw.
 std::string refusal(const std::string& what, double units)
