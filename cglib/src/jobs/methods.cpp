@@ -60,12 +60,30 @@ std::vector<BatchJob>& jobs()
     return list;
 }
 
-template <class Method> void add(std::vector<Method>& methods, Method method, const char* kind)
+// A method's name, and a batch job's.
+const std::string& name_of(const BvhBuilderMethod& m)
 {
-    for (const Method& m : methods)
-        if (m.name == method.name)
-            throw std::invalid_argument(std::string("there is a ") + kind + " named '" + method.name + "' already");
-    methods.push_back(std::move(method));
+    return m.name;
+}
+const std::string& name_of(const BvhTraversalMethod& m)
+{
+    return m.name;
+}
+const std::string& name_of(const FourierTransformMethod& m)
+{
+    return m.name;
+}
+const std::string& name_of(const BatchJob& job)
+{
+    return job.flag;
+}
+
+template <class Entry> void add(std::vector<Entry>& entries, Entry entry, const char* kind)
+{
+    for (const Entry& e : entries)
+        if (name_of(e) == name_of(entry))
+            throw std::invalid_argument(std::string("there is a ") + kind + " named '" + name_of(entry) + "' already");
+    entries.push_back(std::move(entry));
 }
 
 template <class Method>
@@ -119,10 +137,7 @@ void add_fourier_method(FourierTransformMethod method)
 
 void add_batch_job(BatchJob job)
 {
-    for (const BatchJob& j : jobs())
-        if (j.flag == job.flag)
-            throw std::invalid_argument("there is a batch job " + job.flag + " already");
-    jobs().push_back(std::move(job));
+    add(jobs(), std::move(job), "batch job");
 }
 
 const BvhBuilderMethod& bvh_builder_method(const std::string& name)
