@@ -80,4 +80,35 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND cglib_solution_markers)
                              CGLIB_SUBMISSIONS_DIR="${submissions_dir}")
   gtest_discover_tests(grader_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES FIXTURES_REQUIRED grader_run LABELS grading)
+
+  # The grader on a Slurm cluster (instructors/tools/grade_on_slurm.sh): a single-node
+  # cluster started for the test, a few submissions through a job array of 2 tasks, the
+  # same report as one `grade` (label slurm). Without Slurm or MUNGE the test fails and
+  # says which package is missing: CI installs them (packages.txt), and a skipped test
+  # would hide a broken setup.
+  set(slurm_missing "")
+  foreach(program sbatch sinfo slurmctld slurmd munged)
+    string(TOUPPER "${program}" variable)
+    find_program(CGLIB_${variable} ${program} PATHS /usr/sbin /sbin)
+    if(NOT CGLIB_${variable})
+      if(program STREQUAL "munged")
+        list(APPEND slurm_missing "munged (Debian package munge)")
+      elseif(program MATCHES "^slurm")
+        list(APPEND slurm_missing "${program} (Debian package ${program}, part of slurm-wlm)")
+      else()
+        list(APPEND slurm_missing "${program} (Debian package slurm-client, part of slurm-wlm)")
+      endif()
+    endif()
+  endforeach()
+  if(slurm_missing)
+    list(JOIN slurm_missing ", " slurm_missing)
+    add_test(NAME Slurm.GradesAsOneProcessDoes
+      COMMAND sh -c "echo \"not found: $0; install slurm-wlm munge (tools/setup.sh)\" >&2; exit 1" "${slurm_missing}")
+  else()
+    add_test(NAME Slurm.GradesAsOneProcessDoes
+      COMMAND ${PROJECT_SOURCE_DIR}/instructors/tests/slurm/grade_on_slurm_test.sh $<TARGET_FILE:grade>)
+  endif()
+  # Both runs grade 4 submissions; the bound is for a machine whose cores are busy.
+  # (PROCESSORS: the array's 2 tasks grade at once).
+  set_tests_properties(Slurm.GradesAsOneProcessDoes PROPERTIES TIMEOUT 1800 PROCESSORS 2 LABELS slurm)
 endif()

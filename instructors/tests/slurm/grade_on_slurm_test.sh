@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# The ctest test Slurm.GradesAsOneProcessDoes (label slurm):
+#
+#   grade_on_slurm_test.sh GRADE
+#
+# starts a single-node Slurm cluster in a fresh temporary folder (local_cluster.sh), grades
+# a few submissions with known grades through instructors/tools/grade_on_slurm.sh in an
+# array of 2 tasks, grades the same files in one process of GRADE, and requires the two
+# JSON reports to be the same bytes, except for the measured BVH build times
+# ("build_seconds"), which no two runs share; and `grade --merge` of the one report alone
+# to give it back byte for byte. The daemons are stopped however the test ends; the folder
+# stays when it fails, for a look at the Slurm logs.
+set -euo pipefail
+[ $# -eq 1 ] || {
+  echo "usage: $0 GRADE" >&2
+  exit 2
+}
+grade=$1
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+repo=$(cd "$here/../../.." && pwd)
+submissions_dir=$repo/instructors/tests/grading/submissions
+submissions=(
+  "$submissions_dir/correct_minimal_style.cpp"
+  "$submissions_dir/fault_1b_transposed_kernel.cpp"
+  "$submissions_dir/fault_2b_farther_first.cpp"
+  "$submissions_dir/fault_nocompile_signature.cpp"
+)
+# Small limits, the same for both runs: these submissions need a fraction of them.
+limits=(--build-seconds 30 --test-seconds 60)
+
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/cglib-slurm.XXXXXX")
+chmod 755 "$tmp" # munged's rule for the folders above its socket
+passed=false
+finish() {
+  "$here/local_cluster.sh" stop "$tmp/cluster" || true
+  if $passed; then
+    rm -rf "$tmp"
+  else
+    echo "grade_on_slurm_test: FAILED; the cluster's and the runs' files are in $tmp" >&2
+  fi
+}
+trap finish EXIT
+
+"$here/local_cluster.sh" start "$tmp/cluster"
+export SLURM_CONF=$tmp/cluster/slurm.conf
+
+echo "== through Slurm, 2 array tasks"
+"$repo/instructors/tools/grade_on_slurm.sh" --out "$tmp/slurm" --tasks 2 --grade "$grade" \
+  "${submissions[@]}" -- "${limits[@]}"
+for log in "$tmp"/slurm/slice-*.log; do
+  echo "--- $log"
+  cat "$log"
+done
+
+echo "== in one process"
+"$grade" "${submissions[@]}" --json "$tmp/one.json" --work-dir "$tmp/one-work" "${limits[@]}" >"$tmp/one.md"
+
+# The measured build times apart, byte for byte.
+without_times() {
+  sed 's/"build_seconds": [0-9][0-9.eE+-]*/"build_seconds": TIME/' "$1"
+}
+if ! diff -u --label one.json --label slurm/grades.json \
+  <(without_times "$tmp/one.json") <(without_times "$tmp/slurm/grades.json"); then
+  echo "grade_on_slurm_test: the report through Slurm differs from the one of one process (diff above)" >&2
+  exit 1
+fi
+# And the joining itself byte for byte, times included: one report joined alone is itself.
+"$grade" --merge "$tmp/one.json" --json "$tmp/one-merged.json" >/dev/null
+if ! diff -u --label one.json --label one-merged.json "$tmp/one.json" "$tmp/one-merged.json"; then
+  echo "grade_on_slurm_test: grade --merge of one report changes it (diff above)" >&2
+  exit 1
+fi
+echo "grade_on_slurm_test: $tmp/slurm/grades.json is one.json but for the build times"
+passed=true
