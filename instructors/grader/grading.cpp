@@ -246,6 +246,7 @@ TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs
         }
         const std::string reason
             = found != outcome.end() ? reason_of(found->second.message) : (abnormal.empty() ? "did not run" : abnormal);
+        result.lost.push_back({ check->test, check->points, check->gate, reason });
         if (check->gate) {
             gate_failed = true;
             result.findings.push_back("task " + task.id + ": " + check->test + ": " + reason
@@ -255,6 +256,7 @@ TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs
                 "task " + task.id + ": " + check->test + " (-" + points_text(check->points) + "): " + reason);
         }
     }
+    result.abnormal = abnormal;
     if (!abnormal.empty()) {
         // A crash, a hang or an allocation storm costs the whole task.
         result.findings.insert(result.findings.begin(), "task " + task.id + ": " + abnormal);
@@ -288,7 +290,7 @@ SubmissionResult grade_submission(const fs::path& file, const GradeSettings& set
     }
     result.work_folder = dir.string();
     for (const Task& task : sheet_tasks())
-        result.tasks.push_back({ task.id, 0.0, task.points, {}, false });
+        result.tasks.push_back({ task.id, 0.0, task.points, {}, {}, {}, false });
     fs::copy_file(file, dir / "exercise_04.cpp", error);
     if (error) {
         result.compile_error = file.string() + ": cannot read: " + error.message();

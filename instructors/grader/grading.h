@@ -51,12 +51,26 @@ struct GradeSettings {
     std::string build_time_check = "Grade2a.BuildsTheHallInTime";
 };
 
+/// A check that failed: what it cost and why (the first line of its failure message, or how
+/// the run ended).
+struct LostCheck {
+    std::string test; ///< "Suite.Test"
+    double points = 0.0; ///< what it was worth; a gate costs its whole task
+    bool gate = false;
+    std::string reason;
+};
+
 /// What one task earned.
 struct TaskResult {
     std::string task;
     double points = 0.0, max = 0.0;
     /// One line per lost point: the check, the points, the reason.
     std::vector<std::string> findings;
+    /// The failed checks, in the points table's order.
+    std::vector<LostCheck> lost;
+    /// How the task's run ended when it did not end normally (a crash, a time or memory
+    /// limit), else empty; such a run costs the whole task.
+    std::string abnormal;
     bool crashed = false; ///< a crash or a memory error (the sheet: 0 points in all)
 };
 
