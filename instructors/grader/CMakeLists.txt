@@ -8,11 +8,16 @@ target_link_libraries(cglib_grade_support PRIVATE cglib_warnings)
 # links it with the objects of the sheet's and the grading tests (tests/sheet/,
 # instructors/tests/grading/), as this build made them, by the recipe written below.
 if(CGLIB_BUILD_TESTS)
-  add_executable(grade grade_main.cpp grading.cpp gtest_output.cpp recipe.cpp report.cpp checks.cpp)
-  target_link_libraries(grade PRIVATE cglib_grade_support grading_points CLI11::CLI11 cglib_warnings)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(grade grade_main.cpp grading.cpp gtest_output.cpp recipe.cpp report.cpp report_json.cpp checks.cpp
+                       batch.cpp content_hash.cpp lms_csv.cpp gradescope.cpp)
+  target_link_libraries(grade PRIVATE cglib_grade_support grading_points CLI11::CLI11 nlohmann_json::nlohmann_json
+                        cglib_warnings)
   set(recipe "${CMAKE_CURRENT_BINARY_DIR}/grade_recipe.txt")
   target_compile_definitions(grade PRIVATE CGLIB_GRADE_RECIPE="${recipe}"
-                             CGLIB_GRADE_WORK_DIR="${CMAKE_BINARY_DIR}/grade-work")
+                             CGLIB_GRADE_WORK_DIR="${CMAKE_BINARY_DIR}/grade-work"
+                             CGLIB_GRADE_CACHE_DIR="${CMAKE_BINARY_DIR}/grade-cache"
+                             CGLIB_GRADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Beside cg: build/release/grade.
   set_target_properties(grade PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   # The programs the recipe links must exist before the grader runs.

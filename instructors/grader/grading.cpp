@@ -138,21 +138,53 @@ std::string build(const fs::path& dir, const GradeSettings& settings, bool sanit
 // Running a task's tests
 // =========================================================================================
 
-// The first line of a failure message that says what is wrong (after the "file:line:
-// Failure" line GoogleTest starts with).
+// What a failure message says about the submission: the text the check wrote (an
+// AssertionResult's, inside GoogleTest's "Actual: false (...)", or the lines streamed after
+// GoogleTest's own), else GoogleTest's comparison; never the expression of the check, which
+// is the test's code. At most 300 characters.
 std::string reason_of(const std::string& message)
 {
+    const auto starts = [](const std::string& line, const char* prefix) { return line.rfind(prefix, 0) == 0; };
     std::istringstream in(message);
-    std::string line, reason;
+    std::string line, own, generated;
+    bool in_assertion = false, in_comparison = false;
+    const auto add = [](std::string& to, const std::string& text) { to += (to.empty() ? "" : " ") + text; };
     while (std::getline(in, line)) {
-        if (line.find(": Failure") != std::string::npos || line.empty())
+        if (line.find(": Failure") != std::string::npos || line.empty() || starts(line, "Value of: "))
             continue;
-        reason += (reason.empty() ? "" : " ") + line;
-        if (reason.size() > 160)
-            break;
+        if (starts(line, "  Actual: false (")) {
+            in_assertion = true;
+            line = line.substr(17);
+        }
+        if (in_assertion) {
+            if (starts(line, "Expected: true")) {
+                in_assertion = false;
+                if (!own.empty() && own.back() == ')')
+                    own.pop_back();
+                continue;
+            }
+            add(own, line);
+            continue;
+        }
+        if (starts(line, "Expected") || starts(line, "  Actual: ") || starts(line, "Which is: ")
+            || starts(line, "The difference between")) {
+            in_comparison = starts(line, "Expected equality");
+            if (!in_comparison)
+                add(generated, line);
+            continue;
+        }
+        if (in_comparison && starts(line, "  ")) {
+            // The compared expressions, two spaces in, and their values, four.
+            if (line.find("Which is: ") != std::string::npos)
+                add(generated, line.substr(line.find("Which is: ")));
+            continue;
+        }
+        in_comparison = false;
+        add(own, line);
     }
-    if (reason.size() > 200)
-        reason = reason.substr(0, 197) + "...";
+    std::string reason = own.empty() ? generated : own;
+    if (reason.size() > 300)
+        reason = reason.substr(0, 297) + "...";
     return reason.empty() ? "failed" : reason;
 }
 
@@ -192,7 +224,8 @@ TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs
         if (check.task == task.id)
             mine.push_back(&check);
 
-    // The timed build runs on its own, without AddressSanitizer, under the sheet's limit.
+    // Two runs: the checks under AddressSanitizer, then the hall-sized ones in the plain
+    // build with the timed build among them.
     std::map<std::string, TestOutcome> outcome;
     std::string abnormal;
     const auto run_filter = [&](const std::string& filter, const std::string& binary, const RunLimits& limits,
@@ -207,13 +240,14 @@ TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs
             abnormal = end;
         return run.output;
     };
-    std::string filter;
-    const Check* timed = nullptr;
+    const auto plain = [&](const Check* check) {
+        return std::find(settings.plain_checks.begin(), settings.plain_checks.end(), check->test)
+            != settings.plain_checks.end();
+    };
+    std::string filter, plain_filter;
     for (const Check* check : mine) {
-        if (check->test == settings.build_time_check)
-            timed = check;
-        else
-            filter += (filter.empty() ? "" : ":") + check->test;
+        std::string& list = plain(check) ? plain_filter : filter;
+        list += (list.empty() ? "" : ":") + check->test;
     }
     if (!filter.empty()) {
         RunLimits limits = settings.test_limits;
@@ -224,12 +258,14 @@ TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs
             { "ASAN_OPTIONS=detect_leaks=0:hard_rss_limit_mb=" + std::to_string(settings.test_limits.memory_bytes >> 20)
                 + ":allocator_may_return_null=0" });
     }
-    if (timed && !result.crashed) {
+    if (!plain_filter.empty() && !result.crashed) {
+        // The timed build decides by its own CPU time; the limits here only end a build that
+        // runs far past it (loading the scene and the checks of the tree come on top).
         RunLimits limits = settings.test_limits;
-        limits.wall_seconds = settings.build_seconds + 60.0; // loading the scene comes first
-        limits.cpu_seconds = settings.build_seconds + 60.0;
+        limits.cpu_seconds = settings.build_seconds + settings.test_limits.cpu_seconds;
+        limits.wall_seconds = 2.0 * limits.cpu_seconds;
         const std::string output = run_filter(
-            timed->test, "graded", limits, { "CGLIB_GRADE_BUILD_SECONDS=" + points_text(settings.build_seconds) });
+            plain_filter, "graded", limits, { "CGLIB_GRADE_BUILD_SECONDS=" + points_text(settings.build_seconds) });
         // The test prints "... built in 0.123 s (limit 120 s)" when the build finished.
         const size_t at = output.find(" built in ");
         if (at != std::string::npos)
@@ -247,27 +283,29 @@ TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs
         const std::string reason
             = found != outcome.end() ? reason_of(found->second.message) : (abnormal.empty() ? "did not run" : abnormal);
         result.lost.push_back({ check->test, check->points, check->gate, reason });
-        if (check->gate) {
-            gate_failed = true;
-            result.findings.push_back("task " + task.id + ": " + check->test + ": " + reason
-                + " (the sheet's rule: " + "no points for this task)");
-        } else {
-            result.findings.push_back(
-                "task " + task.id + ": " + check->test + " (-" + points_text(check->points) + "): " + reason);
-        }
+        gate_failed = gate_failed || check->gate;
     }
     result.abnormal = abnormal;
-    if (!abnormal.empty()) {
-        // A crash, a hang or an allocation storm costs the whole task.
-        result.findings.insert(result.findings.begin(), "task " + task.id + ": " + abnormal);
-        points = 0.0;
-    }
+    if (!abnormal.empty())
+        points = 0.0; // a crash, a hang or an allocation storm costs the whole task
     // Points come in eighths: their sums are exact, no rounding needed.
     result.points = gate_failed ? 0.0 : points;
     return result;
 }
 
 } // namespace
+
+std::vector<std::string> task_findings(const TaskResult& task)
+{
+    std::vector<std::string> lines;
+    if (!task.abnormal.empty())
+        lines.push_back("task " + task.task + ": " + task.abnormal);
+    for (const LostCheck& lost : task.lost)
+        lines.push_back("task " + task.task + ": " + lost.test
+            + (lost.gate ? ": " + lost.reason + " (the sheet's rule: no points for this task)"
+                         : " (-" + points_text(lost.points) + "): " + lost.reason));
+    return lines;
+}
 
 // =========================================================================================
 // grade_submission
@@ -290,7 +328,7 @@ SubmissionResult grade_submission(const fs::path& file, const GradeSettings& set
     }
     result.work_folder = dir.string();
     for (const Task& task : sheet_tasks())
-        result.tasks.push_back({ task.id, 0.0, task.points, {}, {}, {}, false });
+        result.tasks.push_back({ task.id, 0.0, task.points, {}, {}, false });
     fs::copy_file(file, dir / "exercise_04.cpp", error);
     if (error) {
         result.compile_error = file.string() + ": cannot read: " + error.message();
@@ -321,7 +359,8 @@ SubmissionResult grade_submission(const fs::path& file, const GradeSettings& set
         result.tasks[t] = run_task(sheet_tasks()[t], checks, dir, settings, &result.build_seconds);
         crashed = crashed || result.tasks[t].crashed;
         result.total += result.tasks[t].points;
-        result.findings.insert(result.findings.end(), result.tasks[t].findings.begin(), result.tasks[t].findings.end());
+        for (const std::string& line : task_findings(result.tasks[t]))
+            result.findings.push_back(line);
     }
     result.sheet_total = crashed ? 0.0 : result.total;
     if (crashed)

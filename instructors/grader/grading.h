@@ -47,8 +47,12 @@ struct GradeSettings {
     RunLimits test_limits;
     /// The sheet's limit for building the BVH of a Sponza-sized scene: 2 minutes.
     double build_seconds = 120.0;
-    /// The test that times the build, run without AddressSanitizer; it is a gate of its task.
+    /// The test that times the build; it is a gate of its task.
     std::string build_time_check = "Grade2a.BuildsTheHallInTime";
+    /// The tests of the hall's size: run in the plain build, after the timed build and on its
+    /// tree, because AddressSanitizer would slow a slow but legal build past any fixed
+    /// limit; the smaller tests look for memory errors.
+    std::vector<std::string> plain_checks = { "Grade2a.BuildsTheHallInTime", "Grade2a.HallTreeKeepsEveryInvariant" };
 };
 
 /// A check that failed: what it cost and why (the first line of its failure message, or how
@@ -64,8 +68,6 @@ struct LostCheck {
 struct TaskResult {
     std::string task;
     double points = 0.0, max = 0.0;
-    /// One line per lost point: the check, the points, the reason.
-    std::vector<std::string> findings;
     /// The failed checks, in the points table's order.
     std::vector<LostCheck> lost;
     /// How the task's run ended when it did not end normally (a crash, a time or memory
@@ -73,6 +75,9 @@ struct TaskResult {
     std::string abnormal;
     bool crashed = false; ///< a crash or a memory error (the sheet: 0 points in all)
 };
+
+/// The report's lines for a task: how its run ended, then one line per failed check.
+std::vector<std::string> task_findings(const TaskResult& task);
 
 /// What one submission earned.
 struct SubmissionResult {

@@ -13,39 +13,6 @@ std::string number(double value)
     return text;
 }
 
-std::string json_string(const std::string& text)
-{
-    std::string out = "\"";
-    for (const char c : text) {
-        switch (c) {
-        case '"':
-            out += "\\\"";
-            break;
-        case '\\':
-            out += "\\\\";
-            break;
-        case '\n':
-            out += "\\n";
-            break;
-        case '\t':
-            out += "\\t";
-            break;
-        case '\r':
-            out += "\\r";
-            break;
-        default:
-            if (static_cast<unsigned char>(c) < 0x20) {
-                char escaped[8];
-                std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned char>(c));
-                out += escaped;
-            } else {
-                out += c;
-            }
-        }
-    }
-    return out + "\"";
-}
-
 std::string csv_field(const std::string& text)
 {
     if (text.find_first_of(",\"\n") == std::string::npos)
@@ -127,37 +94,6 @@ std::string markdown_report(const std::vector<SubmissionResult>& results, const 
     }
     if (!results.empty() && !results.front().isolation.empty())
         out << "Runs: " << results.front().isolation << "\n";
-    return out.str();
-}
-
-std::string json_report(const std::vector<SubmissionResult>& results, const SimilarityReport* similarity)
-{
-    std::ostringstream out;
-    out << "{\n  \"submissions\": [";
-    for (size_t i = 0; i < results.size(); ++i) {
-        const SubmissionResult& r = results[i];
-        out << (i ? "," : "") << "\n    {\n      \"file\": " << json_string(r.file) << ",\n      \"points\": {";
-        for (size_t t = 0; t < r.tasks.size(); ++t)
-            out << (t ? ", " : "") << json_string(r.tasks[t].task) << ": " << number(r.tasks[t].points);
-        out << "},\n      \"total\": " << number(r.total) << ",\n      \"sheet_total\": " << number(r.sheet_total)
-            << ",\n      \"passed\": " << (r.passed ? "true" : "false")
-            << ",\n      \"compiled\": " << (r.compiled ? "true" : "false") << ",\n      \"build_seconds\": "
-            << (r.build_seconds >= 0.0 ? number(r.build_seconds) : std::string("null")) << ",\n      \"findings\": [";
-        for (size_t f = 0; f < r.findings.size(); ++f)
-            out << (f ? "," : "") << "\n        " << json_string(r.findings[f]);
-        out << (r.findings.empty() ? "" : "\n      ") << "]\n    }";
-    }
-    out << (results.empty() ? "" : "\n  ") << "]";
-    if (similarity && similarity->checked) {
-        out << ",\n  \"similar_pairs\": [";
-        for (size_t p = 0; p < similarity->pairs.size(); ++p) {
-            const SimilarPair& pair = similarity->pairs[p];
-            out << (p ? "," : "") << "\n    {\"file_a\": " << json_string(pair.file_a.string())
-                << ", \"file_b\": " << json_string(pair.file_b.string()) << ", \"percent\": " << pair.percent << "}";
-        }
-        out << (similarity->pairs.empty() ? "" : "\n  ") << "]";
-    }
-    out << "\n}\n";
     return out.str();
 }
 

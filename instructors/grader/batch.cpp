@@ -1,0 +1,140 @@
+#include "batch.h"
+
+#include "content_hash.h"
+#include "report_json.h"
+
+#include <sched.h>
+
+#include <atomic>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace grade {
+namespace fs = std::filesystem;
+
+int available_cores()
+{
+    cpu_set_t set;
+    if (sched_getaffinity(0, sizeof set, &set) == 0)
+        return std::max(1, CPU_COUNT(&set));
+    return std::max(1u, std::thread::hardware_concurrency());
+}
+
+namespace {
+
+// What a result depends on besides the submission: the grader, the recipe and every file it
+// links, and the limits.
+std::string build_identity(const GradeSettings& settings, const BatchSettings& batch)
+{
+    std::ostringstream parts;
+    parts << "grader " << sha256_of_file(batch.grader) << "\n";
+    const Recipe& recipe = settings.recipe;
+    parts << "compiler " << recipe.compiler << "\n";
+    for (const std::string& flag : recipe.compile_flags)
+        parts << "flag " << flag << "\n";
+    for (const std::string& object : recipe.objects)
+        parts << "object " << sha256_of_file(object) << "\n";
+    for (const std::string& item : recipe.link_items) {
+        std::error_code error;
+        parts << "link " << (fs::is_regular_file(item, error) ? sha256_of_file(item) : item) << "\n";
+    }
+    const auto limits = [&](const char* name, const RunLimits& l) {
+        parts << name << " " << l.cpu_seconds << " " << l.wall_seconds << " " << l.memory_bytes << " " << l.output_bytes
+              << "\n";
+    };
+    limits("compile", settings.compile_limits);
+    limits("test", settings.test_limits);
+    parts << "build_seconds " << settings.build_seconds << "\n";
+    return sha256_hex(parts.str());
+}
+
+std::string read_text(const fs::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return in ? text.str() : std::string();
+}
+
+void write_atomically(const fs::path& file, const std::string& text)
+{
+    // A name of its own per writer: two jobs may store the same key (two equal files).
+    std::ostringstream unique;
+    unique << std::this_thread::get_id();
+    const fs::path temporary = file.string() + "." + unique.str() + ".tmp";
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        out << text;
+        if (!out)
+            throw std::runtime_error(file.parent_path().string() + ": cannot write to the cache");
+    }
+    fs::rename(temporary, file);
+}
+
+} // namespace
+
+std::vector<SubmissionResult> grade_batch(const std::vector<std::string>& files, const GradeSettings& settings,
+    const std::vector<Check>& checks, const BatchSettings& batch)
+{
+    std::string identity;
+    if (!batch.cache_dir.empty()) {
+        identity = build_identity(settings, batch);
+        std::error_code error;
+        fs::create_directories(batch.cache_dir, error);
+        if (error)
+            throw std::runtime_error(batch.cache_dir.string() + ": cannot make the cache folder: " + error.message());
+    }
+
+    std::vector<SubmissionResult> results(files.size());
+    std::atomic<size_t> next { 0 };
+    std::mutex mutex; // for stderr and the first error
+    std::exception_ptr failure;
+    const auto work = [&] {
+        for (size_t i = next++; i < files.size() && !failure; i = next++) {
+            try {
+                fs::path cached;
+                if (!identity.empty() && fs::is_regular_file(files[i])) {
+                    cached = batch.cache_dir / (sha256_hex(identity + "\n" + sha256_of_file(files[i])) + ".json");
+                    const std::string record = read_text(cached);
+                    try {
+                        if (!record.empty()) {
+                            results[i] = read_cache_record(record, files[i]);
+                            std::lock_guard<std::mutex> lock(mutex);
+                            std::fprintf(stderr, "grade: %s (graded before, from the cache)\n", files[i].c_str());
+                            continue;
+                        }
+                    } catch (const std::runtime_error&) {
+                        // A record this grader cannot read is graded again and replaced.
+                    }
+                }
+                {
+                    std::lock_guard<std::mutex> lock(mutex);
+                    std::fprintf(stderr, "grade: %s\n", files[i].c_str());
+                }
+                results[i] = grade_submission(files[i], settings, checks);
+                if (!cached.empty())
+                    write_atomically(cached, cache_record(results[i]));
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(mutex);
+                if (!failure)
+                    failure = std::current_exception();
+            }
+        }
+    };
+    std::vector<std::thread> workers;
+    for (int j = 1; j < std::min<int>(batch.jobs, int(files.size())); ++j)
+        workers.emplace_back(work);
+    work();
+    for (std::thread& worker : workers)
+        worker.join();
+    if (failure)
+        std::rethrow_exception(failure);
+    return results;
+}
+
+} // namespace grade

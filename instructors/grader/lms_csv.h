@@ -1,0 +1,27 @@
+// The gradebook import of a course platform (instructors only): one row per student for
+// Moodle's and ILIAS's CSV import, the student taken from the submission's path.
+#pragma once
+
+#include "grading.h"
+
+#include <string>
+#include <vector>
+
+namespace grade {
+
+/// The default --id-pattern: the folder's name when the file is called exercise_04.cpp (as
+/// a platform's download of all submissions names them, one folder per student), else the
+/// file's name without .cpp.
+extern const char* const default_id_pattern;
+
+/// The student ids of `files` by `pattern` (ECMAScript regex searched in each path as
+/// given; the id is the first capture group that matched, else the whole match). Throws
+/// std::runtime_error naming the file when a path does not match, the id is empty, or
+/// two files give the same id, and naming the pattern when it is not a regex.
+std::vector<std::string> student_ids(const std::vector<std::string>& files, const std::string& pattern);
+
+/// student_id,1a,1b,1c,2a,2b,bonus,total,passed: the points by the sheet's rules (a file
+/// that does not compile or crashes has 0 in every task), passed as 1 or 0.
+std::string lms_csv(const std::vector<SubmissionResult>& results, const std::vector<std::string>& ids);
+
+} // namespace grade
