@@ -1,8 +1,9 @@
 // Instructors only, not shipped. Task 2a at the sheet's scale: the median build of the
 // shipped hall (262k triangles, the size of Sponza) within the sheet's 2 minutes, with every
-// invariant, and a build of 200,000 random triangles whose node vector reallocates many
+// invariant, and a build of 25,000 random triangles whose node vector reallocates many
 // times: a build_bvh that keeps a Node& across push_back writes through a dangling
-// reference, which AddressSanitizer (the grader's build) reports.
+// reference, which AddressSanitizer (the grader's build) reports. The grader runs the two
+// hall tests in the plain build, the other under AddressSanitizer.
 //
 // CGLIB_GRADE_BUILD_SECONDS sets the time limit (default 120, the sheet's).
 #include "sheet_support.h"
@@ -12,9 +13,9 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <string>
 
@@ -54,17 +55,21 @@ const BuildResult& hall_build()
 
 TEST(Grade2a, BuildsTheHallInTime)
 {
+    // Timed in the process's CPU time, not on the wall clock: the rule is about the build,
+    // not about what else the machine runs (the grader grades several submissions at once).
     const double limit = build_limit_seconds();
     const auto soup = hall();
-    const auto start = std::chrono::steady_clock::now();
+    const std::clock_t start = std::clock();
     const BuildResult& build = hall_build();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = double(std::clock() - start) / CLOCKS_PER_SEC;
     if (!build.bvh) {
         FAIL() << "hall.glb (" << soup->num_triangles() << " triangles): the build threw: " << build.error;
     }
-    EXPECT_LE(seconds, limit) << "hall.glb (" << soup->num_triangles() << " triangles) took " << seconds
-                              << " s to build, the limit is " << limit << " s";
+    // The time is printed, not put into the failure message: a report says the same for the
+    // same file whenever it is graded.
     std::printf("hall.glb: %zu triangles built in %.3f s (limit %.0f s)\n", soup->num_triangles(), seconds, limit);
+    EXPECT_LE(seconds, limit) << "hall.glb (" << soup->num_triangles()
+                              << " triangles): the median build took longer than the limit of " << limit << " s";
 }
 
 TEST(Grade2a, HallTreeKeepsEveryInvariant)
@@ -78,12 +83,14 @@ TEST(Grade2a, HallTreeKeepsEveryInvariant)
 
 TEST(Grade2a, NodeReferencesSurvivePushBack)
 {
-    // About 50,000 nodes: the vector (nothing reserved) moves some 16 times during the build.
-    const auto soup = std::make_shared<const TriangleSoup>(cglib_test::random_triangles(200000, 12));
+    // Some 8,000 nodes: the vector (nothing reserved) moves 13 times during the build.
+    // Small enough that a slow but correct build stays far from the time limit of the
+    // sanitized run this test is made for.
+    const auto soup = std::make_shared<const TriangleSoup>(cglib_test::random_triangles(25000, 12));
     const BuildResult build = try_build(soup, median);
     if (!build.bvh) {
-        FAIL() << "200,000 random triangles: the build threw: " << build.error;
+        FAIL() << "25,000 random triangles: the build threw: " << build.error;
     }
-    EXPECT_GT(build.bvh->nodes.size(), 30000u);
-    EXPECT_TRUE(all_invariants(*build.bvh, BVH::MAX_TRIANGLES_IN_LEAF, true)) << "200,000 random triangles";
+    EXPECT_GT(build.bvh->nodes.size(), 4096u) << "25,000 random triangles";
+    EXPECT_TRUE(all_invariants(*build.bvh, BVH::MAX_TRIANGLES_IN_LEAF, true)) << "25,000 random triangles";
 }
