@@ -87,10 +87,54 @@ bool run_sim(const std::string& program, std::vector<std::string> arguments, con
     return true;
 }
 
+// Whether `a` and `b` name the same file; false when either does not exist.
+bool same_file(const fs::path& a, const fs::path& b)
+{
+    std::error_code error;
+    return fs::equivalent(a, b, error) && !error;
+}
+
+// The runs of sim's text form, e.g.
+// "o3.cpp: line 14-68                     |o7.cpp: line 20-70                 [547]"
+std::vector<SharedRun> parse_runs(const std::string& output)
+{
+    std::vector<SharedRun> runs;
+    std::istringstream lines(output);
+    std::string line;
+    while (std::getline(lines, line)) {
+        SharedRun run;
+        std::size_t a = 0, b = 0;
+        if (std::sscanf(line.c_str(), "o%zu.cpp: line %zu-%zu |o%zu.cpp: line %zu-%zu [%zu]", &a, &run.first_a,
+                &run.last_a, &b, &run.first_b, &run.last_b, &run.tokens)
+            == 7)
+            runs.push_back(run);
+    }
+    std::stable_sort(runs.begin(), runs.end(), [](const SharedRun& x, const SharedRun& y) {
+        return std::pair(x.first_a, x.last_a) < std::pair(y.first_a, y.last_a);
+    });
+    return runs;
+}
+
 } // namespace
 
-SimilarityReport find_similar_submissions(
-    const std::vector<fs::path>& submissions, const fs::path& skeleton, const SimilaritySettings& settings)
+std::vector<fs::path> archive_files(const fs::path& folder)
+{
+    std::error_code error;
+    if (!fs::is_directory(folder, error))
+        throw std::runtime_error(folder.string() + ": the archive folder does not exist");
+    std::vector<fs::path> files;
+    fs::recursive_directory_iterator entry(folder, fs::directory_options::follow_directory_symlink, error);
+    for (; !error && entry != fs::recursive_directory_iterator(); entry.increment(error))
+        if (entry->path().extension() == ".cpp" && entry->is_regular_file())
+            files.push_back(entry->path());
+    if (error)
+        throw std::runtime_error(folder.string() + ": cannot read the archive folder: " + error.message());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+SimilarityReport find_similar_submissions(const std::vector<fs::path>& submissions, const fs::path& skeleton,
+    const SimilaritySettings& settings, const std::vector<fs::path>& archive)
 {
     SimilarityReport report;
     const std::string sim = find_program(settings.sim_program);
@@ -100,14 +144,23 @@ SimilarityReport find_similar_submissions(
         return report;
     }
 
+    // The submissions, then the archived files: an index of `files` at or past `batch` is
+    // from the archive.
+    std::vector<fs::path> files = submissions;
+    const std::size_t batch = files.size();
+    for (const fs::path& archived : archive)
+        if (std::none_of(submissions.begin(), submissions.end(),
+                [&](const fs::path& submission) { return same_file(submission, archived); }))
+            files.push_back(archived);
     std::vector<std::vector<std::string>> sources;
-    for (const fs::path& submission : submissions)
-        sources.push_back(read_lines(submission));
+    for (const fs::path& file : files)
+        sources.push_back(read_lines(file));
     const std::vector<std::string> skeleton_lines
         = skeleton.empty() ? std::vector<std::string>() : read_lines(skeleton);
-    if (submissions.size() < 2) {
+    if (files.size() < 2 || batch == 0) {
         report.checked = true;
-        report.note = "fewer than two submissions: nothing to compare";
+        report.note
+            = batch == 0 ? "no submissions: nothing to compare" : "one submission and no archive: nothing to compare";
         return report;
     }
 
@@ -115,7 +168,7 @@ SimilarityReport find_similar_submissions(
     const std::string r = std::to_string(settings.min_run_tokens);
     std::string output, why;
 
-    // Step 1: the lines each submission shares with the skeleton ...
+    // Step 1: the lines each file shares with the skeleton ...
     if (!skeleton.empty()) {
         std::vector<std::string> arguments = { "-S", "-n", "-T", "-r", r };
         for (std::size_t i = 0; i < sources.size(); ++i) {
@@ -144,11 +197,14 @@ SimilarityReport find_similar_submissions(
         }
     }
 
-    // Step 2: every pair of what remains, in both directions.
+    // Step 2: every pair of what remains, in both directions; the archive as old files, which
+    // sim compares with the new ones only, in one direction.
     std::vector<std::string> arguments
         = { "-p", "-a", "-e", "-r", r, "-t", std::to_string(settings.threshold_percent) };
     for (std::size_t i = 0; i < sources.size(); ++i) {
         write_lines(work.path / copy_name("o", i), sources[i]);
+        if (i == batch)
+            arguments.push_back("/");
         arguments.push_back(copy_name("o", i));
     }
     if (!run_sim(sim, arguments, work.path, settings, &output, &why)) {
@@ -171,20 +227,31 @@ SimilarityReport find_similar_submissions(
         if (std::sscanf(line.c_str(), "File o%zu.cpp: %zu token", &a, &count) == 2 && a < sources.size()) {
             tokens[a] = count;
         } else if (std::sscanf(line.c_str(), "o%zu.cpp consists for %d %% of o%zu.cpp material", &a, &percent, &b) == 3
-            && a < sources.size() && b < sources.size()) {
+            && a < batch && b < sources.size()) {
             Direction& larger = pairs[std::minmax(a, b)];
             if (percent > larger.percent)
                 larger = { a, b, percent };
         }
     }
-    for (const auto& [indices, larger] : pairs)
-        if (larger.percent >= settings.threshold_percent)
-            report.pairs.push_back({ submissions[larger.from], submissions[larger.to], larger.percent,
-                tokens[larger.from], tokens[larger.to] });
+
+    // Step 3: the runs of each reported pair, the one file against the other alone.
+    for (const auto& [indices, larger] : pairs) {
+        if (larger.percent < settings.threshold_percent)
+            continue;
+        if (!run_sim(sim, { "-S", "-n", "-T", "-r", r, copy_name("o", larger.from), "/", copy_name("o", larger.to) },
+                work.path, settings, &output, &why)) {
+            report.note = why;
+            return report;
+        }
+        report.pairs.push_back({ files[larger.from], files[larger.to], larger.percent, tokens[larger.from],
+            tokens[larger.to], larger.to >= batch, parse_runs(output) });
+    }
     std::stable_sort(report.pairs.begin(), report.pairs.end(),
         [](const SimilarPair& x, const SimilarPair& y) { return x.percent > y.percent; });
     report.checked = true;
-    report.note = "compared " + std::to_string(submissions.size()) + " submissions with " + sim
+    const std::size_t archived = files.size() - batch;
+    report.note = "compared " + std::to_string(batch) + " submissions"
+        + (archived ? " and " + std::to_string(archived) + " archived files" : "") + " with " + sim
         + (skeleton.empty() ? "" : ", leaving out " + skeleton.filename().string());
     return report;
 }

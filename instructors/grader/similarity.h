@@ -10,6 +10,14 @@
 // those lines are blanked in a copy of each submission; then `sim_c++ -p -a -e` compares the
 // copies pair by pair (-e: each pair in isolation, -a: both directions), so a percentage is
 // a share of what a student added to the skeleton.
+//
+// Copies also cross years: a submission may be last year's, or the published reference,
+// disguised. The archive (earlier years' submissions and the reference) takes part as sim's
+// old files: each submission is compared with each archived file, the archived files never
+// with each other, which would report nothing new and grows with every year. Archived files
+// lose their skeleton lines too. For each reported pair a third run (`sim_c++ -S -n`, the
+// two files alone) lists the shared runs' line numbers, for a side-by-side view
+// (similarity_html.h).
 #pragma once
 
 #include "sandboxed_run.h"
@@ -21,7 +29,20 @@
 
 namespace grade {
 
-/// Two submissions with much code in common beyond the skeleton.
+/// A stretch of code two files share, as sim reports it: lines first_a to last_a of file_a
+/// match lines first_b to last_b of file_b (1-based, both ends included). sim counts tokens,
+/// so a run may begin or end inside a line.
+struct SharedRun {
+    std::size_t first_a = 0;
+    std::size_t last_a = 0;
+    std::size_t first_b = 0;
+    std::size_t last_b = 0;
+    /// Its length in sim's tokens.
+    std::size_t tokens = 0;
+};
+
+/// A submission with much code in common beyond the skeleton with another one, or with a file
+/// of the archive.
 struct SimilarPair {
     std::filesystem::path file_a;
     std::filesystem::path file_b;
@@ -32,6 +53,13 @@ struct SimilarPair {
     /// than 90 % of 800.
     std::size_t tokens_a = 0;
     std::size_t tokens_b = 0;
+    /// file_b is from the archive. file_a is then always the submission and percent its
+    /// share: what an archived file owes to this year's is not asked.
+    bool archived = false;
+    /// The runs behind percent, in file_a's order: what of file_a's own code sim finds in
+    /// file_b. They never overlap in file_a; in file_b they may, when a passage there matches
+    /// two of file_a.
+    std::vector<SharedRun> runs;
 };
 
 /// How the comparison runs.
@@ -67,11 +95,20 @@ struct SimilarityReport {
     std::vector<SimilarPair> pairs;
 };
 
-/// Compares every submission with every other one, leaving out what `skeleton` (the
-/// students' starting file; empty for none) already contains. Throws std::runtime_error
-/// naming the file when a submission or the skeleton cannot be read; a missing or failing
-/// sim is reported in the result instead.
+/// Compares every submission with every other one and with every file of `archive` (earlier
+/// years' submissions and the published reference, e.g. from archive_files; empty for
+/// none), leaving out what `skeleton` (the students' starting file; empty for none) already
+/// contains. Archived files are not compared with each other, and an archived file that is
+/// one of the submissions (the same file) is left out. Throws std::runtime_error naming the
+/// file when a submission, an archived file or the skeleton cannot be read; a missing or
+/// failing sim is reported in the result instead.
 SimilarityReport find_similar_submissions(const std::vector<std::filesystem::path>& submissions,
-    const std::filesystem::path& skeleton, const SimilaritySettings& settings = {});
+    const std::filesystem::path& skeleton, const SimilaritySettings& settings = {},
+    const std::vector<std::filesystem::path>& archive = {});
+
+/// The archive in a folder: every *.cpp under it, at any depth (one folder per year, the
+/// reference in another), sorted by path so that reports come in the same order each time.
+/// Throws std::runtime_error when the folder does not exist or cannot be read.
+std::vector<std::filesystem::path> archive_files(const std::filesystem::path& folder);
 
 } // namespace grade
