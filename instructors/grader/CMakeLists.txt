@@ -1,6 +1,7 @@
-# Parts of the grader: sandboxed runs of students' programs and the plagiarism check.
+# Parts of the grader: sandboxed runs of students' programs and the plagiarism check with its
+# side-by-side pages.
 # They use neither cglib nor the exercise file.
-add_library(cglib_grade_support STATIC sandboxed_run.cpp sandbox_monitor.cpp similarity.cpp)
+add_library(cglib_grade_support STATIC sandboxed_run.cpp sandbox_monitor.cpp similarity.cpp similarity_html.cpp)
 target_include_directories(cglib_grade_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cglib_grade_support PRIVATE cglib_warnings)
 
