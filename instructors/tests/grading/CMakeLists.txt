@@ -44,6 +44,17 @@ foreach(task 1a 1b 1c 2a 2b bonus)
 endforeach()
 gtest_discover_tests(points_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS grading)
 
+# The plagiarism check across years and its side-by-side pages (grader/similarity*.h) on the
+# correct submissions, the reference and the skeleton; it needs sim_c++ (similarity-tester)
+# and clang-format-14, not the grader's program.
+add_executable(similarity_across_years_test similarity_test.cpp)
+target_link_libraries(similarity_across_years_test PRIVATE cglib_grade_support GTest::gtest_main cglib_warnings)
+target_compile_definitions(similarity_across_years_test PRIVATE
+  CGLIB_SUBMISSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/submissions" CGLIB_REFERENCE_SOURCE="${CGLIB_REFERENCE_SOURCE}"
+  CGLIB_SKELETON_SOURCE="${CGLIB_SKELETON_SOURCE}" CGLIB_SIMILARITY_SCRATCH_DIR="${CGLIB_TEST_SCRATCH_DIR}")
+gtest_discover_tests(similarity_across_years_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 120 LABELS grading)
+
 # The grader against submissions with known grades: one run of `grade` (a fixture) and the
 # tests that read its report. By default a set that covers each kind of outcome (a few
 # minutes); with CGLIB_GRADE_ALL_SUBMISSIONS every file of submissions/ (some 20 minutes).
