@@ -363,6 +363,21 @@ TEST(SimilarityAcrossYears, ArchivedFilesAreNotComparedWithEachOther)
     }
 }
 
+TEST(SimilarityAcrossYears, ASubmissionThatIsInTheArchiveIsNotComparedWithItself)
+{
+    ASSERT_TRUE(sim_installed());
+    // Last year's file graded again, from the archive folder itself.
+    const SimilarityReport report = grade::find_similar_submissions({ inputs().last_year, inputs().minimal }, skeleton,
+        settings_for(threshold), grade::archive_files(inputs().archive_dir));
+    ASSERT_TRUE(report.checked) << report.note;
+    EXPECT_EQ(reported(report, inputs().last_year, inputs().last_year), -1) << listing(report);
+    const grade::SimilarPair* pair = find_pair(report, inputs().last_year, inputs().year_before);
+    ASSERT_NE(pair, nullptr) << listing(report);
+    EXPECT_TRUE(pair->archived) << listing(report);
+    EXPECT_EQ(pair->percent, 100) << listing(report);
+    EXPECT_EQ(report.pairs.size(), 1u) << listing(report);
+}
+
 TEST(SimilarityAcrossYears, TheArchiveIsEveryCppFileUnderTheFolder)
 {
     write_text(inputs().archive_dir / "2023" / "notes.txt", "not a submission\n");
