@@ -5,7 +5,8 @@
 // where bubblewrap works; the sheet's points and rules are applied. Exit status 0 when
 // grading ran, whatever the points; 1 when it could not; 2 on a usage error.
 //
-//   grade SUBMISSION.cpp... [--jobs N] [--json FILE] [--csv FILE] [--lms-csv FILE] [--similarity]
+//   grade SUBMISSION.cpp... [--jobs N] [--json FILE] [--csv FILE] [--lms-csv FILE]
+//         [--feedback DIR] [--similarity [--archive DIR] [--similarity-html DIR]]
 //   grade --merge REPORT.json... --json FILE        (the slices of a batch, in their order)
 //   grade --gradescope DIR                          (Gradescope's autograder.zip)
 #include "batch.h"
@@ -17,6 +18,7 @@
 #include "report.h"
 #include "report_json.h"
 #include "similarity.h"
+#include "similarity_html.h"
 
 #include <CLI/CLI.hpp>
 
@@ -49,7 +51,7 @@ int main(int argc, char** argv)
 {
     std::vector<std::string> submissions;
     std::string json, csv, lms, id_pattern = grade::default_id_pattern, work_dir, gradescope, gradescope_results;
-    std::string cache_dir = CGLIB_GRADE_CACHE_DIR;
+    std::string cache_dir = CGLIB_GRADE_CACHE_DIR, archive, similarity_html;
     bool similarity = false, keep = false, merge = false, no_cache = false;
     int threshold = 30;
     int jobs = grade::available_cores();
@@ -80,7 +82,18 @@ int main(int argc, char** argv)
     app.add_flag("--merge", merge, "join the JSON reports given (slices of one batch) into one, in their order");
     app.add_option("--gradescope", gradescope, "write DIR/autograder.zip, Gradescope's autograder of this tree")
         ->type_name("DIR");
-    app.add_flag("--similarity", similarity, "compare the submissions with each other beyond the skeleton (sim_c++)");
+    CLI::Option* similarity_flag = app.add_flag(
+        "--similarity", similarity, "compare the submissions with each other beyond the skeleton (sim_c++)");
+    app.add_option("--archive", archive,
+           "with --similarity: compare each submission also with every *.cpp under DIR (earlier years' "
+           "submissions, the published reference)")
+        ->check(CLI::ExistingDirectory)
+        ->needs(similarity_flag)
+        ->type_name("DIR");
+    app.add_option("--similarity-html", similarity_html,
+           "with --similarity: write a side-by-side page of each similar pair and index.html into DIR")
+        ->needs(similarity_flag)
+        ->type_name("DIR");
     app.add_option("--similarity-threshold", threshold,
            "report pairs with at least this share in common, in percent (default 30)")
         ->type_name("PERCENT");
@@ -146,7 +159,14 @@ int main(int argc, char** argv)
             similar.threshold_percent = threshold;
             similar.sandbox = settings.sandbox;
             std::vector<fs::path> files(submissions.begin(), submissions.end());
-            compared = grade::find_similar_submissions(files, settings.recipe.skeleton, similar);
+            const std::vector<fs::path> archived
+                = archive.empty() ? std::vector<fs::path>() : grade::archive_files(archive);
+            compared = grade::find_similar_submissions(files, settings.recipe.skeleton, similar, archived);
+            if (!similarity_html.empty()) {
+                grade::write_similarity_pages(compared, similarity_html);
+                std::fprintf(stderr, "grade: similar pairs side by side in %s\n",
+                    (fs::path(similarity_html) / "index.html").c_str());
+            }
         }
         std::cout << grade::markdown_report(results, similarity ? &compared : nullptr);
         if (!json.empty())

@@ -88,8 +88,9 @@ std::string markdown_report(const std::vector<SubmissionResult>& results, const 
         else if (similarity->pairs.empty())
             out << "No pair shares more than the threshold beyond the skeleton.\n";
         for (const SimilarPair& pair : similarity->pairs)
-            out << "- " << pair.percent << " %: " << pair.file_a.string() << " and " << pair.file_b.string() << " ("
-                << pair.tokens_a << " and " << pair.tokens_b << " tokens of their own)\n";
+            out << "- " << pair.percent << " %: " << pair.file_a.string() << " and "
+                << (pair.archived ? "the archived " : "") << pair.file_b.string() << " (" << pair.tokens_a << " and "
+                << pair.tokens_b << " tokens of their own)\n";
         out << "\n";
     }
     if (!results.empty() && !results.front().isolation.empty())

@@ -67,7 +67,7 @@ std::string json_report(const std::vector<SubmissionResult>& results, const Simi
         Json pairs = Json::array();
         for (const SimilarPair& pair : similarity->pairs)
             pairs.push_back({ { "file_a", pair.file_a.string() }, { "file_b", pair.file_b.string() },
-                { "percent", pair.percent } });
+                { "percent", pair.percent }, { "archived", pair.archived } });
         report["similar_pairs"] = pairs;
     }
     return report.dump(2) + "\n";
