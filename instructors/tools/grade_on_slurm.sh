@@ -1,6 +1,11 @@
 #!/usr/bin/env bash
 # Grades submissions on a Slurm cluster, as one job array whose tasks each grade a contiguous
-# slice of the list, and joins their reports into one:
+# slice of the list, and joins their reports into one.
+#
+# The grader's build folder must be on a file system that every node can read (a shared
+# file system): grade links each submission with the objects of its build. The submissions
+# must be on one too, and DIR and grade's cache (in the build folder unless --cache DIR)
+# on one that every node can write.
 #
 #   grade_on_slurm.sh --out DIR [--tasks N] [--cpus-per-task C] [--partition P]
 #                     [--grade PATH] SUBMISSION.cpp... [-- GRADE_OPTION...]
@@ -8,18 +13,16 @@
 # writes DIR/submissions.txt (the absolute paths, one a line), submits one array of N tasks
 # (default 1; never more than there are submissions) with `sbatch --wait`, and, when every
 # task has written its DIR/slice-NNNN.json, joins them with `grade --merge` into
-# DIR/grades.json (the report of one `grade` over the whole list) and DIR/report.md.
-# Each task runs `grade --jobs C` (C = its SLURM_CPUS_PER_TASK, else 1) on its slice, with
-# its work folder on the node's local scratch (${TMPDIR:-/tmp}), and logs to
+# DIR/grades.json (the report of one `grade` over the whole list), DIR/grades.csv and
+# DIR/report.md. PATH is the grader (default: build/release/grade of this checkout). Each
+# task runs `grade --jobs C` (C = its SLURM_CPUS_PER_TASK, else 1) on its slice, with its
+# work folder on the node's local scratch (${TMPDIR:-/tmp}), and logs to
 # DIR/slice-NNNN.log. GRADE_OPTIONs after `--` go to every task's grade (such as
-# --build-seconds 120 --test-seconds 180); --json, --csv, --work-dir and --jobs are this
-# script's. --similarity would compare only within a slice: run it on the whole list with
-# one `grade` instead.
-#
-# The grader's build folder (PATH, default build/release/grade of this checkout: grade
-# links submissions with the objects of its build) and DIR must be on a file system that
-# every node can read, and DIR one that every node can write (a shared file system). The
-# submissions too, unless they are copied there.
+# --build-seconds 120 --test-seconds 180, or --no-cache); --json, --csv, --work-dir and
+# --jobs are this script's. grade's cache (by default grade-cache/ in its build folder,
+# which all tasks share) lets a batch that is run again grade only the files that changed.
+# --similarity would compare only within a slice: run it on the whole list with one
+# `grade` instead.
 #
 # Other sbatch settings that a cluster may want (account, time limit, memory: grade allows
 # each test up to 4 GiB, C of them at once) come from sbatch's input environment variables,
@@ -139,7 +142,7 @@ count=${#submissions[@]}
 [ "$tasks" -le 9999 ] || usage "--tasks at most 9999 (slice-NNNN)"
 
 # Nothing of an earlier run in DIR may pass for this one's.
-rm -f "$out"/slice-*.json "$out"/slice-*.log "$out/grades.json" "$out/report.md"
+rm -f "$out"/slice-*.json "$out"/slice-*.log "$out/grades.json" "$out/grades.csv" "$out/report.md"
 
 sbatch_options=(--wait "--array=0-$((tasks - 1))" --job-name=grade "--chdir=$out"
   "--output=$out/slice-%4a.log" --ntasks=1)
@@ -163,6 +166,6 @@ for ((i = 0; i < tasks; i++)); do
 done
 [ "$status" -eq 0 ] || die "sbatch exited with $status although every slice wrote its report: see $out/slice-*.log"
 
-"$grade" --merge "${slices[@]}" --json "$out/grades.json" >"$out/report.md" ||
+"$grade" --merge "${slices[@]}" --json "$out/grades.json" --csv "$out/grades.csv" >"$out/report.md" ||
   die "grade --merge failed on $out/slice-*.json"
-echo "grade_on_slurm: $out/grades.json and $out/report.md"
+echo "grade_on_slurm: $out/grades.json, grades.csv and report.md"

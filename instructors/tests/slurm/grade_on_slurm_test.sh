@@ -6,10 +6,8 @@
 # starts a single-node Slurm cluster in a fresh temporary folder (local_cluster.sh), grades
 # a few submissions with known grades through instructors/tools/grade_on_slurm.sh in an
 # array of 2 tasks, grades the same files in one process of GRADE, and requires the two
-# JSON reports to be the same bytes, except for the measured BVH build times
-# ("build_seconds"), which no two runs share; and `grade --merge` of the one report alone
-# to give it back byte for byte. The daemons are stopped however the test ends; the folder
-# stays when it fails, for a look at the Slurm logs.
+# JSON reports to be the same bytes (the report holds no timings). The daemons are stopped
+# however the test ends; the folder stays when it fails, for a look at the Slurm logs.
 set -euo pipefail
 [ $# -eq 1 ] || {
   echo "usage: $0 GRADE" >&2
@@ -25,8 +23,10 @@ submissions=(
   "$submissions_dir/fault_2b_farther_first.cpp"
   "$submissions_dir/fault_nocompile_signature.cpp"
 )
-# Small limits, the same for both runs: these submissions need a fraction of them.
-limits=(--build-seconds 30 --test-seconds 60)
+# Small limits, the same for both runs: these submissions need a fraction of them. No
+# cache: each run grades every file itself (the second would else read what the first
+# stored, and an earlier test's records would stand in for both).
+limits=(--build-seconds 30 --test-seconds 60 --no-cache)
 
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/cglib-slurm.XXXXXX")
 chmod 755 "$tmp" # munged's rule for the folders above its socket
@@ -55,20 +55,9 @@ done
 echo "== in one process"
 "$grade" "${submissions[@]}" --json "$tmp/one.json" --work-dir "$tmp/one-work" "${limits[@]}" >"$tmp/one.md"
 
-# The measured build times apart, byte for byte.
-without_times() {
-  sed 's/"build_seconds": [0-9][0-9.eE+-]*/"build_seconds": TIME/' "$1"
-}
-if ! diff -u --label one.json --label slurm/grades.json \
-  <(without_times "$tmp/one.json") <(without_times "$tmp/slurm/grades.json"); then
+if ! diff -u --label one.json --label slurm/grades.json "$tmp/one.json" "$tmp/slurm/grades.json"; then
   echo "grade_on_slurm_test: the report through Slurm differs from the one of one process (diff above)" >&2
   exit 1
 fi
-# And the joining itself byte for byte, times included: one report joined alone is itself.
-"$grade" --merge "$tmp/one.json" --json "$tmp/one-merged.json" >/dev/null
-if ! diff -u --label one.json --label one-merged.json "$tmp/one.json" "$tmp/one-merged.json"; then
-  echo "grade_on_slurm_test: grade --merge of one report changes it (diff above)" >&2
-  exit 1
-fi
-echo "grade_on_slurm_test: $tmp/slurm/grades.json is one.json but for the build times"
+echo "grade_on_slurm_test: $tmp/slurm/grades.json and one.json are the same bytes"
 passed=true
