@@ -85,6 +85,30 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND cglib_solution_markers)
       -DBUILD_SECONDS=30 -DTEST_SECONDS=30 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_grader.cmake)
   set_tests_properties(Grader.GradesTheSubmissions PROPERTIES FIXTURES_SETUP grader_run TIMEOUT 1800 LABELS grading)
 
+  # However a batch is graded (one job or two, from the cache, in slices joined by --merge),
+  # the JSON is the same; the gradebook CSV and Gradescope's autograder; the 2-minute rule
+  # decided by the plain timed build alone (a quadratic split keeps 2a at the sheet's 120 s,
+  # loses it at 20 s).
+  set(batch_tests ${CMAKE_CURRENT_SOURCE_DIR}/batch)
+  add_test(NAME Grader.SameReportHoweverTheBatchIsGraded
+    COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:grade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/same-report
+      "-DSUBMISSIONS=${submissions_dir}/fault_1b_transposed_kernel.cpp;${submissions_dir}/fault_2b_farther_first.cpp;${submissions_dir}/fault_nocompile_signature.cpp"
+      -P ${batch_tests}/same_report.cmake)
+  add_test(NAME Grader.GradescopeAutograderGradesOneSubmission
+    COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:grade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gradescope
+      -DSUBMISSION=${submissions_dir}/fault_1b_transposed_kernel.cpp -DEXPECTED_LOSS_TASK=1b
+      -P ${batch_tests}/gradescope.cmake)
+  add_test(NAME Grader.SlowButLegalBuildKeepsTask2a
+    COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:grade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/build-time-keeps
+      -DSUBMISSION=${submissions_dir}/fault_2a_quadratic_split.cpp -DBUILD_SECONDS=120 -DKEEPS=ON
+      -P ${batch_tests}/build_time_rule.cmake)
+  add_test(NAME Grader.BuildOverTheLimitLosesTask2a
+    COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:grade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/build-time-loses
+      -DSUBMISSION=${submissions_dir}/fault_2a_quadratic_split.cpp -DBUILD_SECONDS=20 -DKEEPS=OFF
+      -P ${batch_tests}/build_time_rule.cmake)
+  set_tests_properties(Grader.SameReportHoweverTheBatchIsGraded Grader.GradescopeAutograderGradesOneSubmission
+    Grader.SlowButLegalBuildKeepsTask2a Grader.BuildOverTheLimitLosesTask2a PROPERTIES TIMEOUT 1800 LABELS grading)
+
   add_executable(grader_test grader_test.cpp)
   target_link_libraries(grader_test PRIVATE GTest::gtest_main cglib_warnings)
   target_compile_definitions(grader_test PRIVATE CGLIB_GRADER_OUT_DIR="${grader_out}"

@@ -6,7 +6,7 @@ file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
 execute_process(
   COMMAND "${GRADE}" ${SUBMISSIONS} --csv "${OUT}/grades.csv" --json "${OUT}/grades.json"
-          --work-dir "${OUT}/work" --build-seconds ${BUILD_SECONDS} --test-seconds ${TEST_SECONDS}
+          --work-dir "${OUT}/work" --no-cache --build-seconds ${BUILD_SECONDS} --test-seconds ${TEST_SECONDS}
   OUTPUT_FILE "${OUT}/report.md"
   ERROR_FILE "${OUT}/stderr.txt"
   RESULT_VARIABLE status)

@@ -1,0 +1,83 @@
+# The grader's report does not depend on how a batch is graded:
+#   cmake -DGRADE=... -DOUT=dir -DSUBMISSIONS="a.cpp;b.cpp;c.cpp" -P same_report.cmake
+# grades copies of the files with one job, with two, from the cache, in two slices joined by
+# --merge, and after one file changed (only that one is graded again), and requires the same
+# JSON bytes each time; then checks the gradebook CSV against the JSON.
+include(${CMAKE_CURRENT_LIST_DIR}/grade_steps.cmake)
+file(REMOVE_RECURSE "${OUT}")
+file(MAKE_DIRECTORY "${OUT}/batch")
+set(files "")
+foreach(submission ${SUBMISSIONS})
+  get_filename_component(name "${submission}" NAME)
+  configure_file("${submission}" "${OUT}/batch/${name}" COPYONLY)
+  list(APPEND files "${OUT}/batch/${name}")
+endforeach()
+list(LENGTH files count)
+set(limits --build-seconds 30 --test-seconds 90 --work-dir "${OUT}/work")
+set(cache --cache "${OUT}/cache")
+
+run_grade(one ARGS ${files} --jobs 1 --no-cache --json "${OUT}/one.json" ${limits})
+run_grade(two ARGS ${files} --jobs 2 ${cache} --json "${OUT}/two.json" ${limits})
+require_same_bytes("${OUT}/one.json" "${OUT}/two.json" "--jobs 2 against --jobs 1")
+
+run_grade(cached ARGS ${files} --jobs 2 ${cache} --json "${OUT}/cached.json" ${limits})
+require_same_bytes("${OUT}/one.json" "${OUT}/cached.json" "from the cache against graded")
+count_occurrences(hits "${cached_stderr}" "(graded before, from the cache)")
+if(NOT hits EQUAL count)
+  message(FATAL_ERROR "the second run took ${hits} of ${count} results from the cache:\n${cached_stderr}")
+endif()
+
+list(GET files 0 first)
+list(SUBLIST files 1 -1 rest)
+run_grade(slice0 ARGS ${first} ${cache} --json "${OUT}/slice-0.json" ${limits})
+run_grade(slice1 ARGS ${rest} ${cache} --json "${OUT}/slice-1.json" ${limits})
+run_grade(merged ARGS --merge "${OUT}/slice-0.json" "${OUT}/slice-1.json" --json "${OUT}/merged.json")
+require_same_bytes("${OUT}/one.json" "${OUT}/merged.json" "two slices joined by --merge against one run")
+
+# A changed comment changes the bytes, not the grade: graded again, the same report.
+file(APPEND "${first}" "\n// handed in again\n")
+run_grade(changed ARGS ${files} ${cache} --json "${OUT}/changed.json" ${limits})
+require_same_bytes("${OUT}/one.json" "${OUT}/changed.json" "after a comment changed")
+count_occurrences(hits "${changed_stderr}" "(graded before, from the cache)")
+math(EXPR unchanged "${count} - 1")
+if(NOT hits EQUAL unchanged)
+  message(FATAL_ERROR "after one file changed, ${hits} results came from the cache, not ${unchanged}:\n${changed_stderr}")
+endif()
+
+# The gradebook: one row per student, by the sheet's rules, the id from the file's name.
+run_grade(lms ARGS ${files} ${cache} --lms-csv "${OUT}/lms.csv" --id-pattern "([^/]+)\\.cpp$" ${limits})
+file(STRINGS "${OUT}/lms.csv" rows)
+list(GET rows 0 header)
+if(NOT header STREQUAL "student_id,1a,1b,1c,2a,2b,bonus,total,passed")
+  message(FATAL_ERROR "lms.csv starts with '${header}'")
+endif()
+file(READ "${OUT}/one.json" json)
+math(EXPR last "${count} - 1")
+foreach(i RANGE ${last})
+  list(GET files ${i} file)
+  get_filename_component(id "${file}" NAME_WE)
+  string(JSON sheet_total GET "${json}" submissions ${i} sheet_total)
+  string(JSON passed GET "${json}" submissions ${i} passed)
+  math(EXPR row_index "${i} + 1")
+  list(GET rows ${row_index} row)
+  string(REPLACE "," ";" cells "${row}")
+  list(GET cells 0 row_id)
+  list(GET cells 7 row_total)
+  list(GET cells 8 row_passed)
+  if(passed STREQUAL "ON")
+    set(passed 1)
+  else()
+    set(passed 0)
+  endif()
+  string(REGEX REPLACE "\\.0$" "" sheet_total "${sheet_total}") # the JSON's 28.0 is the CSV's 28
+  if(NOT row_id STREQUAL id OR NOT row_total STREQUAL sheet_total OR NOT row_passed STREQUAL passed)
+    message(FATAL_ERROR "lms.csv row '${row}': expected id ${id}, total ${sheet_total}, passed ${passed}")
+  endif()
+endforeach()
+
+# Two files that give one student id: refused before anything is graded.
+run_grade(same_id EXPECT 1 ARGS ${files} --lms-csv "${OUT}/refused.csv" --id-pattern "batch" ${limits})
+if(NOT same_id_stderr MATCHES "the same student id 'batch'" OR EXISTS "${OUT}/refused.csv")
+  message(FATAL_ERROR "two files with one student id: ${same_id_stderr}")
+endif()
+message(STATUS "${count} submissions: the same report with 1 and 2 jobs, from the cache, merged, after a change")
