@@ -23,11 +23,14 @@ struct Task {
 /// The sheet's tasks: 1a 4, 1b 2, 1c 2, 2a 6, 2b 6, bonus 8 points.
 const std::vector<Task>& tasks();
 
-/// One test ("Suite.Name", as GoogleTest names it), its task and its points.
+/// One test ("Suite.Name", as GoogleTest names it), its task and its points, and what it
+/// tests in one sentence a student understands (English, with the sheet's German terms),
+/// for the feedback to students: what must hold, never how the reference does it.
 struct Check {
     const char* test;
     const char* task;
     double points;
+    const char* what;
 };
 
 /// Every test of the sheet's and the grading programs, task by task.

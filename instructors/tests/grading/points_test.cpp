@@ -113,6 +113,22 @@ TEST(Points, AddUpToTheSheetsPointsPerTask)
     }
 }
 
+TEST(Points, EveryCheckSaysWhatItTests)
+{
+    // One sentence for the students' feedback: not empty, a full stop at its end, and
+    // nothing of the grader's folders or suites.
+    for (const grading::Check& check : grading::checks()) {
+        ASSERT_NE(check.what, nullptr) << check.test << " has no description (what) in points.cpp";
+        const std::string what = check.what;
+        EXPECT_GT(what.size(), 20u) << check.test << ": the description \"" << what << "\" says too little";
+        EXPECT_TRUE(!what.empty() && what.back() == '.')
+            << check.test << ": the description \"" << what << "\" is not a sentence";
+        EXPECT_EQ(what.find("instructors"), std::string::npos) << check.test << ": " << what;
+        for (const grading::Task& task : grading::tasks())
+            EXPECT_EQ(what.find(task.grading_suite), std::string::npos) << check.test << ": " << what;
+    }
+}
+
 TEST(Points, SuitesNameTheirTask)
 {
     for (const grading::Task& task : grading::tasks())
