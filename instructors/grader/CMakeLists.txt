@@ -1,8 +1,9 @@
-# Parts of the grader: sandboxed runs of students' programs and the plagiarism check.
-# They use neither cglib nor the exercise file.
-add_library(cglib_grade_support STATIC sandboxed_run.cpp sandbox_monitor.cpp similarity.cpp)
+# Parts of the grader: sandboxed runs of students' programs, the plagiarism check and the
+# feedback to students (with the points table's descriptions of the checks). They use
+# neither cglib nor the exercise file.
+add_library(cglib_grade_support STATIC sandboxed_run.cpp sandbox_monitor.cpp similarity.cpp feedback.cpp)
 target_include_directories(cglib_grade_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cglib_grade_support PRIVATE cglib_warnings)
+target_link_libraries(cglib_grade_support PRIVATE grading_points cglib_warnings)
 
 # The grader: `grade SUBMISSION.cpp...` compiles each submission alone and
 # links it with the objects of the sheet's and the grading tests (tests/sheet/,

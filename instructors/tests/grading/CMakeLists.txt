@@ -44,6 +44,11 @@ foreach(task 1a 1b 1c 2a 2b bonus)
 endforeach()
 gtest_discover_tests(points_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS grading)
 
+# The feedback to students (grader/feedback.h) on results made by hand.
+add_executable(feedback_test feedback_test.cpp)
+target_link_libraries(feedback_test PRIVATE cglib_grade_support grading_points cglib_test_support)
+gtest_discover_tests(feedback_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS grading)
+
 # The grader against submissions with known grades: one run of `grade` (a fixture) and the
 # tests that read its report. By default a set that covers each kind of outcome (a few
 # minutes); with CGLIB_GRADE_ALL_SUBMISSIONS every file of submissions/ (some 20 minutes).
