@@ -12,7 +12,8 @@
 //
 // Hand in this file only. You may add helper functions here; do not change the
 // declarations in the framework's headers. Each task's comment says what must hold (the
-// tests check exactly that), which of the framework's functions help, and how to test it.
+// tests check exactly that), which of the framework's functions help, what each test is
+// worth and how to test it.
 // Build in build/ with `cmake .. && make`, then run the tests with `ctest` in build/.
 // BEGIN SOLUTION
 //
@@ -47,6 +48,16 @@
 //  - Float arithmetic is accurate enough: the tests compare with the reference solution's
 //    weights (tests/sheet/data/) and with these rules within bounds of float rounding.
 //  - The arguments are checked for you (odd size > 0, finite sigma >= 0).
+// Points of task 1a (4 in all), by test of ctest -L task1a (Task1a.*):
+//   OneDimensionalMatchesTheSheet 0.25, TwoDimensionalMatchesTheSheet 0.25,
+//   OneDimensionalMatchesTheReferenceWeights 0.5,
+//   TwoDimensionalMatchesTheReferenceWeights 0.5,
+//   OneDimensionalSumsToOneForEverySizeAndSigma 0.25,
+//   TwoDimensionalSumsToOneForEverySizeAndSigma 0.25, IsSymmetricAboutTheCentre 0.25,
+//   TwoDimensionalIsTheOuterProductOfOneDimensional 0.25, SigmaZeroIsTheUnitImpulse 0.25,
+//   TinySigmaIsAnExactImpulse 0.25, HugeSigmaGivesEqualWeights 0.25,
+//   WeightsDecreaseAwayFromTheCentre 0.25; further checks when grading (the formula for
+//   more sizes and sigmas): 0.5.
 // Test: ctest -L task1a
 std::vector<float> Image::create_gaussian_kernel_1d(int kernel_size, float sigma)
 {
@@ -126,6 +137,12 @@ std::vector<float> Image::create_gaussian_kernel_2d(int kernel_size, float sigma
 //    formula reads in(x + i - r, ..)); a kernel that is 1 at its centre and 0 elsewhere
 //    returns the image unchanged. All four channels (r, g, b, a) are filtered alike.
 // Helpers: getPixel, pixel(x, y) (or setPixel) of the result, width(), height().
+// Points of task 1b (2 in all), by test of ctest -L task1b (Task1b.*):
+//   MatchesTheReferenceOutputs 0.5, ImpulseGivesTheMirroredKernel 0.25,
+//   ConstantImageStaysConstantUnderClampAndRepeat 0.25,
+//   ZeroKeepsTheKernelWeightInsideTheImage 0.25, ImpulseKernelReturnsTheImage 0.125,
+//   RepeatCommutesWithCyclicShifts 0.125, EmptyImageGivesEmptyResult 0.125; further checks
+//   when grading (a filter in double on larger images, an asymmetric kernel): 0.375.
 // Test: ctest -L task1b
 Image Image::filter(const std::vector<float>& kernel, int kernel_size, WrapMode wrap_mode) const
 {
@@ -153,6 +170,12 @@ Image Image::filter(const std::vector<float>& kernel, int kernel_size, WrapMode 
 // k^2 multiplications per pixel for a kernel of k taps. The same rules as for 1b hold; an
 // image that is 1 in a single pixel gives the outer product of the kernel with itself,
 // mirrored about that pixel.
+// Points of task 1c (2 in all), by test of ctest -L task1c (Task1c.*):
+//   MatchesTheReferenceOutputs 0.5, ImpulseGivesTheOuterProductOfTheMirroredKernel 0.25,
+//   ConstantImageStaysConstantUnderClampAndRepeat 0.25,
+//   ZeroKeepsTheKernelWeightInsideTheImage 0.25, ImpulseKernelReturnsTheImage 0.125,
+//   RepeatCommutesWithCyclicShifts 0.125, EmptyImageGivesEmptyResult 0.125; further checks
+//   when grading (a filter in double on larger images, an asymmetric kernel): 0.375.
 // Test: ctest -L task1c
 Image Image::filter_separable(const std::vector<float>& kernel, WrapMode wrap_mode) const
 {
@@ -205,6 +228,17 @@ Image Image::filter_separable(const std::vector<float>& kernel, WrapMode wrap_mo
 //    sheet's 2 minutes (std::nth_element or std::sort, not a quadratic sort).
 // Mind the sheet's hint: nodes.push_back may move all nodes in memory, so every reference
 // or pointer to an element of `nodes` is invalid after it. Keep indices, not references.
+// Points of task 2a (6 in all), by test of ctest -L task2a (Task2a.*):
+//   NodeBoxIsTheSmallestPaddedBoxOfItsTriangles 0.375,
+//   InnerNodeHoldsExactlyItsChildrensTriangles 0.375, RootHoldsAllTriangles 0.375,
+//   ChildrenAreBothValidOrBothMinusOne 0.375,
+//   TriangleRangesAreContiguousAndLeavesTileTheIndices 0.375,
+//   LeafHoldsAtMostMaxTriangles 0.375, LeafHoldsAtLeastOneTriangle 0.375,
+//   SplitsAlongXYZByDepth 0.375, LeftChildGetsHalfTheTriangles 0.375,
+//   TriangleIndicesArePermutation 0.375, EightTrianglesMakeOneLeafAndNineMakeTwo 0.25,
+//   NonFiniteTrianglesGoLast 0.25, ReorderOrdersItsRangeAlongTheAxis 0.5; further checks
+//   when grading (the Sponza-sized scene built within the sheet's 2 minutes, else no
+//   points for 2a; its tree; a build of 200,000 triangles): 1.25.
 // Test: ctest -L task2a
 void BVH::build_bvh(int node_idx, int depth)
 {
@@ -277,6 +311,13 @@ int BVH::reorder_triangles_median(int first_triangle_idx, int num_triangles, int
 //    nearest hit found so far: children may overlap, so a hit in the nearer child does not
 //    rule out a nearer hit in the other. The tests count the leaves tested
 //    (intersect_leaf) to check this.
+// Points of task 2b (6 in all), by test of ctest -L task2b (Task2b.*):
+//   FindsTheNearestHitOfEveryRay 1.5, FindsOnlyHitsWithinTheRayInterval 0.5,
+//   FindsOnlyHitsNearerThanTheGivenOne 0.5, SearchesOnlyTheSubtreeOfTheGivenNode 0.5,
+//   DescendsIntoTheNearerChildFirst 0.375, SkipsTheFartherChildBehindTheHit 0.375,
+//   SearchesTheFartherChildWhenItsBoxBeginsBeforeTheHit 0.5; further checks when grading
+//   (the nearer child first over many rays, trees of another builder, the Sponza-sized
+//   scene): 1.75.
 // Test: ctest -L task2b
 bool BVH::intersect_recursive(const Ray& ray, Intersection* isect, int node_idx) const
 {
@@ -404,6 +445,14 @@ template <typename Real> ComplexImage separable_dft(const ComplexImage& input, D
 // The tests compare with the reference solution's transforms (tests/sheet/data/) and with
 // these rules within bounds of float rounding.
 // Helpers: ComplexImage::at(x, y) or values[y * width + x], std::complex, std::polar.
+// Points of the bonus task 3 (8 in all), by test of ctest -L bonus (Bonus.*):
+//   MatchesTheReferenceTransforms 1.5, ForwardThenInverseIsIdentity 0.75,
+//   InverseThenForwardIsIdentity 0.75, KeepsTheEnergy 0.5, IsLinear 0.5,
+//   DeltaHasFlatAmplitudeAndLinearPhase 0.5, ConstantLandsAtTheCentre 0.25,
+//   CentreCoefficientInvertsToAConstant 0.25, CosineLandsOnTwoMirroredPeaks 0.25,
+//   DefaultDirectionIsTheInverse 0.125, EmptyInputGivesEmptyOutput 0.125; further checks
+//   when grading (the sheet's sums in double, long signals, the mystery image, large
+//   sizes): 2.5.
 // Test: ctest -L bonus
 ComplexImage DiscreteFourier2D::transform(const ComplexImage& input, Direction direction, Accumulation accumulation)
 {

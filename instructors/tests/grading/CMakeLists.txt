@@ -33,11 +33,13 @@ cglib_add_grading_program(2a task2a)
 cglib_add_grading_program(2b task2b)
 cglib_add_grading_program(bonus bonus)
 
-# The table against the programs: every test listed once, the sheet's points per task.
+# The table against the programs: every test listed once, the sheet's points per task; and
+# against the points the task comments of the reference and the skeleton state.
 add_executable(points_test points_test.cpp)
 target_link_libraries(points_test PRIVATE grading_points cglib_test_support)
 add_dependencies(points_test sheet_test)
-target_compile_definitions(points_test PRIVATE CGLIB_SHEET_PROGRAM="$<TARGET_FILE:sheet_test>")
+target_compile_definitions(points_test PRIVATE CGLIB_SHEET_PROGRAM="$<TARGET_FILE:sheet_test>"
+                           CGLIB_REFERENCE_FILE="${CGLIB_REFERENCE_SOURCE}" CGLIB_SKELETON_FILE="${CGLIB_SKELETON_SOURCE}")
 foreach(task 1a 1b 1c 2a 2b bonus)
   add_dependencies(points_test grading_${task})
   target_compile_definitions(points_test PRIVATE CGLIB_GRADING_PROGRAM_${task}="$<TARGET_FILE:grading_${task}>")

@@ -2,7 +2,8 @@
 // of each task's sheet program (tests/sheet/) and grading program (grading_TASK, which holds
 // the sheet's tests of the task and its Grade suite) is in the table exactly once, with
 // that task; the table names no test that does not exist; the points add up to the sheet's;
-// and a task's filter selects exactly its tests.
+// a task's filter selects exactly its tests; every check says what it tests; and the task
+// comments of the reference and the skeleton state the table's points.
 #include "points.h"
 #include "test_support.h"
 
@@ -10,7 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -153,4 +156,117 @@ TEST(Points, FilterSelectsExactlyTheTasksTests)
         EXPECT_EQ(selected, expected) << "task " << task;
     }
     EXPECT_THROW(grading::gtest_filter("3"), std::invalid_argument);
+}
+
+namespace {
+
+// What a task comment states: "// Points of task 1a (4 in all), by test of ctest -L task1a
+// (Task1a.*): Name 0.25, Name 0.5, ...; further checks when grading (...): 0.5." over
+// several comment lines.
+struct StatedPoints {
+    double total = 0.0;
+    std::string label;
+    std::vector<std::pair<std::string, double>> tests; ///< "Task1a.Name", points
+    double further = 0.0;
+};
+
+// The statements of `file`, by suite ("Task1a"); a suite stated twice is a failure.
+std::map<std::string, StatedPoints> stated_points(const std::string& file)
+{
+    std::ifstream in(file);
+    EXPECT_TRUE(in) << file << ": cannot read";
+    std::vector<std::string> statements;
+    std::string line;
+    bool inside = false;
+    while (std::getline(in, line)) {
+        if (line.rfind("// Points of ", 0) == 0) {
+            statements.push_back(line.substr(3));
+            inside = line.back() != '.';
+        } else if (inside && line.rfind("//   ", 0) == 0) {
+            statements.back() += " " + line.substr(5);
+            inside = line.back() != '.';
+        } else {
+            inside = false;
+        }
+    }
+    static const std::regex statement(
+        R"re(^Points of [^()]* \(([0-9.]+) in all\), by test of ctest -L (\w+) \((\w+)\.\*\): (.*); further checks when grading(?: \(.*\))?: ([0-9.]+)\.$)re");
+    static const std::regex entry(R"re(^(\w+) ([0-9.]+)$)re");
+    std::map<std::string, StatedPoints> result;
+    for (const std::string& text : statements) {
+        std::smatch match;
+        if (!std::regex_match(text, match, statement)) {
+            ADD_FAILURE() << file << ": a points comment not in the form \"Points of task 1a (4 in all), by test of "
+                          << "ctest -L task1a (Task1a.*): Name 0.25, ...; further checks when grading (...): 0.5.\": "
+                          << text;
+            continue;
+        }
+        StatedPoints stated;
+        stated.total = std::stod(match[1].str());
+        stated.label = match[2].str();
+        stated.further = std::stod(match[5].str());
+        const std::string suite = match[3].str();
+        std::istringstream entries(match[4].str());
+        std::string item;
+        while (std::getline(entries, item, ',')) {
+            item.erase(0, item.find_first_not_of(' '));
+            std::smatch parts;
+            if (std::regex_match(item, parts, entry))
+                stated.tests.emplace_back(suite + "." + parts[1].str(), std::stod(parts[2].str()));
+            else
+                ADD_FAILURE() << file << ": the comment of " << suite << " has \"" << item
+                              << "\" where a test and its points belong";
+        }
+        EXPECT_TRUE(result.emplace(suite, stated).second) << file << ": two points comments for " << suite;
+    }
+    return result;
+}
+
+void expect_comments_state_the_table(const std::string& file)
+{
+    const std::map<std::string, StatedPoints> stated = stated_points(file);
+    for (const grading::Task& task : grading::tasks()) {
+        const auto found = stated.find(task.sheet_suite);
+        if (found == stated.end()) {
+            ADD_FAILURE() << file << ": task " << task.name << " has no comment \"Points of task ... ("
+                          << task.sheet_suite << ".*)\"";
+            continue;
+        }
+        const StatedPoints& comment = found->second;
+        EXPECT_EQ(comment.total, task.points) << file << ": task " << task.name << ": the comment says "
+                                              << comment.total << " in all, the sheet " << task.points;
+        EXPECT_EQ(comment.label, task.label) << file << ": task " << task.name;
+        std::map<std::string, double> in_comment(comment.tests.begin(), comment.tests.end());
+        double further = 0.0;
+        for (const grading::Check& check : grading::checks_of(task.name)) {
+            const std::string test = check.test;
+            if (test.rfind(std::string(task.grading_suite) + ".", 0) == 0) {
+                further += check.points;
+                continue;
+            }
+            const auto at = in_comment.find(test);
+            if (at == in_comment.end()) {
+                ADD_FAILURE() << file << ": task " << task.name << ": " << test << " (" << check.points
+                              << " in points.cpp) is missing from the comment";
+                continue;
+            }
+            EXPECT_EQ(at->second, check.points)
+                << file << ": task " << task.name << ": " << test << ": the comment says " << at->second
+                << ", points.cpp " << check.points;
+            in_comment.erase(at);
+        }
+        for (const auto& [test, points] : in_comment)
+            ADD_FAILURE() << file << ": task " << task.name << ": the comment names " << test << " (" << points
+                          << "), which is not a test of the task in points.cpp";
+        EXPECT_EQ(comment.further, further) << file << ": task " << task.name << ": the comment says "
+                                            << comment.further << " for the further checks, points.cpp " << further;
+    }
+}
+
+} // namespace
+
+TEST(Points, TaskCommentsStateThePointsOfTheTable)
+{
+    expect_comments_state_the_table(CGLIB_REFERENCE_FILE);
+    expect_comments_state_the_table(CGLIB_SKELETON_FILE);
 }
