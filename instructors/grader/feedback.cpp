@@ -181,30 +181,49 @@ std::string explain_abnormal(const std::string& abnormal)
     static const std::regex asan(R"re(AddressSanitizer found a (\S+))re");
     static const std::regex seconds(R"re((\d+(\.\d+)?) s)re");
     if (std::regex_search(what, match, asan)) {
-        static const std::map<std::string, std::string> kinds = {
+        // AddressSanitizer's word after "ERROR: AddressSanitizer: ": the finding's name and what it means.
+        static const std::map<std::string, std::pair<std::string, std::string>> kinds = {
             { "heap-buffer-overflow",
-                "reading or writing outside an array on the heap (an index out of range of a std::vector?)" },
-            { "stack-buffer-overflow", "reading or writing outside a local array (an index out of range?)" },
-            { "global-buffer-overflow", "reading or writing outside a global or static array" },
-            { "container-overflow", "reading or writing past the end of a std::vector's elements" },
-            { "stack-overflow", "the stack ran out: a recursion that does not end, or goes far too deep" },
+                { "heap-buffer-overflow",
+                    "reading or writing outside an array on the heap (an index out of range of a std::vector?)" } },
+            { "stack-buffer-overflow",
+                { "stack-buffer-overflow", "reading or writing outside a local array (an index out of range?)" } },
+            { "global-buffer-overflow",
+                { "global-buffer-overflow", "reading or writing outside a global or static array" } },
+            { "container-overflow",
+                { "container-overflow", "reading or writing past the end of a std::vector's elements" } },
+            { "stack-overflow",
+                { "stack-overflow", "the stack ran out, in a recursion that does not end or goes far too deep" } },
             { "heap-use-after-free",
-                "using memory after it was freed: a reference or pointer into a std::vector kept across push_back "
-                "(the sheet's Hinweis)?" },
-            { "stack-use-after-return", "using a local variable after its function returned" },
-            { "stack-use-after-scope", "using a local variable after its block ended" },
-            { "SEGV", "an access to an invalid address (a null or dangling pointer, or an index far out of range?)" },
-            { "attempting", "memory freed twice, or memory freed that was never allocated" },
-            { "alloc-dealloc-mismatch", "memory freed in another way than it was allocated (new[] and delete?)" },
-            { "requested", "an allocation of an impossible size (a negative or overflowing size?)" },
-            { "allocation-size-too-big", "an allocation of an impossible size (a negative or overflowing size?)" },
-            { "hard", "more memory than allowed (an allocation in a loop that does not end?)" },
-            { "out", "more memory than allowed (an allocation in a loop that does not end?)" },
-            { "allocator", "more memory than allowed (an allocation in a loop that does not end?)" },
+                { "heap-use-after-free",
+                    "using memory after it was freed (a reference or pointer into a std::vector kept across "
+                    "push_back, the sheet's Hinweis?)" } },
+            { "stack-use-after-return",
+                { "stack-use-after-return", "using a local variable after its function returned" } },
+            { "stack-use-after-scope", { "stack-use-after-scope", "using a local variable after its block ended" } },
+            { "SEGV",
+                { "SEGV",
+                    "an access to an invalid address (a null or dangling pointer, or an index far out of "
+                    "range?)" } },
+            { "attempting", { "double-free", "memory freed twice, or freed that was never allocated" } },
+            { "alloc-dealloc-mismatch",
+                { "alloc-dealloc-mismatch", "memory freed in another way than it was allocated (new[] and delete?)" } },
+            { "requested",
+                { "allocation-size-too-big",
+                    "an allocation of an impossible size (a negative or overflowing size?)" } },
+            { "allocation-size-too-big",
+                { "allocation-size-too-big",
+                    "an allocation of an impossible size (a negative or overflowing size?)" } },
+            { "hard", { "out-of-memory", "more memory than allowed (an allocation in a loop that does not end?)" } },
+            { "out", { "out-of-memory", "more memory than allowed (an allocation in a loop that does not end?)" } },
+            { "allocator",
+                { "out-of-memory", "more memory than allowed (an allocation in a loop that does not end?)" } },
         };
         const auto found = kinds.find(match[1].str());
-        meaning = "AddressSanitizer, which checks every memory access in the graded build, found "
-            + (found != kinds.end() ? found->second : "a memory error (" + match[1].str() + ")") + ".";
+        meaning = "AddressSanitizer, which checks every memory access in the graded build, found a "
+            + (found != kinds.end() ? found->second.first + ": " + found->second.second
+                                    : match[1].str() + " (a memory error)")
+            + ".";
     } else if (contains(what, "SIGSEGV") || contains(what, "SIGBUS")) {
         meaning = "The program crashed with an invalid memory access (a null or dangling pointer, or an index far "
                   "out of range?).";

@@ -173,7 +173,7 @@ TEST(Feedback, CrashCostsTheSubmissionAndIsExplained)
     expect_contains(text, "**Your submission crashed**");
     expect_contains(text, "add up to 22, but by the sheet's rules it gets 0");
     expect_contains(text, "### 2b BVH traversal (intersect_recursive): 0 of 6");
-    expect_contains(text, "the stack ran out: a recursion that does not end");
+    expect_contains(text, "found a stack-overflow: the stack ran out, in a recursion that does not end");
     expect_contains(text, "It happened in the test Task2b.FindsTheNearestHitOfEveryRay.");
     expect_contains(text, abnormal);
     expect_contains(text, "a crash costs the whole submission");
@@ -295,8 +295,11 @@ TEST(Feedback, ReasonsInPlainWords)
 TEST(Feedback, AbnormalEndsInPlainWords)
 {
     EXPECT_EQ(grade::explain_abnormal("crashed: AddressSanitizer found a heap-buffer-overflow in Task1b.X"),
-        "AddressSanitizer, which checks every memory access in the graded build, found reading or writing outside "
-        "an array on the heap (an index out of range of a std::vector?). It happened in the test Task1b.X.");
+        "AddressSanitizer, which checks every memory access in the graded build, found a heap-buffer-overflow: "
+        "reading or writing outside an array on the heap (an index out of range of a std::vector?). It happened in "
+        "the test Task1b.X.");
+    EXPECT_NE(grade::explain_abnormal("crashed: AddressSanitizer found a attempting in Task1b.X").find("double-free"),
+        std::string::npos);
     EXPECT_NE(
         grade::explain_abnormal("crashed: AddressSanitizer found a heap-use-after-free in Grade2a.Y").find("push_back"),
         std::string::npos);
