@@ -33,11 +33,13 @@ cglib_add_grading_program(2a task2a)
 cglib_add_grading_program(2b task2b)
 cglib_add_grading_program(bonus bonus)
 
-# The table against the programs: every test listed once, the sheet's points per task.
+# The table against the programs: every test listed once, the sheet's points per task; and
+# against the points the task comments of the reference and the skeleton state.
 add_executable(points_test points_test.cpp)
 target_link_libraries(points_test PRIVATE grading_points cglib_test_support)
 add_dependencies(points_test sheet_test)
-target_compile_definitions(points_test PRIVATE CGLIB_SHEET_PROGRAM="$<TARGET_FILE:sheet_test>")
+target_compile_definitions(points_test PRIVATE CGLIB_SHEET_PROGRAM="$<TARGET_FILE:sheet_test>"
+                           CGLIB_REFERENCE_FILE="${CGLIB_REFERENCE_SOURCE}" CGLIB_SKELETON_FILE="${CGLIB_SKELETON_SOURCE}")
 foreach(task 1a 1b 1c 2a 2b bonus)
   add_dependencies(points_test grading_${task})
   target_compile_definitions(points_test PRIVATE CGLIB_GRADING_PROGRAM_${task}="$<TARGET_FILE:grading_${task}>")
@@ -54,6 +56,11 @@ target_compile_definitions(similarity_across_years_test PRIVATE
   CGLIB_SKELETON_SOURCE="${CGLIB_SKELETON_SOURCE}" CGLIB_SIMILARITY_SCRATCH_DIR="${CGLIB_TEST_SCRATCH_DIR}")
 gtest_discover_tests(similarity_across_years_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 120 LABELS grading)
+
+# The feedback to students (grader/feedback.h) on results made by hand.
+add_executable(feedback_test feedback_test.cpp)
+target_link_libraries(feedback_test PRIVATE cglib_grade_support grading_points cglib_test_support)
+gtest_discover_tests(feedback_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS grading)
 
 # The grader against submissions with known grades: one run of `grade` (a fixture) and the
 # tests that read its report. By default a set that covers each kind of outcome (a few
