@@ -70,6 +70,9 @@ std::string failure_reason(const std::string& message)
     };
     std::istringstream in(message);
     std::string line, context, assertion, values, expression, compared;
+    // Whether `values` are worth showing beside the test's words: an equality's values and a
+    // plain condition's are; a comparison's may be measurements, and its words say them.
+    bool values_in_words = false;
     enum class In { Nothing, Assertion, Equality, Near } in_block = In::Nothing;
     while (std::getline(in, line)) {
         if (line.find(": Failure") != std::string::npos || line.empty() || line == "Failed")
@@ -110,9 +113,11 @@ std::string failure_reason(const std::string& message)
             add(assertion, line.substr(17), " ");
         } else if (starts(line, "  Actual: ")) {
             add(values, expression + " is " + line.substr(10), ", ");
+            values_in_words = true;
         } else if (starts(line, "Expected equality of these values:")) {
             in_block = In::Equality;
             expression.clear();
+            values_in_words = true;
         } else if (starts(line, "Expected: ") || starts(line, "Which is: ") || starts(line, "The difference between")) {
             if (starts(line, "The difference between"))
                 in_block = In::Near;
@@ -129,7 +134,7 @@ std::string failure_reason(const std::string& message)
     std::string reason;
     if (!assertion.empty())
         reason = context.empty() ? assertion : context + ": " + assertion;
-    else if (!context.empty() && values.find(" is false, expected true") == std::string::npos)
+    else if (!context.empty() && !values_in_words)
         reason = context;
     else
         reason = context.empty() ? values : context + ": " + values;

@@ -26,9 +26,9 @@ TestRun parse_test_output(const std::string& output);
 
 /// What a failure message says about the code under test, in one line of at most 300
 /// characters: the check's own words (an AssertionResult's message, after the context the
-/// test streamed, as "context: message"), else GoogleTest's values in words ("x is 2, y is
-/// 0"; "EXPR is false, expected true"). Never the compared expressions of a message that
-/// has words of its own: they are the test's code, and a comparison's values may be
+/// test streamed, as "context: message"), with an equality's or a plain condition's values
+/// in words ("context: x is 2, y is 0"; "EXPR is false, expected true"). A comparison's or a
+/// nearness check's values only when the test has no words of its own: they may be
 /// measurements, which would make the same file's report differ from run to run.
 std::string failure_reason(const std::string& message);
 

@@ -307,6 +307,11 @@ TEST(FailureReason, EqualityAndNearnessInWords)
                               "0.0005, where\nk[i] evaluates to 0.242,\nsheet[i] evaluates to 0.274, and\n0.0005 "
                               "evaluates to 0.0005.\nweight 0 is 0.242, the sheet's 0.274\n"),
         "weight 0 is 0.242, the sheet's 0.274");
+    EXPECT_EQ(
+        grade::failure_reason("a.cpp:3: Failure\nExpected equality of these values:\n  k\n    Which is: { 0, nan, 0 "
+                              "}\n  (std::vector<float> { 0, 1, 0 })\n    Which is: { 0, 1, 0 }\nsize 3, sigma "
+                              "1e-30\n"),
+        "size 3, sigma 1e-30: k is { 0, nan, 0 }, (std::vector<float> { 0, 1, 0 }) is { 0, 1, 0 }");
     EXPECT_EQ(grade::failure_reason("a.cpp:3: Failure\nFailed\nhall.glb: the build threw: out of memory\n"),
         "hall.glb: the build threw: out of memory");
 }
