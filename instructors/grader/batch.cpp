@@ -4,7 +4,9 @@
 #include "report_json.h"
 
 #include <sched.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <exception>
@@ -17,12 +19,17 @@
 namespace grade {
 namespace fs = std::filesystem;
 
-int available_cores()
+int default_jobs(std::size_t memory_per_job)
 {
     cpu_set_t set;
+    int cores = int(std::max(1u, std::thread::hardware_concurrency()));
     if (sched_getaffinity(0, sizeof set, &set) == 0)
-        return std::max(1, CPU_COUNT(&set));
-    return std::max(1u, std::thread::hardware_concurrency());
+        cores = std::max(1, CPU_COUNT(&set));
+    const long pages = sysconf(_SC_PHYS_PAGES), page_size = sysconf(_SC_PAGESIZE);
+    if (pages <= 0 || page_size <= 0 || memory_per_job == 0)
+        return cores;
+    const double fit = double(pages) * double(page_size) / double(memory_per_job);
+    return std::max(1, std::min(cores, int(fit)));
 }
 
 namespace {

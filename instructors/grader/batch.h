@@ -4,6 +4,7 @@
 
 #include "grading.h"
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,8 +22,9 @@ struct BatchSettings {
     std::filesystem::path grader;
 };
 
-/// The number of cores this process may run on.
-int available_cores();
+/// How many jobs fit this machine: one per core this process may run on, but no more than
+/// its memory holds at `memory_per_job` bytes each (at least one).
+int default_jobs(std::size_t memory_per_job);
 
 /// Grades `files` as grade_submission does, `batch.jobs` at a time; the results are in the
 /// order of `files`, whatever the order they finish in. Throws std::runtime_error when the

@@ -55,7 +55,7 @@ int main(int argc, char** argv)
     std::string cache_dir = CGLIB_GRADE_CACHE_DIR, archive, similarity_html, feedback;
     bool similarity = false, keep = false, merge = false, no_cache = false;
     int threshold = 30;
-    int jobs = grade::available_cores();
+    int jobs = 0;
     grade::GradeSettings settings;
     double test_seconds = 180.0;
 
@@ -63,7 +63,8 @@ int main(int argc, char** argv)
     app.add_option("submissions", submissions, "the submitted files (with --merge: the reports to join)")
         ->check(CLI::ExistingFile)
         ->type_name("SUBMISSION.cpp");
-    app.add_option("--jobs,-j", jobs, "grade this many submissions at once (default: the cores this process may use)")
+    app.add_option("--jobs,-j", jobs,
+           "grade this many submissions at once (default: one per core, as many as the memory holds at 4 GiB each)")
         ->check(CLI::Range(1, 256))
         ->type_name("N");
     app.add_option("--cache", cache_dir, "keep results by content here; unchanged files are not graded again")
@@ -151,7 +152,7 @@ int main(int argc, char** argv)
             settings.compile_limits.wall_seconds = 180.0;
             settings.compile_limits.memory_bytes = std::size_t(4) << 30;
             grade::BatchSettings batch;
-            batch.jobs = jobs;
+            batch.jobs = jobs > 0 ? jobs : grade::default_jobs(settings.test_limits.memory_bytes);
             batch.grader = fs::read_symlink("/proc/self/exe");
             if (!no_cache && !keep)
                 batch.cache_dir = cache_dir;
