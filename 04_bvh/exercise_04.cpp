@@ -91,8 +91,9 @@ std::vector<float> Image::create_gaussian_kernel_2d(int kernel_size, float sigma
 // Helpers: getPixel, pixel(x, y) (or setPixel) of the result, width(), height().
 // Points of task 1b (2 in all), by test of ctest -L task1b (Task1b.*):
 //   MatchesTheReferenceOutputs 0.5, ImpulseGivesTheMirroredKernel 0.25,
-//   ConstantImageStaysConstantUnderClampAndRepeat 0.25,
-//   ZeroKeepsTheKernelWeightInsideTheImage 0.25, ImpulseKernelReturnsTheImage 0.125,
+//   ConstantImageStaysConstantUnderClampAndRepeat 0.125,
+//   ZeroKeepsTheKernelWeightInsideTheImage 0.25,
+//   OnePixelWideOrHighImagesFollowTheSameRules 0.125, ImpulseKernelReturnsTheImage 0.125,
 //   RepeatCommutesWithCyclicShifts 0.125, EmptyImageGivesEmptyResult 0.125; further checks
 //   when grading (a filter in double on larger images, an asymmetric kernel): 0.375.
 // Test: ctest -L task1b
@@ -112,8 +113,9 @@ Image Image::filter(const std::vector<float>& kernel, int kernel_size, WrapMode 
 // mirrored about that pixel.
 // Points of task 1c (2 in all), by test of ctest -L task1c (Task1c.*):
 //   MatchesTheReferenceOutputs 0.5, ImpulseGivesTheOuterProductOfTheMirroredKernel 0.25,
-//   ConstantImageStaysConstantUnderClampAndRepeat 0.25,
-//   ZeroKeepsTheKernelWeightInsideTheImage 0.25, ImpulseKernelReturnsTheImage 0.125,
+//   ConstantImageStaysConstantUnderClampAndRepeat 0.125,
+//   ZeroKeepsTheKernelWeightInsideTheImage 0.25,
+//   OnePixelWideOrHighImagesFollowTheSameRules 0.125, ImpulseKernelReturnsTheImage 0.125,
 //   RepeatCommutesWithCyclicShifts 0.125, EmptyImageGivesEmptyResult 0.125; further checks
 //   when grading (a filter in double on larger images, an asymmetric kernel): 0.375.
 // Test: ctest -L task1c
@@ -237,9 +239,10 @@ bool BVH::intersect_recursive(const Ray& ray, Intersection* isect, int node_idx)
 // these rules within bounds of float rounding.
 // Helpers: ComplexImage::at(x, y) or values[y * width + x], std::complex, std::polar.
 // Points of the bonus task 3 (8 in all), by test of ctest -L bonus (Bonus.*):
-//   MatchesTheReferenceTransforms 1.5, ForwardThenInverseIsIdentity 0.75,
-//   InverseThenForwardIsIdentity 0.75, KeepsTheEnergy 0.5, IsLinear 0.5,
-//   DeltaHasFlatAmplitudeAndLinearPhase 0.5, ConstantLandsAtTheCentre 0.25,
+//   MatchesTheReferenceTransforms 1.25, ForwardThenInverseIsIdentity 0.625,
+//   InverseThenForwardIsIdentity 0.625, KeepsTheEnergy 0.5, IsLinear 0.5,
+//   DeltaHasFlatAmplitudeAndLinearPhase 0.5, OneRowOrColumnSignalsFollowTheSameRules 0.5,
+//   ConstantLandsAtTheCentre 0.25,
 //   CentreCoefficientInvertsToAConstant 0.25, CosineLandsOnTwoMirroredPeaks 0.25,
 //   DefaultDirectionIsTheInverse 0.125, EmptyInputGivesEmptyOutput 0.125; further checks
 //   when grading (the sheet's sums in double, long signals, the mystery image, large

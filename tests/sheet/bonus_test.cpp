@@ -3,8 +3,8 @@
 // The reference solution's transforms of small inputs (tests/sheet/data/dft/: 1 x 5, 5 x 1,
 // 3 x 2, 7 x 4, forward and inverse), and what every correct transform does: forward and
 // inverse undo each other, it keeps the energy (Parseval), it is linear, and analytic pairs
-// (a delta, a constant, a cosine). Tolerances are bounds on float rounding
-// (sheet_support.h, dft_bound).
+// (a delta, a constant, a cosine); signals of one row or column in a check of their own.
+// Tolerances are bounds on float rounding (sheet_support.h, dft_bound).
 #include "sheet_support.h"
 
 #include <cglib/core/discrete_fourier_2d.h>
@@ -15,6 +15,7 @@
 #include <complex>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace sheet;
@@ -52,17 +53,21 @@ std::complex<double> at(const ComplexImage& image, int x, int y)
     return std::complex<double>(image.at(x, y));
 }
 
-// The sizes of the round trips: degenerate, odd, prime, square, not square.
-const int round_trip_sizes[][2]
-    = { { 1, 1 }, { 1, 7 }, { 7, 1 }, { 2, 2 }, { 3, 5 }, { 16, 16 }, { 31, 17 }, { 127, 128 } };
+using Sizes = std::vector<std::pair<int, int>>;
 
-} // namespace
-
-TEST(Bonus, MatchesTheReferenceTransforms)
+bool one_row_or_column(int width, int height)
 {
-    // The transform and the reference (double sums) are each within their bound of the
-    // exact transform of the input.
+    return width == 1 || height == 1;
+}
+
+// The transforms of the stored sizes (dft_sizes) that are (thin) or are not one row or
+// column: the transform and the reference (double sums) are each within their bound of the
+// exact transform of the input.
+void expect_reference_transforms(bool thin)
+{
     for (const DftSize& size : dft_sizes()) {
+        if (one_row_or_column(size.width, size.height) != thin)
+            continue;
         const ComplexImage input = dft_input(size.width, size.height);
         for (Direction direction : both_directions) {
             const ComplexImage expected
@@ -80,52 +85,83 @@ TEST(Bonus, MatchesTheReferenceTransforms)
     }
 }
 
+// `first` and then the other direction give back the input.
+void expect_round_trips(Direction first, const Sizes& sizes)
+{
+    const Direction second
+        = first == DiscreteFourier2D::FORWARD ? DiscreteFourier2D::INVERSE : DiscreteFourier2D::FORWARD;
+    for (const auto& [width, height] : sizes)
+        for (Accumulation accumulation : both_accumulations) {
+            const ComplexImage x = random_complex(width, height, first == DiscreteFourier2D::FORWARD ? 1 : 2);
+            const ComplexImage back = DiscreteFourier2D::transform(
+                DiscreteFourier2D::transform(x, first, accumulation), second, accumulation);
+            const double e = dft_bound(width, height, accumulation);
+            ASSERT_TRUE(complex_matches(
+                name(width, height, first, accumulation)
+                    + (first == DiscreteFourier2D::FORWARD ? " then inverse" : " then forward"),
+                back, width, height, [&](int u, int v) { return at(x, u, v); }, (2.0 * e + e * e) * l2_norm(x)));
+        }
+}
+
+// Parseval: |X|_2 = |x|_2 exactly, so the energies' ratio is within (1 +- e)^2.
+void expect_energy_kept(const Sizes& sizes)
+{
+    for (const auto& [width, height] : sizes)
+        for (Direction direction : both_directions)
+            for (Accumulation accumulation : both_accumulations) {
+                const ComplexImage x = random_complex(width, height, 7);
+                const double before = l2_norm(x),
+                             after = l2_norm(DiscreteFourier2D::transform(x, direction, accumulation));
+                const double e = dft_bound(width, height, accumulation);
+                const double ratio = (after * after) / (before * before);
+                EXPECT_LE(std::abs(ratio - 1.0), 2.0 * e + e * e)
+                    << name(width, height, direction, accumulation) << ": sum |X|^2 = " << after * after
+                    << ", sum |x|^2 = " << before * before;
+            }
+}
+
+// x = delta at (n0, m0): X(l, k) = e^{-2 pi i [m0 (k/M - 1/2) + n0 (l/N - 1/2)]} / sqrt(MN).
+void expect_delta_transforms(const Sizes& sizes)
+{
+    for (const auto& [N, M] : sizes) {
+        const int n0 = N / 3, m0 = M - 1;
+        ComplexImage x(N, M);
+        x.at(n0, m0) = 1.0f;
+        ASSERT_TRUE(complex_matches(
+            name(N, M, DiscreteFourier2D::FORWARD, DiscreteFourier2D::DOUBLE) + ", a delta at (" + std::to_string(n0)
+                + ", " + std::to_string(m0) + ")",
+            DiscreteFourier2D::transform(x, DiscreteFourier2D::FORWARD), N, M,
+            [&, N = N, M = M](int l, int k) {
+                const double phase = -2.0 * pi * (m0 * (double(k) / M - 0.5) + n0 * (double(l) / N - 0.5));
+                return std::polar(1.0 / std::sqrt(double(M) * N), phase);
+            },
+            dft_bound(N, M, DiscreteFourier2D::DOUBLE)));
+    }
+}
+
+// The sizes of the round trips: odd, prime, square, not square (one row or column: below).
+const Sizes round_trip_sizes = { { 2, 2 }, { 3, 5 }, { 16, 16 }, { 31, 17 }, { 127, 128 } };
+
+} // namespace
+
+TEST(Bonus, MatchesTheReferenceTransforms)
+{
+    expect_reference_transforms(false);
+}
+
 TEST(Bonus, ForwardThenInverseIsIdentity)
 {
-    for (const auto& size : round_trip_sizes)
-        for (Accumulation accumulation : both_accumulations) {
-            const ComplexImage x = random_complex(size[0], size[1], 1);
-            const ComplexImage back = DiscreteFourier2D::transform(
-                DiscreteFourier2D::transform(x, DiscreteFourier2D::FORWARD, accumulation), DiscreteFourier2D::INVERSE,
-                accumulation);
-            const double e = dft_bound(size[0], size[1], accumulation);
-            ASSERT_TRUE(complex_matches(
-                name(size[0], size[1], DiscreteFourier2D::FORWARD, accumulation) + " then inverse", back, size[0],
-                size[1], [&](int u, int v) { return at(x, u, v); }, (2.0 * e + e * e) * l2_norm(x)));
-        }
+    expect_round_trips(DiscreteFourier2D::FORWARD, round_trip_sizes);
 }
 
 TEST(Bonus, InverseThenForwardIsIdentity)
 {
-    for (const auto& size : round_trip_sizes)
-        for (Accumulation accumulation : both_accumulations) {
-            const ComplexImage x = random_complex(size[0], size[1], 2);
-            const ComplexImage back = DiscreteFourier2D::transform(
-                DiscreteFourier2D::transform(x, DiscreteFourier2D::INVERSE, accumulation), DiscreteFourier2D::FORWARD,
-                accumulation);
-            const double e = dft_bound(size[0], size[1], accumulation);
-            ASSERT_TRUE(complex_matches(
-                name(size[0], size[1], DiscreteFourier2D::INVERSE, accumulation) + " then forward", back, size[0],
-                size[1], [&](int u, int v) { return at(x, u, v); }, (2.0 * e + e * e) * l2_norm(x)));
-        }
+    expect_round_trips(DiscreteFourier2D::INVERSE, round_trip_sizes);
 }
 
 TEST(Bonus, KeepsTheEnergy)
 {
-    // Parseval: |X|_2 = |x|_2 exactly, so the energies' ratio is within (1 +- e)^2.
-    const int sizes[][2] = { { 1, 7 }, { 3, 5 }, { 16, 16 }, { 31, 17 }, { 101, 41 } };
-    for (const auto& size : sizes)
-        for (Direction direction : both_directions)
-            for (Accumulation accumulation : both_accumulations) {
-                const ComplexImage x = random_complex(size[0], size[1], 7);
-                const double before = l2_norm(x),
-                             after = l2_norm(DiscreteFourier2D::transform(x, direction, accumulation));
-                const double e = dft_bound(size[0], size[1], accumulation);
-                const double ratio = (after * after) / (before * before);
-                EXPECT_LE(std::abs(ratio - 1.0), 2.0 * e + e * e)
-                    << name(size[0], size[1], direction, accumulation) << ": sum |X|^2 = " << after * after
-                    << ", sum |x|^2 = " << before * before;
-            }
+    expect_energy_kept({ { 3, 5 }, { 16, 16 }, { 31, 17 }, { 101, 41 } });
 }
 
 TEST(Bonus, IsLinear)
@@ -157,22 +193,18 @@ TEST(Bonus, IsLinear)
 
 TEST(Bonus, DeltaHasFlatAmplitudeAndLinearPhase)
 {
-    // x = delta at (n0, m0): X(l, k) = e^{-2 pi i [m0 (k/M - 1/2) + n0 (l/N - 1/2)]} / sqrt(MN).
-    for (const auto& size :
-        { std::pair { 6, 4 }, std::pair { 7, 5 }, std::pair { 31, 17 }, std::pair { 1, 9 }, std::pair { 9, 1 } }) {
-        const int N = size.first, M = size.second, n0 = N / 3, m0 = M - 1;
-        ComplexImage x(N, M);
-        x.at(n0, m0) = 1.0f;
-        ASSERT_TRUE(complex_matches(
-            name(N, M, DiscreteFourier2D::FORWARD, DiscreteFourier2D::DOUBLE) + ", a delta at (" + std::to_string(n0)
-                + ", " + std::to_string(m0) + ")",
-            DiscreteFourier2D::transform(x, DiscreteFourier2D::FORWARD), N, M,
-            [&](int l, int k) {
-                const double phase = -2.0 * pi * (m0 * (double(k) / M - 0.5) + n0 * (double(l) / N - 0.5));
-                return std::polar(1.0 / std::sqrt(double(M) * N), phase);
-            },
-            dft_bound(N, M, DiscreteFourier2D::DOUBLE)));
-    }
+    expect_delta_transforms({ { 6, 4 }, { 7, 5 }, { 31, 17 } });
+}
+
+// Signals of one row or one column (and 1 x 1) follow the same rules: their own check, so
+// that missing this edge case costs this check only.
+TEST(Bonus, OneRowOrColumnSignalsFollowTheSameRules)
+{
+    expect_reference_transforms(true);
+    expect_round_trips(DiscreteFourier2D::FORWARD, { { 1, 1 }, { 1, 7 }, { 7, 1 } });
+    expect_round_trips(DiscreteFourier2D::INVERSE, { { 1, 1 }, { 1, 7 }, { 7, 1 } });
+    expect_energy_kept({ { 1, 7 }, { 7, 1 } });
+    expect_delta_transforms({ { 1, 9 }, { 9, 1 } });
 }
 
 TEST(Bonus, ConstantLandsAtTheCentre)

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace sheet;
@@ -31,6 +32,51 @@ Image constant_image(int width, int height, const glm::vec4& value)
     for (glm::vec4& p : image.pixels())
         p = value;
     return image;
+}
+
+void expect_constant_stays_constant(const std::vector<std::pair<int, int>>& sizes)
+{
+    // Every tap reads the constant c, so every pixel is c sum w, within gamma(n) W c.
+    const glm::vec4 value(0.25f, 0.5f, 0.75f, 1.0f);
+    for (const FilterKernel& kernel : filter_kernels_2d(data_dir()))
+        for (const auto& size : sizes)
+            for (Image::WrapMode mode : { Image::CLAMP, Image::REPEAT }) {
+                double sum = 0.0;
+                for (float w : kernel.weights)
+                    sum += w;
+                const Image result
+                    = constant_image(size.first, size.second, value).filter(kernel.weights, kernel.size, mode);
+                const std::string name = what(kernel, mode) + ", constant " + std::to_string(size.first) + "x"
+                    + std::to_string(size.second) + " image";
+                ASSERT_TRUE(image_matches(
+                    name, result, size.first, size.second, [&](int, int, int ch) { return sum * value[ch]; },
+                    [&](int, int, int ch) {
+                        return filter_2d_bound(kernel.size, l1_norm(kernel.weights), value[ch]);
+                    }));
+            }
+}
+
+void expect_zero_keeps_the_weight_inside(const std::vector<std::pair<int, int>>& sizes)
+{
+    // An image of ones under ZERO: each pixel is the sum of the weights whose taps fall
+    // inside the image, within gamma(n) of that sum.
+    for (const FilterKernel& kernel : filter_kernels_2d(data_dir()))
+        for (const auto& size : sizes) {
+            const int w = size.first, h = size.second, r = kernel.size / 2;
+            auto inside = [&](int x, int y) {
+                double sum = 0.0;
+                for (int j = 0; j < kernel.size; ++j)
+                    for (int i = 0; i < kernel.size; ++i)
+                        if (x + i - r >= 0 && x + i - r < w && y + j - r >= 0 && y + j - r < h)
+                            sum += kernel.weights[size_t(j * kernel.size + i)];
+                return sum;
+            };
+            const Image result = constant_image(w, h, glm::vec4(1.0f)).filter(kernel.weights, kernel.size, Image::ZERO);
+            ASSERT_TRUE(image_matches(
+                what(kernel, Image::ZERO) + ", image of ones " + std::to_string(w) + "x" + std::to_string(h), result, w,
+                h, [&](int x, int y, int) { return inside(x, y); },
+                [&](int x, int y, int) { return gamma_float(kernel.size * kernel.size) * inside(x, y); }));
+        }
 }
 
 } // namespace
@@ -75,48 +121,21 @@ TEST(Task1b, ImpulseGivesTheMirroredKernel)
 
 TEST(Task1b, ConstantImageStaysConstantUnderClampAndRepeat)
 {
-    // Every tap reads the constant c, so every pixel is c sum w, within gamma(n) W c.
-    const glm::vec4 value(0.25f, 0.5f, 0.75f, 1.0f);
-    const int sizes[][2] = { { 7, 5 }, { 1, 1 }, { 1, 13 }, { 13, 1 }, { 2, 3 } };
-    for (const FilterKernel& kernel : filter_kernels_2d(data_dir()))
-        for (const auto& size : sizes)
-            for (Image::WrapMode mode : { Image::CLAMP, Image::REPEAT }) {
-                double sum = 0.0;
-                for (float w : kernel.weights)
-                    sum += w;
-                const Image result = constant_image(size[0], size[1], value).filter(kernel.weights, kernel.size, mode);
-                const std::string name = what(kernel, mode) + ", constant " + std::to_string(size[0]) + "x"
-                    + std::to_string(size[1]) + " image";
-                ASSERT_TRUE(image_matches(
-                    name, result, size[0], size[1], [&](int, int, int ch) { return sum * value[ch]; },
-                    [&](int, int, int ch) {
-                        return filter_2d_bound(kernel.size, l1_norm(kernel.weights), value[ch]);
-                    }));
-            }
+    expect_constant_stays_constant({ { 7, 5 }, { 2, 3 } });
 }
 
 TEST(Task1b, ZeroKeepsTheKernelWeightInsideTheImage)
 {
-    // An image of ones under ZERO: each pixel is the sum of the weights whose taps fall
-    // inside the image, within gamma(n) of that sum.
-    const int sizes[][2] = { { 20, 15 }, { 7, 5 }, { 5, 3 }, { 1, 1 } };
-    for (const FilterKernel& kernel : filter_kernels_2d(data_dir()))
-        for (const auto& size : sizes) {
-            const int w = size[0], h = size[1], r = kernel.size / 2;
-            auto inside = [&](int x, int y) {
-                double sum = 0.0;
-                for (int j = 0; j < kernel.size; ++j)
-                    for (int i = 0; i < kernel.size; ++i)
-                        if (x + i - r >= 0 && x + i - r < w && y + j - r >= 0 && y + j - r < h)
-                            sum += kernel.weights[size_t(j * kernel.size + i)];
-                return sum;
-            };
-            const Image result = constant_image(w, h, glm::vec4(1.0f)).filter(kernel.weights, kernel.size, Image::ZERO);
-            ASSERT_TRUE(image_matches(
-                what(kernel, Image::ZERO) + ", image of ones " + std::to_string(w) + "x" + std::to_string(h), result, w,
-                h, [&](int x, int y, int) { return inside(x, y); },
-                [&](int x, int y, int) { return gamma_float(kernel.size * kernel.size) * inside(x, y); }));
-        }
+    expect_zero_keeps_the_weight_inside({ { 20, 15 }, { 7, 5 }, { 5, 3 } });
+}
+
+// Images one pixel wide or high follow the same rules, with every tap but the centre's
+// outside the image along one axis: their own check, so that missing this edge case costs
+// this check only.
+TEST(Task1b, OnePixelWideOrHighImagesFollowTheSameRules)
+{
+    expect_constant_stays_constant({ { 1, 1 }, { 1, 13 }, { 13, 1 } });
+    expect_zero_keeps_the_weight_inside({ { 1, 1 }, { 1, 13 }, { 13, 1 } });
 }
 
 TEST(Task1b, ImpulseKernelReturnsTheImage)

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace sheet;
@@ -32,6 +33,51 @@ Image constant_image(int width, int height, const glm::vec4& value)
     for (glm::vec4& p : image.pixels())
         p = value;
     return image;
+}
+
+void expect_constant_stays_constant(const std::vector<std::pair<int, int>>& sizes)
+{
+    // Every pixel is c (sum w)^2, within (2 gamma(k) + gamma(k)^2) W^2 c.
+    const glm::vec4 value(0.25f, 0.5f, 0.75f, 1.0f);
+    for (const FilterKernel& kernel : filter_kernels_1d(data_dir()))
+        for (const auto& size : sizes)
+            for (Image::WrapMode mode : { Image::CLAMP, Image::REPEAT }) {
+                double sum = 0.0;
+                for (float w : kernel.weights)
+                    sum += w;
+                const Image result
+                    = constant_image(size.first, size.second, value).filter_separable(kernel.weights, mode);
+                const std::string name = what(kernel, mode) + ", constant " + std::to_string(size.first) + "x"
+                    + std::to_string(size.second) + " image";
+                ASSERT_TRUE(image_matches(
+                    name, result, size.first, size.second, [&](int, int, int ch) { return sum * sum * value[ch]; },
+                    [&](int, int, int ch) {
+                        return filter_separable_bound(kernel.size, l1_norm(kernel.weights), value[ch]);
+                    }));
+            }
+}
+
+void expect_zero_keeps_the_weight_inside(const std::vector<std::pair<int, int>>& sizes)
+{
+    // An image of ones under ZERO: pixel (x, y) is the weight of the taps inside the image
+    // along x times that along y, within (2 gamma(k) + gamma(k)^2) of that product.
+    for (const FilterKernel& kernel : filter_kernels_1d(data_dir()))
+        for (const auto& size : sizes) {
+            const int w = size.first, h = size.second, r = kernel.size / 2;
+            auto inside = [&](int x, int n) {
+                double sum = 0.0;
+                for (int i = 0; i < kernel.size; ++i)
+                    if (x + i - r >= 0 && x + i - r < n)
+                        sum += kernel.weights[size_t(i)];
+                return sum;
+            };
+            const double g = gamma_float(kernel.size);
+            const Image result = constant_image(w, h, glm::vec4(1.0f)).filter_separable(kernel.weights, Image::ZERO);
+            ASSERT_TRUE(image_matches(
+                what(kernel, Image::ZERO) + ", image of ones " + std::to_string(w) + "x" + std::to_string(h), result, w,
+                h, [&](int x, int y, int) { return inside(x, w) * inside(y, h); },
+                [&](int x, int y, int) { return (2.0 * g + g * g) * inside(x, w) * inside(y, h); }));
+        }
 }
 
 } // namespace
@@ -77,48 +123,21 @@ TEST(Task1c, ImpulseGivesTheOuterProductOfTheMirroredKernel)
 
 TEST(Task1c, ConstantImageStaysConstantUnderClampAndRepeat)
 {
-    // Every pixel is c (sum w)^2, within (2 gamma(k) + gamma(k)^2) W^2 c.
-    const glm::vec4 value(0.25f, 0.5f, 0.75f, 1.0f);
-    const int sizes[][2] = { { 7, 5 }, { 1, 1 }, { 1, 13 }, { 13, 1 }, { 2, 3 } };
-    for (const FilterKernel& kernel : filter_kernels_1d(data_dir()))
-        for (const auto& size : sizes)
-            for (Image::WrapMode mode : { Image::CLAMP, Image::REPEAT }) {
-                double sum = 0.0;
-                for (float w : kernel.weights)
-                    sum += w;
-                const Image result = constant_image(size[0], size[1], value).filter_separable(kernel.weights, mode);
-                const std::string name = what(kernel, mode) + ", constant " + std::to_string(size[0]) + "x"
-                    + std::to_string(size[1]) + " image";
-                ASSERT_TRUE(image_matches(
-                    name, result, size[0], size[1], [&](int, int, int ch) { return sum * sum * value[ch]; },
-                    [&](int, int, int ch) {
-                        return filter_separable_bound(kernel.size, l1_norm(kernel.weights), value[ch]);
-                    }));
-            }
+    expect_constant_stays_constant({ { 7, 5 }, { 2, 3 } });
 }
 
 TEST(Task1c, ZeroKeepsTheKernelWeightInsideTheImage)
 {
-    // An image of ones under ZERO: pixel (x, y) is the weight of the taps inside the image
-    // along x times that along y, within (2 gamma(k) + gamma(k)^2) of that product.
-    const int sizes[][2] = { { 20, 15 }, { 7, 5 }, { 5, 3 }, { 1, 1 } };
-    for (const FilterKernel& kernel : filter_kernels_1d(data_dir()))
-        for (const auto& size : sizes) {
-            const int w = size[0], h = size[1], r = kernel.size / 2;
-            auto inside = [&](int x, int n) {
-                double sum = 0.0;
-                for (int i = 0; i < kernel.size; ++i)
-                    if (x + i - r >= 0 && x + i - r < n)
-                        sum += kernel.weights[size_t(i)];
-                return sum;
-            };
-            const double g = gamma_float(kernel.size);
-            const Image result = constant_image(w, h, glm::vec4(1.0f)).filter_separable(kernel.weights, Image::ZERO);
-            ASSERT_TRUE(image_matches(
-                what(kernel, Image::ZERO) + ", image of ones " + std::to_string(w) + "x" + std::to_string(h), result, w,
-                h, [&](int x, int y, int) { return inside(x, w) * inside(y, h); },
-                [&](int x, int y, int) { return (2.0 * g + g * g) * inside(x, w) * inside(y, h); }));
-        }
+    expect_zero_keeps_the_weight_inside({ { 20, 15 }, { 7, 5 }, { 5, 3 } });
+}
+
+// Images one pixel wide or high follow the same rules, with every tap but the centre's
+// outside the image along one axis: their own check, so that missing this edge case costs
+// this check only.
+TEST(Task1c, OnePixelWideOrHighImagesFollowTheSameRules)
+{
+    expect_constant_stays_constant({ { 1, 1 }, { 1, 13 }, { 13, 1 } });
+    expect_zero_keeps_the_weight_inside({ { 1, 1 }, { 1, 13 }, { 13, 1 } });
 }
 
 TEST(Task1c, ImpulseKernelReturnsTheImage)

@@ -71,12 +71,14 @@ const std::vector<Check>& checks()
         { "Task1b.ImpulseGivesTheMirroredKernel", "1b", 0.25,
             "Filtering an image that is 1 in a single pixel gives the Filterkernel mirrored about that pixel, in every "
             "wrap mode." },
-        { "Task1b.ConstantImageStaysConstantUnderClampAndRepeat", "1b", 0.25,
-            "A constant image stays constant (times the sum of the weights) under CLAMP and REPEAT, also images of one "
-            "pixel, one row or one column." },
+        { "Task1b.ConstantImageStaysConstantUnderClampAndRepeat", "1b", 0.125,
+            "A constant image stays constant (times the sum of the weights) under CLAMP and REPEAT." },
         { "Task1b.ZeroKeepsTheKernelWeightInsideTheImage", "1b", 0.25,
             "Under ZERO, filtering an image of ones gives in each pixel exactly the sum of the kernel weights that "
             "fall inside the image." },
+        { "Task1b.OnePixelWideOrHighImagesFollowTheSameRules", "1b", 0.125,
+            "Images of one pixel, one row or one column follow the same rules: a constant image stays constant "
+            "under CLAMP and REPEAT, and ZERO keeps the weight inside the image." },
         { "Task1b.ImpulseKernelReturnsTheImage", "1b", 0.125,
             "A kernel that is 1 at its centre and 0 elsewhere returns the image unchanged, in every wrap mode." },
         { "Task1b.RepeatCommutesWithCyclicShifts", "1b", 0.125,
@@ -98,12 +100,14 @@ const std::vector<Check>& checks()
         { "Task1c.ImpulseGivesTheOuterProductOfTheMirroredKernel", "1c", 0.25,
             "Filtering an image that is 1 in a single pixel gives the outer product of the 1D kernel with itself, "
             "mirrored about that pixel." },
-        { "Task1c.ConstantImageStaysConstantUnderClampAndRepeat", "1c", 0.25,
-            "A constant image stays constant (times the square of the weights' sum) under CLAMP and REPEAT, also "
-            "images of one pixel, one row or one column." },
+        { "Task1c.ConstantImageStaysConstantUnderClampAndRepeat", "1c", 0.125,
+            "A constant image stays constant (times the square of the weights' sum) under CLAMP and REPEAT." },
         { "Task1c.ZeroKeepsTheKernelWeightInsideTheImage", "1c", 0.25,
             "Under ZERO, filtering an image of ones gives in each pixel the weight inside the image along x times that "
             "along y." },
+        { "Task1c.OnePixelWideOrHighImagesFollowTheSameRules", "1c", 0.125,
+            "Images of one pixel, one row or one column follow the same rules: a constant image stays constant "
+            "under CLAMP and REPEAT, and ZERO keeps the weight inside the image." },
         { "Task1c.ImpulseKernelReturnsTheImage", "1c", 0.125,
             "A kernel that is 1 at its centre and 0 elsewhere returns the image unchanged, in every wrap mode." },
         { "Task1c.RepeatCommutesWithCyclicShifts", "1c", 0.125,
@@ -195,12 +199,12 @@ const std::vector<Check>& checks()
 
         // Bonus (8 points): 5.5 for the sheet's tests, 2.5 for the naive sum, long rows, the
         // mystery image and large round trips.
-        { "Bonus.MatchesTheReferenceTransforms", "bonus", 1.5,
+        { "Bonus.MatchesTheReferenceTransforms", "bonus", 1.25,
             "DiscreteFourier2D::transform gives the reference solution's forward and inverse transforms (equations (1) "
-            "and (2)) of small inputs: 1x5, 5x1, 3x2 and 7x4." },
-        { "Bonus.ForwardThenInverseIsIdentity", "bonus", 0.75,
+            "and (2)) of small inputs: 3x2 and 7x4." },
+        { "Bonus.ForwardThenInverseIsIdentity", "bonus", 0.625,
             "The inverse transform of the forward transform gives back the input, with FLOAT and with DOUBLE sums." },
-        { "Bonus.InverseThenForwardIsIdentity", "bonus", 0.75,
+        { "Bonus.InverseThenForwardIsIdentity", "bonus", 0.625,
             "The forward transform of the inverse transform gives back the input, with FLOAT and with DOUBLE sums." },
         { "Bonus.KeepsTheEnergy", "bonus", 0.5,
             "The transform keeps the energy: the sum of the squared magnitudes of the Fourierkoeffizienten equals that "
@@ -209,6 +213,9 @@ const std::vector<Check>& checks()
         { "Bonus.DeltaHasFlatAmplitudeAndLinearPhase", "bonus", 0.5,
             "The spectrum of a single 1 among zeros has the same amplitude everywhere and a phase that grows linearly, "
             "as equation (1) says." },
+        { "Bonus.OneRowOrColumnSignalsFollowTheSameRules", "bonus", 0.5,
+            "Signals of one row or one column (and 1x1) follow the same rules: the reference's transforms of 1x5 and "
+            "5x1, both round trips, the energy, a delta's transform." },
         { "Bonus.ConstantLandsAtTheCentre", "bonus", 0.25,
             "The spectrum of a constant image (even sizes) is a single Fourierkoeffizient c sqrt(MN) at the centre "
             "(N/2, M/2), 0 elsewhere." },
