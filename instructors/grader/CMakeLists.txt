@@ -1,16 +1,17 @@
-# Parts of the grader: sandboxed runs of students' programs and the plagiarism check with its
-# side-by-side pages.
-# They use neither cglib nor the exercise file.
-add_library(cglib_grade_support STATIC sandboxed_run.cpp sandbox_monitor.cpp similarity.cpp similarity_html.cpp)
+# Parts of the grader: sandboxed runs of students' programs, the plagiarism check with its
+# side-by-side pages, and the feedback to students (with the points table's descriptions of
+# the checks). They use neither cglib nor the exercise file.
+add_library(cglib_grade_support STATIC sandboxed_run.cpp sandbox_monitor.cpp similarity.cpp similarity_html.cpp
+                                       gtest_output.cpp feedback.cpp)
 target_include_directories(cglib_grade_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cglib_grade_support PRIVATE cglib_warnings)
+target_link_libraries(cglib_grade_support PRIVATE grading_points cglib_warnings)
 
 # The grader: `grade SUBMISSION.cpp...` compiles each submission alone and
 # links it with the objects of the sheet's and the grading tests (tests/sheet/,
 # instructors/tests/grading/), as this build made them, by the recipe written below.
 if(CGLIB_BUILD_TESTS)
   find_package(nlohmann_json 3 REQUIRED)
-  add_executable(grade grade_main.cpp grading.cpp gtest_output.cpp recipe.cpp report.cpp report_json.cpp checks.cpp
+  add_executable(grade grade_main.cpp grading.cpp recipe.cpp report.cpp report_json.cpp checks.cpp
                        batch.cpp content_hash.cpp lms_csv.cpp gradescope.cpp)
   target_link_libraries(grade PRIVATE cglib_grade_support grading_points CLI11::CLI11 nlohmann_json::nlohmann_json
                         cglib_warnings)

@@ -11,6 +11,7 @@
 //   grade --gradescope DIR                          (Gradescope's autograder.zip)
 #include "batch.h"
 #include "checks.h"
+#include "feedback.h"
 #include "gradescope.h"
 #include "grading.h"
 #include "lms_csv.h"
@@ -51,10 +52,10 @@ int main(int argc, char** argv)
 {
     std::vector<std::string> submissions;
     std::string json, csv, lms, id_pattern = grade::default_id_pattern, work_dir, gradescope, gradescope_results;
-    std::string cache_dir = CGLIB_GRADE_CACHE_DIR, archive, similarity_html;
+    std::string cache_dir = CGLIB_GRADE_CACHE_DIR, archive, similarity_html, feedback;
     bool similarity = false, keep = false, merge = false, no_cache = false;
     int threshold = 30;
-    int jobs = grade::available_cores();
+    int jobs = 0;
     grade::GradeSettings settings;
     double test_seconds = 180.0;
 
@@ -62,7 +63,8 @@ int main(int argc, char** argv)
     app.add_option("submissions", submissions, "the submitted files (with --merge: the reports to join)")
         ->check(CLI::ExistingFile)
         ->type_name("SUBMISSION.cpp");
-    app.add_option("--jobs,-j", jobs, "grade this many submissions at once (default: the cores this process may use)")
+    app.add_option("--jobs,-j", jobs,
+           "grade this many submissions at once (default: one per core, as many as the memory holds at 4 GiB each)")
         ->check(CLI::Range(1, 256))
         ->type_name("N");
     app.add_option("--cache", cache_dir, "keep results by content here; unchanged files are not graded again")
@@ -73,6 +75,9 @@ int main(int argc, char** argv)
     app.add_option("--csv", csv, "also write one row per submission as CSV")->type_name("FILE");
     app.add_option("--lms-csv", lms, "also write one row per student for Moodle's or ILIAS's gradebook import")
         ->type_name("FILE");
+    app.add_option("--feedback", feedback,
+           "also write one Markdown file per student into DIR (named by the student id of --id-pattern)")
+        ->type_name("DIR");
     app.add_option("--id-pattern", id_pattern,
            "regex that finds the student id in a submission's path (its first group; default: the folder of an "
            "exercise_04.cpp, else the file's name)")
@@ -147,7 +152,7 @@ int main(int argc, char** argv)
             settings.compile_limits.wall_seconds = 180.0;
             settings.compile_limits.memory_bytes = std::size_t(4) << 30;
             grade::BatchSettings batch;
-            batch.jobs = jobs;
+            batch.jobs = jobs > 0 ? jobs : grade::default_jobs(settings.test_limits.memory_bytes);
             batch.grader = fs::read_symlink("/proc/self/exe");
             if (!no_cache && !keep)
                 batch.cache_dir = cache_dir;
@@ -175,6 +180,8 @@ int main(int argc, char** argv)
             write_file(csv, grade::csv_report(results));
         if (!lms.empty())
             write_file(lms, grade::lms_csv(results, ids));
+        if (!feedback.empty())
+            grade::write_feedback(results, feedback, ids);
         if (!gradescope_results.empty())
             write_file(gradescope_results, grade::gradescope_results(results.front(), checks));
         if (!keep)

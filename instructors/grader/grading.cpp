@@ -138,56 +138,6 @@ std::string build(const fs::path& dir, const GradeSettings& settings, bool sanit
 // Running a task's tests
 // =========================================================================================
 
-// What a failure message says about the submission: the text the check wrote (an
-// AssertionResult's, inside GoogleTest's "Actual: false (...)", or the lines streamed after
-// GoogleTest's own), else GoogleTest's comparison; never the expression of the check, which
-// is the test's code. At most 300 characters.
-std::string reason_of(const std::string& message)
-{
-    const auto starts = [](const std::string& line, const char* prefix) { return line.rfind(prefix, 0) == 0; };
-    std::istringstream in(message);
-    std::string line, own, generated;
-    bool in_assertion = false, in_comparison = false;
-    const auto add = [](std::string& to, const std::string& text) { to += (to.empty() ? "" : " ") + text; };
-    while (std::getline(in, line)) {
-        if (line.find(": Failure") != std::string::npos || line.empty() || starts(line, "Value of: "))
-            continue;
-        if (starts(line, "  Actual: false (")) {
-            in_assertion = true;
-            line = line.substr(17);
-        }
-        if (in_assertion) {
-            if (starts(line, "Expected: true")) {
-                in_assertion = false;
-                if (!own.empty() && own.back() == ')')
-                    own.pop_back();
-                continue;
-            }
-            add(own, line);
-            continue;
-        }
-        if (starts(line, "Expected") || starts(line, "  Actual: ") || starts(line, "Which is: ")
-            || starts(line, "The difference between")) {
-            in_comparison = starts(line, "Expected equality");
-            if (!in_comparison)
-                add(generated, line);
-            continue;
-        }
-        if (in_comparison && starts(line, "  ")) {
-            // The compared expressions, two spaces in, and their values, four.
-            if (line.find("Which is: ") != std::string::npos)
-                add(generated, line.substr(line.find("Which is: ")));
-            continue;
-        }
-        in_comparison = false;
-        add(own, line);
-    }
-    std::string reason = own.empty() ? generated : own;
-    if (reason.size() > 300)
-        reason = reason.substr(0, 297) + "...";
-    return reason.empty() ? "failed" : reason;
-}
-
 // Why a run of a task's tests did not end normally, or empty; sets *crashed for a crash or a
 // memory error.
 std::string abnormal_end(const RunResult& run, const TestRun& tests, bool* crashed)
@@ -280,8 +230,8 @@ TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs
             points += check->points;
             continue;
         }
-        const std::string reason
-            = found != outcome.end() ? reason_of(found->second.message) : (abnormal.empty() ? "did not run" : abnormal);
+        const std::string reason = found != outcome.end() ? failure_reason(found->second.message)
+                                                          : (abnormal.empty() ? "did not run" : abnormal);
         result.lost.push_back({ check->test, check->points, check->gate, reason });
         gate_failed = gate_failed || check->gate;
     }

@@ -33,11 +33,13 @@ cglib_add_grading_program(2a task2a)
 cglib_add_grading_program(2b task2b)
 cglib_add_grading_program(bonus bonus)
 
-# The table against the programs: every test listed once, the sheet's points per task.
+# The table against the programs: every test listed once, the sheet's points per task; and
+# against the points the task comments of the reference and the skeleton state.
 add_executable(points_test points_test.cpp)
 target_link_libraries(points_test PRIVATE grading_points cglib_test_support)
 add_dependencies(points_test sheet_test)
-target_compile_definitions(points_test PRIVATE CGLIB_SHEET_PROGRAM="$<TARGET_FILE:sheet_test>")
+target_compile_definitions(points_test PRIVATE CGLIB_SHEET_PROGRAM="$<TARGET_FILE:sheet_test>"
+                           CGLIB_REFERENCE_FILE="${CGLIB_REFERENCE_SOURCE}" CGLIB_SKELETON_FILE="${CGLIB_SKELETON_SOURCE}")
 foreach(task 1a 1b 1c 2a 2b bonus)
   add_dependencies(points_test grading_${task})
   target_compile_definitions(points_test PRIVATE CGLIB_GRADING_PROGRAM_${task}="$<TARGET_FILE:grading_${task}>")
@@ -54,6 +56,11 @@ target_compile_definitions(similarity_across_years_test PRIVATE
   CGLIB_SKELETON_SOURCE="${CGLIB_SKELETON_SOURCE}" CGLIB_SIMILARITY_SCRATCH_DIR="${CGLIB_TEST_SCRATCH_DIR}")
 gtest_discover_tests(similarity_across_years_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 120 LABELS grading)
+
+# The feedback to students (grader/feedback.h) on results made by hand.
+add_executable(feedback_test feedback_test.cpp)
+target_link_libraries(feedback_test PRIVATE cglib_grade_support grading_points cglib_test_support)
+gtest_discover_tests(feedback_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS grading)
 
 # The grader against submissions with known grades: one run of `grade` (a fixture) and the
 # tests that read its report. By default a set that covers each kind of outcome (a few
@@ -84,6 +91,30 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND cglib_solution_markers)
     COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:grade> -DOUT=${grader_out} "-DSUBMISSIONS=${graded}"
       -DBUILD_SECONDS=30 -DTEST_SECONDS=30 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_grader.cmake)
   set_tests_properties(Grader.GradesTheSubmissions PROPERTIES FIXTURES_SETUP grader_run TIMEOUT 1800 LABELS grading)
+
+  # However a batch is graded (one job or two, from the cache, in slices joined by --merge),
+  # the JSON is the same; the gradebook CSV and Gradescope's autograder; the 2-minute rule
+  # decided by the plain timed build alone (a quadratic split keeps 2a at the sheet's 120 s,
+  # loses it at 20 s).
+  set(batch_tests ${CMAKE_CURRENT_SOURCE_DIR}/batch)
+  add_test(NAME Grader.SameReportHoweverTheBatchIsGraded
+    COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:grade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/same-report
+      "-DSUBMISSIONS=${submissions_dir}/fault_1b_transposed_kernel.cpp;${submissions_dir}/fault_2b_farther_first.cpp;${submissions_dir}/fault_nocompile_signature.cpp"
+      -P ${batch_tests}/same_report.cmake)
+  add_test(NAME Grader.GradescopeAutograderGradesOneSubmission
+    COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:grade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gradescope
+      -DSUBMISSION=${submissions_dir}/fault_1b_transposed_kernel.cpp -DEXPECTED_LOSS_TASK=1b
+      -P ${batch_tests}/gradescope.cmake)
+  add_test(NAME Grader.SlowButLegalBuildKeepsTask2a
+    COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:grade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/build-time-keeps
+      -DSUBMISSION=${submissions_dir}/fault_2a_quadratic_split.cpp -DBUILD_SECONDS=120 -DKEEPS=ON
+      -P ${batch_tests}/build_time_rule.cmake)
+  add_test(NAME Grader.BuildOverTheLimitLosesTask2a
+    COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:grade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/build-time-loses
+      -DSUBMISSION=${submissions_dir}/fault_2a_quadratic_split.cpp -DBUILD_SECONDS=20 -DKEEPS=OFF
+      -P ${batch_tests}/build_time_rule.cmake)
+  set_tests_properties(Grader.SameReportHoweverTheBatchIsGraded Grader.GradescopeAutograderGradesOneSubmission
+    Grader.SlowButLegalBuildKeepsTask2a Grader.BuildOverTheLimitLosesTask2a PROPERTIES TIMEOUT 1800 LABELS grading)
 
   add_executable(grader_test grader_test.cpp)
   target_link_libraries(grader_test PRIVATE GTest::gtest_main cglib_warnings)

@@ -6,7 +6,7 @@ file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
 execute_process(
   COMMAND "${GRADE}" ${SUBMISSIONS} --csv "${OUT}/grades.csv" --json "${OUT}/grades.json"
-          --work-dir "${OUT}/work" --build-seconds ${BUILD_SECONDS} --test-seconds ${TEST_SECONDS}
+          --work-dir "${OUT}/work" --no-cache --build-seconds ${BUILD_SECONDS} --test-seconds ${TEST_SECONDS}
   OUTPUT_FILE "${OUT}/report.md"
   ERROR_FILE "${OUT}/stderr.txt"
   RESULT_VARIABLE status)
@@ -25,7 +25,7 @@ if(NOT listed EQUAL given)
 endif()
 math(EXPR last "${listed} - 1")
 foreach(i RANGE ${last})
-  foreach(key file points total sheet_total passed compiled build_seconds findings)
+  foreach(key file points total sheet_total passed compiled compile_error findings tasks)
     string(JSON type ERROR_VARIABLE problem TYPE "${json}" submissions ${i} ${key})
     if(problem)
       message(FATAL_ERROR "grades.json: submission ${i} has no \"${key}\": ${problem}")
