@@ -20,6 +20,10 @@ usage() {
 }
 [ $# -eq 2 ] || usage
 action=$1
+if [ "$action" = stop ] && [ ! -d "$2" ]; then
+  echo "local_cluster: no folder $2: nothing to stop" >&2
+  exit 0
+fi
 mkdir -p "$2"
 dir=$(cd "$2" && pwd)
 conf=$dir/slurm.conf
@@ -56,7 +60,9 @@ running_pid() {
 stop_daemon() {
   local pid_file=$1 name=$2 pid waited=0
   pid=$(running_pid "$pid_file" "$name")
-  if [ -n "$pid" ]; then
+  if [ -z "$pid" ]; then
+    echo "local_cluster: $name of $dir was not running"
+  else
     kill -TERM "$pid" 2>/dev/null || true
     while alive "$pid" "$name" && [ $waited -lt $((stop_seconds * 10)) ]; do
       sleep 0.1
@@ -71,6 +77,10 @@ stop_daemon() {
 }
 
 stop_cluster() {
+  if [ ! -f "$dir/slurm.conf" ]; then
+    echo "local_cluster: $dir holds no cluster (no slurm.conf): nothing to stop" >&2
+    return 0
+  fi
   # Running jobs first, while the controller can still end them (their slurmstepd and the
   # programs they run are not among the daemons of the pid files).
   if [ -n "$(running_pid "$dir/slurmctld.pid" slurmctld)" ]; then
