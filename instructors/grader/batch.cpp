@@ -83,6 +83,16 @@ void write_atomically(const fs::path& file, const std::string& text)
     fs::rename(temporary, file);
 }
 
+// Whether a result says something about the submission alone: not when a step could not
+// start (the machine's trouble, which the next run may not have).
+bool worth_keeping(const SubmissionResult& result)
+{
+    for (const TaskResult& task : result.tasks)
+        if (task.abnormal.rfind("could not start", 0) == 0)
+            return false;
+    return result.compile_error.find("could not start") == std::string::npos;
+}
+
 } // namespace
 
 std::vector<SubmissionResult> grade_batch(const std::vector<std::string>& files, const GradeSettings& settings,
@@ -101,8 +111,9 @@ std::vector<SubmissionResult> grade_batch(const std::vector<std::string>& files,
     std::atomic<size_t> next { 0 };
     std::mutex mutex; // for stderr and the first error
     std::exception_ptr failure;
+    std::atomic<bool> failed { false };
     const auto work = [&] {
-        for (size_t i = next++; i < files.size() && !failure; i = next++) {
+        for (size_t i = next++; i < files.size() && !failed; i = next++) {
             try {
                 fs::path cached;
                 if (!identity.empty() && fs::is_regular_file(files[i])) {
@@ -124,12 +135,13 @@ std::vector<SubmissionResult> grade_batch(const std::vector<std::string>& files,
                     std::fprintf(stderr, "grade: %s\n", files[i].c_str());
                 }
                 results[i] = grade_submission(files[i], settings, checks);
-                if (!cached.empty())
+                if (!cached.empty() && worth_keeping(results[i]))
                     write_atomically(cached, cache_record(results[i]));
             } catch (...) {
                 std::lock_guard<std::mutex> lock(mutex);
                 if (!failure)
                     failure = std::current_exception();
+                failed = true;
             }
         }
     };

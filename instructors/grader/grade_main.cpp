@@ -108,7 +108,8 @@ int main(int argc, char** argv)
     app.add_option("--build-seconds", settings.build_seconds,
            "the limit for the median build of the Sponza-sized scene, in CPU seconds (the sheet's: 120)")
         ->type_name("S");
-    app.add_option("--test-seconds", test_seconds, "wall-clock limit of each task's tests (default 180)")
+    app.add_option("--test-seconds", test_seconds,
+           "CPU-time limit of each task's tests (default 180; the wall-clock limit is 3 S + 30 s)")
         ->type_name("S");
     try {
         app.parse(argc, argv);
@@ -145,11 +146,11 @@ int main(int argc, char** argv)
         if (!merge) {
             settings.recipe = grade::read_recipe(CGLIB_GRADE_RECIPE);
             settings.work_dir = work_dir.empty() ? fs::path(CGLIB_GRADE_WORK_DIR) : fs::path(work_dir);
-            settings.test_limits.wall_seconds = test_seconds;
             settings.test_limits.cpu_seconds = test_seconds;
+            settings.test_limits.wall_seconds = grade::wall_seconds_for(test_seconds);
             settings.test_limits.memory_bytes = std::size_t(4) << 30;
             settings.compile_limits.cpu_seconds = 120.0;
-            settings.compile_limits.wall_seconds = 180.0;
+            settings.compile_limits.wall_seconds = grade::wall_seconds_for(120.0);
             settings.compile_limits.memory_bytes = std::size_t(4) << 30;
             grade::BatchSettings batch;
             batch.jobs = jobs > 0 ? jobs : grade::default_jobs(settings.test_limits.memory_bytes);

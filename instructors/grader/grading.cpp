@@ -213,7 +213,7 @@ TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs
         // runs far past it (loading the scene and the checks of the tree come on top).
         RunLimits limits = settings.test_limits;
         limits.cpu_seconds = settings.build_seconds + settings.test_limits.cpu_seconds;
-        limits.wall_seconds = 2.0 * limits.cpu_seconds;
+        limits.wall_seconds = wall_seconds_for(limits.cpu_seconds);
         const std::string output = run_filter(
             plain_filter, "graded", limits, { "CGLIB_GRADE_BUILD_SECONDS=" + points_text(settings.build_seconds) });
         // The test prints "... built in 0.123 s (limit 120 s)" when the build finished.

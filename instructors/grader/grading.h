@@ -35,6 +35,14 @@ struct Check {
     bool gate = false;
 };
 
+/// The wall-clock limit that goes with a CPU-time limit. CPU time decides (a loop that does
+/// not end is stopped by it, however busy the machine); wall time only stops a program that
+/// waits instead of computing, with room for a machine that runs several jobs per core.
+inline double wall_seconds_for(double cpu_seconds)
+{
+    return 3.0 * cpu_seconds + 30.0;
+}
+
 /// How submissions are graded.
 struct GradeSettings {
     Recipe recipe;
