@@ -70,9 +70,12 @@ std::string read_text(const fs::path& file)
 
 void write_atomically(const fs::path& file, const std::string& text)
 {
-    // A name of its own per writer: two jobs may store the same key (two equal files).
+    // A name of its own per writer: two jobs, on one machine or on two nodes sharing the
+    // cache, may store the same key (two equal files).
+    char host[256] = {};
+    gethostname(host, sizeof host - 1);
     std::ostringstream unique;
-    unique << std::this_thread::get_id();
+    unique << host << "." << getpid() << "." << std::this_thread::get_id();
     const fs::path temporary = file.string() + "." + unique.str() + ".tmp";
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
@@ -81,16 +84,6 @@ void write_atomically(const fs::path& file, const std::string& text)
             throw std::runtime_error(file.parent_path().string() + ": cannot write to the cache");
     }
     fs::rename(temporary, file);
-}
-
-// Whether a result says something about the submission alone: not when a step could not
-// start (the machine's trouble, which the next run may not have).
-bool worth_keeping(const SubmissionResult& result)
-{
-    for (const TaskResult& task : result.tasks)
-        if (task.abnormal.rfind("could not start", 0) == 0)
-            return false;
-    return result.compile_error.find("could not start") == std::string::npos;
 }
 
 } // namespace
@@ -135,12 +128,12 @@ std::vector<SubmissionResult> grade_batch(const std::vector<std::string>& files,
                     std::fprintf(stderr, "grade: %s\n", files[i].c_str());
                 }
                 results[i] = grade_submission(files[i], settings, checks);
-                if (!cached.empty() && worth_keeping(results[i]))
+                if (!cached.empty())
                     write_atomically(cached, cache_record(results[i]));
-            } catch (...) {
+            } catch (const std::exception& error) {
                 std::lock_guard<std::mutex> lock(mutex);
                 if (!failure)
-                    failure = std::current_exception();
+                    failure = std::make_exception_ptr(std::runtime_error(files[i] + ": " + error.what()));
                 failed = true;
             }
         }

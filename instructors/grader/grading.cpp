@@ -104,6 +104,24 @@ std::string first_error(const std::string& output)
 // Compiling and linking
 // =========================================================================================
 
+// A step that could not start, or a compiler driver that could not start its own parts
+// (its message begins with its name, which a submission's text cannot do), is the machine's
+// trouble (out of processes or memory), not the submission's: grading stops with an error
+// instead of giving 0 points, and the next run grades the file again.
+void require_it_ran(const RunResult& run, const std::string& step, const std::string& compiler)
+{
+    std::string trouble = run.outcome == RunResult::Outcome::CouldNotStart ? run.error : std::string();
+    const std::string driver = fs::path(compiler).filename().string() + ": ";
+    std::istringstream in(run.output);
+    for (std::string line; trouble.empty() && std::getline(in, line);)
+        if (line.rfind(driver, 0) == 0
+            && (line.find("cannot execute") != std::string::npos || line.find("fork") != std::string::npos
+                || line.find("Resource temporarily unavailable") != std::string::npos))
+            trouble = line;
+    if (!trouble.empty())
+        throw std::runtime_error(step + " could not run here: " + trouble);
+}
+
 // Compiles the submission (dir/exercise_04.cpp) into `object` and links `program`; empty on
 // success, else the reason.
 std::string build(const fs::path& dir, const GradeSettings& settings, bool sanitized, const std::string& object,
@@ -116,6 +134,7 @@ std::string build(const fs::path& dir, const GradeSettings& settings, bool sanit
         compile.insert(compile.end(), { "-fsanitize=address", "-fno-omit-frame-pointer", "-g1" });
     compile.insert(compile.end(), { "-c", "exercise_04.cpp", "-o", object });
     const RunResult compiled = run_step(compile, dir, settings, settings.compile_limits);
+    require_it_ran(compiled, "the compiler", recipe.compiler);
     if (compiled.outcome != RunResult::Outcome::Exited || compiled.exit_code != 0)
         return "does not compile: "
             + (compiled.outcome == RunResult::Outcome::Exited ? first_error(compiled.output) : compiled.describe());
@@ -128,6 +147,7 @@ std::string build(const fs::path& dir, const GradeSettings& settings, bool sanit
     link.insert(link.end(), recipe.link_items.begin(), recipe.link_items.end());
     link.insert(link.end(), { "-o", program });
     const RunResult linked = run_step(link, dir, settings, settings.compile_limits);
+    require_it_ran(linked, "the linker", recipe.compiler);
     if (linked.outcome != RunResult::Outcome::Exited || linked.exit_code != 0)
         return "does not link with the framework (are the sheet's declarations unchanged?): "
             + (linked.outcome == RunResult::Outcome::Exited ? first_error(linked.output) : linked.describe());
@@ -155,8 +175,6 @@ std::string abnormal_end(const RunResult& run, const TestRun& tests, bool* crash
         return run.describe() + where;
     case RunResult::Outcome::Exited:
         return tests.finished ? std::string() : "ended early (" + run.describe() + ")" + where;
-    case RunResult::Outcome::CouldNotStart:
-        return "could not start: " + run.error;
     default:
         return run.describe() + where; // time, memory, output and file limits
     }
@@ -182,6 +200,8 @@ TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs
                                 const std::vector<std::string>& environment) {
         const RunResult run = run_step({ (dir / binary).string(), "--gtest_color=no", "--gtest_filter=" + filter }, dir,
             settings, limits, environment);
+        if (run.outcome == RunResult::Outcome::CouldNotStart)
+            throw std::runtime_error("the tests of task " + task.id + " could not start here: " + run.error);
         const TestRun tests = parse_test_output(run.output);
         for (const TestOutcome& test : tests.tests)
             outcome[test.name] = test;

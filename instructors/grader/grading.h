@@ -105,7 +105,8 @@ struct SubmissionResult {
 
 /// Grades `file` with `checks` (every test of the tests' programs that counts). Never
 /// throws for what the submission does; throws std::runtime_error when the grader itself
-/// cannot work (no work folder, no compiler).
+/// cannot work (no work folder, no compiler, a step that could not start for want of
+/// processes or memory).
 SubmissionResult grade_submission(
     const std::filesystem::path& file, const GradeSettings& settings, const std::vector<Check>& checks);
 
