@@ -2,36 +2,36 @@
 # students' 04_bvh/exercise_04.cpp): those are handed to it, as BVH::Builder and BvhQueries,
 # by the job layer below.
 add_library(cglib STATIC
-  src/asset_paths.cpp
-  src/atomic_file.cpp
-  src/bitmap_font.cpp
-  src/bvh.cpp
-  src/bvh_overlay.cpp
-  src/bvh_statistics.cpp
-  src/bvh_topology.cpp
-  src/bvh_trace.cpp
-  src/camera.cpp
-  src/colormap.cpp
-  src/complex_image.cpp
-  src/gltf_accessors.cpp
-  src/gltf_nodes.cpp
-  src/gltf_read_budget.cpp
-  src/gltf_uri_policy.cpp
-  src/heatmap.cpp
-  src/image.cpp
-  src/image_io.cpp
-  src/input_file.cpp
-  src/kernel_arguments.cpp
-  src/parallel.cpp
-  src/pfm.cpp
-  src/platform.cpp
-  src/printable.cpp
-  src/progress.cpp
-  src/renderer.cpp
-  src/scene_file.cpp
-  src/shading.cpp
-  src/spectrum_images.cpp
-  src/srgb8.cpp
+  src/core/asset_paths.cpp
+  src/core/atomic_file.cpp
+  src/core/bitmap_font.cpp
+  src/rt/bvh.cpp
+  src/rt/bvh_overlay.cpp
+  src/rt/bvh_statistics.cpp
+  src/rt/bvh_topology.cpp
+  src/rt/bvh_trace.cpp
+  src/rt/camera.cpp
+  src/core/colormap.cpp
+  src/core/complex_image.cpp
+  src/rt/gltf_accessors.cpp
+  src/rt/gltf_nodes.cpp
+  src/rt/gltf_read_budget.cpp
+  src/rt/gltf_uri_policy.cpp
+  src/core/heatmap.cpp
+  src/core/image.cpp
+  src/core/image_io.cpp
+  src/core/input_file.cpp
+  src/core/kernel_arguments.cpp
+  src/core/parallel.cpp
+  src/core/pfm.cpp
+  src/core/platform.cpp
+  src/core/printable.cpp
+  src/core/progress.cpp
+  src/rt/renderer.cpp
+  src/rt/scene_file.cpp
+  src/rt/shading.cpp
+  src/core/spectrum_images.cpp
+  src/core/srgb8.cpp
 )
 add_library(cglib::cglib ALIAS cglib)
 target_include_directories(cglib PUBLIC
@@ -49,27 +49,27 @@ endif()
 # OpenImageIO brings a few hundred shared libraries, and loading them at start delays every
 # program noticeably, also one that never reads an image. Where the system can load
 # libraries at run time, image files are read and written by this module, which cglib loads
-# on the first image file (src/image_io.cpp): a program starts without it, the viewer shows
-# its window first. It lies beside libcglib.a, in the build tree and installed. Elsewhere
-# (CGLIB_IMAGE_IO_MODULE off) the same code is linked into cglib.
+# on the first image file (src/core/image_io.cpp): a program starts without it, the viewer
+# shows its window first. It lies beside libcglib.a, in the build tree and installed.
+# Elsewhere (CGLIB_IMAGE_IO_MODULE off) the same code is linked into cglib.
 if(CGLIB_IMAGE_IO_MODULE)
-  add_library(cglib_image_io MODULE src/image_io_oiio.cpp)
+  add_library(cglib_image_io MODULE src/core/image_io_oiio.cpp)
   target_link_libraries(cglib_image_io PRIVATE ${CGLIB_OIIO_TARGET} cglib_warnings)
   set_target_properties(cglib_image_io PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   add_dependencies(cglib cglib_image_io)
   target_link_libraries(cglib PRIVATE ${CMAKE_DL_LIBS})
   file(RELATIVE_PATH cglib_lib_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
-  set_property(SOURCE src/image_io.cpp APPEND PROPERTY COMPILE_DEFINITIONS CGLIB_IMAGE_IO_MODULE=1
+  set_property(SOURCE src/core/image_io.cpp APPEND PROPERTY COMPILE_DEFINITIONS CGLIB_IMAGE_IO_MODULE=1
     CGLIB_IMAGE_IO_BUILD_PATH="$<TARGET_FILE:cglib_image_io>" CGLIB_IMAGE_IO_FILE="$<TARGET_FILE_NAME:cglib_image_io>"
     CGLIB_IMAGE_IO_FROM_BINDIR="${cglib_lib_from_bin}")
   # Programs built against the installed package find the module by their run path.
   target_link_options(cglib INTERFACE "$<INSTALL_INTERFACE:LINKER:-rpath,$<INSTALL_PREFIX>/${CMAKE_INSTALL_LIBDIR}>")
 else()
-  target_sources(cglib PRIVATE src/image_io_oiio.cpp)
+  target_sources(cglib PRIVATE src/core/image_io_oiio.cpp)
   target_link_libraries(cglib PRIVATE ${CGLIB_OIIO_TARGET})
 endif()
 # The source tree is the last place asset_paths.cpp looks for assets/.
-set_source_files_properties(src/asset_paths.cpp PROPERTIES
+set_source_files_properties(src/core/asset_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS CGLIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(cglib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -21,7 +21,7 @@ if(VCPKG_TOOLCHAIN)
   set(CGLIB_OIIO_TARGET OpenImageIO::OpenImageIO)
   # vcpkg's tinygltf is the header alone; cglib then compiles its implementation.
   find_path(CGLIB_TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
-  add_library(cglib_tinygltf STATIC ${PROJECT_SOURCE_DIR}/cglib/src/tinygltf_implementation.cpp)
+  add_library(cglib_tinygltf STATIC ${PROJECT_SOURCE_DIR}/cglib/src/rt/tinygltf_implementation.cpp)
   target_include_directories(cglib_tinygltf PUBLIC ${CGLIB_TINYGLTF_INCLUDE_DIR})
   set(CGLIB_TINYGLTF_TARGET cglib_tinygltf)
 else()

@@ -37,7 +37,7 @@ done
 # tests/sheet/CMakeLists.txt), with paths as a Windows build would have them.
 flags=(
   -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Werror
-  -Icglib/include -Icglib/src -Itests/sheet -I04_bvh
+  -Icglib/include -Itests/sheet -I04_bvh
   -isystem "$deps" -isystem "$deps/imgui"
   -DCGLIB_HAVE_VIEWER
   '-DCGLIB_SOURCE_DIR="C:/cglib"'

@@ -101,7 +101,7 @@ public:
     /// kernel size is `kernel.size()`, which must be odd.
     Image filter_separable(const std::vector<float>& kernel, WrapMode wrap_mode) const;
 
-    // ---- bonus task: complex images (given by the framework, in cglib/src/image.cpp) -----
+    // ---- bonus task: complex images (given by the framework, in cglib/src/core/image.cpp) -----
 
     /// How an `Image` holds complex numbers.
     enum ComplexEncoding {
