@@ -10,14 +10,14 @@ add_library(cglib_methods STATIC
   methods/src/fft.cpp
 )
 target_include_directories(cglib_methods PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/methods/include)
-target_link_libraries(cglib_methods PUBLIC cglib PRIVATE cglib_warnings)
+target_link_libraries(cglib_methods PUBLIC cglib_rt PRIVATE cglib_warnings)
 
 # The oracles: the Gaussian, the filters and the DFT from their formulas in double and long
 # double, and sRGB, written apart from the students' functions and the framework's; the
 # tests, the grading checks and the studies compare with them.
 add_library(cglib_oracles INTERFACE)
 target_include_directories(cglib_oracles INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/oracles/include)
-target_link_libraries(cglib_oracles INTERFACE cglib)
+target_link_libraries(cglib_oracles INTERFACE cglib_core)
 
 # cg --tradeoffs and its numerical extremes: they compare the sheet's functions with the
 # methods above, and against references in double and long double. Like the job layer,

@@ -11,15 +11,19 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "fuzzer-no-link")
                       "CMAKE_CXX_FLAGS=\"-fsanitize=fuzzer-no-link,address,undefined\"; fuzz/run.sh configures such a build")
 endif()
 
+# Images and PFM are read by the core layer, scenes by the rt layer.
 foreach(reader image pfm gltf)
   add_executable(fuzz_${reader} fuzz_${reader}.cpp)
-  target_link_libraries(fuzz_${reader} PRIVATE cglib::cglib cglib_warnings)
   target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${reader} PRIVATE cglib_warnings)
 endforeach()
+target_link_libraries(fuzz_image PRIVATE cglib::core)
+target_link_libraries(fuzz_pfm PRIVATE cglib::core)
+target_link_libraries(fuzz_gltf PRIVATE cglib::rt)
 
 # The seed corpora, written from assets/ at build time (nothing large is kept in the tree).
 add_executable(make_fuzz_seeds make_seeds.cpp)
-target_link_libraries(make_fuzz_seeds PRIVATE cglib::cglib cglib_warnings)
+target_link_libraries(make_fuzz_seeds PRIVATE cglib::core cglib_warnings)
 set(CGLIB_FUZZ_SEEDS "${CMAKE_CURRENT_BINARY_DIR}/seeds")
 add_custom_command(OUTPUT ${CGLIB_FUZZ_SEEDS}/stamp
   COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0

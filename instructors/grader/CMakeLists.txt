@@ -65,7 +65,8 @@ compile_flag -I$<JOIN:${include_dirs},\ncompile_flag -I>
 $<$<BOOL:${definitions}>:compile_flag -D$<JOIN:${definitions},\ncompile_flag -D>\n>${objects}link $<TARGET_FILE:sheet_support>
 link $<TARGET_FILE:cglib_methods>
 link $<TARGET_FILE:cglib_jobs>
-link $<TARGET_FILE:cglib>
+link $<TARGET_FILE:cglib_rt>
+link $<TARGET_FILE:cglib_core>
 ${tinygltf}link $<TARGET_LINKER_FILE:GTest::gtest_main>
 link $<TARGET_LINKER_FILE:GTest::gtest>
 link -pthread

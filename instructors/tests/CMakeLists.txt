@@ -209,11 +209,13 @@ target_compile_definitions(sandboxed_run_test PRIVATE SANDBOX_PROBE_PATH="$<TARG
 add_dependencies(sandboxed_run_test sandbox_probe)
 cglib_add_grade_test(similarity_test)
 
-# The library calls nothing of the exercise: its archive linked whole into a program
-# without the exercise (link_alone_main.cpp) leaves no symbol undefined. The program is
-# built by the test, so that its failure names what is undefined.
+# The library calls nothing of the exercise: its archives (rt and core) linked whole into a
+# program without the exercise (link_alone_main.cpp) leave no symbol undefined. The program
+# is built by the test, so that its failure names what is undefined.
 add_executable(cglib_links_alone EXCLUDE_FROM_ALL link_alone_main.cpp)
-target_link_libraries(cglib_links_alone PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,cglib>")
+target_link_libraries(cglib_links_alone PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,cglib_rt,cglib_core>")
+# rt also names core, without the feature: core is linked whole wherever it occurs.
+set_target_properties(cglib_links_alone PROPERTIES LINK_LIBRARY_OVERRIDE_cglib_core WHOLE_ARCHIVE)
 add_test(NAME Layout.TheLibraryLinksWithoutTheExercise
   COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target cglib_links_alone)
 set_tests_properties(Layout.TheLibraryLinksWithoutTheExercise PROPERTIES TIMEOUT 300)
