@@ -210,8 +210,9 @@ add_dependencies(sandboxed_run_test sandbox_probe)
 cglib_add_grade_test(similarity_test)
 
 # The library calls nothing of the exercise: its archives (rt and core) linked whole into a
-# program without the exercise (link_alone_main.cpp) leave no symbol undefined. The program
-# is built by the test, so that its failure names what is undefined.
+# program without the exercise (link_alone_main.cpp) leave no symbol undefined. And its
+# layers run one way: core's archive linked whole without rt's leaves none either. Each
+# program is built by its test, so that a failure names what is undefined.
 add_executable(cglib_links_alone EXCLUDE_FROM_ALL link_alone_main.cpp)
 target_link_libraries(cglib_links_alone PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,cglib_rt,cglib_core>")
 # rt also names core, without the feature: core is linked whole wherever it occurs.
@@ -219,6 +220,11 @@ set_target_properties(cglib_links_alone PROPERTIES LINK_LIBRARY_OVERRIDE_cglib_c
 add_test(NAME Layout.TheLibraryLinksWithoutTheExercise
   COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target cglib_links_alone)
 set_tests_properties(Layout.TheLibraryLinksWithoutTheExercise PROPERTIES TIMEOUT 300)
+add_executable(cglib_core_links_alone EXCLUDE_FROM_ALL link_alone_main.cpp)
+target_link_libraries(cglib_core_links_alone PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,cglib_core>")
+add_test(NAME Layout.TheCoreLinksWithoutRt
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target cglib_core_links_alone)
+set_tests_properties(Layout.TheCoreLinksWithoutRt PROPERTIES TIMEOUT 300)
 # The skeleton in 04_bvh/ is what make_skeleton writes from the reference now (the target
 # `skeleton` writes it anew).
 add_test(NAME Skeleton.TheShippedSkeletonIsMadeFromTheReference
