@@ -3,7 +3,9 @@
 #include "content_hash.h"
 #include "report_json.h"
 
+#include <fcntl.h>
 #include <sched.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -86,6 +88,32 @@ void write_atomically(const fs::path& file, const std::string& text)
     fs::rename(temporary, file);
 }
 
+// User ids for the sandboxes of `count` jobs that no other job, and no other grader on this
+// machine, uses now (a caller that is root runs each program as such a user). The limit on
+// processes counts per user, so a fork storm in one job must not take the processes of
+// another. Each id is claimed by a lock on a file of its own in the temporary folder, which
+// the system releases when this process ends. The ids are `first` and the 63 below it (the
+// sandbox's tests use ids further down).
+std::vector<unsigned> claim_sandbox_ids(unsigned first, int count)
+{
+    std::vector<unsigned> ids;
+    for (unsigned n = 0; int(ids.size()) < count && n < 64; ++n) {
+        const unsigned id = first - n;
+        const fs::path lock = fs::temp_directory_path() / ("cglib-grade-sandbox-" + std::to_string(id) + ".lock");
+        const int fd = open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+        if (fd < 0)
+            continue;
+        if (flock(fd, LOCK_EX | LOCK_NB) == 0)
+            ids.push_back(id); // the descriptor stays open: the claim lasts as long as the process
+        else
+            close(fd);
+    }
+    if (int(ids.size()) < count)
+        throw std::runtime_error(fs::temp_directory_path().string() + ": cannot claim a user id for each of "
+            + std::to_string(count) + " sandboxes (cglib-grade-sandbox-*.lock)");
+    return ids;
+}
+
 } // namespace
 
 std::vector<SubmissionResult> grade_batch(const std::vector<std::string>& files, const GradeSettings& settings,
@@ -100,12 +128,21 @@ std::vector<SubmissionResult> grade_batch(const std::vector<std::string>& files,
             throw std::runtime_error(batch.cache_dir.string() + ": cannot make the cache folder: " + error.message());
     }
 
+    const int jobs = std::max(1, std::min<int>(batch.jobs, int(files.size())));
+    std::vector<GradeSettings> settings_of_job(size_t(jobs), settings);
+    if (geteuid() == 0) {
+        const std::vector<unsigned> ids = claim_sandbox_ids(settings.sandbox.sandbox_uid, jobs);
+        for (int j = 0; j < jobs; ++j)
+            settings_of_job[size_t(j)].sandbox.sandbox_uid = settings_of_job[size_t(j)].sandbox.sandbox_gid
+                = ids[size_t(j)];
+    }
+
     std::vector<SubmissionResult> results(files.size());
     std::atomic<size_t> next { 0 };
     std::mutex mutex; // for stderr and the first error
     std::exception_ptr failure;
     std::atomic<bool> failed { false };
-    const auto work = [&] {
+    const auto work = [&](int job) {
         for (size_t i = next++; i < files.size() && !failed; i = next++) {
             try {
                 fs::path cached;
@@ -127,7 +164,7 @@ std::vector<SubmissionResult> grade_batch(const std::vector<std::string>& files,
                     std::lock_guard<std::mutex> lock(mutex);
                     std::fprintf(stderr, "grade: %s\n", files[i].c_str());
                 }
-                results[i] = grade_submission(files[i], settings, checks);
+                results[i] = grade_submission(files[i], settings_of_job[size_t(job)], checks);
                 if (!cached.empty())
                     write_atomically(cached, cache_record(results[i]));
             } catch (const std::exception& error) {
@@ -139,9 +176,9 @@ std::vector<SubmissionResult> grade_batch(const std::vector<std::string>& files,
         }
     };
     std::vector<std::thread> workers;
-    for (int j = 1; j < std::min<int>(batch.jobs, int(files.size())); ++j)
-        workers.emplace_back(work);
-    work();
+    for (int j = 1; j < jobs; ++j)
+        workers.emplace_back(work, j);
+    work(0);
     for (std::thread& worker : workers)
         worker.join();
     if (failure)

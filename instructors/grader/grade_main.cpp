@@ -65,7 +65,7 @@ int main(int argc, char** argv)
         ->type_name("SUBMISSION.cpp");
     app.add_option("--jobs,-j", jobs,
            "grade this many submissions at once (default: one per core, as many as the memory holds at 4 GiB each)")
-        ->check(CLI::Range(1, 256))
+        ->check(CLI::Range(1, 64))
         ->type_name("N");
     app.add_option("--cache", cache_dir, "keep results by content here; unchanged files are not graded again")
         ->type_name("DIR")
