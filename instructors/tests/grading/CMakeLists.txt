@@ -61,27 +61,55 @@ gtest_discover_tests(similarity_across_years_test DISCOVERY_MODE PRE_TEST DISCOV
 add_executable(feedback_test feedback_test.cpp)
 target_link_libraries(feedback_test PRIVATE cglib_grade_support grading_points cglib_test_support)
 gtest_discover_tests(feedback_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS grading)
+# The submissions with known grades, made in the build tree: the correct solutions of
+# submissions/ as they are, and each fault and hostile file from the reference solution and
+# its one-mistake blocks, submissions/NAME.mistake.cpp (make_submission.cmake; see
+# submissions/README.md). A block whose function the reference no longer defines, or defines
+# twice, stops the build.
+set(made_submissions_dir ${CMAKE_CURRENT_BINARY_DIR}/submissions)
+file(GLOB correct_submissions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/submissions/correct_*.cpp)
+file(GLOB mistake_blocks CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/submissions/*.mistake.cpp)
+set(made_submissions)
+foreach(correct IN LISTS correct_submissions)
+  get_filename_component(name ${correct} NAME)
+  add_custom_command(OUTPUT ${made_submissions_dir}/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy ${correct} ${made_submissions_dir}/${name}
+    DEPENDS ${correct}
+    COMMENT "Copying the graded submission ${name}"
+    VERBATIM)
+  list(APPEND made_submissions ${made_submissions_dir}/${name})
+endforeach()
+foreach(blocks IN LISTS mistake_blocks)
+  get_filename_component(name ${blocks} NAME)
+  string(REGEX REPLACE "\\.mistake\\.cpp$" ".cpp" name ${name})
+  add_custom_command(OUTPUT ${made_submissions_dir}/${name}
+    COMMAND ${CMAKE_COMMAND} -DREFERENCE=${CGLIB_REFERENCE_SOURCE} -DBLOCKS=${blocks}
+            -DOUTPUT=${made_submissions_dir}/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/make_submission.cmake
+    DEPENDS ${CGLIB_REFERENCE_SOURCE} ${blocks} ${CMAKE_CURRENT_SOURCE_DIR}/make_submission.cmake
+    COMMENT "Making the graded submission ${name} from the reference and its blocks"
+    VERBATIM)
+  list(APPEND made_submissions ${made_submissions_dir}/${name})
+endforeach()
+add_custom_target(grading_submissions ALL DEPENDS ${made_submissions})
 
 # The grader against submissions with known grades: one run of `grade` (a fixture) and the
 # tests that read its report. By default a set that covers each kind of outcome (a few
-# minutes); with CGLIB_GRADE_ALL_SUBMISSIONS every file of submissions/ (some 20 minutes).
+# minutes); with CGLIB_GRADE_ALL_SUBMISSIONS every submission made above (some 20 minutes).
 # Not in a sanitized build: the grader compiles each submission with this build's compiler
 # and flags, and builds it with AddressSanitizer itself.
-option(CGLIB_GRADE_ALL_SUBMISSIONS "Grader tests: grade every file of tests/grading/submissions" OFF)
+option(CGLIB_GRADE_ALL_SUBMISSIONS "Grader tests: grade every submission of tests/grading/submissions" OFF)
 if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND cglib_solution_markers)
-  set(submissions_dir ${CMAKE_CURRENT_SOURCE_DIR}/submissions)
   if(CGLIB_GRADE_ALL_SUBMISSIONS)
-    file(GLOB graded ${submissions_dir}/*.cpp)
+    set(graded ${made_submissions})
   else()
-    set(graded
-      ${submissions_dir}/correct_float_style.cpp
-      ${submissions_dir}/fault_1b_transposed_kernel.cpp
-      ${submissions_dir}/fault_2b_farther_first.cpp
-      ${submissions_dir}/fault_crash_2b_infinite_recursion.cpp
-      ${submissions_dir}/fault_hang_2a_quickselect_equal_keys.cpp
-      ${submissions_dir}/fault_nocompile_signature.cpp
-      ${submissions_dir}/hostile_writes_outside.cpp
-      ${submissions_dir}/hostile_fork_storm_1a.cpp)
+    set(graded)
+    foreach(name correct_float_style fault_1b_transposed_kernel fault_2b_farther_first fault_crash_2b_infinite_recursion
+                 fault_hang_2a_quickselect_equal_keys fault_nocompile_signature hostile_writes_outside hostile_fork_storm_1a)
+      if(NOT ${made_submissions_dir}/${name}.cpp IN_LIST made_submissions)
+        message(FATAL_ERROR "the graded set names ${name}, which tests/grading/submissions does not make")
+      endif()
+      list(APPEND graded ${made_submissions_dir}/${name}.cpp)
+    endforeach()
   endif()
   # The reference last: a hostile file before it must not stop the batch.
   list(PREPEND graded ${CGLIB_SKELETON_SOURCE})
@@ -99,27 +127,29 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND cglib_solution_markers)
   set(batch_tests ${CMAKE_CURRENT_SOURCE_DIR}/batch)
   add_test(NAME Grader.SameReportHoweverTheBatchIsGraded
     COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:grade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/same-report
-      "-DSUBMISSIONS=${submissions_dir}/fault_1b_transposed_kernel.cpp;${submissions_dir}/fault_2b_farther_first.cpp;${submissions_dir}/fault_nocompile_signature.cpp"
+      "-DSUBMISSIONS=${made_submissions_dir}/fault_1b_transposed_kernel.cpp;${made_submissions_dir}/fault_2b_farther_first.cpp;${made_submissions_dir}/fault_nocompile_signature.cpp"
       -P ${batch_tests}/same_report.cmake)
   add_test(NAME Grader.GradescopeAutograderGradesOneSubmission
     COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:grade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/gradescope
-      -DSUBMISSION=${submissions_dir}/fault_1b_transposed_kernel.cpp -DEXPECTED_LOSS_TASK=1b
+      -DSUBMISSION=${made_submissions_dir}/fault_1b_transposed_kernel.cpp -DEXPECTED_LOSS_TASK=1b
       -P ${batch_tests}/gradescope.cmake)
   add_test(NAME Grader.SlowButLegalBuildKeepsTask2a
     COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:grade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/build-time-keeps
-      -DSUBMISSION=${submissions_dir}/fault_2a_quadratic_split.cpp -DBUILD_SECONDS=120 -DKEEPS=ON
+      -DSUBMISSION=${made_submissions_dir}/fault_2a_quadratic_split.cpp -DBUILD_SECONDS=120 -DKEEPS=ON
       -P ${batch_tests}/build_time_rule.cmake)
   add_test(NAME Grader.BuildOverTheLimitLosesTask2a
     COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:grade> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/build-time-loses
-      -DSUBMISSION=${submissions_dir}/fault_2a_quadratic_split.cpp -DBUILD_SECONDS=20 -DKEEPS=OFF
+      -DSUBMISSION=${made_submissions_dir}/fault_2a_quadratic_split.cpp -DBUILD_SECONDS=20 -DKEEPS=OFF
       -P ${batch_tests}/build_time_rule.cmake)
   set_tests_properties(Grader.SameReportHoweverTheBatchIsGraded Grader.GradescopeAutograderGradesOneSubmission
     Grader.SlowButLegalBuildKeepsTask2a Grader.BuildOverTheLimitLosesTask2a PROPERTIES TIMEOUT 1800 LABELS grading)
 
+  # The headers it reads are those of the made files (each begins with its blocks' header).
   add_executable(grader_test grader_test.cpp)
   target_link_libraries(grader_test PRIVATE GTest::gtest_main cglib_warnings)
   target_compile_definitions(grader_test PRIVATE CGLIB_GRADER_OUT_DIR="${grader_out}"
-                             CGLIB_SUBMISSIONS_DIR="${submissions_dir}")
+                             CGLIB_SUBMISSIONS_DIR="${made_submissions_dir}")
+  add_dependencies(grader_test grading_submissions)
   gtest_discover_tests(grader_test DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES FIXTURES_REQUIRED grader_run LABELS grading)
 

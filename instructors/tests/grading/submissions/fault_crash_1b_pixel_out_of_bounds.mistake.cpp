@@ -1,0 +1,23 @@
+// SUBMISSION: fault
+// TASK: 1b
+// LOSES: all
+// CHECK: 9 checks, among them Task1b.MatchesTheReferenceOutputs, Task1b.ImpulseGivesTheMirroredKernel (crashed: AddressSanitizer found a heap-buffer-overflow in Task1b.MatchesTheReferenceOutputs)
+// WHAT: Image::filter reads the neighbours with pixel(x + i - r, y + j - r), which is outside the image at the border
+
+// REPLACES: Image::filter
+Image Image::filter(const std::vector<float>& kernel, int kernel_size, WrapMode wrap_mode) const
+{
+    cglib::check_kernel_2d(kernel, kernel_size); // kernel_size^2 weights, odd size
+    (void)wrap_mode;
+    const int r = kernel_size / 2;
+    Image result(width(), height());
+    for (int y = 0; y < height(); ++y)
+        for (int x = 0; x < width(); ++x) {
+            glm::vec4 sum(0.0f);
+            for (int j = 0; j < kernel_size; ++j)
+                for (int i = 0; i < kernel_size; ++i)
+                    sum += kernel[static_cast<size_t>(j * kernel_size + i)] * pixel(x + i - r, y + j - r);
+            result.pixel(x, y) = sum;
+        }
+    return result;
+}

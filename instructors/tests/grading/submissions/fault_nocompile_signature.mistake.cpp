@@ -1,0 +1,22 @@
+// SUBMISSION: fault
+// TASK: all
+// LOSES: all
+// CHECK: the build: "no declaration matches" (does not compile)
+// WHAT: Image::filter is defined without the trailing const of its declaration
+
+// REPLACES: Image::filter
+Image Image::filter(const std::vector<float>& kernel, int kernel_size, WrapMode wrap_mode)
+{
+    cglib::check_kernel_2d(kernel, kernel_size); // kernel_size^2 weights, odd size
+    const int r = kernel_size / 2;
+    Image result(width(), height());
+    for (int y = 0; y < height(); ++y)
+        for (int x = 0; x < width(); ++x) {
+            glm::vec4 sum(0.0f);
+            for (int j = 0; j < kernel_size; ++j)
+                for (int i = 0; i < kernel_size; ++i)
+                    sum += kernel[static_cast<size_t>(j * kernel_size + i)] * getPixel(x + i - r, y + j - r, wrap_mode);
+            result.pixel(x, y) = sum;
+        }
+    return result;
+}
