@@ -91,6 +91,10 @@ foreach(blocks IN LISTS mistake_blocks)
   list(APPEND made_submissions ${made_submissions_dir}/${name})
 endforeach()
 add_custom_target(grading_submissions ALL DEPENDS ${made_submissions})
+add_test(NAME MakeSubmission.PutsBlocksInPlaceAndFailsOnAChangedReference
+  COMMAND ${CMAKE_COMMAND} -DREFERENCE=${CGLIB_REFERENCE_SOURCE} -DMAKER=${CMAKE_CURRENT_SOURCE_DIR}/make_submission.cmake
+          -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/make-submission-test -P ${CMAKE_CURRENT_SOURCE_DIR}/make_submission_test.cmake)
+set_tests_properties(MakeSubmission.PutsBlocksInPlaceAndFailsOnAChangedReference PROPERTIES LABELS grading)
 
 # The grader against submissions with known grades: one run of `grade` (a fixture) and the
 # tests that read its report. By default a set that covers each kind of outcome (a few
