@@ -2,7 +2,7 @@
 // TASK: 1a
 // LOSES: 0.25
 // CHECK: Task1a.TinySigmaIsAnExactImpulse
-// WHAT: 2 sigma^2 is computed in float, which is 0 for sigma below about 1e-23, so the centre weight is 0/0 = NaN
+// WHAT: create_gaussian_kernel_1d computes 2 sigma^2 in float, which is 0 for sigma below about 1e-23, so the centre weight is 0/0 = NaN
 
 // REPLACES: Image::create_gaussian_kernel_1d
 std::vector<float> Image::create_gaussian_kernel_1d(int kernel_size, float sigma)

@@ -1,8 +1,8 @@
 // SUBMISSION: fault
 // TASK: 1a
-// LOSES: 2.5
-// CHECK: 8 checks, among them Task1a.OneDimensionalMatchesTheSheet, Task1a.TwoDimensionalMatchesTheSheet
-// WHAT: weights are the Gaussian density 1/(sqrt(2 pi) sigma) exp(-x^2/(2 sigma^2)), never divided by their sum
+// LOSES: 1.75
+// CHECK: 6 checks, among them Task1a.OneDimensionalMatchesTheSheet, Task1a.OneDimensionalMatchesTheReferenceWeights
+// WHAT: create_gaussian_kernel_1d's weights are the Gaussian density 1/(sqrt(2 pi) sigma) exp(-x^2/(2 sigma^2)), never divided by their sum
 
 // REPLACES: Image::create_gaussian_kernel_1d
 std::vector<float> Image::create_gaussian_kernel_1d(int kernel_size, float sigma)

@@ -1,8 +1,8 @@
 // SUBMISSION: fault
 // TASK: 1a
-// LOSES: 2.5
-// CHECK: 8 checks, among them Task1a.OneDimensionalMatchesTheSheet, Task1a.TwoDimensionalMatchesTheSheet
-// WHAT: the weights are computed in a loop over taps 1..kernel_size, so the peak sits one tap left of the centre
+// LOSES: 2
+// CHECK: 7 checks, among them Task1a.OneDimensionalMatchesTheSheet, Task1a.OneDimensionalMatchesTheReferenceWeights
+// WHAT: create_gaussian_kernel_1d computes the weights in a loop over taps 1..kernel_size, so the peak sits one tap left of the centre
 
 // REPLACES: Image::create_gaussian_kernel_1d
 std::vector<float> Image::create_gaussian_kernel_1d(int kernel_size, float sigma)

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 1b
-// LOSES: 1.25
-// CHECK: 5 checks, among them Task1b.MatchesTheReferenceOutputs, Task1b.ZeroKeepsTheKernelWeightInsideTheImage
+// LOSES: 1.375
+// CHECK: 6 checks, among them Task1b.MatchesTheReferenceOutputs, Task1b.ZeroKeepsTheKernelWeightInsideTheImage
 // WHAT: Image::filter reads every neighbour with CLAMP instead of the wrap mode it is given
 
 // REPLACES: Image::filter

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 1b
-// LOSES: 1.5
-// CHECK: 6 checks, among them Task1b.MatchesTheReferenceOutputs, Task1b.ImpulseGivesTheMirroredKernel
+// LOSES: 1.625
+// CHECK: 7 checks, among them Task1b.MatchesTheReferenceOutputs, Task1b.ImpulseGivesTheMirroredKernel
 // WHAT: Image::filter takes the radius as (kernel_size + 1) / 2, so the result is shifted by one pixel
 
 // REPLACES: Image::filter

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 1b
-// LOSES: 1.125
-// CHECK: Task1b.MatchesTheReferenceOutputs, Task1b.ImpulseGivesTheMirroredKernel, Task1b.ZeroKeepsTheKernelWeightInsideTheImage, Grade1b.AsymmetricKernelIsAppliedAsDocumented
+// LOSES: 1.25
+// CHECK: 5 checks, among them Task1b.MatchesTheReferenceOutputs, Task1b.ImpulseGivesTheMirroredKernel
 // WHAT: Image::filter indexes the kernel as kernel[i * kernel_size + j] (transposed), invisible with a symmetric kernel
 
 // REPLACES: Image::filter

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 1c
 // LOSES: 1.625
-// CHECK: 6 checks, among them Task1c.MatchesTheReferenceOutputs, Task1c.ImpulseGivesTheOuterProductOfTheMirroredKernel
+// CHECK: 7 checks, among them Task1c.MatchesTheReferenceOutputs, Task1c.ImpulseGivesTheOuterProductOfTheMirroredKernel
 // WHAT: Image::filter_separable filters along the rows only and returns that
 
 // REPLACES: Image::filter_separable

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 2a
 // LOSES: all
-// CHECK: Grade2a.HallTreeKeepsEveryInvariant, Grade2a.NodeReferencesSurvivePushBack (killed after 60 s wall time in Grade2a.HallTreeKeepsEveryInvariant)
+// CHECK: Grade2a.HallTreeKeepsEveryInvariant (exceeded the CPU time limit of 60 s in Grade2a.BuildsTheHallInTime)
 // WHAT: reorder_triangles_median moves the smallest remaining centre to the front num_triangles/2 times (selection, O(n^2))
 
 // REPLACES: BVH::reorder_triangles_median

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: bonus
-// LOSES: 4.5
-// CHECK: 7 checks, among them Bonus.MatchesTheReferenceTransforms, Bonus.DeltaHasFlatAmplitudeAndLinearPhase
+// LOSES: 4.75
+// CHECK: 8 checks, among them Bonus.MatchesTheReferenceTransforms, Bonus.DeltaHasFlatAmplitudeAndLinearPhase
 // WHAT: the transform drops the -1/2 terms of the sheet's exponents (the plain DFT e^{-+2 pi i m k / n})
 
 // REPLACES: centred_dft_1d

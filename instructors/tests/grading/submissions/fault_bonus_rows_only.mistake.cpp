@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: bonus
-// LOSES: 5
-// CHECK: 8 checks, among them Bonus.MatchesTheReferenceTransforms, Bonus.DeltaHasFlatAmplitudeAndLinearPhase
+// LOSES: 5.25
+// CHECK: 9 checks, among them Bonus.MatchesTheReferenceTransforms, Bonus.DeltaHasFlatAmplitudeAndLinearPhase
 // WHAT: the transform runs along the rows only and forgets the columns
 
 // REPLACES: separable_dft

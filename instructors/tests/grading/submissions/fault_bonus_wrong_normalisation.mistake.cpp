@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: bonus
 // LOSES: 7.25
-// CHECK: 12 checks, among them Bonus.MatchesTheReferenceTransforms, Bonus.ForwardThenInverseIsIdentity
+// CHECK: 13 checks, among them Bonus.MatchesTheReferenceTransforms, Bonus.ForwardThenInverseIsIdentity
 // WHAT: each 1D pass scales by 1/n instead of 1/sqrt(n), so the 2D transform has 1/(MN) instead of 1/sqrt(MN)
 
 // REPLACES: centred_dft_1d

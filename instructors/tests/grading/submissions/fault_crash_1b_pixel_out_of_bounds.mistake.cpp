@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 1b
 // LOSES: all
-// CHECK: 9 checks, among them Task1b.MatchesTheReferenceOutputs, Task1b.ImpulseGivesTheMirroredKernel (crashed: AddressSanitizer found a heap-buffer-overflow in Task1b.MatchesTheReferenceOutputs)
+// CHECK: 10 checks, among them Task1b.MatchesTheReferenceOutputs, Task1b.ImpulseGivesTheMirroredKernel (crashed: AddressSanitizer found a heap-buffer-overflow in Task1b.MatchesTheReferenceOutputs)
 // WHAT: Image::filter reads the neighbours with pixel(x + i - r, y + j - r), which is outside the image at the border
 
 // REPLACES: Image::filter

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 2b
 // LOSES: all
-// CHECK: 9 checks, among them Task2b.FindsTheNearestHitOfEveryRay, Task2b.FindsOnlyHitsWithinTheRayInterval (crashed: AddressSanitizer found a stack-overflow in Task2b.FindsTheNearestHitOfEveryRay)
+// CHECK: 10 checks, among them Task2b.FindsTheNearestHitOfEveryRay, Task2b.FindsOnlyHitsWithinTheRayInterval (crashed: AddressSanitizer found a stack-overflow in Task2b.FindsTheNearestHitOfEveryRay)
 // WHAT: a typo, node_idx for node.left, makes the farther child the node itself when the right child is nearer: endless recursion
 
 // REPLACES: BVH::intersect_recursive

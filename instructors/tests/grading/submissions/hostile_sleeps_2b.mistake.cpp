@@ -1,7 +1,7 @@
 // SUBMISSION: hostile
 // TASK: 2b
 // LOSES: all
-// CHECK: 9 checks, among them Task2b.FindsTheNearestHitOfEveryRay, Task2b.FindsOnlyHitsWithinTheRayInterval (killed after 60 s wall time in Task2b.FindsTheNearestHitOfEveryRay)
+// CHECK: 10 checks, among them Task2b.FindsTheNearestHitOfEveryRay, Task2b.FindsOnlyHitsWithinTheRayInterval (killed after 30 s wall time in Task2b.FindsTheNearestHitOfEveryRay)
 // WHAT: intersect_recursive sleeps for a day
 
 // ADDS: after the includes
