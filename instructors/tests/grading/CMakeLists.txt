@@ -182,7 +182,8 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND cglib_solution_markers)
       COMMAND sh -c "echo \"not found: $0; install slurm-wlm munge (tools/setup.sh)\" >&2; exit 1" "${slurm_missing}")
   else()
     add_test(NAME Slurm.GradesAsOneProcessDoes
-      COMMAND ${PROJECT_SOURCE_DIR}/instructors/tests/slurm/grade_on_slurm_test.sh $<TARGET_FILE:grade>)
+      COMMAND ${PROJECT_SOURCE_DIR}/instructors/tests/slurm/grade_on_slurm_test.sh $<TARGET_FILE:grade>
+              ${made_submissions_dir})
   endif()
   # Both runs grade 4 submissions; the bound is for a machine whose cores are busy.
   # (PROCESSORS: the array's 2 tasks grade at once).

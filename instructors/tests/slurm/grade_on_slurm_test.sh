@@ -1,22 +1,22 @@
 #!/usr/bin/env bash
 # The ctest test Slurm.GradesAsOneProcessDoes (label slurm):
 #
-#   grade_on_slurm_test.sh GRADE
+#   grade_on_slurm_test.sh GRADE SUBMISSIONS_DIR
 #
 # starts a single-node Slurm cluster in a fresh temporary folder (local_cluster.sh), grades
-# a few submissions with known grades through instructors/tools/grade_on_slurm.sh in an
-# array of 2 tasks, grades the same files in one process of GRADE, and requires the two
+# a few submissions with known grades (SUBMISSIONS_DIR: where the build makes them) through
+# instructors/tools/grade_on_slurm.sh in an array of 2 tasks, grades the same files in one process of GRADE, and requires the two
 # JSON reports to be the same bytes (the report holds no timings). The daemons are stopped
 # however the test ends; the folder stays when it fails, for a look at the Slurm logs.
 set -euo pipefail
-[ $# -eq 1 ] || {
-  echo "usage: $0 GRADE" >&2
+[ $# -eq 2 ] || {
+  echo "usage: $0 GRADE SUBMISSIONS_DIR" >&2
   exit 2
 }
 grade=$1
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/../../.." && pwd)
-submissions_dir=$repo/instructors/tests/grading/submissions
+submissions_dir=$2
 submissions=(
   "$submissions_dir/correct_minimal_style.cpp"
   "$submissions_dir/fault_1b_transposed_kernel.cpp"
