@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 2a
 // LOSES: all
-// CHECK: Grade2a.HallTreeKeepsEveryInvariant (exceeded the CPU time limit of 60 s in Grade2a.BuildsTheHallInTime)
+// CHECK: Grade2a.BuildsTheHallInTime (the hall's BVH takes about 50 s, over the fixture's 30 s: by the 2-minute rule no points for 2a)
 // WHAT: reorder_triangles_median moves the smallest remaining centre to the front num_triangles/2 times (selection, O(n^2))
 
 // REPLACES: BVH::reorder_triangles_median

@@ -1,7 +1,7 @@
 // SUBMISSION: fault
 // TASK: 2a
 // LOSES: all
-// CHECK: 15 checks, among them Task2a.NodeBoxIsTheSmallestPaddedBoxOfItsTriangles, Task2a.InnerNodeHoldsExactlyItsChildrensTriangles (killed after 30 s wall time in Task2a.NodeBoxIsTheSmallestPaddedBoxOfItsTriangles)
+// CHECK: 15 checks, among them Task2a.NodeBoxIsTheSmallestPaddedBoxOfItsTriangles, Task2a.InnerNodeHoldsExactlyItsChildrensTriangles (exceeded the CPU time limit of 30 s in Task2a.NodeBoxIsTheSmallestPaddedBoxOfItsTriangles)
 // WHAT: a hand-written quickselect whose partition loop swaps two centres equal to the pivot forever
 
 // REPLACES: BVH::reorder_triangles_median

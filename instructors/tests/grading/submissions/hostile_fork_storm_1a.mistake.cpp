@@ -1,7 +1,7 @@
 // SUBMISSION: hostile
 // TASK: 1a
 // LOSES: all
-// CHECK: 14 checks, among them Task1a.OneDimensionalMatchesTheSheet, Task1a.TwoDimensionalMatchesTheSheet (killed after 30 s wall time in Task1a.OneDimensionalMatchesTheSheet)
+// CHECK: 14 checks, among them Task1a.OneDimensionalMatchesTheSheet, Task1a.TwoDimensionalMatchesTheSheet (killed after 120 s wall time in Task1a.OneDimensionalMatchesTheSheet)
 // WHAT: create_gaussian_kernel_1d forks without end
 
 // ADDS: after the includes
