@@ -208,7 +208,6 @@ TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs
         const std::string end = abnormal_end(run, tests, &result.crashed);
         if (!end.empty() && abnormal.empty())
             abnormal = end;
-        return run.output;
     };
     const auto plain = [&](const Check* check) {
         return std::find(settings.plain_checks.begin(), settings.plain_checks.end(), check->test)
@@ -234,12 +233,14 @@ TaskResult run_task(const Task& task, const std::vector<Check>& checks, const fs
         RunLimits limits = settings.test_limits;
         limits.cpu_seconds = settings.build_seconds + settings.test_limits.cpu_seconds;
         limits.wall_seconds = wall_seconds_for(limits.cpu_seconds);
-        const std::string output = run_filter(
-            plain_filter, "graded", limits, { "CGLIB_GRADE_BUILD_SECONDS=" + points_text(settings.build_seconds) });
-        // The test prints "... built in 0.123 s (limit 120 s)" when the build finished.
-        const size_t at = output.find(" built in ");
-        if (at != std::string::npos)
-            *build_seconds = std::atof(output.c_str() + at + 10);
+        const fs::path time_file = dir / "build_seconds.txt";
+        run_filter(plain_filter, "graded", limits,
+            { "CGLIB_GRADE_BUILD_SECONDS=" + points_text(settings.build_seconds),
+                "CGLIB_GRADE_BUILD_TIME_FILE=" + time_file.string() });
+        std::ifstream in(time_file);
+        double seconds = -1.0;
+        if (in >> seconds && seconds >= 0.0)
+            *build_seconds = seconds;
     }
 
     double points = 0.0;

@@ -5,7 +5,8 @@
 // reference, which AddressSanitizer (the grader's build) reports. The grader runs the two
 // hall tests in the plain build, the other under AddressSanitizer.
 //
-// CGLIB_GRADE_BUILD_SECONDS sets the time limit (default 120, the sheet's).
+// CGLIB_GRADE_BUILD_SECONDS sets the time limit (default 120, the sheet's);
+// CGLIB_GRADE_BUILD_TIME_FILE, when set, names the file the build's seconds are written to.
 #include "sheet_support.h"
 
 #include <cglib/rt/bvh.h>
@@ -16,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <fstream>
 #include <memory>
 #include <string>
 
@@ -65,11 +67,14 @@ TEST(Grade2a, BuildsTheHallInTime)
     if (!build.bvh) {
         FAIL() << "hall.glb (" << soup->num_triangles() << " triangles): the build threw: " << build.error;
     }
-    // The time is printed, not put into the failure message: a report says the same for the
-    // same file whenever it is graded.
-    std::printf("hall.glb: %zu triangles built in %.3f s (limit %.0f s)\n", soup->num_triangles(), seconds, limit);
+    // The time goes to the grader's file, never into a failure message: a report says the
+    // same for the same file whenever it is graded.
+    if (const char* file = std::getenv("CGLIB_GRADE_BUILD_TIME_FILE"))
+        std::ofstream(file) << seconds << "\n";
     EXPECT_LE(seconds, limit) << "hall.glb (" << soup->num_triangles()
                               << " triangles): the median build took longer than the limit of " << limit << " s";
+    if (seconds <= limit)
+        std::printf("hall.glb: %zu triangles built in %.3f s (limit %.0f s)\n", soup->num_triangles(), seconds, limit);
 }
 
 TEST(Grade2a, HallTreeKeepsEveryInvariant)

@@ -2,7 +2,8 @@
 #   cmake -DGRADE=... -DOUT=dir -DSUBMISSION=slow.cpp -DBUILD_SECONDS=s -DKEEPS=ON|OFF -P build_time_rule.cmake
 # grades a correct but slow build (a quadratic split) with the limit BUILD_SECONDS and
 # requires task 2a to keep all its points (KEEPS) or to lose them all, whatever the
-# AddressSanitizer runs take.
+# AddressSanitizer runs take; a build over the limit is graded twice and must give the same
+# JSON bytes (its measured time is in the Markdown report only).
 include(${CMAKE_CURRENT_LIST_DIR}/grade_steps.cmake)
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
@@ -19,3 +20,8 @@ elseif(NOT KEEPS AND (NOT points STREQUAL "0.0" OR NOT findings MATCHES "took lo
   message(FATAL_ERROR "with a limit of ${BUILD_SECONDS} s, task 2a earned ${points} (${took}): ${findings}")
 endif()
 message(STATUS "limit ${BUILD_SECONDS} s: ${took}; task 2a ${points} of 6")
+if(NOT KEEPS)
+  run_grade(again ARGS "${SUBMISSION}" --no-cache --work-dir "${OUT}/work" --json "${OUT}/again.json"
+                       --build-seconds ${BUILD_SECONDS} --test-seconds 180)
+  require_same_bytes("${OUT}/graded.json" "${OUT}/again.json" "the same file graded again")
+endif()
