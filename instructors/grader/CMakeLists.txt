@@ -2,7 +2,7 @@
 # side-by-side pages, and the feedback to students (with the points table's descriptions of
 # the checks). They use neither cglib nor the exercise file.
 add_library(cglib_grade_support STATIC sandboxed_run.cpp sandbox_monitor.cpp similarity.cpp similarity_html.cpp
-                                       gtest_output.cpp feedback.cpp)
+                                       gtest_output.cpp feedback.cpp atomic_write.cpp)
 target_include_directories(cglib_grade_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cglib_grade_support PRIVATE grading_points cglib_warnings)
 
@@ -12,7 +12,7 @@ target_link_libraries(cglib_grade_support PRIVATE grading_points cglib_warnings)
 if(CGLIB_BUILD_TESTS)
   find_package(nlohmann_json 3 REQUIRED)
   add_executable(grade grade_main.cpp grading.cpp recipe.cpp report.cpp report_json.cpp checks.cpp
-                       batch.cpp content_hash.cpp lms_csv.cpp gradescope.cpp)
+                       batch.cpp content_hash.cpp student_ids.cpp gradescope.cpp)
   target_link_libraries(grade PRIVATE cglib_grade_support grading_points CLI11::CLI11 nlohmann_json::nlohmann_json
                         cglib_warnings)
   set(recipe "${CMAKE_CURRENT_BINARY_DIR}/grade_recipe.txt")

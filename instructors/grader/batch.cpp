@@ -1,5 +1,6 @@
 #include "batch.h"
 
+#include "atomic_write.h"
 #include "content_hash.h"
 #include "report_json.h"
 
@@ -68,24 +69,6 @@ std::string read_text(const fs::path& file)
     std::ostringstream text;
     text << in.rdbuf();
     return in ? text.str() : std::string();
-}
-
-void write_atomically(const fs::path& file, const std::string& text)
-{
-    // A name of its own per writer: two jobs, on one machine or on two nodes sharing the
-    // cache, may store the same key (two equal files).
-    char host[256] = {};
-    gethostname(host, sizeof host - 1);
-    std::ostringstream unique;
-    unique << host << "." << getpid() << "." << std::this_thread::get_id();
-    const fs::path temporary = file.string() + "." + unique.str() + ".tmp";
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out << text;
-        if (!out)
-            throw std::runtime_error(file.parent_path().string() + ": cannot write to the cache");
-    }
-    fs::rename(temporary, file);
 }
 
 // User ids for the sandboxes of `count` jobs that no other job, and no other grader on this

@@ -3,13 +3,12 @@
 // Sections: words for the findings · the document · the files
 #include "feedback.h"
 
-#include "points.h" // tests/grading/points.h
+#include "atomic_write.h"
 
-#include <unistd.h>
+#include "points.h" // tests/grading/points.h
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -377,24 +376,7 @@ void write_feedback(
     if (error)
         throw std::runtime_error("feedback: cannot make " + dir.string() + ": " + error.message());
     for (size_t i = 0; i < results.size(); ++i) {
-        const fs::path target = dir / names[i];
-        const fs::path temporary = dir / ("." + names[i] + ".tmp" + std::to_string(getpid()));
-        {
-            std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-            file << student_feedback(results[i]);
-            file.flush();
-            if (!file) {
-                fs::remove(temporary, error);
-                throw std::runtime_error("feedback: cannot write " + temporary.string());
-            }
-        }
-        fs::rename(temporary, target, error);
-        if (error) {
-            std::error_code ignored;
-            fs::remove(temporary, ignored);
-            throw std::runtime_error(
-                "feedback: cannot rename " + temporary.string() + " to " + target.string() + ": " + error.message());
-        }
+        write_atomically(dir / names[i], student_feedback(results[i]));
     }
 }
 

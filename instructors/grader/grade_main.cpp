@@ -9,44 +9,28 @@
 //         [--feedback DIR] [--similarity [--archive DIR] [--similarity-html DIR]]
 //   grade --merge REPORT.json... --json FILE        (the slices of a batch, in their order)
 //   grade --gradescope DIR                          (Gradescope's autograder.zip)
+#include "atomic_write.h"
 #include "batch.h"
 #include "checks.h"
 #include "feedback.h"
 #include "gradescope.h"
 #include "grading.h"
-#include "lms_csv.h"
 #include "recipe.h"
 #include "report.h"
 #include "report_json.h"
 #include "similarity.h"
 #include "similarity_html.h"
+#include "student_ids.h"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
 
 namespace fs = std::filesystem;
-
-namespace {
-
-void write_file(const std::string& path, const std::string& text)
-{
-    const std::string temporary = path + ".tmp";
-    {
-        std::ofstream out(temporary, std::ios::trunc);
-        out << text;
-        if (!out)
-            throw std::runtime_error(path + ": cannot write");
-    }
-    fs::rename(temporary, path);
-}
-
-} // namespace
 
 int main(int argc, char** argv)
 {
@@ -176,15 +160,15 @@ int main(int argc, char** argv)
         }
         std::cout << grade::markdown_report(results, similarity ? &compared : nullptr);
         if (!json.empty())
-            write_file(json, grade::json_report(results, similarity ? &compared : nullptr));
+            grade::write_atomically(json, grade::json_report(results, similarity ? &compared : nullptr));
         if (!csv.empty())
-            write_file(csv, grade::csv_report(results));
+            grade::write_atomically(csv, grade::csv_report(results));
         if (!lms.empty())
-            write_file(lms, grade::lms_csv(results, ids));
+            grade::write_atomically(lms, grade::lms_csv(results, ids));
         if (!feedback.empty())
             grade::write_feedback(results, feedback, ids);
         if (!gradescope_results.empty())
-            write_file(gradescope_results, grade::gradescope_results(results.front(), checks));
+            grade::write_atomically(gradescope_results, grade::gradescope_results(results.front(), checks));
         if (!keep)
             for (const grade::SubmissionResult& result : results) {
                 std::error_code ignored;

@@ -15,7 +15,7 @@ std::string number(double value)
 
 std::string csv_field(const std::string& text)
 {
-    if (text.find_first_of(",\"\n") == std::string::npos)
+    if (text.find_first_of(",\"\n\r") == std::string::npos)
         return text;
     std::string out = "\"";
     for (const char c : text)
@@ -110,6 +110,25 @@ std::string csv_report(const std::vector<SubmissionResult>& results)
         for (const TaskResult& task : r.tasks)
             out << "," << number(task.points);
         out << "," << number(r.total) << "," << number(r.sheet_total) << "," << (r.passed ? "yes" : "no") << "\n";
+    }
+    return out.str();
+}
+
+std::string lms_csv(const std::vector<SubmissionResult>& results, const std::vector<std::string>& ids)
+{
+    std::ostringstream out;
+    out << "student_id";
+    for (const Task& task : sheet_tasks())
+        out << "," << task.id;
+    out << ",total,passed\n";
+    for (size_t i = 0; i < results.size(); ++i) {
+        const SubmissionResult& r = results[i];
+        // By the sheet's rules: what gives 0 in all gives 0 in each task.
+        const bool zero = !r.compiled || r.sheet_total == 0.0;
+        out << csv_field(ids.at(i));
+        for (const TaskResult& task : r.tasks)
+            out << "," << number(zero ? 0.0 : task.points);
+        out << "," << number(r.sheet_total) << "," << (r.passed ? 1 : 0) << "\n";
     }
     return out.str();
 }

@@ -1,8 +1,6 @@
-// The gradebook import of a course platform (instructors only): one row per student for
-// Moodle's and ILIAS's CSV import, the student taken from the submission's path.
+// Student ids (instructors only): found in each submission's path, for the gradebook file and
+// the feedback files named after the students.
 #pragma once
-
-#include "grading.h"
 
 #include <string>
 #include <vector>
@@ -19,9 +17,5 @@ extern const char* const default_id_pattern;
 /// std::runtime_error naming the file when a path does not match, the id is empty, or
 /// two files give the same id, and naming the pattern when it is not a regex.
 std::vector<std::string> student_ids(const std::vector<std::string>& files, const std::string& pattern);
-
-/// student_id,1a,1b,1c,2a,2b,bonus,total,passed: the points by the sheet's rules (a file
-/// that does not compile or crashes has 0 in every task), passed as 1 or 0.
-std::string lms_csv(const std::vector<SubmissionResult>& results, const std::vector<std::string>& ids);
 
 } // namespace grade
